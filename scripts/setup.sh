@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Installs udil's build dependencies (Debian), builds everything and runs the main example on a
+# small default. Safe to run again: every step is idempotent.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+sudo_if_needed() { if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi; }
+
+packages=(build-essential cmake ninja-build pkg-config git
+          libeigen3-dev zlib1g-dev libgtest-dev libbenchmark-dev
+          libbox2d-dev libcli11-dev libcairo2-dev libgif-dev
+          python3-numpy clang libclang-rt-14-dev)
+missing=()
+for p in "${packages[@]}"; do dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p"); done
+if [ ${#missing[@]} -gt 0 ]; then
+  sudo_if_needed apt-get update -q
+  sudo_if_needed env DEBIAN_FRONTEND=noninteractive apt-get install -y -q "${missing[@]}"
+fi
+
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
+cmake --build build
+
+# The main example, on a small default (see README.md).
+if [ -x build/examples/main_example ]; then
+  build/examples/main_example
+fi

@@ -1,0 +1,5 @@
+cmake_minimum_required(VERSION 3.21)
+project(udil_installed_consumer LANGUAGES CXX)
+find_package(udil CONFIG REQUIRED)
+add_executable(udil_consumer ../consumer.cpp)
+target_link_libraries(udil_consumer PRIVATE udil::udil)

@@ -1,0 +1,8 @@
+cmake_minimum_required(VERSION 3.21)
+project(udil_subdirectory_consumer LANGUAGES CXX)
+add_subdirectory(${UDIL_SOURCE_DIR} udil)
+if(TARGET udil_dev_options OR TARGET udil_header_units)
+  message(FATAL_ERROR "udil's development targets leaked into a consumer project")
+endif()
+add_executable(udil_consumer ../consumer.cpp)
+target_link_libraries(udil_consumer PRIVATE udil::udil)
