@@ -196,6 +196,7 @@ class SweepEnv {
       ground_friction.Initialize(ground_, blocks_[i], blocks_[i]->GetPosition());
       ground_friction.maxForce = detail::force_b2(arena::ground_max_force);
       ground_friction.maxTorque = detail::torque_b2(arena::ground_max_torque);
+      ground_friction.collideConnected = true;  // the ground body also holds the walls
       world_->CreateJoint(&ground_friction);
     }
     build_robot();
