@@ -1,0 +1,196 @@
+#pragma once
+/// @file
+/// Scripted experts for the sweep arena. They read the full `ArenaState` (not the observation)
+/// and push the blocks into the goal zone one at a time (Longstick: all three at once).
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numbers>
+
+#include "sweep/arena.hpp"
+#include "sweep/bodies.hpp"
+
+namespace udil::sweep {
+
+/// Tuning of the scripted experts (arena units).
+struct ExpertConfig {
+  double push_until_y = 0.93;  ///< A block counts as delivered once its centre is above this (zone: 0.866).
+  double margin = 0.06;        ///< Clearance kept between the robot and blocks it drives past.
+  double align_tolerance = 0.08;  ///< Heading error (rad) accepted before pushing.
+};
+
+namespace detail {
+
+/// Wraps an angle to (-pi, pi].
+inline double wrap_angle(double a) {
+  a = std::fmod(a + std::numbers::pi, 2.0 * std::numbers::pi);
+  if (a <= 0.0) a += 2.0 * std::numbers::pi;
+  return a - std::numbers::pi;
+}
+
+/// The heading angle (0 = +y) that points along `d`.
+inline double heading_of(const Eigen::Vector2d& d) { return std::atan2(-d.x(), d.y()); }
+
+/// (a0, a1) for driving toward `target`; reverses when the target is behind and `allow_reverse`.
+/// Turning comes first: the robot only drives when roughly facing its direction of travel.
+inline std::array<double, 2> drive_to(const Pose& robot, const Eigen::Vector2d& target, bool allow_reverse) {
+  const Eigen::Vector2d d = target - robot.position;
+  const double distance = d.norm();
+  double error = wrap_angle(heading_of(d) - robot.angle);
+  double direction = 1.0;
+  if (allow_reverse && std::abs(error) > 0.5 * std::numbers::pi) {
+    error = wrap_angle(error + std::numbers::pi);
+    direction = -1.0;
+  }
+  // a1 is a relative target angle reached in one env step (bodies.hpp): steer by the error.
+  const double turn = std::clamp(error, -1.0, 1.0);
+  const double alignment = std::max(0.0, std::cos(error));
+  const double speed = std::abs(error) > 0.6 ? 0.0 : std::min(drive::max_speed, 8.0 * distance) * alignment * alignment;
+  return {direction * speed, turn};
+}
+
+/// (a0, a1) for turning on the spot to `angle`.
+inline std::array<double, 2> turn_to(const Pose& robot, double angle) {
+  return {0.0, std::clamp(wrap_angle(angle - robot.angle), -1.0, 1.0)};
+}
+
+}  // namespace detail
+
+/// A scripted expert for robot `Body`: `reset()` at the start of each episode, then `act(state)`
+/// each step. Deterministic (no randomness).
+template <class Body>
+class ScriptedExpert {
+ public:
+  using Action = Eigen::Matrix<double, Body::action_dim, 1>;  ///< As SweepEnv<Body>::Action.
+
+  /// An expert with the given tuning.
+  explicit ScriptedExpert(ExpertConfig config = {}) : config_(config) {}
+
+  /// Forget the plan (call at every env reset).
+  void reset() {
+    planned_ = false;
+    phase_ = Phase::approach;
+    current_ = 0;
+  }
+
+  /// The action for `state`.
+  Action act(const ArenaState& state) {
+    if (!planned_) plan(state);
+    std::array<double, 2> command{0.0, 0.0};
+    if constexpr (sweeps_all()) command = act_sweep_all(state);
+    else command = act_one_by_one(state);
+    Action a;
+    a(0) = command[0];
+    a(1) = command[1];
+    if constexpr (Body::has_fingers) a(2) = phase_ == Phase::push ? 1.0 : -1.0;
+    return a;
+  }
+
+ private:
+  enum class Phase { approach, align, push, retreat };
+
+  // How far the robot reaches from its centre in any direction (for clearances).
+  static constexpr double reach() {
+    if constexpr (Body::has_fingers) return Body::root_y + Body::upper_arm_length + Body::forearm_length;
+    else return 0.5 * std::hypot(Body::width, Body::depth);
+  }
+  // Distance from the robot's centre to the block's centre when pushing it.
+  static constexpr double contact_offset() {
+    if constexpr (Body::has_fingers) return Body::radius + 0.5 * arena::block_side;
+    else return 0.5 * Body::depth + 0.5 * arena::block_side;
+  }
+
+  // A stick wider than the block row pushes all blocks at once.
+  static constexpr bool sweeps_all() {
+    if constexpr (Body::has_fingers) return false;
+    else return Body::width > 1.0;
+  }
+
+  void plan(const ArenaState& state) {
+    planned_ = true;
+    // Visit the blocks from one end of the row to the other, starting at the end nearer the robot.
+    std::array<int, 3> idx{0, 1, 2};
+    std::sort(idx.begin(), idx.end(),
+              [&](int a, int b) { return state.blocks[a].position.x() < state.blocks[b].position.x(); });
+    const double rx = state.robot.position.x();
+    if (std::abs(state.blocks[idx[2]].position.x() - rx) < std::abs(state.blocks[idx[0]].position.x() - rx))
+      std::reverse(idx.begin(), idx.end());
+    order_ = idx;
+  }
+
+  double row_y(const ArenaState& state) const {
+    double y = 10.0;
+    for (const auto& b : state.blocks)
+      if (b.position.y() < config_.push_until_y) y = std::min(y, b.position.y());
+    return y;
+  }
+
+  std::array<double, 2> act_one_by_one(const ArenaState& state) {
+    while (current_ < 3 && state.blocks[order_[current_]].position.y() >= config_.push_until_y) {
+      ++current_;
+      phase_ = Phase::retreat;
+    }
+    if (current_ >= 3) return {0.0, 0.0};
+    const Pose& robot = state.robot;
+    const Eigen::Vector2d block = state.blocks[order_[current_]].position;
+    // Travel height: low enough below the remaining blocks to drive across in any heading.
+    const double travel_y = row_y(state) - 0.5 * arena::block_side - reach() - config_.margin;
+    if (phase_ == Phase::retreat) {
+      if (robot.position.y() > travel_y + 0.03)
+        return detail::drive_to(robot, {robot.position.x(), travel_y}, true);
+      phase_ = Phase::approach;
+    }
+    if (phase_ == Phase::approach) {
+      const Eigen::Vector2d target(block.x(), std::min(travel_y, block.y() - contact_offset() - config_.margin));
+      if ((target - robot.position).norm() > 0.04) return detail::drive_to(robot, target, true);
+      phase_ = Phase::align;
+    }
+    if (phase_ == Phase::align) {
+      const double heading = detail::heading_of(block - robot.position);
+      if (std::abs(detail::wrap_angle(heading - robot.angle)) > config_.align_tolerance)
+        return detail::turn_to(robot, heading);
+      phase_ = Phase::push;
+    }
+    // Push: drive at the block's centre so it stays in front of the robot.
+    const Eigen::Vector2d aim(block.x(), block.y() + 0.3);
+    const double error = detail::wrap_angle(detail::heading_of(aim - robot.position) - robot.angle);
+    return {drive::max_speed, std::clamp(error, -1.0, 1.0)};
+  }
+
+  std::array<double, 2> act_sweep_all(const ArenaState& state) {
+    const Pose& robot = state.robot;
+    double x_min = 10.0, x_max = -10.0, y_min = 10.0;
+    bool all_done = true;
+    for (const auto& b : state.blocks) {
+      x_min = std::min(x_min, b.position.x());
+      x_max = std::max(x_max, b.position.x());
+      y_min = std::min(y_min, b.position.y());
+      all_done = all_done && b.position.y() >= config_.push_until_y;
+    }
+    if (all_done) return {0.0, 0.0};
+    const double centre_x = std::clamp(0.5 * (x_min + x_max), -arena::wall_inner + 0.5 * Body::width,
+                                       arena::wall_inner - 0.5 * Body::width);
+    if (phase_ == Phase::approach) {
+      const Eigen::Vector2d target(centre_x, y_min - contact_offset() - 0.15);
+      if (robot.position.y() < target.y() - 0.03 && std::abs(robot.position.x() - centre_x) > 0.03)
+        return detail::drive_to(robot, target, false);
+      phase_ = Phase::align;
+    }
+    if (phase_ == Phase::align) {
+      if (std::abs(robot.angle) > config_.align_tolerance) return detail::turn_to(robot, 0.0);
+      phase_ = Phase::push;
+    }
+    const double error = detail::wrap_angle(detail::heading_of(Eigen::Vector2d(centre_x, 1.0) - robot.position) - robot.angle);
+    return {drive::max_speed, std::clamp(error, -1.0, 1.0)};
+  }
+
+  ExpertConfig config_;
+  bool planned_ = false;
+  Phase phase_ = Phase::approach;
+  int current_ = 0;
+  std::array<int, 3> order_{0, 1, 2};
+};
+
+}  // namespace udil::sweep
