@@ -1,0 +1,137 @@
+#pragma once
+/// @file
+/// A replay buffer of raw learner transitions (s, a, r_env, s', terminated), stored column-wise in
+/// the networks' scalar type so a minibatch is a gather of columns. Rewards for imitation are never
+/// stored: learners recompute them from the current discriminator for every minibatch.
+
+#include <udil/core/errors.hpp>
+#include <udil/core/random.hpp>
+#include <udil/io/checkpoint.hpp>
+
+#include <Eigen/Core>
+
+#include <cmath>
+#include <string>
+
+namespace udil {
+
+/// A minibatch of transitions; every matrix has one column per sample.
+template <class Scalar>
+struct TransitionBatch {
+  using Matrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
+  Matrix observations;       ///< observation_dim x B.
+  Matrix actions;            ///< action_dim x B.
+  Matrix rewards;            ///< 1 x B: the environment's reward.
+  Matrix next_observations;  ///< observation_dim x B.
+  Matrix not_terminal;       ///< 1 x B: 0 where the episode terminated (no bootstrap), else 1.
+};
+
+/// A fixed-capacity ring buffer of transitions; the oldest are overwritten once it is full.
+template <class Scalar = float>
+class ReplayBuffer {
+ public:
+  using Matrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
+
+  /// An empty buffer for `capacity` transitions of the given dimensions.
+  ReplayBuffer(Eigen::Index observation_dim, Eigen::Index action_dim, Eigen::Index capacity)
+      : observations_(observation_dim, capacity),
+        actions_(action_dim, capacity),
+        rewards_(1, capacity),
+        next_observations_(observation_dim, capacity),
+        not_terminal_(1, capacity) {
+    if (observation_dim <= 0 || action_dim <= 0 || capacity <= 0)
+      throw InvalidArgument("ReplayBuffer: observation_dim, action_dim and capacity must be positive (got " +
+                            std::to_string(observation_dim) + ", " + std::to_string(action_dim) + ", " +
+                            std::to_string(capacity) + ")");
+  }
+
+  /// Append one transition. `terminated` is true only for a real terminal state, never for a
+  /// time-limit end.
+  template <class O, class A, class N>
+  void add(const Eigen::MatrixBase<O>& observation, const Eigen::MatrixBase<A>& action, double reward,
+           const Eigen::MatrixBase<N>& next_observation, bool terminated) {
+    if (observation.size() != observation_dim() || next_observation.size() != observation_dim() ||
+        action.size() != action_dim())
+      throw InvalidArgument("ReplayBuffer::add: expected observation size " +
+                            std::to_string(observation_dim()) + " and action size " +
+                            std::to_string(action_dim()) + ", got " + std::to_string(observation.size()) +
+                            ", " + std::to_string(action.size()) + ", " +
+                            std::to_string(next_observation.size()));
+    observations_.col(cursor_) = observation.template cast<Scalar>();
+    actions_.col(cursor_) = action.template cast<Scalar>();
+    rewards_(0, cursor_) = static_cast<Scalar>(reward);
+    next_observations_.col(cursor_) = next_observation.template cast<Scalar>();
+    not_terminal_(0, cursor_) = terminated ? Scalar(0) : Scalar(1);
+    cursor_ = (cursor_ + 1) % capacity();
+    if (size_ < capacity()) ++size_;
+  }
+
+  /// Draw `batch_size` transitions uniformly with replacement into `out` (resized as needed).
+  void sample(Eigen::Index batch_size, Rng& rng, TransitionBatch<Scalar>& out) const {
+    if (size_ == 0) throw InvalidArgument("ReplayBuffer::sample: the buffer is empty");
+    out.observations.resize(observation_dim(), batch_size);
+    out.actions.resize(action_dim(), batch_size);
+    out.rewards.resize(1, batch_size);
+    out.next_observations.resize(observation_dim(), batch_size);
+    out.not_terminal.resize(1, batch_size);
+    for (Eigen::Index j = 0; j < batch_size; ++j) {
+      const auto i = static_cast<Eigen::Index>(rng.uniform_index(static_cast<std::uint64_t>(size_)));
+      out.observations.col(j) = observations_.col(i);
+      out.actions.col(j) = actions_.col(i);
+      out.rewards(0, j) = rewards_(0, i);
+      out.next_observations.col(j) = next_observations_.col(i);
+      out.not_terminal(0, j) = not_terminal_(0, i);
+    }
+  }
+
+  /// Number of stored transitions.
+  Eigen::Index size() const { return size_; }
+  /// Maximum number of stored transitions.
+  Eigen::Index capacity() const { return observations_.cols(); }
+  /// Observation size.
+  Eigen::Index observation_dim() const { return observations_.rows(); }
+  /// Action size.
+  Eigen::Index action_dim() const { return actions_.rows(); }
+
+  /// All stored observations, observation_dim x size (oldest first only before wrap-around).
+  auto observations() const { return observations_.leftCols(size_); }
+  /// All stored next observations, observation_dim x size.
+  auto next_observations() const { return next_observations_.leftCols(size_); }
+
+  /// Save the contents under `prefix` in a checkpoint.
+  void save(Checkpoint& c, const std::string& prefix) const {
+    c.put(prefix + "observations", observations_.leftCols(size_));
+    c.put(prefix + "actions", actions_.leftCols(size_));
+    c.put(prefix + "rewards", rewards_.leftCols(size_));
+    c.put(prefix + "next_observations", next_observations_.leftCols(size_));
+    c.put(prefix + "not_terminal", not_terminal_.leftCols(size_));
+    c.put_integers(prefix + "cursor_size_capacity",
+                   {static_cast<std::uint64_t>(cursor_), static_cast<std::uint64_t>(size_),
+                    static_cast<std::uint64_t>(capacity())});
+  }
+
+  /// Restore the contents saved under `prefix`; dimensions and capacity must match this buffer.
+  void load(const Checkpoint& c, const std::string& prefix) {
+    const auto meta = c.integers(prefix + "cursor_size_capacity");
+    if (meta.size() != 3 || meta[2] != static_cast<std::uint64_t>(capacity()) || meta[1] > meta[2] ||
+        meta[0] >= meta[2])
+      throw InvalidArgument("ReplayBuffer::load: the checkpoint's buffer (capacity " +
+                            std::to_string(meta.size() == 3 ? meta[2] : 0) +
+                            ") does not fit this buffer (capacity " + std::to_string(capacity()) + ")");
+    const auto n = static_cast<Eigen::Index>(meta[1]);
+    c.get(prefix + "observations", observations_.leftCols(n));
+    c.get(prefix + "actions", actions_.leftCols(n));
+    c.get(prefix + "rewards", rewards_.leftCols(n));
+    c.get(prefix + "next_observations", next_observations_.leftCols(n));
+    c.get(prefix + "not_terminal", not_terminal_.leftCols(n));
+    cursor_ = static_cast<Eigen::Index>(meta[0]);
+    size_ = n;
+  }
+
+ private:
+  Matrix observations_, actions_, rewards_, next_observations_, not_terminal_;
+  Eigen::Index cursor_ = 0;
+  Eigen::Index size_ = 0;
+};
+
+}  // namespace udil

@@ -1,0 +1,367 @@
+#pragma once
+/// @file
+/// TD3 (Fujimoto et al. 2018): a deterministic tanh actor, twin critics on [s; a], target networks
+/// with soft updates, target-policy smoothing and delayed actor updates. `Td3<Scalar>` is the agent
+/// (one `update` per minibatch, rewards supplied by the caller so imitation learners can recompute
+/// them); `train_td3` trains one on an environment's own reward (e.g. experts).
+
+#include <udil/core/environment.hpp>
+#include <udil/core/errors.hpp>
+#include <udil/core/random.hpp>
+#include <udil/io/checkpoint.hpp>
+#include <udil/nn/adam.hpp>
+#include <udil/nn/mlp.hpp>
+#include <udil/rl/replay_buffer.hpp>
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace udil {
+
+/// TD3 settings. Defaults are DAC's (google-research/dac) unless marked otherwise.
+struct Td3Config {
+  std::vector<Eigen::Index> actor_hidden = {400, 300};   ///< Actor hidden widths, ReLU (DAC; SB3 [400, 300]).
+  std::vector<Eigen::Index> critic_hidden = {400, 300};  ///< Each critic's hidden widths, ReLU (DAC, SB3).
+  double actor_learning_rate = 1e-3;   ///< Adam step size of the actor (DAC, SB3).
+  double critic_learning_rate = 1e-3;  ///< Adam step size of the critics (DAC, SB3).
+  /// Env steps after which the actor's learning rate is halved, repeatedly; 0 = constant (SB3).
+  /// DAC uses 100000; `DacConfig` sets that.
+  std::uint64_t actor_lr_halving_period = 0;
+  double discount = 0.99;           ///< gamma (DAC, SB3).
+  double tau = 0.005;               ///< Soft target update rate: target <- tau * online + (1 - tau) * target (DAC, SB3).
+  double target_noise = 0.2;        ///< Std of the target policy smoothing noise, in action units (DAC, SB3).
+  double target_noise_clip = 0.5;   ///< The smoothing noise is clipped to +- this (DAC, SB3).
+  int policy_delay = 2;             ///< Critic updates per actor and target update (DAC, SB3).
+  double exploration_noise = 0.1;   ///< Std of the Gaussian exploration noise, action units (DAC).
+  Eigen::Index batch_size = 100;    ///< Minibatch size (DAC; SB3 256).
+  Eigen::Index buffer_capacity = 1'000'000;  ///< Replay capacity in transitions (SB3, DAC).
+  std::uint64_t random_steps = 1000;  ///< Initial env steps with uniform random actions (DAC; 1e4 for HalfCheetah).
+  int updates_per_step = 1;         ///< `train_td3`: updates per env step once random steps are over (SB3).
+
+  /// Throws `InvalidArgument` naming the first bad field.
+  void validate() const {
+    const auto fail = [](const std::string& what) { throw InvalidArgument("Td3Config::" + what); };
+    for (auto w : actor_hidden)
+      if (w <= 0) fail("actor_hidden: widths must be positive");
+    for (auto w : critic_hidden)
+      if (w <= 0) fail("critic_hidden: widths must be positive");
+    if (!(actor_learning_rate > 0)) fail("actor_learning_rate: must be > 0");
+    if (!(critic_learning_rate > 0)) fail("critic_learning_rate: must be > 0");
+    if (!(discount >= 0 && discount <= 1)) fail("discount: must be in [0, 1], got " + std::to_string(discount));
+    if (!(tau > 0 && tau <= 1)) fail("tau: must be in (0, 1], got " + std::to_string(tau));
+    if (!(target_noise >= 0) || !(target_noise_clip >= 0)) fail("target_noise/target_noise_clip: must be >= 0");
+    if (policy_delay < 1) fail("policy_delay: must be >= 1");
+    if (!(exploration_noise >= 0)) fail("exploration_noise: must be >= 0");
+    if (batch_size < 1) fail("batch_size: must be >= 1");
+    if (buffer_capacity < 1) fail("buffer_capacity: must be >= 1");
+    if (updates_per_step < 0) fail("updates_per_step: must be >= 0");
+  }
+};
+
+/// Losses of one TD3 update.
+struct Td3Losses {
+  double critic = 0.0;        ///< mean (Q1 - y)^2 + mean (Q2 - y)^2.
+  double actor = 0.0;         ///< -mean Q1(s, pi(s)) (NaN when the actor was not updated).
+  bool actor_updated = false;  ///< Whether this was a delayed actor step.
+};
+
+/// The TD3 agent: networks, targets and optimisers. Actions are in [-1, 1]^action_dim.
+template <class Scalar = float>
+class Td3 {
+ public:
+  using Matrix = nn::Matrix<Scalar>;
+  using Vector = nn::Vector<Scalar>;
+
+  /// A fresh agent; networks get PyTorch's default initialisation from `rng` (as in the TD3
+  /// authors' code and SB3); targets start as copies.
+  Td3(Eigen::Index observation_dim, Eigen::Index action_dim, const Td3Config& config, Rng& rng)
+      : config_((config.validate(), config)),
+        observation_dim_(observation_dim),
+        action_dim_(action_dim),
+        actor_(actor_config(observation_dim, action_dim, config), rng),
+        critic1_(critic_config(observation_dim, action_dim, config), rng),
+        critic2_(critic_config(observation_dim, action_dim, config), rng),
+        actor_target_(actor_),
+        critic1_target_(critic1_),
+        critic2_target_(critic2_),
+        actor_adam_({.learning_rate = config.actor_learning_rate}, actor_.parameter_count()),
+        critic1_adam_({.learning_rate = config.critic_learning_rate}, critic1_.parameter_count()),
+        critic2_adam_({.learning_rate = config.critic_learning_rate}, critic2_.parameter_count()) {
+    if (observation_dim <= 0 || action_dim <= 0)
+      throw InvalidArgument("Td3: observation_dim and action_dim must be positive, got " +
+                            std::to_string(observation_dim) + " and " + std::to_string(action_dim));
+  }
+
+  /// The deterministic action pi(s) for one observation.
+  Eigen::VectorXd act(const Eigen::Ref<const Eigen::VectorXd>& observation) const {
+    check_observation(observation, "act");
+    const Matrix x = observation.cast<Scalar>();
+    Matrix y;
+    actor_.predict(x, y);
+    return y.col(0).template cast<double>();
+  }
+
+  /// pi(s) plus Gaussian exploration noise, clipped to [-1, 1].
+  Eigen::VectorXd explore(const Eigen::Ref<const Eigen::VectorXd>& observation, Rng& rng) const {
+    Eigen::VectorXd a = act(observation);
+    for (Eigen::Index i = 0; i < a.size(); ++i) a(i) += config_.exploration_noise * rng.normal();
+    return a.cwiseMax(-1.0).cwiseMin(1.0);
+  }
+
+  /// Deterministic actions for a batch of observations (observation_dim x B) into `actions`.
+  void act_batch(const Eigen::Ref<const Matrix>& observations, Matrix& actions) const {
+    actor_.predict(observations, actions);
+  }
+
+  /// One TD3 update on `batch` (its `rewards` row is the reward used). Throws `NumericalError`
+  /// before changing any parameter if a loss is not finite.
+  Td3Losses update(const TransitionBatch<Scalar>& batch, Rng& rng) {
+    const Eigen::Index b = batch.observations.cols();
+    if (batch.observations.rows() != observation_dim_ || batch.actions.rows() != action_dim_ ||
+        batch.next_observations.rows() != observation_dim_ || batch.actions.cols() != b ||
+        batch.rewards.cols() != b || batch.next_observations.cols() != b || batch.not_terminal.cols() != b)
+      throw InvalidArgument("Td3::update: batch shapes do not match the agent (observation_dim " +
+                            std::to_string(observation_dim_) + ", action_dim " + std::to_string(action_dim_) + ")");
+    Td3Losses losses;
+    const Eigen::Index o = observation_dim_, a = action_dim_;
+
+    // Target: y = r + gamma * not_terminal * min(Q1', Q2')(s', clip(pi'(s') + clipped noise)).
+    actor_target_.predict(batch.next_observations, next_actions_);
+    const auto sigma = static_cast<Scalar>(config_.target_noise);
+    const auto clip = static_cast<Scalar>(config_.target_noise_clip);
+    for (Eigen::Index j = 0; j < b; ++j)
+      for (Eigen::Index i = 0; i < a; ++i) {
+        Scalar noise = std::clamp(sigma * static_cast<Scalar>(rng.normal()), -clip, clip);
+        next_actions_(i, j) = std::clamp(next_actions_(i, j) + noise, Scalar(-1), Scalar(1));
+      }
+    state_action_.resize(o + a, b);
+    state_action_.topRows(o) = batch.next_observations;
+    state_action_.bottomRows(a) = next_actions_;
+    critic1_target_.predict(state_action_, q1_next_);
+    critic2_target_.predict(state_action_, q2_next_);
+    target_ = batch.rewards.array() +
+              static_cast<Scalar>(config_.discount) * batch.not_terminal.array() * q1_next_.cwiseMin(q2_next_).array();
+
+    // Critics: minimise mean squared TD error of each.
+    state_action_.topRows(o) = batch.observations;
+    state_action_.bottomRows(a) = batch.actions;
+    const Scalar inv_b = Scalar(1) / static_cast<Scalar>(b);
+    critic1_.zero_gradients();
+    critic2_.zero_gradients();
+    grad1_ = critic1_.forward(state_action_) - target_;
+    grad2_ = critic2_.forward(state_action_) - target_;
+    losses.critic = static_cast<double>((grad1_.squaredNorm() + grad2_.squaredNorm()) * inv_b);
+    if (!std::isfinite(losses.critic))
+      throw NumericalError("Td3::update: the critic loss is not finite (" + std::to_string(losses.critic) +
+                           ") at update " + std::to_string(updates_) + "; training stopped");
+    critic1_.accumulate_gradients(grad1_ * (Scalar(2) * inv_b));
+    critic2_.accumulate_gradients(grad2_ * (Scalar(2) * inv_b));
+    critic1_adam_.step(critic1_.parameters(), critic1_.gradients());
+    critic2_adam_.step(critic2_.parameters(), critic2_.gradients());
+    ++updates_;
+
+    // Delayed actor: maximise Q1(s, pi(s)); then move all targets.
+    losses.actor = std::nan("");
+    if (updates_ % config_.policy_delay == 0) {
+      actor_.zero_gradients();
+      state_action_.bottomRows(a) = actor_.forward(batch.observations);
+      critic1_.zero_gradients();
+      const Matrix& q = critic1_.forward(state_action_);
+      losses.actor = -static_cast<double>(q.sum() * inv_b);
+      if (!std::isfinite(losses.actor))
+        throw NumericalError("Td3::update: the actor loss is not finite at update " + std::to_string(updates_) +
+                             "; training stopped");
+      grad_q_.setConstant(1, b, -inv_b);
+      const Matrix& grad_input = critic1_.backward(grad_q_);
+      actor_.accumulate_gradients(grad_input.bottomRows(a));
+      critic1_.zero_gradients();  // the actor's pass must not leak into the critic's next step
+      actor_adam_.step(actor_.parameters(), actor_.gradients());
+      soft_update(actor_target_, actor_);
+      soft_update(critic1_target_, critic1_);
+      soft_update(critic2_target_, critic2_);
+      losses.actor_updated = true;
+    }
+    return losses;
+  }
+
+  /// Apply DAC's actor schedule for `env_steps` steps so far (halving every period; no-op when 0).
+  void apply_learning_rate_schedule(std::uint64_t env_steps) {
+    if (config_.actor_lr_halving_period == 0) return;
+    const auto halvings = static_cast<double>(env_steps / config_.actor_lr_halving_period);
+    actor_adam_.set_learning_rate(config_.actor_learning_rate * std::pow(0.5, halvings));
+  }
+
+  /// Save everything (networks, targets, optimiser states, update count) under `prefix`.
+  void save(Checkpoint& c, const std::string& prefix) const {
+    c.put(prefix + "actor", actor_.parameters());
+    c.put(prefix + "critic1", critic1_.parameters());
+    c.put(prefix + "critic2", critic2_.parameters());
+    c.put(prefix + "actor_target", actor_target_.parameters());
+    c.put(prefix + "critic1_target", critic1_target_.parameters());
+    c.put(prefix + "critic2_target", critic2_target_.parameters());
+    save_adam(c, prefix + "actor_adam", actor_adam_);
+    save_adam(c, prefix + "critic1_adam", critic1_adam_);
+    save_adam(c, prefix + "critic2_adam", critic2_adam_);
+    c.put_integer(prefix + "updates", updates_);
+  }
+
+  /// Restore a state saved by `save` into an agent of the same architecture.
+  void load(const Checkpoint& c, const std::string& prefix) {
+    c.get(prefix + "actor", actor_.parameters());
+    c.get(prefix + "critic1", critic1_.parameters());
+    c.get(prefix + "critic2", critic2_.parameters());
+    c.get(prefix + "actor_target", actor_target_.parameters());
+    c.get(prefix + "critic1_target", critic1_target_.parameters());
+    c.get(prefix + "critic2_target", critic2_target_.parameters());
+    load_adam(c, prefix + "actor_adam", actor_adam_);
+    load_adam(c, prefix + "critic1_adam", critic1_adam_);
+    load_adam(c, prefix + "critic2_adam", critic2_adam_);
+    updates_ = c.integer(prefix + "updates");
+  }
+
+  /// The settings.
+  const Td3Config& config() const { return config_; }
+  /// Observation size.
+  Eigen::Index observation_dim() const { return observation_dim_; }
+  /// Action size.
+  Eigen::Index action_dim() const { return action_dim_; }
+  /// Number of critic updates so far.
+  std::uint64_t update_count() const { return updates_; }
+  /// The actor network (tanh output).
+  const nn::Mlp<Scalar>& actor() const { return actor_; }
+  /// The first critic.
+  const nn::Mlp<Scalar>& critic1() const { return critic1_; }
+  /// The second critic.
+  const nn::Mlp<Scalar>& critic2() const { return critic2_; }
+  /// The actor's current learning rate.
+  double actor_learning_rate() const { return actor_adam_.learning_rate(); }
+
+ private:
+  static nn::MlpConfig actor_config(Eigen::Index o, Eigen::Index a, const Td3Config& c) {
+    nn::MlpConfig m;
+    m.sizes.push_back(o);
+    m.sizes.insert(m.sizes.end(), c.actor_hidden.begin(), c.actor_hidden.end());
+    m.sizes.push_back(a);
+    m.hidden = nn::Activation::relu;
+    m.output = nn::Activation::tanh;
+    return m;
+  }
+  static nn::MlpConfig critic_config(Eigen::Index o, Eigen::Index a, const Td3Config& c) {
+    nn::MlpConfig m;
+    m.sizes.push_back(o + a);
+    m.sizes.insert(m.sizes.end(), c.critic_hidden.begin(), c.critic_hidden.end());
+    m.sizes.push_back(1);
+    m.hidden = nn::Activation::relu;
+    return m;
+  }
+  void soft_update(nn::Mlp<Scalar>& target, const nn::Mlp<Scalar>& online) const {
+    const auto tau = static_cast<Scalar>(config_.tau);
+    target.parameters() = tau * online.parameters() + (Scalar(1) - tau) * target.parameters();
+  }
+  static void save_adam(Checkpoint& c, const std::string& name, const nn::Adam<Scalar>& adam) {
+    c.put(name + ".m", adam.first_moment());
+    c.put(name + ".v", adam.second_moment());
+    c.put_integer(name + ".steps", static_cast<std::uint64_t>(adam.step_count()));
+    c.put(name + ".learning_rate", Eigen::Matrix<double, 1, 1>(adam.learning_rate()));
+  }
+  static void load_adam(const Checkpoint& c, const std::string& name, nn::Adam<Scalar>& adam) {
+    Vector m(adam.parameter_count()), v(adam.parameter_count());
+    c.get(name + ".m", m);
+    c.get(name + ".v", v);
+    adam.set_state(m, v, static_cast<std::int64_t>(c.integer(name + ".steps")));
+    adam.set_learning_rate(c.matrix<double>(name + ".learning_rate")(0, 0));
+  }
+  void check_observation(const Eigen::Ref<const Eigen::VectorXd>& o, const char* where) const {
+    if (o.size() != observation_dim_)
+      throw InvalidArgument(std::string("Td3::") + where + ": observation has size " + std::to_string(o.size()) +
+                            ", expected " + std::to_string(observation_dim_));
+  }
+
+  Td3Config config_;
+  Eigen::Index observation_dim_, action_dim_;
+  nn::Mlp<Scalar> actor_, critic1_, critic2_;
+  nn::Mlp<Scalar> actor_target_, critic1_target_, critic2_target_;
+  nn::Adam<Scalar> actor_adam_, critic1_adam_, critic2_adam_;
+  std::uint64_t updates_ = 0;
+  // Workspace reused across updates (no allocation after the first).
+  Matrix next_actions_, state_action_, q1_next_, q2_next_, target_, grad1_, grad2_, grad_q_;
+};
+
+/// Hooks called by `train_td3` (all optional).
+struct Td3Callbacks {
+  /// After each episode: env steps so far and the episode's return.
+  std::function<void(std::uint64_t env_steps, double episode_return)> on_episode;
+  /// Every `evaluation_interval` env steps (0 = never), with the env steps so far.
+  std::function<void(std::uint64_t env_steps)> on_evaluation;
+  std::uint64_t evaluation_interval = 0;  ///< Env steps between `on_evaluation` calls.
+};
+
+/// Run `agent` on `env` for `steps` env steps, storing transitions in `buffer` and updating after
+/// every step (`updates_per_step` updates once `random_steps` have passed). Episodes end on
+/// termination (stored as terminal) or truncation (bootstrapped); each reset takes a seed drawn
+/// from `rng`. `steps_done` is the number of env steps already taken with this agent (for the
+/// random phase and the learning-rate schedule); the new total is returned.
+template <Environment Env, class Scalar>
+std::uint64_t run_td3(Env& env, Td3<Scalar>& agent, ReplayBuffer<Scalar>& buffer, std::uint64_t steps, Rng& rng,
+                      const Td3Callbacks& callbacks = {}, std::uint64_t steps_done = 0) {
+  if (env.observation_dim() != agent.observation_dim() || env.action_dim() != agent.action_dim())
+    throw InvalidArgument("run_td3: the environment's dimensions (" + std::to_string(env.observation_dim()) + ", " +
+                          std::to_string(env.action_dim()) + ") differ from the agent's (" +
+                          std::to_string(agent.observation_dim()) + ", " + std::to_string(agent.action_dim()) + ")");
+  const Td3Config& config = agent.config();
+  TransitionBatch<Scalar> batch;
+  const std::uint64_t end = steps_done + steps;
+  std::uint64_t t = steps_done;
+  while (t < end) {
+    Eigen::VectorXd observation = env.reset(rng());
+    double episode_return = 0.0;
+    bool done = false;
+    while (!done && t < end) {
+      typename Env::Action action;
+      if (t < config.random_steps) {
+        action.resize(env.action_dim());
+        for (Eigen::Index i = 0; i < action.size(); ++i) action(i) = rng.uniform(-1.0, 1.0);
+      } else {
+        action = agent.explore(observation, rng);
+      }
+      auto s = env.step(action);
+      buffer.add(observation, action, s.reward, s.observation, s.terminated);
+      episode_return += s.reward;
+      observation = s.observation;
+      done = s.terminated || s.truncated;
+      ++t;
+      if (t >= config.random_steps) {
+        agent.apply_learning_rate_schedule(t);
+        for (int u = 0; u < config.updates_per_step; ++u) {
+          buffer.sample(config.batch_size, rng, batch);
+          agent.update(batch, rng);
+        }
+      }
+      if (callbacks.on_evaluation && callbacks.evaluation_interval > 0 && t % callbacks.evaluation_interval == 0)
+        callbacks.on_evaluation(t);
+    }
+    if (done && callbacks.on_episode) callbacks.on_episode(t, episode_return);
+  }
+  return t;
+}
+
+/// Train a new TD3 agent on `env`'s own reward for `steps` env steps; the simple entry point for
+/// training experts. Example:
+/// `udil::Rng rng(0); auto agent = udil::train_td3(env, udil::Td3Config{.batch_size = 256}, 100000, rng);`
+template <class Scalar = float, Environment Env>
+Td3<Scalar> train_td3(Env& env, const Td3Config& config, std::uint64_t steps, Rng& rng,
+                      const Td3Callbacks& callbacks = {}) {
+  Td3<Scalar> agent(env.observation_dim(), env.action_dim(), config, rng);
+  ReplayBuffer<Scalar> buffer(env.observation_dim(), env.action_dim(),
+                              std::min<Eigen::Index>(config.buffer_capacity, static_cast<Eigen::Index>(steps) + 1));
+  run_td3(env, agent, buffer, steps, rng, callbacks);
+  return agent;
+}
+
+}  // namespace udil

@@ -1,0 +1,76 @@
+#include <gtest/gtest.h>
+
+#include <udil/rl/replay_buffer.hpp>
+
+#include <set>
+
+namespace {
+
+TEST(ReplayBuffer, StoresCastsAndWrapsAround) {
+  udil::ReplayBuffer<float> buffer(2, 1, 3);
+  for (int i = 0; i < 5; ++i)
+    buffer.add(Eigen::Vector2d(i, -i), Eigen::VectorXd::Constant(1, 0.5 * i), 10.0 * i, Eigen::Vector2d(i + 1, 0),
+               i == 4);
+  EXPECT_EQ(buffer.size(), 3);
+  // Transitions 2, 3, 4 remain (0 and 1 were overwritten).
+  std::set<float> first_coordinates;
+  for (Eigen::Index j = 0; j < buffer.size(); ++j) first_coordinates.insert(buffer.observations()(0, j));
+  EXPECT_EQ(first_coordinates, (std::set<float>{2.f, 3.f, 4.f}));
+
+  udil::Rng rng(1);
+  udil::TransitionBatch<float> batch;
+  buffer.sample(64, rng, batch);
+  ASSERT_EQ(batch.observations.cols(), 64);
+  for (Eigen::Index j = 0; j < 64; ++j) {
+    const float i = batch.observations(0, j);
+    EXPECT_FLOAT_EQ(batch.observations(1, j), -i);
+    EXPECT_FLOAT_EQ(batch.actions(0, j), 0.5f * i);
+    EXPECT_FLOAT_EQ(batch.rewards(0, j), 10.f * i);
+    EXPECT_FLOAT_EQ(batch.next_observations(0, j), i + 1);
+    EXPECT_FLOAT_EQ(batch.not_terminal(0, j), i == 4 ? 0.f : 1.f);
+  }
+}
+
+TEST(ReplayBuffer, SamplingIsSeededAndCoversTheBuffer) {
+  udil::ReplayBuffer<double> buffer(1, 1, 10);
+  for (int i = 0; i < 10; ++i) buffer.add(Eigen::VectorXd::Constant(1, i), Eigen::VectorXd::Zero(1), 0, Eigen::VectorXd::Zero(1), false);
+  udil::Rng a(7), b(7);
+  udil::TransitionBatch<double> x, y;
+  buffer.sample(500, a, x);
+  buffer.sample(500, b, y);
+  EXPECT_EQ(x.observations, y.observations);
+  std::set<double> seen(x.observations.data(), x.observations.data() + 500);
+  EXPECT_EQ(seen.size(), 10u);
+}
+
+TEST(ReplayBuffer, RejectsBadInput) {
+  EXPECT_THROW(udil::ReplayBuffer<float>(0, 1, 1), udil::InvalidArgument);
+  udil::ReplayBuffer<float> buffer(2, 1, 4);
+  udil::Rng rng;
+  udil::TransitionBatch<float> batch;
+  EXPECT_THROW(buffer.sample(1, rng, batch), udil::InvalidArgument);
+  EXPECT_THROW(buffer.add(Eigen::Vector3d::Zero(), Eigen::VectorXd::Zero(1), 0, Eigen::Vector2d::Zero(), false),
+               udil::InvalidArgument);
+}
+
+TEST(ReplayBuffer, CheckpointRoundTrip) {
+  udil::ReplayBuffer<float> buffer(2, 1, 4), restored(2, 1, 4), small(2, 1, 3);
+  for (int i = 0; i < 6; ++i)
+    buffer.add(Eigen::Vector2d(i, 1), Eigen::VectorXd::Constant(1, i), i, Eigen::Vector2d(0, i), i % 2 == 0);
+  udil::Checkpoint c;
+  buffer.save(c, "buffer/");
+  restored.load(c, "buffer/");
+  EXPECT_THROW(small.load(c, "buffer/"), udil::InvalidArgument);
+  udil::Rng a(3), b(3);
+  udil::TransitionBatch<float> x, y;
+  buffer.sample(32, a, x);
+  restored.sample(32, b, y);
+  EXPECT_EQ(x.observations, y.observations);
+  EXPECT_EQ(x.not_terminal, y.not_terminal);
+  // The cursor is restored too: the next add overwrites the same slot in both.
+  buffer.add(Eigen::Vector2d(9, 9), Eigen::VectorXd::Zero(1), 0, Eigen::Vector2d::Zero(), false);
+  restored.add(Eigen::Vector2d(9, 9), Eigen::VectorXd::Zero(1), 0, Eigen::Vector2d::Zero(), false);
+  EXPECT_EQ(buffer.observations(), restored.observations());
+}
+
+}  // namespace
