@@ -1,0 +1,298 @@
+#pragma once
+/// @file
+/// k-nearest-neighbour mutual-information estimators: Ross (2014) between a continuous variable
+/// (scalar or vector) and a discrete label, and Kraskov-Stoegbauer-Grassberger (2004, algorithm 1)
+/// between two continuous variables. Results in nats, clipped below at 0. Depends on Eigen only.
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <numeric>
+#include <string>
+#include <thread>
+#include <type_traits>
+#include <unordered_map>
+#include <vector>
+
+#include <udil/core/errors.hpp>
+#include <udil/stats/detail/digamma.hpp>
+#include <udil/stats/detail/kd_tree.hpp>
+#include <udil/stats/detail/sorted_line.hpp>
+
+namespace udil {
+
+namespace detail {
+
+// The samples that take part in a Ross estimate: classes with two or more samples.
+struct LabelClasses {
+  std::vector<Eigen::Index> rows;        // kept sample rows, in input order
+  std::vector<int> cls;                  // compact class id of each kept sample
+  std::vector<Eigen::Index> class_size;  // samples per compact class
+};
+
+inline LabelClasses group_labels(const Eigen::Ref<const Eigen::VectorXi>& labels) {
+  std::unordered_map<int, Eigen::Index> count;
+  for (Eigen::Index i = 0; i < labels.size(); ++i) ++count[labels[i]];
+  // Compact ids in order of first appearance: independent of hashing, so deterministic.
+  std::unordered_map<int, int> id;
+  LabelClasses out;
+  for (Eigen::Index i = 0; i < labels.size(); ++i) {
+    if (count[labels[i]] < 2) continue;
+    auto [it, inserted] = id.try_emplace(labels[i], static_cast<int>(out.class_size.size()));
+    if (inserted) out.class_size.push_back(count[labels[i]]);
+    out.rows.push_back(i);
+    out.cls.push_back(it->second);
+  }
+  if (out.rows.empty())
+    throw InvalidArgument("udil::MIEstimator: no class has two or more samples (" +
+                          std::to_string(labels.size()) +
+                          " labels); the mutual information cannot be estimated");
+  return out;
+}
+
+template <class Derived>
+void check_finite(const Eigen::MatrixBase<Derived>& x, const char* where, const char* name) {
+  for (Eigen::Index c = 0; c < x.cols(); ++c)
+    for (Eigen::Index r = 0; r < x.rows(); ++r)
+      if (!std::isfinite(static_cast<double>(x(r, c))))
+        throw InvalidArgument(std::string(where) + ": " + name + "(" + std::to_string(r) + ", " +
+                              std::to_string(c) + ") is not finite");
+}
+
+// Divide each column by its population standard deviation (no centring), as scikit-learn's
+// scale(with_mean=False); a constant column is left as it is.
+template <class Scalar>
+void scale_columns(Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>& x) {
+  for (Eigen::Index c = 0; c < x.cols(); ++c) {
+    const double mean = x.col(c).template cast<double>().mean();
+    const double var = (x.col(c).template cast<double>().array() - mean).square().mean();
+    if (var > 0.0) x.col(c) /= static_cast<Scalar>(std::sqrt(var));
+  }
+}
+
+}  // namespace detail
+
+/// Mutual information by k nearest neighbours, for Scalar = float or double (distances are
+/// computed in Scalar, sums in double).
+template <class Scalar>
+class MIEstimator {
+  static_assert(std::is_same_v<Scalar, float> || std::is_same_v<Scalar, double>,
+                "udil::MIEstimator<Scalar>: Scalar must be float or double.");
+
+ public:
+  /// A column vector of Scalar (one MI per column).
+  using Vector = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
+  /// A dense matrix of Scalar, rows = samples.
+  using Matrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
+
+  /// `k` neighbours (scikit-learn's default 3); `threads` workers for estimate_columns (the result
+  /// does not depend on it).
+  explicit MIEstimator(int k = 3, int threads = 1) : k_(k), threads_(threads) {
+    if (k < 1) throw InvalidArgument("udil::MIEstimator: k must be >= 1, got " + std::to_string(k));
+    if (threads < 1)
+      throw InvalidArgument("udil::MIEstimator: threads must be >= 1, got " + std::to_string(threads));
+  }
+
+  /// The number of neighbours k.
+  int k() const noexcept { return k_; }
+  /// The number of worker threads used by estimate_columns.
+  int threads() const noexcept { return threads_; }
+
+  /// Ross's estimate of I(X; Y) in nats, X = the rows of `x` (one continuous variable of
+  /// x.cols() >= 1 dimensions; max-norm and per-column unit variance when more than one), Y =
+  /// `labels`. Samples whose label occurs once are dropped.
+  template <class Derived>
+  Scalar estimate(const Eigen::MatrixBase<Derived>& x, const Eigen::Ref<const Eigen::VectorXi>& labels) const {
+    check_x_labels(x, labels, "udil::MIEstimator::estimate");
+    const detail::LabelClasses classes = detail::group_labels(labels);
+    return ross(x.template cast<Scalar>(), classes);
+  }
+
+  /// The Ross estimate of each column of `x` on its own against `labels`, in nats. Columns run on
+  /// `threads()` workers; each column's result is the same as `estimate(x.col(j), labels)`.
+  template <class Derived>
+  Vector estimate_columns(const Eigen::MatrixBase<Derived>& x,
+                          const Eigen::Ref<const Eigen::VectorXi>& labels) const {
+    check_x_labels(x, labels, "udil::MIEstimator::estimate_columns");
+    const detail::LabelClasses classes = detail::group_labels(labels);
+    const Matrix xs = x.template cast<Scalar>();
+    Vector out(xs.cols());
+    const auto work = [&](Eigen::Index worker, Eigen::Index workers) {
+      for (Eigen::Index c = worker; c < xs.cols(); c += workers) out[c] = ross(xs.col(c), classes);
+    };
+    const Eigen::Index workers = std::min<Eigen::Index>(threads_, std::max<Eigen::Index>(xs.cols(), 1));
+    std::vector<std::thread> pool;
+    for (Eigen::Index w = 1; w < workers; ++w) pool.emplace_back(work, w, workers);
+    work(0, workers);
+    for (auto& t : pool) t.join();
+    return out;
+  }
+
+  /// The KSG estimate (algorithm 1) of I(X; Y) in nats between two continuous variables given as
+  /// rows of `x` and `y` (same number of rows; each column scaled to unit variance; max-norm).
+  template <class DX, class DY>
+  Scalar estimate_continuous(const Eigen::MatrixBase<DX>& x, const Eigen::MatrixBase<DY>& y) const {
+    constexpr const char* where = "udil::MIEstimator::estimate_continuous";
+    if (x.rows() != y.rows())
+      throw InvalidArgument(std::string(where) + ": x has " + std::to_string(x.rows()) +
+                            " rows but y has " + std::to_string(y.rows()));
+    if (x.cols() < 1 || y.cols() < 1)
+      throw InvalidArgument(std::string(where) + ": x and y need at least one column each");
+    if (x.rows() <= k_)
+      throw InvalidArgument(std::string(where) + ": " + std::to_string(x.rows()) +
+                            " samples are too few for k = " + std::to_string(k_));
+    detail::check_finite(x, where, "x");
+    detail::check_finite(y, where, "y");
+    const Eigen::Index n = x.rows(), dx = x.cols(), dy = y.cols();
+    Matrix joint(n, dx + dy);
+    joint.leftCols(dx) = x.template cast<Scalar>();
+    joint.rightCols(dy) = y.template cast<Scalar>();
+    detail::scale_columns(joint);
+    const detail::KdTree<Scalar> joint_tree(joint);
+    std::vector<Scalar> eps(static_cast<std::size_t>(n));
+    std::vector<Scalar> scratch;
+    for (Eigen::Index i = 0; i < n; ++i)
+      eps[static_cast<std::size_t>(i)] = joint_tree.kth_neighbour_distance(i, k_, scratch);
+    const double mean_x = mean_digamma_marginal(joint.leftCols(dx), eps);
+    const double mean_y = mean_digamma_marginal(joint.rightCols(dy), eps);
+    const double mi = detail::digamma_int(n) + detail::digamma_int(k_) - mean_x - mean_y;
+    return static_cast<Scalar>(std::max(0.0, mi));
+  }
+
+ private:
+  template <class Derived>
+  static void check_x_labels(const Eigen::MatrixBase<Derived>& x, const Eigen::Ref<const Eigen::VectorXi>& labels,
+                             const char* where) {
+    if (x.rows() != labels.size())
+      throw InvalidArgument(std::string(where) + ": x has " + std::to_string(x.rows()) +
+                            " rows (samples) but labels has " + std::to_string(labels.size()));
+    if (x.cols() < 1) throw InvalidArgument(std::string(where) + ": x has no columns");
+    detail::check_finite(x, where, "x");
+  }
+
+  // mean_i psi(n_i + 1), n_i = points other than i strictly closer than eps_i in this marginal.
+  template <class Derived>
+  static double mean_digamma_marginal(const Eigen::MatrixBase<Derived>& m, const std::vector<Scalar>& eps) {
+    const Eigen::Index n = m.rows();
+    double sum = 0.0;
+    const auto add = [&](Eigen::Index within, Scalar e) {
+      // `within` counts point i itself whenever eps_i > 0; n_i + 1 is then `within`.
+      sum += detail::digamma_int(e > 0 ? within : 1);
+    };
+    if (m.cols() == 1) {
+      const detail::SortedLine<Scalar> line(std::vector<Scalar>(m.col(0).begin(), m.col(0).end()));
+      for (Eigen::Index i = 0; i < n; ++i)
+        add(line.count_within(m(i, 0), eps[static_cast<std::size_t>(i)]), eps[static_cast<std::size_t>(i)]);
+    } else {
+      const Matrix points = m;
+      const detail::KdTree<Scalar> tree(points);
+      for (Eigen::Index i = 0; i < n; ++i)
+        add(tree.count_within(tree.point_of_row(i), eps[static_cast<std::size_t>(i)]),
+            eps[static_cast<std::size_t>(i)]);
+    }
+    return sum / static_cast<double>(n);
+  }
+
+  // The Ross estimate on the kept samples of `x` (any number of columns).
+  template <class Derived>
+  Scalar ross(const Eigen::MatrixBase<Derived>& x, const detail::LabelClasses& classes) const {
+    const Eigen::Index n = static_cast<Eigen::Index>(classes.rows.size());
+    std::vector<Scalar> radius(static_cast<std::size_t>(n));
+    std::vector<int> k_of_class(classes.class_size.size());
+    for (std::size_t c = 0; c < k_of_class.size(); ++c)
+      k_of_class[c] = static_cast<int>(std::min<Eigen::Index>(k_, classes.class_size[c] - 1));
+    double sum_m = 0.0;
+    if (x.cols() == 1) {
+      std::vector<Scalar> v(static_cast<std::size_t>(n));
+      for (Eigen::Index i = 0; i < n; ++i) v[static_cast<std::size_t>(i)] = x(classes.rows[static_cast<std::size_t>(i)], 0);
+      kth_in_class_1d(v, classes, k_of_class, radius);
+      const detail::SortedLine<Scalar> line(v);
+      for (Eigen::Index i = 0; i < n; ++i) {
+        const auto s = static_cast<std::size_t>(i);
+        sum_m += detail::digamma_int(std::max<Eigen::Index>(1, line.count_within(v[s], radius[s])));
+      }
+    } else {
+      Matrix points(n, x.cols());
+      for (Eigen::Index i = 0; i < n; ++i) points.row(i) = x.row(classes.rows[static_cast<std::size_t>(i)]);
+      detail::scale_columns(points);
+      kth_in_class_tree(points, classes, k_of_class, radius);
+      const detail::KdTree<Scalar> all(points);
+      for (Eigen::Index i = 0; i < n; ++i) {
+        const auto s = static_cast<std::size_t>(i);
+        sum_m += detail::digamma_int(std::max<Eigen::Index>(1, all.count_within(all.point_of_row(i), radius[s])));
+      }
+    }
+    double sum_k = 0.0, sum_class = 0.0;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const auto c = static_cast<std::size_t>(classes.cls[static_cast<std::size_t>(i)]);
+      sum_k += detail::digamma_int(k_of_class[c]);
+      sum_class += detail::digamma_int(classes.class_size[c]);
+    }
+    const double nd = static_cast<double>(n);
+    const double mi = detail::digamma_int(n) + (sum_k - sum_class - sum_m) / nd;
+    return static_cast<Scalar>(std::max(0.0, mi));
+  }
+
+  // 1-D: within each class sorted, the k-th nearest other point is found by walking outwards.
+  static void kth_in_class_1d(const std::vector<Scalar>& v, const detail::LabelClasses& classes,
+                              const std::vector<int>& k_of_class, std::vector<Scalar>& radius) {
+    const std::size_t n = v.size();
+    std::vector<Eigen::Index> idx(n);
+    std::iota(idx.begin(), idx.end(), Eigen::Index{0});
+    std::sort(idx.begin(), idx.end(), [&](Eigen::Index a, Eigen::Index b) {
+      const auto sa = static_cast<std::size_t>(a), sb = static_cast<std::size_t>(b);
+      if (classes.cls[sa] != classes.cls[sb]) return classes.cls[sa] < classes.cls[sb];
+      return v[sa] < v[sb] || (v[sa] == v[sb] && a < b);
+    });
+    std::size_t begin = 0;
+    while (begin < n) {
+      const int c = classes.cls[static_cast<std::size_t>(idx[begin])];
+      std::size_t end = begin;
+      while (end < n && classes.cls[static_cast<std::size_t>(idx[end])] == c) ++end;
+      const int k = k_of_class[static_cast<std::size_t>(c)];
+      for (std::size_t p = begin; p < end; ++p) {
+        const Scalar q = v[static_cast<std::size_t>(idx[p])];
+        std::size_t left = p, right = p + 1;  // candidates: idx[left - 1] and idx[right]
+        Scalar dist = 0;
+        for (int step = 0; step < k; ++step) {
+          const bool has_left = left > begin, has_right = right < end;
+          const Scalar dl = has_left ? q - v[static_cast<std::size_t>(idx[left - 1])] : Scalar(0);
+          const Scalar dr = has_right ? v[static_cast<std::size_t>(idx[right])] - q : Scalar(0);
+          if (has_left && (!has_right || dl <= dr)) {
+            dist = dl;
+            --left;
+          } else {
+            dist = dr;
+            ++right;
+          }
+        }
+        radius[static_cast<std::size_t>(idx[p])] = dist;
+      }
+      begin = end;
+    }
+  }
+
+  // Several dimensions: one k-d tree per class.
+  static void kth_in_class_tree(const Matrix& points, const detail::LabelClasses& classes,
+                                const std::vector<int>& k_of_class, std::vector<Scalar>& radius) {
+    std::vector<std::vector<Eigen::Index>> members(classes.class_size.size());
+    for (std::size_t i = 0; i < classes.cls.size(); ++i)
+      members[static_cast<std::size_t>(classes.cls[i])].push_back(static_cast<Eigen::Index>(i));
+    std::vector<Scalar> scratch;
+    for (std::size_t c = 0; c < members.size(); ++c) {
+      const auto& rows = members[c];
+      Matrix sub(static_cast<Eigen::Index>(rows.size()), points.cols());
+      for (std::size_t r = 0; r < rows.size(); ++r) sub.row(static_cast<Eigen::Index>(r)) = points.row(rows[r]);
+      const detail::KdTree<Scalar> tree(sub);
+      for (std::size_t r = 0; r < rows.size(); ++r)
+        radius[static_cast<std::size_t>(rows[r])] =
+            tree.kth_neighbour_distance(static_cast<Eigen::Index>(r), k_of_class[c], scratch);
+    }
+  }
+
+  int k_;
+  int threads_;
+};
+
+}  // namespace udil

@@ -1,0 +1,1 @@
+udil_add_test(NAME embedding_tests SOURCES task_relevant_embedding_test.cpp TIMEOUT 120)
