@@ -33,21 +33,28 @@ inline double wrap_angle(double a) {
 /// The heading angle (0 = +y) that points along `d`.
 inline double heading_of(const Eigen::Vector2d& d) { return std::atan2(-d.x(), d.y()); }
 
-/// (a0, a1) for driving toward `target`; reverses when the target is behind and `allow_reverse`.
-/// Turning comes first: the robot only drives when roughly facing its direction of travel.
-inline std::array<double, 2> drive_to(const Pose& robot, const Eigen::Vector2d& target, bool allow_reverse) {
+/// Which way the robot may drive toward a target.
+enum class Gear {
+  forward,  ///< Forward only.
+  either,   ///< Forward or backward, whichever needs less turning.
+  reverse,  ///< Backward only (keeps the front, e.g. the Gripper's fingers, away from a wall).
+};
+
+/// (a0, a1) for driving toward `target` in `gear`. Turning comes first: the robot only drives
+/// when roughly facing its direction of travel.
+inline std::array<double, 2> drive_to(const Pose& robot, const Eigen::Vector2d& target, Gear gear) {
   const Eigen::Vector2d d = target - robot.position;
   const double distance = d.norm();
   double error = wrap_angle(heading_of(d) - robot.angle);
   double direction = 1.0;
-  if (allow_reverse && std::abs(error) > 0.5 * std::numbers::pi) {
+  if (gear == Gear::reverse || (gear == Gear::either && std::abs(error) > 0.5 * std::numbers::pi)) {
     error = wrap_angle(error + std::numbers::pi);
     direction = -1.0;
   }
   // a1 is a relative target angle reached in one env step (bodies.hpp): steer by the error.
   const double turn = std::clamp(error, -1.0, 1.0);
   const double alignment = std::max(0.0, std::cos(error));
-  const double speed = std::abs(error) > 0.6 ? 0.0 : std::min(drive::max_speed, 8.0 * distance) * alignment * alignment;
+  const double speed = std::abs(error) > 0.9 ? 0.0 : std::min(drive::max_speed, 8.0 * distance) * alignment * alignment;
   return {direction * speed, turn};
 }
 
@@ -84,16 +91,23 @@ class ScriptedExpert {
     Action a;
     a(0) = command[0];
     a(1) = command[1];
-    if constexpr (Body::has_fingers) a(2) = phase_ == Phase::push ? 1.0 : -1.0;
+    if constexpr (Body::has_fingers) a(2) = phase_ == Phase::push ? 1.0 : -1.0;  // grip while pushing
     return a;
   }
 
  private:
   enum class Phase { approach, align, push, retreat };
 
-  // How far the robot reaches from its centre in any direction (for clearances).
+  // How far up the robot reaches while it turns from heading up to sideways (for clearances):
+  // the Gripper's fingertips at 45 degrees, a stick's half diagonal.
   static constexpr double reach() {
-    if constexpr (Body::has_fingers) return Body::root_y + Body::upper_arm_length + Body::forearm_length;
+    if constexpr (Body::has_fingers)
+      return (Body::root_y + Body::upper_arm_length + Body::forearm_length) * std::numbers::sqrt2 / 2.0;
+    else return 0.5 * std::hypot(Body::width, Body::depth);
+  }
+  // How far the robot reaches behind or beside its centre (the front may reach further).
+  static constexpr double side_reach() {
+    if constexpr (Body::has_fingers) return Body::radius;
     else return 0.5 * std::hypot(Body::width, Body::depth);
   }
   // Distance from the robot's centre to the block's centre when pushing it.
@@ -139,12 +153,19 @@ class ScriptedExpert {
     const double travel_y = row_y(state) - 0.5 * arena::block_side - reach() - config_.margin;
     if (phase_ == Phase::retreat) {
       if (robot.position.y() > travel_y + 0.03)
-        return detail::drive_to(robot, {robot.position.x(), travel_y}, true);
+        return detail::drive_to(robot, {robot.position.x(), travel_y}, detail::Gear::either);
       phase_ = Phase::approach;
     }
     if (phase_ == Phase::approach) {
-      const Eigen::Vector2d target(block.x(), std::min(travel_y, block.y() - contact_offset() - config_.margin));
-      if ((target - robot.position).norm() > 0.04) return detail::drive_to(robot, target, true);
+      // Keep the turned robot off the side walls.
+      const double x_limit = arena::wall_inner - side_reach() - 0.02;
+      const Eigen::Vector2d target(std::clamp(block.x(), -x_limit, x_limit),
+                                   std::min(travel_y, block.y() - contact_offset() - config_.margin));
+      // Drive outward toward a side wall backward, so the robot's front faces the centre and it
+      // can turn up without touching the wall.
+      const bool outward = std::abs(target.x()) > std::abs(robot.position.x()) + 0.1 && std::abs(target.x()) > 0.5;
+      if ((target - robot.position).norm() > 0.04)
+        return detail::drive_to(robot, target, outward ? detail::Gear::reverse : detail::Gear::either);
       phase_ = Phase::align;
     }
     if (phase_ == Phase::align) {
@@ -170,20 +191,26 @@ class ScriptedExpert {
       all_done = all_done && b.position.y() >= config_.push_until_y;
     }
     if (all_done) return {0.0, 0.0};
-    const double centre_x = std::clamp(0.5 * (x_min + x_max), -arena::wall_inner + 0.5 * Body::width,
-                                       arena::wall_inner - 0.5 * Body::width);
+    // Keep the stick's ends off the side walls: wall friction would twist it.
+    const double x_limit = arena::wall_inner - 0.5 * Body::width - 0.08;
+    const double centre_x = std::clamp(0.5 * (x_min + x_max), -x_limit, x_limit);
     if (phase_ == Phase::approach) {
       const Eigen::Vector2d target(centre_x, y_min - contact_offset() - 0.15);
       if (robot.position.y() < target.y() - 0.03 && std::abs(robot.position.x() - centre_x) > 0.03)
-        return detail::drive_to(robot, target, false);
+        return detail::drive_to(robot, target, detail::Gear::forward);
       phase_ = Phase::align;
     }
     if (phase_ == Phase::align) {
       if (std::abs(robot.angle) > config_.align_tolerance) return detail::turn_to(robot, 0.0);
       phase_ = Phase::push;
     }
-    const double error = detail::wrap_angle(detail::heading_of(Eigen::Vector2d(centre_x, 1.0) - robot.position) - robot.angle);
-    return {drive::max_speed, std::clamp(error, -1.0, 1.0)};
+    double heading = detail::heading_of(Eigen::Vector2d(centre_x - robot.position.x(), 0.8));
+    // Near the top, tilt the stick so its lagging end (the side of the unfinished blocks) moves up.
+    double lagging = 0.0;
+    for (const auto& b : state.blocks)
+      if (b.position.y() < config_.push_until_y) lagging += b.position.x() - robot.position.x();
+    if (robot.position.y() > 0.5) heading += lagging < 0.0 ? -0.2 : 0.2;
+    return {drive::max_speed, std::clamp(detail::wrap_angle(heading - robot.angle), -1.0, 1.0)};
   }
 
   ExpertConfig config_;
