@@ -1,2 +1,3 @@
 # Tests of the sweep arena (examples/sweep) and the shared rendering helpers (examples/common).
 udil_add_test(NAME sweep_render_test SOURCES render_test.cpp LIBS udil_examples_common)
+udil_add_test(NAME sweep_environment_test SOURCES environment_test.cpp LIBS udil_sweep)
