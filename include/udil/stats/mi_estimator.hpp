@@ -152,8 +152,8 @@ class MIEstimator {
     const detail::KdTree<Scalar> joint_tree(joint);
     std::vector<Scalar> eps(static_cast<std::size_t>(n));
     std::vector<Scalar> scratch;
-    for (Eigen::Index i = 0; i < n; ++i)
-      eps[static_cast<std::size_t>(i)] = joint_tree.kth_neighbour_distance(i, k_, scratch);
+    for (Eigen::Index at = 0; at < n; ++at)
+      eps[static_cast<std::size_t>(joint_tree.row_at(at))] = joint_tree.kth_neighbour_distance(at, k_, scratch);
     const double mean_x = mean_digamma_marginal(joint.leftCols(dx), eps);
     const double mean_y = mean_digamma_marginal(joint.rightCols(dy), eps);
     const double mi = detail::digamma_int(n) + detail::digamma_int(k_) - mean_x - mean_y;
@@ -187,9 +187,10 @@ class MIEstimator {
     } else {
       const Matrix points = m;
       const detail::KdTree<Scalar> tree(points);
-      for (Eigen::Index i = 0; i < n; ++i)
-        add(tree.count_within(tree.point_of_row(i), eps[static_cast<std::size_t>(i)]),
-            eps[static_cast<std::size_t>(i)]);
+      for (Eigen::Index at = 0; at < n; ++at) {
+        const Scalar e = eps[static_cast<std::size_t>(tree.row_at(at))];
+        add(tree.count_within(tree.point(at), e), e);
+      }
     }
     return sum / static_cast<double>(n);
   }
@@ -198,29 +199,22 @@ class MIEstimator {
   template <class Derived>
   Scalar ross(const Eigen::MatrixBase<Derived>& x, const detail::LabelClasses& classes) const {
     const Eigen::Index n = static_cast<Eigen::Index>(classes.rows.size());
-    std::vector<Scalar> radius(static_cast<std::size_t>(n));
     std::vector<int> k_of_class(classes.class_size.size());
     for (std::size_t c = 0; c < k_of_class.size(); ++c)
       k_of_class[c] = static_cast<int>(std::min<Eigen::Index>(k_, classes.class_size[c] - 1));
     double sum_m = 0.0;
     if (x.cols() == 1) {
-      std::vector<Scalar> v(static_cast<std::size_t>(n));
-      for (Eigen::Index i = 0; i < n; ++i) v[static_cast<std::size_t>(i)] = x(classes.rows[static_cast<std::size_t>(i)], 0);
-      kth_in_class_1d(v, classes, k_of_class, radius);
-      const detail::SortedLine<Scalar> line(v);
-      for (Eigen::Index i = 0; i < n; ++i) {
-        const auto s = static_cast<std::size_t>(i);
-        sum_m += detail::digamma_int(std::max<Eigen::Index>(1, line.count_within(v[s], radius[s])));
-      }
+      sum_m = sum_digamma_m_1d(x, classes, k_of_class);
     } else {
       Matrix points(n, x.cols());
       for (Eigen::Index i = 0; i < n; ++i) points.row(i) = x.row(classes.rows[static_cast<std::size_t>(i)]);
       detail::scale_columns(points);
+      std::vector<Scalar> radius(static_cast<std::size_t>(n));
       kth_in_class_tree(points, classes, k_of_class, radius);
       const detail::KdTree<Scalar> all(points);
-      for (Eigen::Index i = 0; i < n; ++i) {
-        const auto s = static_cast<std::size_t>(i);
-        sum_m += detail::digamma_int(std::max<Eigen::Index>(1, all.count_within(all.point_of_row(i), radius[s])));
+      for (Eigen::Index at = 0; at < n; ++at) {
+        const Scalar r = radius[static_cast<std::size_t>(all.row_at(at))];
+        sum_m += detail::digamma_int(std::max<Eigen::Index>(1, all.count_within(all.point(at), r)));
       }
     }
     double sum_k = 0.0, sum_class = 0.0;
@@ -234,43 +228,83 @@ class MIEstimator {
     return static_cast<Scalar>(std::max(0.0, mi));
   }
 
-  // 1-D: within each class sorted, the k-th nearest other point is found by walking outwards.
-  static void kth_in_class_1d(const std::vector<Scalar>& v, const detail::LabelClasses& classes,
-                              const std::vector<int>& k_of_class, std::vector<Scalar>& radius) {
-    const std::size_t n = v.size();
-    std::vector<Eigen::Index> idx(n);
-    std::iota(idx.begin(), idx.end(), Eigen::Index{0});
-    std::sort(idx.begin(), idx.end(), [&](Eigen::Index a, Eigen::Index b) {
-      const auto sa = static_cast<std::size_t>(a), sb = static_cast<std::size_t>(b);
-      if (classes.cls[sa] != classes.cls[sb]) return classes.cls[sa] < classes.cls[sb];
-      return v[sa] < v[sb] || (v[sa] == v[sb] && a < b);
-    });
-    std::size_t begin = 0;
-    while (begin < n) {
-      const int c = classes.cls[static_cast<std::size_t>(idx[begin])];
-      std::size_t end = begin;
-      while (end < n && classes.cls[static_cast<std::size_t>(idx[end])] == c) ++end;
-      const int k = k_of_class[static_cast<std::size_t>(c)];
-      for (std::size_t p = begin; p < end; ++p) {
-        const Scalar q = v[static_cast<std::size_t>(idx[p])];
-        std::size_t left = p, right = p + 1;  // candidates: idx[left - 1] and idx[right]
-        Scalar dist = 0;
-        for (int step = 0; step < k; ++step) {
-          const bool has_left = left > begin, has_right = right < end;
-          const Scalar dl = has_left ? q - v[static_cast<std::size_t>(idx[left - 1])] : Scalar(0);
-          const Scalar dr = has_right ? v[static_cast<std::size_t>(idx[right])] - q : Scalar(0);
-          if (has_left && (!has_right || dl <= dr)) {
-            dist = dl;
-            --left;
-          } else {
-            dist = dr;
-            ++right;
-          }
-        }
-        radius[static_cast<std::size_t>(idx[p])] = dist;
-      }
-      begin = end;
+  // 1-D, sum_i psi(m_i): one sort, then everything in sorted order. The k-th neighbour of the same
+  // class is found by walking outwards in that class's (sorted) values; m_i by a galloping search
+  // outwards in all values, O(log m_i) and cache friendly.
+  template <class Derived>
+  static double sum_digamma_m_1d(const Eigen::MatrixBase<Derived>& x, const detail::LabelClasses& classes,
+                                 const std::vector<int>& k_of_class) {
+    struct Item {
+      Scalar v;
+      int cls;
+    };
+    const auto n = static_cast<Eigen::Index>(classes.rows.size());
+    std::vector<Item> items(static_cast<std::size_t>(n));
+    for (std::size_t i = 0; i < items.size(); ++i) items[i] = {x(classes.rows[i], 0), classes.cls[i]};
+    std::sort(items.begin(), items.end(),
+              [](const Item& a, const Item& b) { return a.v < b.v || (a.v == b.v && a.cls < b.cls); });
+    std::vector<Scalar> v(items.size());
+    std::vector<std::vector<Scalar>> by_class(k_of_class.size());
+    for (std::size_t c = 0; c < by_class.size(); ++c) by_class[c].reserve(static_cast<std::size_t>(classes.class_size[c]));
+    std::vector<Eigen::Index> class_pos(items.size());
+    for (std::size_t g = 0; g < items.size(); ++g) {
+      v[g] = items[g].v;
+      auto& cv = by_class[static_cast<std::size_t>(items[g].cls)];
+      class_pos[g] = static_cast<Eigen::Index>(cv.size());
+      cv.push_back(items[g].v);
     }
+    double sum = 0.0;
+    for (Eigen::Index g = 0; g < n; ++g) {
+      const auto& cv = by_class[static_cast<std::size_t>(items[static_cast<std::size_t>(g)].cls)];
+      const Scalar q = v[static_cast<std::size_t>(g)];
+      const Scalar d = kth_distance_sorted(cv, class_pos[static_cast<std::size_t>(g)], q,
+                                           k_of_class[static_cast<std::size_t>(items[static_cast<std::size_t>(g)].cls)]);
+      // m_i = 1 (the sample itself) + the others strictly closer than d on either side.
+      sum += detail::digamma_int(1 + count_closer_left(v, g, q, d) + count_closer_right(v, g, q, d));
+    }
+    return sum;
+  }
+
+  // The k-th smallest |cv[j] - q| over j != p, for q = cv[p] in the sorted values cv (k < size).
+  static Scalar kth_distance_sorted(const std::vector<Scalar>& cv, Eigen::Index p, Scalar q, int k) {
+    const auto size = static_cast<Eigen::Index>(cv.size());
+    Eigen::Index left = p, right = p + 1;  // next candidates: cv[left - 1] and cv[right]
+    Scalar dist = 0;
+    for (int step = 0; step < k; ++step) {
+      const bool has_left = left > 0, has_right = right < size;
+      const Scalar dl = has_left ? q - cv[static_cast<std::size_t>(left - 1)] : Scalar(0);
+      const Scalar dr = has_right ? cv[static_cast<std::size_t>(right)] - q : Scalar(0);
+      if (has_left && (!has_right || dl <= dr)) {
+        dist = dl;
+        --left;
+      } else {
+        dist = dr;
+        ++right;
+      }
+    }
+    return dist;
+  }
+
+  // #{j < g : q - v[j] < d}: gallop left until a value fails, then bisect the last stride. The
+  // predicate is on the rounded difference itself, so it agrees with the distances above.
+  static Eigen::Index count_closer_left(const std::vector<Scalar>& v, Eigen::Index g, Scalar q, Scalar d) {
+    Eigen::Index stride = 1;
+    while (g - stride >= 0 && q - v[static_cast<std::size_t>(g - stride)] < d) stride *= 2;
+    const auto lo = v.begin() + std::max<Eigen::Index>(0, g - stride);
+    const auto hi = v.begin() + (g - stride / 2);
+    const auto first = std::partition_point(lo, hi, [&](Scalar p) { return q - p >= d; });
+    return static_cast<Eigen::Index>(v.begin() + g - first);
+  }
+
+  // #{j > g : v[j] - q < d}, the mirror image.
+  static Eigen::Index count_closer_right(const std::vector<Scalar>& v, Eigen::Index g, Scalar q, Scalar d) {
+    const auto n = static_cast<Eigen::Index>(v.size());
+    Eigen::Index stride = 1;
+    while (g + stride < n && v[static_cast<std::size_t>(g + stride)] - q < d) stride *= 2;
+    const auto lo = v.begin() + (g + stride / 2 + 1);
+    const auto hi = v.begin() + std::min<Eigen::Index>(n, g + stride + 1);
+    const auto end = std::partition_point(lo, hi, [&](Scalar p) { return p - q < d; });
+    return static_cast<Eigen::Index>(end - (v.begin() + g + 1));
   }
 
   // Several dimensions: one k-d tree per class.
@@ -285,9 +319,9 @@ class MIEstimator {
       Matrix sub(static_cast<Eigen::Index>(rows.size()), points.cols());
       for (std::size_t r = 0; r < rows.size(); ++r) sub.row(static_cast<Eigen::Index>(r)) = points.row(rows[r]);
       const detail::KdTree<Scalar> tree(sub);
-      for (std::size_t r = 0; r < rows.size(); ++r)
-        radius[static_cast<std::size_t>(rows[r])] =
-            tree.kth_neighbour_distance(static_cast<Eigen::Index>(r), k_of_class[c], scratch);
+      for (Eigen::Index at = 0; at < tree.size(); ++at)
+        radius[static_cast<std::size_t>(rows[static_cast<std::size_t>(tree.row_at(at))])] =
+            tree.kth_neighbour_distance(at, k_of_class[c], scratch);
     }
   }
 

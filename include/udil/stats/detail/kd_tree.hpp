@@ -9,6 +9,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <utility>
 #include <vector>
 
 namespace udil::detail {
@@ -25,19 +26,18 @@ class KdTree {
     std::iota(order_.begin(), order_.end(), Eigen::Index{0});
     nodes_.reserve(static_cast<std::size_t>(2 * (n_ / leaf_size_ + 1)));
     if (n_ > 0) build(points, 0, n_);
+    keys_ = {};
     data_.resize(static_cast<std::size_t>(n_ * dim_));
     for (Eigen::Index i = 0; i < n_; ++i)
       for (Eigen::Index d = 0; d < dim_; ++d) data_[static_cast<std::size_t>(i * dim_ + d)] = points(order_[static_cast<std::size_t>(i)], d);
-    position_.resize(static_cast<std::size_t>(n_));
-    for (Eigen::Index i = 0; i < n_; ++i) position_[static_cast<std::size_t>(order_[static_cast<std::size_t>(i)])] = i;
   }
 
-  /// The max-norm distance from point `self` (a row index of the build matrix) to its k-th
-  /// nearest neighbour among the other points (k >= 1, k < n). `best` is scratch space.
-  Scalar kth_neighbour_distance(Eigen::Index self, int k, std::vector<Scalar>& best) const {
+  /// The max-norm distance from the point at tree position `at` to its k-th nearest neighbour
+  /// among the other points (1 <= k < n). `best` is scratch space. Visiting points in tree order
+  /// (at = 0, 1, ...) keeps consecutive queries in the same part of the tree: cache friendly.
+  Scalar kth_neighbour_distance(Eigen::Index at, int k, std::vector<Scalar>& best) const {
     best.assign(static_cast<std::size_t>(k), std::numeric_limits<Scalar>::infinity());
-    const Scalar* q = point(position_[static_cast<std::size_t>(self)]);
-    knn(0, q, position_[static_cast<std::size_t>(self)], best);
+    knn(0, point(at), at, best);
     return best.back();
   }
 
@@ -46,8 +46,12 @@ class KdTree {
     return n_ > 0 ? count(0, q, r) : 0;
   }
 
-  /// The coordinates of the point that was row `row` of the build matrix.
-  const Scalar* point_of_row(Eigen::Index row) const { return point(position_[static_cast<std::size_t>(row)]); }
+  /// The coordinates of the point at tree position `at`.
+  const Scalar* point(Eigen::Index at) const { return data_.data() + at * dim_; }
+  /// The build-matrix row of the point at tree position `at`.
+  Eigen::Index row_at(Eigen::Index at) const { return order_[static_cast<std::size_t>(at)]; }
+  /// The number of points.
+  Eigen::Index size() const noexcept { return n_; }
 
  private:
   struct Node {
@@ -55,7 +59,6 @@ class KdTree {
     int left = -1, right = -1;
   };
 
-  const Scalar* point(Eigen::Index tree_index) const { return data_.data() + tree_index * dim_; }
   const Scalar* lo(int node) const { return box_.data() + static_cast<std::size_t>(node) * 2 * dim_; }
   const Scalar* hi(int node) const { return lo(node) + dim_; }
 
@@ -84,11 +87,15 @@ class KdTree {
       if (hi_[d] - lo_[d] > hi_[split_dim] - lo_[split_dim]) split_dim = d;
     if (!(hi_[split_dim] > lo_[split_dim])) return id;  // all points equal: keep one leaf
     const Eigen::Index mid = begin + (end - begin) / 2;
-    std::nth_element(order_.begin() + begin, order_.begin() + mid, order_.begin() + end,
-                     [&](Eigen::Index a, Eigen::Index b) {
-                       const Scalar va = points(a, split_dim), vb = points(b, split_dim);
-                       return va < vb || (va == vb && a < b);  // total order: deterministic
-                     });
+    // Select on contiguous (key, row) pairs rather than through the column-major matrix; the
+    // row breaks ties, so the order is total and the tree deterministic.
+    keys_.resize(static_cast<std::size_t>(end - begin));
+    for (Eigen::Index i = begin; i < end; ++i) {
+      const Eigen::Index row = order_[static_cast<std::size_t>(i)];
+      keys_[static_cast<std::size_t>(i - begin)] = {points(row, split_dim), row};
+    }
+    std::nth_element(keys_.begin(), keys_.begin() + (mid - begin), keys_.end());
+    for (Eigen::Index i = begin; i < end; ++i) order_[static_cast<std::size_t>(i)] = keys_[static_cast<std::size_t>(i - begin)].second;
     const int left = build(points, begin, mid);
     const int right = build(points, mid, end);
     nodes_[static_cast<std::size_t>(id)].left = left;
@@ -156,10 +163,10 @@ class KdTree {
 
   Eigen::Index n_, dim_, leaf_size_;
   std::vector<Eigen::Index> order_;     // tree order -> build row
-  std::vector<Eigen::Index> position_;  // build row -> tree order
   std::vector<Scalar> data_;            // points in tree order, row-major
   std::vector<Node> nodes_;
   std::vector<Scalar> box_;             // per node: lo[dim], hi[dim]
+  std::vector<std::pair<Scalar, Eigen::Index>> keys_;  // scratch of build()
 };
 
 }  // namespace udil::detail
