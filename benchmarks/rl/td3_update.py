@@ -1,0 +1,84 @@
+#!/usr/bin/env python3
+"""The same TD3 update as td3_update.cpp in PyTorch (one thread, float32): sample a minibatch from
+a replay buffer, twin-critic step, delayed actor step with soft target updates (policy delay 2).
+Last line: `updates_per_second X`."""
+import argparse
+import copy
+import time
+
+import torch
+import torch.nn as nn
+import torch.nn.functional as F
+
+
+def mlp(sizes, out_act=None):
+    layers = []
+    for i in range(len(sizes) - 1):
+        layers.append(nn.Linear(sizes[i], sizes[i + 1]))
+        if i + 2 < len(sizes):
+            layers.append(nn.ReLU())
+    if out_act is not None:
+        layers.append(out_act)
+    return nn.Sequential(*layers)
+
+
+def main():
+    p = argparse.ArgumentParser()
+    p.add_argument("--hidden", type=int, default=256)
+    p.add_argument("--batch", type=int, default=256)
+    p.add_argument("--updates", type=int, default=1000)
+    p.add_argument("--warmup", type=int, default=50)
+    p.add_argument("--obs", type=int, default=17)
+    p.add_argument("--act", type=int, default=6)
+    a = p.parse_args()
+    torch.set_num_threads(1)
+    torch.manual_seed(0)
+    h, o, n = a.hidden, a.obs, a.act
+    actor = mlp([o, h, h, n], nn.Tanh())
+    q1, q2 = mlp([o + n, h, h, 1]), mlp([o + n, h, h, 1])
+    actor_t, q1_t, q2_t = copy.deepcopy(actor), copy.deepcopy(q1), copy.deepcopy(q2)
+    actor_opt = torch.optim.Adam(actor.parameters(), lr=1e-3)
+    critic_opt = torch.optim.Adam(list(q1.parameters()) + list(q2.parameters()), lr=1e-3)
+    size = 10000
+    S, A, R, S2 = torch.rand(size, o) * 2 - 1, torch.rand(size, n) * 2 - 1, torch.rand(size, 1), torch.rand(size, o) * 2 - 1
+    ND = torch.ones(size, 1)
+    gamma, tau, it = 0.99, 0.005, [0]
+
+    def update():
+        idx = torch.randint(0, size, (a.batch,))
+        s, act, r, s2, nd = S[idx], A[idx], R[idx], S2[idx], ND[idx]
+        with torch.no_grad():
+            noise = (torch.randn_like(act) * 0.2).clamp(-0.5, 0.5)
+            a2 = (actor_t(s2) + noise).clamp(-1, 1)
+            sa2 = torch.cat([s2, a2], 1)
+            y = r + gamma * nd * torch.min(q1_t(sa2), q2_t(sa2))
+        sa = torch.cat([s, act], 1)
+        loss = F.mse_loss(q1(sa), y) + F.mse_loss(q2(sa), y)
+        critic_opt.zero_grad()
+        loss.backward()
+        critic_opt.step()
+        it[0] += 1
+        if it[0] % 2 == 0:
+            actor_loss = -q1(torch.cat([s, actor(s)], 1)).mean()
+            actor_opt.zero_grad()
+            actor_loss.backward()
+            actor_opt.step()
+            with torch.no_grad():
+                for net, tgt in ((actor, actor_t), (q1, q1_t), (q2, q2_t)):
+                    for p_, t_ in zip(net.parameters(), tgt.parameters()):
+                        t_.mul_(1 - tau).add_(p_, alpha=tau)
+        return loss.item()
+
+    for _ in range(a.warmup):
+        update()
+    start = time.perf_counter()
+    for _ in range(a.updates):
+        update()
+    seconds = time.perf_counter() - start
+    print(f"pytorch {torch.__version__} td3 update: hidden {h} batch {a.batch} obs {o} act {n}, "
+          f"{a.updates} updates in {seconds:.3f} s")
+    print(f"updates_per_second {a.updates / seconds:.1f}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,47 @@
+#include <gtest/gtest.h>
+
+#include <toy/point_mass.hpp>
+#include <udil/baselines/goal_distance.hpp>
+
+namespace {
+
+TEST(GoalDistance, GoalIsMeanFinalEmbeddingAndScaleIsInverseMeanStartDistance) {
+  Eigen::MatrixXd a(3, 2), b(2, 2);
+  a << 3, 0,  //
+      1, 1,   //
+      0, 1;
+  b << 0, -4,  //
+      0, -1;
+  const udil::GoalDistanceReward r({a, b});
+  EXPECT_EQ(r.goal(), Eigen::Vector2d(0, 0));
+  // Start distances 3 and 4: scale = 1 / 3.5.
+  EXPECT_DOUBLE_EQ(r.scale(), 1.0 / 3.5);
+  EXPECT_DOUBLE_EQ(r(Eigen::Vector2d(0, 0)), 0.0);
+  EXPECT_DOUBLE_EQ(r(Eigen::Vector2d(3.5, 0)), -1.0);
+  EXPECT_DOUBLE_EQ(r(Eigen::Vector2d(0, -7)), -2.0);
+  EXPECT_THROW(r(Eigen::Vector3d::Zero()), udil::InvalidArgument);
+}
+
+TEST(GoalDistance, RejectsUnusableDemonstrations) {
+  EXPECT_THROW(udil::GoalDistanceReward({}), udil::InvalidArgument);
+  EXPECT_THROW(udil::GoalDistanceReward({Eigen::MatrixXd::Zero(2, 2), Eigen::MatrixXd::Zero(2, 3)}),
+               udil::InvalidArgument);
+  EXPECT_THROW(udil::GoalDistanceReward({Eigen::MatrixXd::Ones(3, 2)}), udil::InvalidArgument);
+}
+
+TEST(GoalDistance, EnvironmentRewardsTheEmbeddedNextStateAndKeepsTheMetric) {
+  using udil::toy::PointMass;
+  // Demonstrations embedded by f = the x coordinate only: goal x = 0.
+  Eigen::MatrixXd demo(2, 1);
+  demo << 0.8, 0.0;
+  const auto embed = [](const PointMass::Observation& s) { return Eigen::VectorXd::Constant(1, s.x()); };
+  udil::GoalDistanceEnvironment env(PointMass{}, udil::GoalDistanceReward({demo}), embed);
+  static_assert(udil::EnvironmentWithMetric<decltype(env)>);
+  const auto start = env.reset(3);
+  const auto s = env.step(PointMass::Action(1.0, 1.0));
+  EXPECT_DOUBLE_EQ(s.reward, -std::abs(start.x() + 0.1) / 0.8);
+  EXPECT_EQ(s.observation, start + PointMass::Observation(0.1, 0.1));
+  EXPECT_DOUBLE_EQ(env.task_metric(), env.inner().task_metric());
+}
+
+}  // namespace
