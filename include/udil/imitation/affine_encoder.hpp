@@ -1,0 +1,217 @@
+#pragma once
+/// @file
+/// The learner encoder g of UDIL: an affine map z = W s + b from the learner state to the expert's
+/// Dim-dimensional task-relevant embedding, with every entry of W (and b) bounded in magnitude by a
+/// sigmoid squashing of raw parameters (paper, appendix "Learner Encoder": at most 5).
+
+#include <Eigen/Core>
+#include <cmath>
+#include <string>
+#include <type_traits>
+#include <vector>
+#include <udil/core/errors.hpp>
+#include <udil/core/random.hpp>
+#include <udil/nn/mlp.hpp>
+
+namespace udil {
+
+/// Settings of an AffineEncoder.
+struct AffineEncoderConfig {
+  Eigen::Index input_dim = 0;                ///< learner state size (> 0)
+  Eigen::Index output_dim = Eigen::Dynamic;  ///< embedding size; required when Dim is Eigen::Dynamic, else Dim or left unset
+  bool use_bias = false;                     ///< learn b too (paper: HalfCheetah yes, Hopper and Walker no)
+  double max_magnitude = 5.0;                ///< bound M on |W_ij| and |b_i| (paper: 5)
+  /// Raw parameters start ~ U(-a, a) with a = init_scale / sqrt(input_dim), i.e. PyTorch's
+  /// nn.Linear default for init_scale = 1; W then starts near M/2 times that.
+  double init_scale = 1.0;
+};
+
+/// z = W s + b per column, W = M (2 sigmoid(theta_W) - 1), b = M (2 sigmoid(theta_b) - 1), so
+/// |W_ij|, |b_i| < M. Dim is the embedding size (fixed, or Eigen::Dynamic). The selection form
+/// (selection()) copies chosen state entries and has no trainable parameters.
+template <int Dim, class Scalar = float>
+class AffineEncoder {
+  static_assert(Dim == Eigen::Dynamic || Dim > 0, "udil::AffineEncoder<Dim>: Dim must be positive or Eigen::Dynamic");
+  static_assert(std::is_floating_point_v<Scalar>, "udil::AffineEncoder: Scalar must be float or double");
+
+ public:
+  /// The embedding size fixed at compile time (Eigen::Dynamic if chosen at run time).
+  static constexpr int output_size = Dim;
+  /// The scalar type of states, embeddings and parameters.
+  using ScalarType = Scalar;
+  /// A batch of embeddings (Dim x batch).
+  using OutputMatrix = Eigen::Matrix<Scalar, Dim, Eigen::Dynamic>;
+  /// The effective weight matrix (Dim x input_dim).
+  using WeightMatrix = Eigen::Matrix<Scalar, Dim, Eigen::Dynamic>;
+  /// The effective bias (Dim).
+  using BiasVector = Eigen::Matrix<Scalar, Dim, 1>;
+
+  /// A trainable encoder with raw parameters drawn from `rng` (theta_W column-major, then theta_b).
+  AffineEncoder(const AffineEncoderConfig& config, Rng& rng) : config_(config) {
+    validate();
+    const Eigen::Index out = config_.output_dim, in = config_.input_dim;
+    parameters_.resize(out * in + (config_.use_bias ? out : 0));
+    const double bound = config_.init_scale / std::sqrt(static_cast<double>(in));
+    for (Eigen::Index i = 0; i < parameters_.size(); ++i)
+      parameters_(i) = static_cast<Scalar>(rng.uniform(-bound, bound));
+    gradients_.setZero(parameters_.size());
+    weights_.setZero(out, in);
+    bias_.setZero(out);
+  }
+
+  /// The fixed selection form z_k = s_{dims[k]} (for domains that share a state layout): no
+  /// parameters, backward() does nothing.
+  static AffineEncoder selection(Eigen::Index input_dim, const std::vector<Eigen::Index>& dims) {
+    if (Dim != Eigen::Dynamic && static_cast<Eigen::Index>(dims.size()) != Dim)
+      throw InvalidArgument("udil::AffineEncoder::selection: " + std::to_string(dims.size()) +
+                            " dimensions selected but the encoder's Dim is " + std::to_string(Dim));
+    if (dims.empty()) throw InvalidArgument("udil::AffineEncoder::selection: no dimensions selected");
+    AffineEncoder encoder;
+    encoder.config_.input_dim = input_dim;
+    encoder.config_.output_dim = static_cast<Eigen::Index>(dims.size());
+    encoder.weights_.setZero(encoder.config_.output_dim, input_dim);
+    encoder.bias_.setZero(encoder.config_.output_dim);
+    for (std::size_t k = 0; k < dims.size(); ++k) {
+      if (dims[k] < 0 || dims[k] >= input_dim)
+        throw InvalidArgument("udil::AffineEncoder::selection: dims[" + std::to_string(k) + "] = " +
+                              std::to_string(dims[k]) + " is outside the state of size " +
+                              std::to_string(input_dim));
+      encoder.weights_(static_cast<Eigen::Index>(k), dims[k]) = Scalar(1);
+    }
+    encoder.selection_ = true;
+    return encoder;
+  }
+
+  /// The configuration (for the selection form: input and output sizes only).
+  const AffineEncoderConfig& config() const noexcept { return config_; }
+  /// Learner state size.
+  Eigen::Index input_dim() const noexcept { return config_.input_dim; }
+  /// Embedding size.
+  Eigen::Index output_dim() const noexcept { return config_.output_dim; }
+  /// Number of raw parameters (0 for the selection form).
+  Eigen::Index parameter_count() const noexcept { return parameters_.size(); }
+  /// Whether this encoder learns (false for the selection form).
+  bool trainable() const noexcept { return !selection_; }
+
+  /// z = W s + b for a batch of states (input_dim x batch); z becomes (output_dim x batch).
+  template <class OutDerived>
+  void forward(const Eigen::Ref<const nn::Matrix<Scalar>>& states, Eigen::PlainObjectBase<OutDerived>& z) {
+    check_states(states, "forward");
+    update_effective();
+    z.resize(output_dim(), states.cols());
+    z.noalias() = weights_ * states;
+    if (config_.use_bias && !selection_) z.colwise() += bias_;
+  }
+
+  /// Adds dL/dtheta into gradients() given dL/dz (output_dim x batch) for `states` (input_dim x batch).
+  void backward(const Eigen::Ref<const nn::Matrix<Scalar>>& states,
+                const Eigen::Ref<const nn::Matrix<Scalar>>& grad_z) {
+    check_states(states, "backward");
+    if (grad_z.rows() != output_dim() || grad_z.cols() != states.cols())
+      throw InvalidArgument("udil::AffineEncoder::backward: gradient is " + std::to_string(grad_z.rows()) +
+                            " x " + std::to_string(grad_z.cols()) + " but the embedding batch is " +
+                            std::to_string(output_dim()) + " x " + std::to_string(states.cols()));
+    if (selection_) return;
+    const Eigen::Index out = output_dim(), in = input_dim();
+    Eigen::Map<const nn::Matrix<Scalar>> theta_w(parameters_.data(), out, in);
+    Eigen::Map<nn::Matrix<Scalar>> grad_w(gradients_.data(), out, in);
+    // dW/dtheta = 2 M sigmoid(theta) (1 - sigmoid(theta)).
+    weight_gradient_.resize(out, in);
+    weight_gradient_.noalias() = grad_z * states.transpose();
+    grad_w.array() += weight_gradient_.array() * squash_derivative(theta_w.array());
+    if (config_.use_bias) {
+      Eigen::Map<const nn::Vector<Scalar>> theta_b(parameters_.data() + out * in, out);
+      Eigen::Map<nn::Vector<Scalar>> grad_b(gradients_.data() + out * in, out);
+      grad_b.array() += grad_z.rowwise().sum().array() * squash_derivative(theta_b.array());
+    }
+  }
+
+  /// The effective W (output_dim x input_dim) for the current parameters.
+  const WeightMatrix& weights() {
+    update_effective();
+    return weights_;
+  }
+  /// The effective b (zero without bias) for the current parameters.
+  const BiasVector& bias() {
+    update_effective();
+    return bias_;
+  }
+
+  /// Raw parameters theta (theta_W column-major, then theta_b), one flat buffer.
+  Eigen::Map<nn::Vector<Scalar>> parameters() noexcept { return {parameters_.data(), parameters_.size()}; }
+  /// Read-only raw parameters.
+  Eigen::Map<const nn::Vector<Scalar>> parameters() const noexcept {
+    return {parameters_.data(), parameters_.size()};
+  }
+  /// Accumulated dL/dtheta, same layout as parameters().
+  Eigen::Map<nn::Vector<Scalar>> gradients() noexcept { return {gradients_.data(), gradients_.size()}; }
+  /// Read-only gradients.
+  Eigen::Map<const nn::Vector<Scalar>> gradients() const noexcept {
+    return {gradients_.data(), gradients_.size()};
+  }
+  /// Sets gradients() to zero.
+  void zero_gradients() noexcept { gradients_.setZero(); }
+
+ private:
+  AffineEncoder() = default;
+
+  void validate() {
+    if (Dim != Eigen::Dynamic) {
+      if (config_.output_dim == Eigen::Dynamic) config_.output_dim = Dim;
+      if (config_.output_dim != Dim)
+        throw InvalidArgument("udil::AffineEncoderConfig::output_dim: " + std::to_string(config_.output_dim) +
+                              " disagrees with the encoder's fixed Dim " + std::to_string(Dim));
+    }
+    if (config_.output_dim <= 0)
+      throw InvalidArgument("udil::AffineEncoderConfig::output_dim: must be set (> 0) for AffineEncoder<Eigen::Dynamic>");
+    if (config_.input_dim <= 0)
+      throw InvalidArgument("udil::AffineEncoderConfig::input_dim: must be > 0, got " +
+                            std::to_string(config_.input_dim));
+    if (!(config_.max_magnitude > 0.0))
+      throw InvalidArgument("udil::AffineEncoderConfig::max_magnitude: must be > 0, got " +
+                            std::to_string(config_.max_magnitude));
+    if (!(config_.init_scale >= 0.0))
+      throw InvalidArgument("udil::AffineEncoderConfig::init_scale: must be >= 0, got " +
+                            std::to_string(config_.init_scale));
+  }
+
+  template <class Check>
+  void check_states(const Check& states, const char* where) const {
+    if (states.rows() != input_dim())
+      throw InvalidArgument(std::string("udil::AffineEncoder::") + where + ": states have " +
+                            std::to_string(states.rows()) + " rows but the encoder expects " +
+                            std::to_string(input_dim()));
+  }
+
+  // M (2 sigmoid(t) - 1) = M tanh(t / 2).
+  template <class Array>
+  auto squash(const Array& theta) const {
+    const auto m = static_cast<Scalar>(config_.max_magnitude);
+    return m * (Scalar(0.5) * theta).tanh();
+  }
+  template <class Array>
+  auto squash_derivative(const Array& theta) const {
+    const auto m = static_cast<Scalar>(config_.max_magnitude);
+    return Scalar(0.5) * m * (Scalar(1) - (Scalar(0.5) * theta).tanh().square());
+  }
+
+  void update_effective() {
+    if (selection_) return;
+    const Eigen::Index out = output_dim(), in = input_dim();
+    Eigen::Map<const nn::Matrix<Scalar>> theta_w(parameters_.data(), out, in);
+    weights_.array() = squash(theta_w.array());
+    if (config_.use_bias) {
+      Eigen::Map<const nn::Vector<Scalar>> theta_b(parameters_.data() + out * in, out);
+      bias_.array() = squash(theta_b.array());
+    }
+  }
+
+  AffineEncoderConfig config_;
+  nn::Vector<Scalar> parameters_, gradients_;
+  WeightMatrix weights_;
+  BiasVector bias_;
+  nn::Matrix<Scalar> weight_gradient_;
+  bool selection_ = false;
+};
+
+}  // namespace udil

@@ -1,0 +1,367 @@
+#pragma once
+/// @file
+/// The UDIL/DAC discriminator D: an MLP on embedded transitions (z, z') (the time-invariance
+/// constraint) or on single embeddings z (the ablation), returning logits. Trained with sigmoid
+/// cross-entropy (expert = 1, learner = 0) plus a WGAN-GP gradient penalty whose parameter
+/// gradient is computed exactly (double backpropagation through the network).
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <type_traits>
+#include <vector>
+#include <udil/core/errors.hpp>
+#include <udil/core/random.hpp>
+#include <udil/nn/adam.hpp>
+#include <udil/nn/mlp.hpp>
+
+namespace udil {
+
+/// How the imitation reward is formed from the discriminator logit D (DAC's two forms).
+enum class RewardForm {
+  airl,  ///< r = D = log sigmoid(D) - log(1 - sigmoid(D)) (DAC default)
+  gail   ///< r = -log(1 - sigmoid(D) + 1e-8)
+};
+
+/// Settings of a Discriminator (defaults: DAC).
+struct DiscriminatorConfig {
+  Eigen::Index embedding_dim = Eigen::Dynamic;  ///< size of z; required when Dim is Eigen::Dynamic
+  bool transitions = true;                      ///< input (z, z') (paper) or z alone (ablation)
+  std::vector<Eigen::Index> hidden = {256, 256};  ///< hidden widths (DAC: 256, 256)
+  nn::Activation activation = nn::Activation::tanh;  ///< hidden activation (DAC: tanh)
+  nn::Init init = nn::Init::orthogonal;         ///< initialiser (DAC: orthogonal)
+  double gain = 1.0;                            ///< orthogonal gain (DAC: 1)
+  nn::AdamConfig optimizer{};                   ///< Adam settings (DAC: lr 1e-3)
+  double gradient_penalty = 10.0;               ///< WGAN-GP coefficient lambda (DAC: 10); 0 disables it
+};
+
+/// The result of one discriminator loss evaluation (values before the optimiser step).
+struct DiscriminatorStats {
+  double loss = 0.0;             ///< cross_entropy + penalty
+  double cross_entropy = 0.0;    ///< weighted mean over the expert batch + over the learner batch
+  double penalty = 0.0;          ///< lambda * mean((||grad_x D(x_hat)|| - 1)^2)
+  double expert_accuracy = 0.0;  ///< fraction of expert samples with D > 0
+  double policy_accuracy = 0.0;  ///< fraction of learner samples with D < 0
+  double accuracy = 0.0;         ///< fraction of all samples classified correctly
+};
+
+/// The stacked transition input [z; z'] (2 dim x batch) of a discriminator on transitions.
+template <class A, class B, class Out>
+void stack_transitions(const Eigen::MatrixBase<A>& z, const Eigen::MatrixBase<B>& z_next,
+                       Eigen::PlainObjectBase<Out>& out) {
+  if (z.rows() != z_next.rows() || z.cols() != z_next.cols())
+    throw InvalidArgument("udil::stack_transitions: z is " + std::to_string(z.rows()) + " x " +
+                          std::to_string(z.cols()) + " but z' is " + std::to_string(z_next.rows()) + " x " +
+                          std::to_string(z_next.cols()));
+  out.resize(2 * z.rows(), z.cols());
+  out.topRows(z.rows()) = z;
+  out.bottomRows(z.rows()) = z_next;
+}
+
+/// The discriminator. Inputs are (input_dim x batch) matrices, input_dim = 2 * embedding_dim on
+/// transitions (use stack_transitions), embedding_dim otherwise. Dim fixes the embedding size at
+/// compile time (checked against an AffineEncoder<Dim>), or is Eigen::Dynamic.
+template <class Scalar = float, int Dim = Eigen::Dynamic>
+class Discriminator {
+  static_assert(std::is_floating_point_v<Scalar>, "udil::Discriminator: Scalar must be float or double");
+  static_assert(Dim == Eigen::Dynamic || Dim > 0, "udil::Discriminator: Dim must be positive or Eigen::Dynamic");
+
+ public:
+  /// The embedding size fixed at compile time (Eigen::Dynamic if chosen at run time).
+  static constexpr int embedding_size = Dim;
+  /// The scalar type of inputs, logits and parameters.
+  using ScalarType = Scalar;
+  /// Batches: one sample per column.
+  using Matrix = nn::Matrix<Scalar>;
+  /// Per-sample weights.
+  using Vector = nn::Vector<Scalar>;
+
+  /// Builds the network (orthogonal init by default) and its optimiser.
+  Discriminator(const DiscriminatorConfig& config, Rng& rng)
+      : config_(checked(config)), network_(network_config(config_), rng),
+        optimizer_(config_.optimizer, network_.parameter_count()) {}
+
+  /// The configuration (embedding_dim filled in for a fixed Dim).
+  const DiscriminatorConfig& config() const noexcept { return config_; }
+  /// Size of z.
+  Eigen::Index embedding_dim() const noexcept { return config_.embedding_dim; }
+  /// Rows of an input batch: 2 * embedding_dim on transitions, embedding_dim otherwise.
+  Eigen::Index input_dim() const noexcept { return network_.input_dim(); }
+
+  /// Logits D(x) (1 x batch).
+  void logits(const Eigen::Ref<const Matrix>& inputs, Matrix& out) const { network_.predict(inputs, out); }
+
+  /// Rewards from the logits (1 x batch) in the given form; recompute them for every minibatch.
+  void rewards(const Eigen::Ref<const Matrix>& inputs, RewardForm form, Matrix& out) const {
+    network_.predict(inputs, out);
+    if (form == RewardForm::gail)
+      out = -(Scalar(1) - out.array().logistic() + Scalar(1e-8)).log().matrix();
+  }
+
+  /// Loss and its gradient for one expert and one learner batch, written into network().gradients()
+  /// (overwritten, not accumulated). `interpolation` holds the gradient-penalty coefficient a_i of
+  /// each pair (x_hat_i = a_i policy_i + (1 - a_i) expert_i); it may be empty when the penalty is off.
+  /// Empty weights mean 1. Also fills policy_input_gradient().
+  DiscriminatorStats compute_gradients(const Eigen::Ref<const Matrix>& expert,
+                                       const Eigen::Ref<const Matrix>& policy,
+                                       const Eigen::Ref<const Vector>& interpolation,
+                                       const Eigen::Ref<const Vector>& expert_weights = Vector(),
+                                       const Eigen::Ref<const Vector>& policy_weights = Vector()) {
+    check_batches(expert, policy, expert_weights, policy_weights);
+    const Eigen::Index ne = expert.cols(), np = policy.cols(), n = ne + np;
+    network_.zero_gradients();
+    DiscriminatorStats stats;
+
+    // Cross-entropy on one stacked batch [expert | policy]: one forward, one backward.
+    batch_.resize(input_dim(), n);
+    batch_.leftCols(ne) = expert;
+    batch_.rightCols(np) = policy;
+    const Matrix& d = network_.forward(batch_);
+    grad_logits_.resize(1, n);
+    double ce = 0.0;
+    Eigen::Index expert_right = 0, policy_right = 0;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const bool is_expert = i < ne;
+      const double logit = static_cast<double>(d(0, i));
+      const double w = static_cast<double>(
+          is_expert ? (expert_weights.size() ? expert_weights(i) : Scalar(1))
+                    : (policy_weights.size() ? policy_weights(i - ne) : Scalar(1)));
+      const double count = static_cast<double>(is_expert ? ne : np);
+      // Label 1: softplus(-D); label 0: softplus(D); stable as max(x, 0) + log1p(exp(-|x|)).
+      const double x = is_expert ? -logit : logit;
+      ce += w / count * (std::max(x, 0.0) + std::log1p(std::exp(-std::abs(x))));
+      const double p = 1.0 / (1.0 + std::exp(-logit));
+      grad_logits_(0, i) = static_cast<Scalar>(w / count * (is_expert ? p - 1.0 : p));
+      if (is_expert ? logit > 0.0 : logit < 0.0) ++(is_expert ? expert_right : policy_right);
+    }
+    const Matrix& grad_inputs = network_.backward(grad_logits_);
+    policy_input_gradient_ = grad_inputs.rightCols(np);
+    stats.cross_entropy = ce;
+    stats.expert_accuracy = static_cast<double>(expert_right) / static_cast<double>(ne);
+    stats.policy_accuracy = static_cast<double>(policy_right) / static_cast<double>(np);
+    stats.accuracy = static_cast<double>(expert_right + policy_right) / static_cast<double>(n);
+
+    if (config_.gradient_penalty > 0.0) {
+      if (interpolation.size() != ne)
+        throw InvalidArgument("udil::Discriminator::compute_gradients: " + std::to_string(interpolation.size()) +
+                              " interpolation coefficients for " + std::to_string(ne) + " sample pairs");
+      stats.penalty = add_gradient_penalty(expert, policy, interpolation);
+    }
+    stats.loss = stats.cross_entropy + stats.penalty;
+    return stats;
+  }
+
+  /// One training step: draws the interpolation coefficients a_i ~ U(0, 1) from `rng`, computes
+  /// the loss and gradients (compute_gradients) and takes one Adam step.
+  DiscriminatorStats update(const Eigen::Ref<const Matrix>& expert, const Eigen::Ref<const Matrix>& policy,
+                            Rng& rng, const Eigen::Ref<const Vector>& expert_weights = Vector(),
+                            const Eigen::Ref<const Vector>& policy_weights = Vector()) {
+    interpolation_.resize(config_.gradient_penalty > 0.0 ? expert.cols() : 0);
+    for (Eigen::Index i = 0; i < interpolation_.size(); ++i)
+      interpolation_(i) = static_cast<Scalar>(rng.uniform());
+    const DiscriminatorStats stats =
+        compute_gradients(expert, policy, interpolation_, expert_weights, policy_weights);
+    optimizer_.step(network_.parameters(), network_.gradients());
+    return stats;
+  }
+
+  /// dL/d(learner inputs) (input_dim x learner batch) of the cross-entropy part of the last
+  /// compute_gradients()/update(), before its optimiser step. The learner encoder minimises -L
+  /// ("trained to fool D"), so its gradient is minus this; the penalty is left out on purpose
+  /// (it regularises D and is no objective for g).
+  const Matrix& policy_input_gradient() const noexcept { return policy_input_gradient_; }
+
+  /// dL/d(learner inputs) of the cross-entropy for a learner batch alone, with D as it is now
+  /// (the expert term does not depend on the learner inputs). Leaves network().gradients() zero.
+  const Matrix& policy_input_gradient(const Eigen::Ref<const Matrix>& policy,
+                                      const Eigen::Ref<const Vector>& policy_weights = Vector()) {
+    if (policy.rows() != input_dim() || policy.cols() == 0)
+      throw InvalidArgument("udil::Discriminator::policy_input_gradient: learner batch is " +
+                            std::to_string(policy.rows()) + " x " + std::to_string(policy.cols()) +
+                            ", expected " + std::to_string(input_dim()) + " rows and at least one column");
+    check_weights(policy_weights, policy.cols(), "policy_weights");
+    const Eigen::Index np = policy.cols();
+    const Matrix& d = network_.forward(policy);
+    grad_logits_.resize(1, np);
+    for (Eigen::Index i = 0; i < np; ++i) {
+      const double w = policy_weights.size() ? static_cast<double>(policy_weights(i)) : 1.0;
+      grad_logits_(0, i) =
+          static_cast<Scalar>(w / static_cast<double>(np) / (1.0 + std::exp(-static_cast<double>(d(0, i)))));
+    }
+    policy_input_gradient_ = network_.backward(grad_logits_);
+    network_.zero_gradients();
+    return policy_input_gradient_;
+  }
+
+  /// The network (1 logit output, identity output activation).
+  nn::Mlp<Scalar>& network() noexcept { return network_; }
+  /// Read-only network.
+  const nn::Mlp<Scalar>& network() const noexcept { return network_; }
+  /// The optimiser (its state belongs in checkpoints).
+  nn::Adam<Scalar>& optimizer() noexcept { return optimizer_; }
+  /// Read-only optimiser.
+  const nn::Adam<Scalar>& optimizer() const noexcept { return optimizer_; }
+
+ private:
+  static DiscriminatorConfig checked(DiscriminatorConfig config) {
+    if (Dim != Eigen::Dynamic) {
+      if (config.embedding_dim == Eigen::Dynamic) config.embedding_dim = Dim;
+      if (config.embedding_dim != Dim)
+        throw InvalidArgument("udil::DiscriminatorConfig::embedding_dim: " + std::to_string(config.embedding_dim) +
+                              " disagrees with the discriminator's fixed Dim " + std::to_string(Dim));
+    }
+    if (config.embedding_dim <= 0)
+      throw InvalidArgument("udil::DiscriminatorConfig::embedding_dim: must be set (> 0) for Discriminator<Scalar, Eigen::Dynamic>");
+    if (!(config.gradient_penalty >= 0.0))
+      throw InvalidArgument("udil::DiscriminatorConfig::gradient_penalty: must be >= 0, got " +
+                            std::to_string(config.gradient_penalty));
+    return config;
+  }
+
+  static nn::MlpConfig network_config(const DiscriminatorConfig& config) {
+    std::vector<Eigen::Index> sizes{config.transitions ? 2 * config.embedding_dim : config.embedding_dim};
+    sizes.insert(sizes.end(), config.hidden.begin(), config.hidden.end());
+    sizes.push_back(1);
+    return {.sizes = sizes, .hidden = config.activation, .output = nn::Activation::identity,
+            .init = config.init, .gain = config.gain};
+  }
+
+  void check_weights(const Eigen::Ref<const Vector>& weights, Eigen::Index count, const char* name) const {
+    if (weights.size() != 0 && weights.size() != count)
+      throw InvalidArgument(std::string("udil::Discriminator: ") + name + " has " + std::to_string(weights.size()) +
+                            " entries for a batch of " + std::to_string(count));
+  }
+
+  void check_batches(const Eigen::Ref<const Matrix>& expert, const Eigen::Ref<const Matrix>& policy,
+                     const Eigen::Ref<const Vector>& expert_weights,
+                     const Eigen::Ref<const Vector>& policy_weights) const {
+    if (expert.rows() != input_dim() || policy.rows() != input_dim())
+      throw InvalidArgument("udil::Discriminator: inputs have " + std::to_string(expert.rows()) + " (expert) and " +
+                            std::to_string(policy.rows()) + " (learner) rows, expected " +
+                            std::to_string(input_dim()) +
+                            (config_.transitions ? " (stacked transitions [z; z'])" : ""));
+    if (expert.cols() == 0 || policy.cols() == 0)
+      throw InvalidArgument("udil::Discriminator: expert and learner batches must not be empty");
+    if (config_.gradient_penalty > 0.0 && expert.cols() != policy.cols())
+      throw InvalidArgument("udil::Discriminator: the gradient penalty pairs samples, but the expert batch has " +
+                            std::to_string(expert.cols()) + " and the learner batch " +
+                            std::to_string(policy.cols()) + " columns");
+    check_weights(expert_weights, expert.cols(), "expert_weights");
+    check_weights(policy_weights, policy.cols(), "policy_weights");
+  }
+
+  // Adds the exact parameter gradient of lambda/n sum_i (||grad_x D(x_hat_i)|| - 1)^2 to the
+  // network's gradients and returns the penalty. Notation per layer l: a_l = W_l h_{l-1} + b_l,
+  // h_l = s_l(a_l). The input gradient is g = u_{-1} with u_{L-1} = 1, v_l = u_l .* s'_l,
+  // u_{l-1} = W_l^T v_l. Reverse mode through that computation, then through the forward pass.
+  double add_gradient_penalty(const Eigen::Ref<const Matrix>& expert, const Eigen::Ref<const Matrix>& policy,
+                              const Eigen::Ref<const Vector>& interpolation) {
+    const Eigen::Index n = expert.cols();
+    const std::size_t layers = network_.layer_count();
+    mixed_.resize(input_dim(), n);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const Scalar a = interpolation(i);
+      mixed_.col(i) = a * policy.col(i) + (Scalar(1) - a) * expert.col(i);
+    }
+    network_.forward(mixed_);
+    derivative_.resize(layers);
+    second_derivative_.resize(layers);
+    u_.resize(layers);
+    v_.resize(layers);
+    u_bar_.resize(layers);
+    a_bar_.resize(layers);
+    for (std::size_t l = 0; l < layers; ++l) {
+      const Matrix& h = network_.layer_output(l);
+      const nn::Activation act = network_.layer_activation(l);
+      derivative_[l] = h.unaryExpr([act](Scalar x) { return nn::detail::derivative_from_output(x, act); });
+      second_derivative_[l] =
+          h.unaryExpr([act](Scalar x) { return nn::detail::second_derivative_from_output(x, act); });
+    }
+    // Input gradient g (input_dim x n).
+    u_[layers - 1].setOnes(1, n);
+    for (std::size_t l = layers; l-- > 0;) {
+      v_[l] = u_[l].cwiseProduct(derivative_[l]);
+      Matrix& below = l == 0 ? input_gradient_ : u_[l - 1];
+      below.resize(network_.layer_weights(l).cols(), n);
+      below.noalias() = network_.layer_weights(l).transpose() * v_[l];
+    }
+    // Penalty and its gradient with respect to g. The tiny constant keeps the norm differentiable at 0.
+    double penalty = 0.0;
+    const double lambda = config_.gradient_penalty;
+    g_bar_.resize(input_gradient_.rows(), n);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const double norm = std::sqrt(static_cast<double>(input_gradient_.col(i).squaredNorm()) + 1e-12);
+      penalty += (norm - 1.0) * (norm - 1.0);
+      g_bar_.col(i) = input_gradient_.col(i) * static_cast<Scalar>(2.0 * lambda / n * (norm - 1.0) / norm);
+    }
+    penalty *= lambda / static_cast<double>(n);
+    // Reverse through u_{l-1} = W_l^T v_l and v_l = u_l .* s'_l(a_l), from the input upwards.
+    const Matrix* u_bar_below = &g_bar_;
+    for (std::size_t l = 0; l < layers; ++l) {
+      const auto w = network_.layer_weights(l);
+      network_.layer_weight_gradients(l).noalias() += v_[l] * u_bar_below->transpose();
+      v_bar_.resize(w.rows(), n);
+      v_bar_.noalias() = w * (*u_bar_below);
+      a_bar_[l] = v_bar_.cwiseProduct(u_[l]).cwiseProduct(second_derivative_[l]);
+      if (l + 1 < layers) {
+        u_bar_[l] = v_bar_.cwiseProduct(derivative_[l]);
+        u_bar_below = &u_bar_[l];
+      }
+    }
+    // Reverse through the forward pass, with a_bar injected at every layer.
+    for (std::size_t l = layers; l-- > 0;) {
+      if (l + 1 < layers) a_bar_[l] += h_bar_.cwiseProduct(derivative_[l]);
+      const Matrix& below = l == 0 ? network_.cached_input() : network_.layer_output(l - 1);
+      network_.layer_weight_gradients(l).noalias() += a_bar_[l] * below.transpose();
+      network_.layer_bias_gradients(l) += a_bar_[l].rowwise().sum();
+      if (l > 0) {
+        h_bar_.resize(below.rows(), n);
+        h_bar_.noalias() = network_.layer_weights(l).transpose() * a_bar_[l];
+      }
+    }
+    return penalty;
+  }
+
+  DiscriminatorConfig config_;
+  nn::Mlp<Scalar> network_;
+  nn::Adam<Scalar> optimizer_;
+  Matrix batch_, grad_logits_, policy_input_gradient_, mixed_, input_gradient_, g_bar_, v_bar_, h_bar_;
+  Vector interpolation_;
+  std::vector<Matrix> derivative_, second_derivative_, u_, v_, u_bar_, a_bar_;
+};
+
+/// Compile-time check that an encoder feeds a discriminator: both sizes must agree when both are fixed.
+template <class Encoder, class Disc>
+constexpr void check_encoder_matches_discriminator() {
+  static_assert(Encoder::output_size == Eigen::Dynamic || Disc::embedding_size == Eigen::Dynamic ||
+                    Encoder::output_size == Disc::embedding_size,
+                "udil: the AffineEncoder's output size Dim must equal the Discriminator's embedding size "
+                "(the encoder maps learner states into the expert's embedding that the discriminator reads)");
+  static_assert(std::is_same_v<typename Encoder::ScalarType, typename Disc::ScalarType>,
+                "udil: the AffineEncoder and the Discriminator must use the same Scalar type");
+}
+
+/// Adds the encoder gradient that makes g fool D: minus dL_D/dz through the encoder, for the
+/// learner batch of the discriminator's last loss evaluation. With transitions, the gradient of
+/// z (top rows) goes through `states` and that of z' (bottom rows) through `next_states`; without,
+/// `next_states` is ignored. The encoder's inputs must be the states that produced that batch.
+template <class Encoder, class Disc>
+void add_fooling_gradient(Encoder& encoder, const Disc& discriminator,
+                          const Eigen::Ref<const nn::Matrix<typename Encoder::ScalarType>>& states,
+                          const Eigen::Ref<const nn::Matrix<typename Encoder::ScalarType>>& next_states) {
+  check_encoder_matches_discriminator<Encoder, Disc>();
+  const auto& grad = discriminator.policy_input_gradient();
+  const Eigen::Index dim = discriminator.embedding_dim();
+  if (encoder.output_dim() != dim)
+    throw InvalidArgument("udil::add_fooling_gradient: encoder outputs " + std::to_string(encoder.output_dim()) +
+                          " values but the discriminator's embedding has " + std::to_string(dim));
+  if (grad.cols() != states.cols())
+    throw InvalidArgument("udil::add_fooling_gradient: the discriminator's last learner batch has " +
+                          std::to_string(grad.cols()) + " samples but " + std::to_string(states.cols()) +
+                          " states were given");
+  encoder.backward(states, -grad.topRows(dim));
+  if (discriminator.config().transitions) encoder.backward(next_states, -grad.bottomRows(dim));
+}
+
+}  // namespace udil

@@ -1,0 +1,88 @@
+#include <gtest/gtest.h>
+
+#include <udil/imitation/affine_encoder.hpp>
+
+#include "../nn/gradient_check.hpp"
+
+namespace {
+
+using udil::AffineEncoder;
+using udil::nn::Matrix;
+
+Matrix<double> random_matrix(Eigen::Index rows, Eigen::Index cols, udil::Rng& rng) {
+  Matrix<double> m(rows, cols);
+  for (Eigen::Index j = 0; j < cols; ++j)
+    for (Eigen::Index i = 0; i < rows; ++i) m(i, j) = rng.normal();
+  return m;
+}
+
+template <class Encoder>
+void check_gradient(Encoder encoder, udil::Rng& rng) {
+  const Matrix<double> s = random_matrix(encoder.input_dim(), 6, rng);
+  const Matrix<double> r = random_matrix(encoder.output_dim(), 6, rng);
+  auto loss = [&](const Eigen::VectorXd& theta) {
+    Encoder copy = encoder;
+    copy.parameters() = theta;
+    Matrix<double> z;
+    copy.forward(s, z);
+    return (z.array() * r.array()).sum();
+  };
+  encoder.zero_gradients();
+  encoder.backward(s, r);
+  const Eigen::VectorXd numeric = udil::test::numerical_gradient(loss, encoder.parameters());
+  EXPECT_LT(udil::test::relative_error(encoder.gradients(), numeric), 1e-6);
+}
+
+TEST(AffineEncoder, GradientsMatchFiniteDifferences) {
+  udil::Rng rng(4);
+  check_gradient(AffineEncoder<3, double>({.input_dim = 5, .use_bias = true, .init_scale = 3.0}, rng), rng);
+  check_gradient(AffineEncoder<3, double>({.input_dim = 5, .use_bias = false, .init_scale = 3.0}, rng), rng);
+  check_gradient(
+      AffineEncoder<Eigen::Dynamic, double>({.input_dim = 4, .output_dim = 2, .use_bias = true}, rng), rng);
+}
+
+TEST(AffineEncoder, ForwardIsAffineWithBoundedEntries) {
+  udil::Rng rng(5);
+  AffineEncoder<2, double> g({.input_dim = 3, .use_bias = true, .max_magnitude = 5.0}, rng);
+  // Raw parameters far out on both sides: the effective entries saturate near +-5, never beyond.
+  for (Eigen::Index i = 0; i < g.parameter_count(); ++i) g.parameters()(i) = (i % 2 ? 40.0 : -40.0);
+  EXPECT_LE(g.weights().cwiseAbs().maxCoeff(), 5.0);
+  EXPECT_GT(g.weights().cwiseAbs().minCoeff(), 4.99);
+  EXPECT_LE(g.bias().cwiseAbs().maxCoeff(), 5.0);
+  // Zero raw parameters give W = 0, b = 0; 2 sigmoid(t) - 1 at t = log(3) is 1/2.
+  g.parameters().setZero();
+  g.parameters()(0) = std::log(3.0);
+  const Matrix<double> s = random_matrix(3, 4, rng);
+  Matrix<double> z;
+  g.forward(s, z);
+  EXPECT_NEAR(z(0, 2), 2.5 * s(0, 2), 1e-12);
+  EXPECT_NEAR(z(1, 3), 0.0, 1e-15);
+  EXPECT_EQ(g.parameter_count(), 2 * 3 + 2);
+}
+
+TEST(AffineEncoder, SelectionFormCopiesDimensions) {
+  auto g = AffineEncoder<2, float>::selection(4, {3, 1});
+  EXPECT_FALSE(g.trainable());
+  EXPECT_EQ(g.parameter_count(), 0);
+  Matrix<float> s(4, 2), z;
+  s << 0, 1, 2, 3, 4, 5, 6, 7;
+  g.forward(s, z);
+  EXPECT_EQ(z(0, 0), 6.0f);
+  EXPECT_EQ(z(1, 1), 3.0f);
+  g.backward(s, Matrix<float>::Ones(2, 2));  // no parameters: nothing to do, no failure
+  EXPECT_THROW((AffineEncoder<2, float>::selection(4, {5, 1})), udil::InvalidArgument);
+  EXPECT_THROW((AffineEncoder<2, float>::selection(4, {0})), udil::InvalidArgument);
+}
+
+TEST(AffineEncoder, RejectsBadConfigAndInputs) {
+  udil::Rng rng(1);
+  EXPECT_THROW((AffineEncoder<3>({.input_dim = 0}, rng)), udil::InvalidArgument);
+  EXPECT_THROW((AffineEncoder<3>({.input_dim = 4, .output_dim = 2}, rng)), udil::InvalidArgument);
+  EXPECT_THROW((AffineEncoder<Eigen::Dynamic>({.input_dim = 4}, rng)), udil::InvalidArgument);
+  AffineEncoder<3> g({.input_dim = 4}, rng);
+  Matrix<float> z;
+  EXPECT_THROW(g.forward(Matrix<float>::Zero(5, 2), z), udil::InvalidArgument);
+  EXPECT_THROW(g.backward(Matrix<float>::Zero(4, 2), Matrix<float>::Zero(3, 3)), udil::InvalidArgument);
+}
+
+}  // namespace
