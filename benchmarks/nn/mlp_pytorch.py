@@ -1,7 +1,9 @@
 #!/usr/bin/python3
 """PyTorch peer of mlp_benchmark.cpp: the same MLP training step (23 -> H -> H -> 1, ReLU, MSE,
 Adam) and a bare n^3 float matrix product, one thread. Prints one line per case:
-name  microseconds_per_iteration  GFLOP/s"""
+name  CPU microseconds per iteration  GFLOP/s
+CPU time (process_time), like Google Benchmark's CPU column, so that other load on the machine
+affects both sides alike."""
 import os
 import sys
 import time
@@ -22,12 +24,12 @@ def step_flops(sizes, batch):
 def timed(fn, min_seconds):
     for _ in range(20):
         fn()
-    iterations, start = 0, time.perf_counter()
+    iterations, start = 0, time.process_time()
     while True:
         for _ in range(50):
             fn()
         iterations += 50
-        elapsed = time.perf_counter() - start
+        elapsed = time.process_time() - start
         if elapsed >= min_seconds:
             return elapsed / iterations
 
