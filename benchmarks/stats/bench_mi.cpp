@@ -5,7 +5,7 @@
 //   udil-bench-mi scaling <k>                   the 2-D transition form for growing N
 //
 // <file>: int64 N, int64 C, N*C float64 column-major, N int32 labels (written by the script).
-// Output: one line "seconds <best of repeats>" and one line "mi <values...>".
+// Output: "seconds <best CPU> <best wall>" (of the repeats) and "mi <values...>".
 #include <udil/core/random.hpp>
 #include <udil/stats/mi_estimator.hpp>
 
@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <ctime>
 #include <fstream>
 #include <iostream>
 #include <limits>
@@ -39,13 +40,28 @@ Data read(const std::string& path) {
   return d;
 }
 
+// CPU time of this process: on a machine shared with other jobs it counts only our own work, the
+// same measure the script takes of scikit-learn (time.process_time), both on one thread.
+double cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+struct Timing {
+  double cpu = std::numeric_limits<double>::infinity();   // best CPU seconds
+  double wall = std::numeric_limits<double>::infinity();  // best wall-clock seconds
+};
+
 template <class F>
-double best_seconds(int repeats, F&& f) {
-  double best = std::numeric_limits<double>::infinity();
+Timing best_seconds(int repeats, F&& f) {
+  Timing best;
   for (int r = 0; r < repeats; ++r) {
-    const auto start = std::chrono::steady_clock::now();
+    const double c0 = cpu_seconds();
+    const auto w0 = std::chrono::steady_clock::now();
     f();
-    best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    best.cpu = std::min(best.cpu, cpu_seconds() - c0);
+    best.wall = std::min(best.wall, std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count());
   }
   return best;
 }
@@ -72,25 +88,26 @@ int main(int argc, char** argv) try {
     const Data d = read(argv[2]);
     const udil::MIEstimator<double> est(std::stoi(argv[3]));
     Eigen::VectorXd mi;
-    const double seconds = best_seconds(std::stoi(argv[4]), [&] {
+    const Timing t = best_seconds(std::stoi(argv[4]), [&] {
       if (mode == "columns") mi = est.estimate_columns(d.x, d.labels);
       else mi = Eigen::VectorXd::Constant(1, est.estimate(d.x, d.labels));
     });
-    std::printf("seconds %.6f\nmi", seconds);
+    std::printf("seconds %.6f %.6f\nmi", t.cpu, t.wall);
     for (Eigen::Index j = 0; j < mi.size(); ++j) std::printf(" %.17g", mi[j]);
     std::printf("\n");
     return 0;
   }
   if (mode == "scaling" && argc == 3) {
     const udil::MIEstimator<double> est(std::stoi(argv[2]));
-    std::printf("| samples N | seconds | us per sample | us / (N log2 N) x 1e3 | MI |\n|---:|---:|---:|---:|---:|\n");
+    std::printf("| samples N | CPU s | wall s | CPU us per sample | CPU ns / (N log2 N) | MI |\n"
+                "|---:|---:|---:|---:|---:|---:|\n");
     for (const Eigen::Index n : {1000, 10000, 100000, 1000000}) {
       const Data d = transition_pairs(n / 2, 1);
       double mi = 0.0;
-      const double s = best_seconds(n <= 100000 ? 3 : 1, [&] { mi = est.estimate(d.x, d.labels); });
+      const Timing t = best_seconds(n <= 100000 ? 3 : 1, [&] { mi = est.estimate(d.x, d.labels); });
       const double nd = static_cast<double>(n);
-      std::printf("| %lld | %.4f | %.3f | %.3f | %.4f |\n", static_cast<long long>(n), s, 1e6 * s / nd,
-                  1e9 * s / (nd * std::log2(nd)), mi);
+      std::printf("| %lld | %.4f | %.4f | %.3f | %.1f | %.4f |\n", static_cast<long long>(n), t.cpu, t.wall,
+                  1e6 * t.cpu / nd, 1e9 * t.cpu / (nd * std::log2(nd)), mi);
     }
     return 0;
   }

@@ -39,18 +39,20 @@ def run_udil(binary, mode, x, labels, repeats):
         write(path, x, labels)
         out = subprocess.run([binary, mode, path, "3", str(repeats)], check=True, capture_output=True,
                              text=True).stdout.split("\n")
-    seconds = float(out[0].split()[1])
+    cpu, wall = (float(v) for v in out[0].split()[1:3])
     mi = np.array([float(v) for v in out[1].split()[1:]])
-    return seconds, mi
+    return cpu, wall, mi
 
 
 def best_of(repeats, f):
-    best, value = float("inf"), None
+    """Best CPU and wall seconds over the repeats (CPU time counts only this process's work, so
+    other jobs on a shared machine do not distort it)."""
+    cpu, wall, value = float("inf"), float("inf"), None
     for _ in range(repeats):
-        start = time.perf_counter()
+        c0, w0 = time.process_time(), time.perf_counter()
         value = f()
-        best = min(best, time.perf_counter() - start)
-    return best, value
+        cpu, wall = min(cpu, time.process_time() - c0), min(wall, time.perf_counter() - w0)
+    return cpu, wall, value
 
 
 def ross_sklearn(x, labels, k=3, seed=0):
@@ -81,22 +83,24 @@ def main():
     rng = np.random.default_rng(0)
 
     print(f"## Per-column MI, {args.columns} columns, k = 3, one thread\n")
-    print("| N | udil s | sklearn s | speed-up | max abs diff udil - sklearn | sklearn seed-to-seed |")
-    print("|---:|---:|---:|---:|---:|---:|")
+    print("| N | udil CPU s | sklearn CPU s | speed-up (CPU) | speed-up (wall) | max abs diff udil - sklearn |"
+          " sklearn seed-to-seed |")
+    print("|---:|---:|---:|---:|---:|---:|---:|")
     for n in args.sizes:
         labels = rng.integers(0, 2, n)
         shift = np.linspace(0.0, 1.0, args.columns)
         x = rng.standard_normal((n, args.columns)) + labels[:, None] * shift[None, :]
         repeats = 3 if n <= 10000 else 1
-        t_udil, mi_udil = run_udil(args.binary, "columns", x, labels, repeats)
-        t_sk, mi_sk = best_of(repeats, lambda: mutual_info_classif(x, labels, n_neighbors=3, random_state=0))
+        c_udil, w_udil, mi_udil = run_udil(args.binary, "columns", x, labels, repeats)
+        c_sk, w_sk, mi_sk = best_of(repeats, lambda: mutual_info_classif(x, labels, n_neighbors=3, random_state=0))
         mi_sk1 = mutual_info_classif(x, labels, n_neighbors=3, random_state=1)
-        print(f"| {n} | {t_udil:.4f} | {t_sk:.3f} | {t_sk / t_udil:.0f}x | "
+        print(f"| {n} | {c_udil:.4f} | {c_sk:.3f} | {c_sk / c_udil:.0f}x | {w_sk / w_udil:.0f}x | "
               f"{np.abs(mi_udil - mi_sk).max():.2e} | {np.abs(mi_sk1 - mi_sk).max():.2e} |", flush=True)
 
     print("\n## 2-D transition form (s, s'), k = 3, one thread\n")
-    print("| N | udil s | sklearn-KDTree s | speed-up | udil MI | sklearn-KDTree MI | seed-to-seed |")
-    print("|---:|---:|---:|---:|---:|---:|---:|")
+    print("| N | udil CPU s | sklearn-KDTree CPU s | speed-up (CPU) | speed-up (wall) | udil MI |"
+          " sklearn-KDTree MI | seed-to-seed |")
+    print("|---:|---:|---:|---:|---:|---:|---:|---:|")
     for n in args.sizes:
         m = n // 2
         s = rng.standard_normal(m)
@@ -105,11 +109,11 @@ def main():
         x = np.vstack([expert, random])
         labels = np.concatenate([np.ones(m, dtype=np.int64), np.zeros(m, dtype=np.int64)])
         repeats = 3 if n <= 10000 else 1
-        t_udil, mi_udil = run_udil(args.binary, "joint", x, labels, repeats)
-        t_sk, mi_sk = best_of(repeats, lambda: ross_sklearn(x, labels, seed=0))
+        c_udil, w_udil, mi_udil = run_udil(args.binary, "joint", x, labels, repeats)
+        c_sk, w_sk, mi_sk = best_of(repeats, lambda: ross_sklearn(x, labels, seed=0))
         mi_sk1 = ross_sklearn(x, labels, seed=1)
-        print(f"| {n} | {t_udil:.4f} | {t_sk:.3f} | {t_sk / t_udil:.0f}x | {mi_udil[0]:.6f} | {mi_sk:.6f} | "
-              f"{abs(mi_sk1 - mi_sk):.1e} |", flush=True)
+        print(f"| {n} | {c_udil:.4f} | {c_sk:.3f} | {c_sk / c_udil:.1f}x | {w_sk / w_udil:.1f}x | {mi_udil[0]:.6f} |"
+              f" {mi_sk:.6f} | {abs(mi_sk1 - mi_sk):.1e} |", flush=True)
 
 
 if __name__ == "__main__":

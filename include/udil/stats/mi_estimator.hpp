@@ -18,6 +18,7 @@
 #include <udil/core/errors.hpp>
 #include <udil/stats/detail/digamma.hpp>
 #include <udil/stats/detail/kd_tree.hpp>
+#include <udil/stats/detail/radix_sort.hpp>
 #include <udil/stats/detail/sorted_line.hpp>
 
 namespace udil {
@@ -116,17 +117,14 @@ class MIEstimator {
                           const Eigen::Ref<const Eigen::VectorXi>& labels) const {
     check_x_labels(x, labels, "udil::MIEstimator::estimate_columns");
     const detail::LabelClasses classes = detail::group_labels(labels);
-    const Matrix xs = x.template cast<Scalar>();
-    Vector out(xs.cols());
-    const auto work = [&](Eigen::Index worker, Eigen::Index workers) {
-      for (Eigen::Index c = worker; c < xs.cols(); c += workers) out[c] = ross(xs.col(c), classes);
-    };
-    const Eigen::Index workers = std::min<Eigen::Index>(threads_, std::max<Eigen::Index>(xs.cols(), 1));
-    std::vector<std::thread> pool;
-    for (Eigen::Index w = 1; w < workers; ++w) pool.emplace_back(work, w, workers);
-    work(0, workers);
-    for (auto& t : pool) t.join();
-    return out;
+    // Columns of a Scalar matrix are read in place; other types are converted once.
+    if constexpr (std::is_same_v<typename Derived::Scalar, Scalar>) {
+      const Eigen::Ref<const Matrix> xs(x.derived());
+      return columns(xs, classes);
+    } else {
+      const Matrix xs = x.template cast<Scalar>();
+      return columns(xs, classes);
+    }
   }
 
   /// The KSG estimate (algorithm 1) of I(X; Y) in nats between two continuous variables given as
@@ -169,6 +167,19 @@ class MIEstimator {
                             " rows (samples) but labels has " + std::to_string(labels.size()));
     if (x.cols() < 1) throw InvalidArgument(std::string(where) + ": x has no columns");
     detail::check_finite(x, where, "x");
+  }
+
+  Vector columns(const Eigen::Ref<const Matrix>& xs, const detail::LabelClasses& classes) const {
+    Vector out(xs.cols());
+    const auto work = [&](Eigen::Index worker, Eigen::Index workers) {
+      for (Eigen::Index c = worker; c < xs.cols(); c += workers) out[c] = ross(xs.col(c), classes);
+    };
+    const Eigen::Index workers = std::min<Eigen::Index>(threads_, std::max<Eigen::Index>(xs.cols(), 1));
+    std::vector<std::thread> pool;
+    for (Eigen::Index w = 1; w < workers; ++w) pool.emplace_back(work, w, workers);
+    work(0, workers);
+    for (auto& t : pool) t.join();
+    return out;
   }
 
   // mean_i psi(n_i + 1), n_i = points other than i strictly closer than eps_i in this marginal.
@@ -241,8 +252,9 @@ class MIEstimator {
     const auto n = static_cast<Eigen::Index>(classes.rows.size());
     std::vector<Item> items(static_cast<std::size_t>(n));
     for (std::size_t i = 0; i < items.size(); ++i) items[i] = {x(classes.rows[i], 0), classes.cls[i]};
-    std::sort(items.begin(), items.end(),
-              [](const Item& a, const Item& b) { return a.v < b.v || (a.v == b.v && a.cls < b.cls); });
+    // Equal values may come in any order: they are indistinguishable in every distance below.
+    std::vector<Item> scratch;
+    detail::radix_sort_by_value(items, scratch);
     std::vector<Scalar> v(items.size());
     std::vector<std::vector<Scalar>> by_class(k_of_class.size());
     for (std::size_t c = 0; c < by_class.size(); ++c) by_class[c].reserve(static_cast<std::size_t>(classes.class_size[c]));
