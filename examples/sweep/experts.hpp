@@ -16,10 +16,27 @@ namespace udil::sweep {
 
 /// Tuning of the scripted experts (arena units).
 struct ExpertConfig {
-  double push_until_y = 0.93;  ///< A block counts as delivered once its centre is above this (zone: 0.866).
-  double margin = 0.06;        ///< Clearance kept between the robot and blocks it drives past.
+  double push_until_y = 0.93;     ///< A block counts as delivered once its centre is above this (zone: 0.866).
+  double margin = 0.06;           ///< Clearance kept between the robot and blocks it drives past.
+  double standoff = 0.06;         ///< Gap between robot and block where the robot turns to face the block.
   double align_tolerance = 0.08;  ///< Heading error (rad) accepted before pushing.
+  bool low_travel = false;        ///< Travel sideways low enough to clear the row in any heading.
+  bool grip = true;               ///< Gripper: close the fingers while pushing.
 };
+
+/// The tuned configuration for each body (chosen on seeds 0-99 of TestLayout; docs/sweep.md).
+template <class Body>
+constexpr ExpertConfig default_expert_config() {
+  if constexpr (Body::has_fingers) {
+    return {.push_until_y = 0.88, .margin = 0.06, .standoff = 0.18, .align_tolerance = 0.08, .low_travel = true, .grip = true};
+  } else if constexpr (Body::width < 0.5) {
+    return {.push_until_y = 0.88, .margin = 0.03, .standoff = 0.06, .align_tolerance = 0.08, .low_travel = false, .grip = false};
+  } else if constexpr (Body::width < 1.0) {
+    return {.push_until_y = 0.88, .margin = 0.14, .standoff = 0.14, .align_tolerance = 0.08, .low_travel = false, .grip = false};
+  } else {
+    return {.push_until_y = 0.93, .margin = 0.06, .standoff = 0.06, .align_tolerance = 0.08, .low_travel = false, .grip = false};
+  }
+}
 
 namespace detail {
 
@@ -73,7 +90,7 @@ class ScriptedExpert {
   using Action = Eigen::Matrix<double, Body::action_dim, 1>;  ///< As SweepEnv<Body>::Action.
 
   /// An expert with the given tuning.
-  explicit ScriptedExpert(ExpertConfig config = {}) : config_(config) {}
+  explicit ScriptedExpert(ExpertConfig config = default_expert_config<Body>()) : config_(config) {}
 
   /// Forget the plan (call at every env reset).
   void reset() {
@@ -91,7 +108,7 @@ class ScriptedExpert {
     Action a;
     a(0) = command[0];
     a(1) = command[1];
-    if constexpr (Body::has_fingers) a(2) = phase_ == Phase::push ? 1.0 : -1.0;  // grip while pushing
+    if constexpr (Body::has_fingers) a(2) = config_.grip && phase_ == Phase::push ? 1.0 : -1.0;
     return a;
   }
 
@@ -149,23 +166,23 @@ class ScriptedExpert {
     if (current_ >= 3) return {0.0, 0.0};
     const Pose& robot = state.robot;
     const Eigen::Vector2d block = state.blocks[order_[current_]].position;
-    // Travel height: low enough below the remaining blocks to drive across in any heading.
-    const double travel_y = row_y(state) - 0.5 * arena::block_side - reach() - config_.margin;
     if (phase_ == Phase::retreat) {
-      if (robot.position.y() > travel_y + 0.03)
-        return detail::drive_to(robot, {robot.position.x(), travel_y}, detail::Gear::either);
+      // Back down the (now empty) column until the robot clears the remaining row.
+      const double clear_y = row_y(state) - 0.5 * arena::block_side - side_reach() - config_.margin;
+      if (robot.position.y() > clear_y + 0.03)
+        return detail::drive_to(robot, {robot.position.x(), clear_y}, detail::Gear::either);
       phase_ = Phase::approach;
     }
     if (phase_ == Phase::approach) {
-      // Keep the turned robot off the side walls.
-      const double x_limit = arena::wall_inner - side_reach() - 0.02;
-      const Eigen::Vector2d target(std::clamp(block.x(), -x_limit, x_limit),
-                                   std::min(travel_y, block.y() - contact_offset() - config_.margin));
-      // Drive outward toward a side wall backward, so the robot's front faces the centre and it
-      // can turn up without touching the wall.
-      const bool outward = std::abs(target.x()) > std::abs(robot.position.x()) + 0.1 && std::abs(target.x()) > 0.5;
-      if ((target - robot.position).norm() > 0.04)
-        return detail::drive_to(robot, target, outward ? detail::Gear::reverse : detail::Gear::either);
+      Eigen::Vector2d target(block.x(), block.y() - contact_offset() - config_.standoff);
+      const double x_limit = arena::wall_inner - side_reach() - 0.02;  // room to turn beside a wall
+      target.x() = std::clamp(target.x(), -x_limit, x_limit);
+      // Optionally travel sideways low enough to clear the row in any heading (the Gripper's
+      // fingers sweep wide when it turns); the last stretch is then straight up.
+      const double clear_y = row_y(state) - 0.5 * arena::block_side - reach() - config_.margin;
+      if (config_.low_travel && std::abs(target.x() - robot.position.x()) > 0.05 && robot.position.y() > clear_y + 0.03)
+        return detail::drive_to(robot, {target.x(), std::min(clear_y, target.y())}, detail::Gear::either);
+      if ((target - robot.position).norm() > 0.05) return detail::drive_to(robot, target, detail::Gear::either);
       phase_ = Phase::align;
     }
     if (phase_ == Phase::align) {
@@ -174,7 +191,7 @@ class ScriptedExpert {
         return detail::turn_to(robot, heading);
       phase_ = Phase::push;
     }
-    // Push: drive at the block's centre so it stays in front of the robot.
+    // Push: aim above the block, so it stays in front of the robot.
     const Eigen::Vector2d aim(block.x(), block.y() + 0.3);
     const double error = detail::wrap_angle(detail::heading_of(aim - robot.position) - robot.angle);
     return {drive::max_speed, std::clamp(error, -1.0, 1.0)};
