@@ -10,4 +10,4 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_
 add_executable(embedding_docs_example ${CMAKE_CURRENT_BINARY_DIR}/embedding_docs_example.cpp)
 target_link_libraries(embedding_docs_example PRIVATE udil::udil udil_dev_options)
 add_test(NAME embedding_docs_example COMMAND embedding_docs_example)
-set_tests_properties(embedding_docs_example PROPERTIES PASS_REGULAR_EXPRESSION "I = 0.524683 nats")
+set_tests_properties(embedding_docs_example PROPERTIES PASS_REGULAR_EXPRESSION "I = 0.524683 nats.*f keeps 2 of 6 dimensions")

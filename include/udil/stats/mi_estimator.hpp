@@ -52,6 +52,20 @@ inline LabelClasses group_labels(const Eigen::Ref<const Eigen::VectorXi>& labels
   return out;
 }
 
+// Buffers of the 1-D estimator, kept across the columns of estimate_columns so the large arrays
+// are not allocated (and page-faulted) again for every column.
+template <class Scalar>
+struct SortedWorkspace {
+  struct Item {
+    Scalar v;
+    int cls;
+  };
+  std::vector<Item> items, scratch;               // (value, class), sorted by value
+  std::vector<Scalar> values;                     // the sorted values
+  std::vector<std::vector<Scalar>> by_class;      // each class's sorted values
+  std::vector<Eigen::Index> class_pos;            // position of sorted sample g in its class
+};
+
 template <class Derived>
 void check_finite(const Eigen::MatrixBase<Derived>& x, const char* where, const char* name) {
   for (Eigen::Index c = 0; c < x.cols(); ++c)
@@ -107,7 +121,8 @@ class MIEstimator {
   Scalar estimate(const Eigen::MatrixBase<Derived>& x, const Eigen::Ref<const Eigen::VectorXi>& labels) const {
     check_x_labels(x, labels, "udil::MIEstimator::estimate");
     const detail::LabelClasses classes = detail::group_labels(labels);
-    return ross(x.template cast<Scalar>(), classes);
+    detail::SortedWorkspace<Scalar> ws;
+    return ross(x.template cast<Scalar>(), classes, ws);
   }
 
   /// The Ross estimate of each column of `x` on its own against `labels`, in nats. Columns run on
@@ -172,7 +187,8 @@ class MIEstimator {
   Vector columns(const Eigen::Ref<const Matrix>& xs, const detail::LabelClasses& classes) const {
     Vector out(xs.cols());
     const auto work = [&](Eigen::Index worker, Eigen::Index workers) {
-      for (Eigen::Index c = worker; c < xs.cols(); c += workers) out[c] = ross(xs.col(c), classes);
+      detail::SortedWorkspace<Scalar> ws;  // reused across this worker's columns
+      for (Eigen::Index c = worker; c < xs.cols(); c += workers) out[c] = ross(xs.col(c), classes, ws);
     };
     const Eigen::Index workers = std::min<Eigen::Index>(threads_, std::max<Eigen::Index>(xs.cols(), 1));
     std::vector<std::thread> pool;
@@ -208,14 +224,15 @@ class MIEstimator {
 
   // The Ross estimate on the kept samples of `x` (any number of columns).
   template <class Derived>
-  Scalar ross(const Eigen::MatrixBase<Derived>& x, const detail::LabelClasses& classes) const {
+  Scalar ross(const Eigen::MatrixBase<Derived>& x, const detail::LabelClasses& classes,
+              detail::SortedWorkspace<Scalar>& ws) const {
     const Eigen::Index n = static_cast<Eigen::Index>(classes.rows.size());
     std::vector<int> k_of_class(classes.class_size.size());
     for (std::size_t c = 0; c < k_of_class.size(); ++c)
       k_of_class[c] = static_cast<int>(std::min<Eigen::Index>(k_, classes.class_size[c] - 1));
     double sum_m = 0.0;
     if (x.cols() == 1) {
-      sum_m = sum_digamma_m_1d(x, classes, k_of_class);
+      sum_m = sum_digamma_m_1d(x, classes, k_of_class, ws);
     } else {
       Matrix points(n, x.cols());
       for (Eigen::Index i = 0; i < n; ++i) points.row(i) = x.row(classes.rows[static_cast<std::size_t>(i)]);
@@ -244,21 +261,20 @@ class MIEstimator {
   // outwards in all values, O(log m_i) and cache friendly.
   template <class Derived>
   static double sum_digamma_m_1d(const Eigen::MatrixBase<Derived>& x, const detail::LabelClasses& classes,
-                                 const std::vector<int>& k_of_class) {
-    struct Item {
-      Scalar v;
-      int cls;
-    };
+                                 const std::vector<int>& k_of_class, detail::SortedWorkspace<Scalar>& ws) {
     const auto n = static_cast<Eigen::Index>(classes.rows.size());
-    std::vector<Item> items(static_cast<std::size_t>(n));
+    auto& items = ws.items;
+    items.resize(static_cast<std::size_t>(n));
     for (std::size_t i = 0; i < items.size(); ++i) items[i] = {x(classes.rows[i], 0), classes.cls[i]};
     // Equal values may come in any order: they are indistinguishable in every distance below.
-    std::vector<Item> scratch;
-    detail::radix_sort_by_value(items, scratch);
-    std::vector<Scalar> v(items.size());
-    std::vector<std::vector<Scalar>> by_class(k_of_class.size());
-    for (std::size_t c = 0; c < by_class.size(); ++c) by_class[c].reserve(static_cast<std::size_t>(classes.class_size[c]));
-    std::vector<Eigen::Index> class_pos(items.size());
+    detail::radix_sort_by_value(items, ws.scratch);
+    auto& v = ws.values;
+    v.resize(items.size());
+    auto& by_class = ws.by_class;
+    by_class.resize(k_of_class.size());
+    for (auto& cv : by_class) cv.clear();
+    auto& class_pos = ws.class_pos;
+    class_pos.resize(items.size());
     for (std::size_t g = 0; g < items.size(); ++g) {
       v[g] = items[g].v;
       auto& cv = by_class[static_cast<std::size_t>(items[g].cls)];
