@@ -26,7 +26,11 @@ class PointMass {
     double step_size = 0.1;       ///< Distance moved by a unit action per step.
     double start_radius_min = 0.5;  ///< Episodes start uniformly in an annulus around the goal ...
     double start_radius_max = 1.0;  ///< ... with these radii.
-    std::int64_t horizon = 30;    ///< Steps per episode (then truncated; never terminated).
+    std::int64_t horizon = 15;    ///< Steps per episode (then truncated; never terminated).
+    /// The scripted expert moves this fraction of the remaining distance per step (at most one
+    /// unit action), so it approaches the goal without ever standing still: no expert transition
+    /// has z' = z, the degenerate point a collapsed encoder could hide in.
+    double expert_gain = 0.25;
   };
 
   /// A task with the default settings.
@@ -65,9 +69,10 @@ class PointMass {
   /// The current position.
   const Observation& position() const { return position_; }
 
-  /// The scripted expert: straight to the goal at full speed (the action's norm is at most 1).
+  /// The scripted expert: straight toward the goal, expert_gain of the remaining distance per step
+  /// (the action's norm is at most 1).
   Action expert_action(const Observation& position) const {
-    Action a = -position / config_.step_size;
+    Action a = -config_.expert_gain * position / config_.step_size;
     const double n = a.norm();
     if (n > 1.0) a /= n;
     return a;

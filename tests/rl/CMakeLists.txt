@@ -1,7 +1,7 @@
 # Reinforcement learning: buffer, wrappers, checkpoints, evaluation, logs, TD3, DacLearner.
 udil_add_test(NAME rl_tests
   SOURCES replay_buffer_test.cpp wrappers_test.cpp checkpoint_test.cpp evaluation_test.cpp
-          training_log_test.cpp td3_test.cpp)
+          training_log_test.cpp td3_test.cpp dac_learner_test.cpp)
 target_include_directories(rl_tests PRIVATE ${PROJECT_SOURCE_DIR}/examples)
 
 # End-to-end: TD3 solves point-mass reaching.
@@ -10,3 +10,7 @@ target_include_directories(rl_td3_learns PRIVATE ${PROJECT_SOURCE_DIR}/examples)
 
 udil_add_compile_fail_test(NAME rl_wrapper_needs_environment SOURCE wrapper_of_non_environment.cpp
   REGEX "udil::Environment: the type must have `Observation reset")
+
+# End-to-end imitation on the point-mass toys (same domain; cross domain with learned vs frozen g).
+udil_add_test(NAME rl_dac_learns SOURCES dac_learning_test.cpp LABELS long TIMEOUT 300)
+target_include_directories(rl_dac_learns PRIVATE ${PROJECT_SOURCE_DIR}/examples)

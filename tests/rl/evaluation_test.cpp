@@ -23,7 +23,7 @@ TEST(Evaluation, ScoresByTaskMetricWithSeededEpisodes) {
   const auto good = udil::evaluate(env, expert, 10, 100);
   const auto bad = udil::evaluate(env, still, 10, 100);
   EXPECT_EQ(good.values.size(), 10u);
-  EXPECT_GT(good.mean, 0.99);
+  EXPECT_GT(good.mean, 0.95);
   EXPECT_NEAR(bad.mean, 0.0, 1e-12);
   EXPECT_EQ(udil::evaluate(env, expert, 10, 100).values, good.values);
 }

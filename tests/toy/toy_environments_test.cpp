@@ -15,15 +15,19 @@ TEST(PointMass, ExpertReachesTheGoalAndEpisodesTruncateAtTheHorizon) {
   EXPECT_GE(start, 0.5);
   EXPECT_LE(start, 1.0);
   udil::Step<PointMass::Observation> s;
-  for (int t = 0; t < 30; ++t) {
+  double previous = start;
+  for (int t = 0; t < 15; ++t) {
     s = env.step(env.expert_action(o));
     o = s.observation;
-    EXPECT_EQ(s.truncated, t == 29);
+    EXPECT_LT(o.norm(), previous);  // the expert never stands still
+    previous = o.norm();
+    EXPECT_EQ(s.truncated, t == 14);
     EXPECT_FALSE(s.terminated);
     EXPECT_DOUBLE_EQ(s.reward, -o.norm());
   }
-  EXPECT_LT(o.norm(), 1e-12);
-  EXPECT_NEAR(env.task_metric(), 1.0, 1e-12);
+  EXPECT_LT(o.norm(), 0.05);
+  EXPECT_NEAR(env.task_metric(), 1.0 - o.norm() / start, 1e-12);
+  EXPECT_GT(env.task_metric(), 0.95);
   // Actions are clipped to [-1, 1] per dimension.
   env.reset(11);
   const PointMass::Observation start_position = PointMass().reset(11);

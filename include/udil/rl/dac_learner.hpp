@@ -1,0 +1,445 @@
+#pragma once
+/// @file
+/// `udil::DacLearner<Env>`: UDIL's cross-domain adversarial imitation (paper eq. 6) on top of
+/// Discriminator-Actor-Critic. The discriminator D learns to tell the expert's embedded transitions
+/// (z, z') from the learner's (g(s), g(s')); the affine encoder g is trained every `encoder_every`
+/// discriminator steps, with its own learning rate, to fool D; the policy is trained by TD3 on
+/// rewards recomputed from the current D for every minibatch. The expert enters only through its
+/// embedded trajectories (rows = time, columns = embedding dimensions), e.g. from
+/// `udil::ExpertEncoder::encode`.
+
+#include <udil/core/environment.hpp>
+#include <udil/core/errors.hpp>
+#include <udil/core/random.hpp>
+#include <udil/imitation/affine_encoder.hpp>
+#include <udil/imitation/discriminator.hpp>
+#include <udil/io/checkpoint.hpp>
+#include <udil/nn/adam.hpp>
+#include <udil/rl/evaluation.hpp>
+#include <udil/rl/replay_buffer.hpp>
+#include <udil/rl/td3.hpp>
+#include <udil/rl/training_log.hpp>
+
+#include <Eigen/Core>
+
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace udil {
+
+/// When the learner's networks are updated.
+enum class UpdateSchedule {
+  per_episode,  ///< After each episode of T steps: T discriminator updates, then T TD3 updates (DAC).
+  per_step      ///< One discriminator and one TD3 update after every env step.
+};
+
+/// TD3 with DAC's settings (the `Td3Config` defaults plus the actor's learning-rate halving every 1e5 steps).
+inline Td3Config dac_td3_config() {
+  Td3Config c;
+  c.actor_lr_halving_period = 100'000;
+  return c;
+}
+
+/// Settings of a DacLearner. Defaults: DAC (google-research/dac) and the paper's appendix.
+struct DacConfig {
+  Td3Config td3 = dac_td3_config();  ///< The policy learner (DAC's TD3 settings).
+  /// The discriminator (DAC: 256-256 tanh, orthogonal init, Adam 1e-3, gradient penalty 10);
+  /// `embedding_dim` is taken from the expert data, `transitions = false` is the state-only ablation.
+  DiscriminatorConfig discriminator{};
+  RewardForm reward = RewardForm::airl;  ///< Reward from D's logit (DAC default: airl, r = D).
+  Eigen::Index discriminator_batch = 100;  ///< Expert and learner samples per D update, each (DAC: 100 + 100).
+  bool encoder_bias = false;        ///< Learn a bias in g (paper: Hopper/Walker no, HalfCheetah yes).
+  double encoder_bound = 5.0;       ///< Bound on |W_ij| and |b_i| of g (paper: 5).
+  double encoder_learning_rate = 1e-3;  ///< Adam step size of g (paper, alpha-enc: 1e-3 Hopper/HalfCheetah, 1e-4 Walker).
+  /// Discriminator updates per encoder update. The paper's table gives n-enc = 0.01 (Hopper,
+  /// HalfCheetah) and 0.1 (Walker), read here as a rate: one encoder step per 100 (or 10) D steps.
+  int encoder_every = 100;
+  bool train_encoder = true;        ///< false freezes g at its initialisation (ablation).
+  /// Keep every k-th expert transition from a random offset per trajectory (DAC: 20; 1 keeps all).
+  int expert_subsampling = 20;
+  UpdateSchedule schedule = UpdateSchedule::per_episode;  ///< Update schedule (DAC: per episode).
+  std::int64_t max_episode_steps = 100'000;  ///< Guard against environments that never end an episode.
+  std::uint64_t evaluation_interval = 10'000;  ///< Env steps between evaluations (checked at episode ends; 0 = never).
+  int evaluation_episodes = 10;     ///< Deterministic episodes per evaluation.
+  std::uint64_t evaluation_seed = 1'000'000;  ///< Evaluation episode i is reset with seed evaluation_seed + i.
+  std::string csv_path;             ///< CSV log, one row per evaluation (empty = none).
+  std::ostream* progress = nullptr;  ///< Progress line after each evaluation (e.g. &std::cerr; nullptr = quiet).
+  std::string checkpoint_path;      ///< Checkpoint file (empty = none), written atomically ...
+  std::uint64_t checkpoint_interval = 0;  ///< ... every this many env steps, at an episode end (0 = never).
+
+  /// Throws `InvalidArgument` naming the first bad field.
+  void validate() const {
+    td3.validate();
+    const auto fail = [](const std::string& what) { throw InvalidArgument("DacConfig::" + what); };
+    if (discriminator_batch < 1) fail("discriminator_batch: must be >= 1");
+    if (!(encoder_bound > 0)) fail("encoder_bound: must be > 0");
+    if (!(encoder_learning_rate > 0)) fail("encoder_learning_rate: must be > 0");
+    if (encoder_every < 1) fail("encoder_every: must be >= 1");
+    if (expert_subsampling < 1) fail("expert_subsampling: must be >= 1");
+    if (max_episode_steps < 1) fail("max_episode_steps: must be >= 1");
+    if (evaluation_episodes < 1) fail("evaluation_episodes: must be >= 1");
+    if (checkpoint_interval > 0 && checkpoint_path.empty()) fail("checkpoint_path: needed when checkpoint_interval > 0");
+  }
+};
+
+/// One point of the learning curve.
+struct EvaluationPoint {
+  std::uint64_t env_steps = 0;  ///< Env steps when it was taken.
+  double mean = 0.0;            ///< Mean score over the evaluation episodes.
+  double standard_error = 0.0;  ///< Its standard error.
+  bool operator==(const EvaluationPoint&) const = default;
+};
+
+/// Means of the learner's training statistics since the last log row.
+struct DacStatistics {
+  double discriminator_loss = std::nan("");      ///< Cross-entropy + gradient penalty.
+  double discriminator_accuracy = std::nan("");  ///< Fraction of expert and learner samples classified right.
+  double gradient_penalty = std::nan("");        ///< The penalty term.
+  double critic_loss = std::nan("");             ///< TD3 critic loss.
+  double mean_reward = std::nan("");             ///< Mean imitation reward of the TD3 minibatches.
+};
+
+/// The cross-domain learner (see the file comment). `Env` is the learner's environment.
+template <class Env, class Scalar = float>
+class DacLearner {
+  static_assert(check_environment<Env>(), "udil::DacLearner<Env>: Env must be a udil::Environment.");
+
+ public:
+  using Encoder = AffineEncoder<Eigen::Dynamic, Scalar>;
+  using Matrix = nn::Matrix<Scalar>;
+
+  /// A learner for `env` imitating the expert's embedded trajectories (each T_i x d, rows = time,
+  /// at least 2 rows); g is a trainable affine map from the learner state to the d-dim embedding.
+  DacLearner(Env env, const std::vector<Eigen::MatrixXd>& expert_embedded, const DacConfig& config,
+             std::uint64_t seed)
+      : DacLearner(std::move(env), expert_embedded, config, seed, std::nullopt) {}
+
+  /// As above with a given encoder (e.g. `Encoder::selection(...)` when the domains share a layout,
+  /// the paper's oracle baseline); a non-trainable encoder is never updated.
+  DacLearner(Env env, const std::vector<Eigen::MatrixXd>& expert_embedded, const DacConfig& config,
+             std::uint64_t seed, Encoder encoder)
+      : DacLearner(std::move(env), expert_embedded, config, seed, std::optional<Encoder>(std::move(encoder))) {}
+
+  /// Train for `steps` more env steps (whole episodes: may overrun by less than one episode).
+  /// Throws `NumericalError` if a loss becomes non-finite; the last checkpoint on disk is kept.
+  void train(std::uint64_t steps) {
+    const std::uint64_t end = env_steps_ + steps;
+    if (!progress_ && config_.progress) progress_.emplace(end, *config_.progress);
+    while (env_steps_ < end) run_episode();
+  }
+
+  /// Deterministic evaluation of the current policy (the env's task metric, or the return).
+  Evaluation evaluate_policy() {
+    const auto policy = [this](const typename Env::Observation& o) {
+      return typename Env::Action(td3_.act(Eigen::VectorXd(o)));
+    };
+    return evaluate(eval_env_, policy, config_.evaluation_episodes, config_.evaluation_seed,
+                    config_.max_episode_steps);
+  }
+
+  /// The deterministic action for an observation.
+  typename Env::Action act(const typename Env::Observation& observation) const {
+    return typename Env::Action(td3_.act(Eigen::VectorXd(observation)));
+  }
+
+  /// Write the whole learner state to `path` atomically (at an episode boundary: between `train` calls
+  /// or from the periodic checkpoints). Resuming with `load_checkpoint` continues the same run exactly.
+  void save_checkpoint(const std::string& path) const {
+    Checkpoint c;
+    td3_.save(c, "td3/");
+    buffer_.save(c, "buffer/");
+    c.put("discriminator/parameters", discriminator_.network().parameters());
+    save_adam(c, "discriminator/adam", discriminator_.optimizer());
+    c.put("encoder/parameters", encoder_.parameters());
+    save_adam(c, "encoder/adam", encoder_adam_);
+    c.put("expert", expert_);
+    c.put_rng("rng", rng_);
+    c.put_integers("counters", {env_steps_, discriminator_updates_, episodes_, next_evaluation_, next_checkpoint_});
+    Eigen::MatrixXd curve(3, static_cast<Eigen::Index>(curve_.size()));
+    for (std::size_t i = 0; i < curve_.size(); ++i)
+      curve.col(static_cast<Eigen::Index>(i)) << static_cast<double>(curve_[i].env_steps), curve_[i].mean,
+          curve_[i].standard_error;
+    c.put("learning_curve", curve);
+    c.save(path);
+  }
+
+  /// Restore a state written by `save_checkpoint` into a learner built with the same settings.
+  void load_checkpoint(const std::string& path) {
+    const Checkpoint c = Checkpoint::load(path);
+    td3_.load(c, "td3/");
+    buffer_.load(c, "buffer/");
+    c.get("discriminator/parameters", discriminator_.network().parameters());
+    load_adam(c, "discriminator/adam", discriminator_.optimizer());
+    c.get("encoder/parameters", encoder_.parameters());
+    load_adam(c, "encoder/adam", encoder_adam_);
+    c.get("expert", expert_);
+    c.get_rng("rng", rng_);
+    const auto counters = c.integers("counters");
+    if (counters.size() != 5) throw FileError(path, "checkpoint entry 'counters' has the wrong size");
+    env_steps_ = counters[0];
+    discriminator_updates_ = counters[1];
+    episodes_ = counters[2];
+    next_evaluation_ = counters[3];
+    next_checkpoint_ = counters[4];
+    const auto curve = c.matrix<double>("learning_curve");
+    curve_.clear();
+    for (Eigen::Index i = 0; i < curve.cols(); ++i)
+      curve_.push_back({static_cast<std::uint64_t>(curve(0, i)), curve(1, i), curve(2, i)});
+  }
+
+  /// Env steps taken so far.
+  std::uint64_t env_steps() const { return env_steps_; }
+  /// Evaluations so far, in order.
+  const std::vector<EvaluationPoint>& learning_curve() const { return curve_; }
+  /// Means of the training statistics since the last evaluation.
+  const DacStatistics& statistics() const { return statistics_; }
+  /// The policy learner.
+  const Td3<Scalar>& td3() const { return td3_; }
+  /// The learner encoder g.
+  Encoder& encoder() { return encoder_; }
+  /// The discriminator.
+  const Discriminator<Scalar>& discriminator() const { return discriminator_; }
+  /// The expert's transitions as D sees them (stacked [z; z'] per column, or z alone).
+  const Matrix& expert_inputs() const { return expert_; }
+  /// The learner's environment.
+  Env& environment() { return env_; }
+  /// The settings.
+  const DacConfig& config() const { return config_; }
+
+  /// The imitation reward of learner transitions (observation_dim x B each) under the current g and D.
+  void rewards(const Eigen::Ref<const Matrix>& observations, const Eigen::Ref<const Matrix>& next_observations,
+               Matrix& out) {
+    embed(observations, next_observations, learner_inputs_);
+    discriminator_.rewards(learner_inputs_, config_.reward, out);
+  }
+
+ private:
+  DacLearner(Env env, const std::vector<Eigen::MatrixXd>& expert_embedded, const DacConfig& config,
+             std::uint64_t seed, std::optional<Encoder> encoder)
+      : config_((config.validate(), config)),
+        env_(env),
+        eval_env_(std::move(env)),
+        rng_(seed),
+        expert_(expert_inputs(expert_embedded, config_, rng_)),
+        encoder_(encoder ? std::move(*encoder) : make_encoder(env_, embedding_dim(expert_embedded), config_, rng_)),
+        encoder_adam_({.learning_rate = config_.encoder_learning_rate}, encoder_.parameter_count()),
+        discriminator_(discriminator_config(embedding_dim(expert_embedded), config_), rng_),
+        td3_(env_.observation_dim(), env_.action_dim(), config_.td3, rng_),
+        buffer_(env_.observation_dim(), env_.action_dim(), config_.td3.buffer_capacity),
+        next_evaluation_(config_.evaluation_interval),
+        next_checkpoint_(config_.checkpoint_interval) {
+    if (encoder_.input_dim() != env_.observation_dim() || encoder_.output_dim() != embedding_dim(expert_embedded))
+      throw InvalidArgument("DacLearner: the encoder maps " + std::to_string(encoder_.input_dim()) + " -> " +
+                            std::to_string(encoder_.output_dim()) + " but the learner state has " +
+                            std::to_string(env_.observation_dim()) + " and the expert embedding " +
+                            std::to_string(embedding_dim(expert_embedded)) + " dimensions");
+    if (!config_.csv_path.empty())
+      csv_ = std::make_unique<CsvLog>(
+          config_.csv_path,
+          std::vector<std::string>{"env_steps", "wall_seconds", "eval_mean", "eval_stderr", "discriminator_loss",
+                                   "discriminator_accuracy", "gradient_penalty", "critic_loss", "mean_reward",
+                                   "encoder_weight_norm", "encoder_bias_norm", "encoder_max_abs_weight"});
+  }
+
+  static Eigen::Index embedding_dim(const std::vector<Eigen::MatrixXd>& expert) {
+    if (expert.empty()) throw InvalidArgument("DacLearner: no expert trajectories");
+    return expert.front().cols();
+  }
+
+  // Subsample each trajectory's transitions (every k-th from a random offset) and stack them.
+  static Matrix expert_inputs(const std::vector<Eigen::MatrixXd>& expert, const DacConfig& config, Rng& rng) {
+    const Eigen::Index d = embedding_dim(expert);
+    if (d <= 0) throw InvalidArgument("DacLearner: the expert embedding has no dimensions");
+    std::vector<std::pair<const Eigen::MatrixXd*, Eigen::Index>> kept;
+    for (std::size_t i = 0; i < expert.size(); ++i) {
+      const auto& t = expert[i];
+      if (t.cols() != d || t.rows() < 2)
+        throw InvalidArgument("DacLearner: expert trajectory " + std::to_string(i) + " is " +
+                              std::to_string(t.rows()) + "x" + std::to_string(t.cols()) +
+                              ", expected at least 2 rows (time) and " + std::to_string(d) + " columns");
+      if (!t.allFinite()) throw InvalidArgument("DacLearner: expert trajectory " + std::to_string(i) + " is not finite");
+      const auto k = static_cast<std::uint64_t>(config.expert_subsampling);
+      const auto transitions = static_cast<std::uint64_t>(t.rows() - 1);
+      const std::uint64_t offset = rng.uniform_index(std::min(k, transitions));
+      for (std::uint64_t s = offset; s < transitions; s += k) kept.emplace_back(&t, static_cast<Eigen::Index>(s));
+    }
+    const bool transitions = config.discriminator.transitions;
+    Matrix out(transitions ? 2 * d : d, static_cast<Eigen::Index>(kept.size()));
+    for (std::size_t j = 0; j < kept.size(); ++j) {
+      const auto& [t, s] = kept[j];
+      const auto col = static_cast<Eigen::Index>(j);
+      out.col(col).head(d) = t->row(s).transpose().template cast<Scalar>();
+      if (transitions) out.col(col).tail(d) = t->row(s + 1).transpose().template cast<Scalar>();
+    }
+    return out;
+  }
+
+  static Encoder make_encoder(const Env& env, Eigen::Index d, const DacConfig& config, Rng& rng) {
+    AffineEncoderConfig c;
+    c.input_dim = env.observation_dim();
+    c.output_dim = d;
+    c.use_bias = config.encoder_bias;
+    c.max_magnitude = config.encoder_bound;
+    return Encoder(c, rng);
+  }
+
+  static DiscriminatorConfig discriminator_config(Eigen::Index d, const DacConfig& config) {
+    DiscriminatorConfig c = config.discriminator;
+    c.embedding_dim = d;
+    return c;
+  }
+
+  static void save_adam(Checkpoint& c, const std::string& name, const nn::Adam<Scalar>& adam) {
+    c.put(name + ".m", adam.first_moment());
+    c.put(name + ".v", adam.second_moment());
+    c.put_integer(name + ".steps", static_cast<std::uint64_t>(adam.step_count()));
+  }
+  static void load_adam(const Checkpoint& c, const std::string& name, nn::Adam<Scalar>& adam) {
+    nn::Vector<Scalar> m(adam.parameter_count()), v(adam.parameter_count());
+    c.get(name + ".m", m);
+    c.get(name + ".v", v);
+    adam.set_state(m, v, static_cast<std::int64_t>(c.integer(name + ".steps")));
+  }
+
+  // D's input for learner transitions: [g(s); g(s')] or g(s).
+  void embed(const Eigen::Ref<const Matrix>& s, const Eigen::Ref<const Matrix>& s_next, Matrix& out) {
+    encoder_.forward(s, z_);
+    if (!config_.discriminator.transitions) {
+      out = z_;
+      return;
+    }
+    encoder_.forward(s_next, z_next_);
+    stack_transitions(z_, z_next_, out);
+  }
+
+  void run_episode() {
+    typename Env::Observation observation = env_.reset(rng_());
+    std::int64_t t = 0;
+    bool done = false;
+    while (!done) {
+      typename Env::Action action;
+      if (env_steps_ < config_.td3.random_steps) {
+        action.resize(env_.action_dim());
+        for (Eigen::Index i = 0; i < action.size(); ++i) action(i) = rng_.uniform(-1.0, 1.0);
+      } else {
+        action = typename Env::Action(td3_.explore(Eigen::VectorXd(observation), rng_));
+      }
+      auto s = env_.step(action);
+      buffer_.add(observation, action, s.reward, s.observation, s.terminated);
+      observation = std::move(s.observation);
+      ++t;
+      ++env_steps_;
+      done = s.terminated || s.truncated || t >= config_.max_episode_steps;
+      if (config_.schedule == UpdateSchedule::per_step && warm()) {
+        discriminator_step();
+        policy_step();
+      }
+    }
+    ++episodes_;
+    if (config_.schedule == UpdateSchedule::per_episode && warm()) {
+      for (std::int64_t i = 0; i < t; ++i) discriminator_step();
+      for (std::int64_t i = 0; i < t; ++i) policy_step();
+    }
+    if (config_.evaluation_interval > 0 && env_steps_ >= next_evaluation_) {
+      while (next_evaluation_ <= env_steps_) next_evaluation_ += config_.evaluation_interval;
+      record_evaluation();
+    }
+    if (config_.checkpoint_interval > 0 && env_steps_ >= next_checkpoint_) {
+      while (next_checkpoint_ <= env_steps_) next_checkpoint_ += config_.checkpoint_interval;
+      save_checkpoint(config_.checkpoint_path);
+    }
+  }
+
+  bool warm() const { return env_steps_ >= config_.td3.random_steps; }
+
+  void discriminator_step() {
+    const Eigen::Index b = config_.discriminator_batch;
+    buffer_.sample(b, rng_, learner_batch_);
+    expert_batch_.resize(expert_.rows(), b);
+    for (Eigen::Index j = 0; j < b; ++j)
+      expert_batch_.col(j) = expert_.col(static_cast<Eigen::Index>(rng_.uniform_index(static_cast<std::uint64_t>(expert_.cols()))));
+    embed(learner_batch_.observations, learner_batch_.next_observations, learner_inputs_);
+    const DiscriminatorStats stats = discriminator_.update(expert_batch_, learner_inputs_, rng_);
+    if (!std::isfinite(stats.loss))
+      throw NumericalError("DacLearner: the discriminator loss is not finite (" + std::to_string(stats.loss) +
+                           ") at env step " + std::to_string(env_steps_) + "; training stopped");
+    accumulate(sum_.discriminator_loss, stats.loss);
+    accumulate(sum_.discriminator_accuracy, stats.accuracy);
+    accumulate(sum_.gradient_penalty, stats.penalty);
+    ++discriminator_count_;
+    ++discriminator_updates_;
+    if (config_.train_encoder && encoder_.trainable() && discriminator_updates_ % config_.encoder_every == 0) {
+      encoder_.zero_gradients();
+      add_fooling_gradient(encoder_, discriminator_, learner_batch_.observations, learner_batch_.next_observations);
+      if (!encoder_.gradients().allFinite())
+        throw NumericalError("DacLearner: the encoder gradient is not finite at env step " +
+                             std::to_string(env_steps_) + "; training stopped");
+      encoder_adam_.step(encoder_.parameters(), encoder_.gradients());
+    }
+  }
+
+  void policy_step() {
+    buffer_.sample(config_.td3.batch_size, rng_, policy_batch_);
+    rewards(policy_batch_.observations, policy_batch_.next_observations, reward_row_);
+    policy_batch_.rewards = reward_row_;
+    td3_.apply_learning_rate_schedule(env_steps_);
+    const Td3Losses losses = td3_.update(policy_batch_, rng_);
+    accumulate(sum_.critic_loss, losses.critic);
+    accumulate(sum_.mean_reward, static_cast<double>(reward_row_.mean()));
+    ++policy_count_;
+  }
+
+  static void accumulate(double& sum, double value) { sum = std::isnan(sum) ? value : sum + value; }
+
+  void record_evaluation() {
+    const Evaluation e = evaluate_policy();
+    curve_.push_back({env_steps_, e.mean, e.standard_error});
+    const auto mean = [](double sum, std::uint64_t n) { return n ? sum / static_cast<double>(n) : std::nan(""); };
+    statistics_.discriminator_loss = mean(sum_.discriminator_loss, discriminator_count_);
+    statistics_.discriminator_accuracy = mean(sum_.discriminator_accuracy, discriminator_count_);
+    statistics_.gradient_penalty = mean(sum_.gradient_penalty, discriminator_count_);
+    statistics_.critic_loss = mean(sum_.critic_loss, policy_count_);
+    statistics_.mean_reward = mean(sum_.mean_reward, policy_count_);
+    sum_ = {};
+    discriminator_count_ = policy_count_ = 0;
+    if (progress_) progress_->report(env_steps_, std::make_pair(e.mean, e.standard_error));
+    if (csv_) {
+      const auto& w = encoder_.weights();
+      const auto& bias = encoder_.bias();
+      csv_->row({static_cast<double>(env_steps_), std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(), e.mean,
+                 e.standard_error, statistics_.discriminator_loss, statistics_.discriminator_accuracy,
+                 statistics_.gradient_penalty, statistics_.critic_loss, statistics_.mean_reward,
+                 static_cast<double>(w.norm()), static_cast<double>(bias.norm()),
+                 static_cast<double>(w.cwiseAbs().maxCoeff())});
+    }
+  }
+
+  DacConfig config_;
+  Env env_, eval_env_;
+  Rng rng_;
+  Matrix expert_;
+  Encoder encoder_;
+  nn::Adam<Scalar> encoder_adam_;
+  Discriminator<Scalar> discriminator_;
+  Td3<Scalar> td3_;
+  ReplayBuffer<Scalar> buffer_;
+  std::uint64_t env_steps_ = 0, discriminator_updates_ = 0, episodes_ = 0;
+  std::uint64_t next_evaluation_ = 0, next_checkpoint_ = 0;
+  std::vector<EvaluationPoint> curve_;
+  DacStatistics statistics_, sum_;
+  std::uint64_t discriminator_count_ = 0, policy_count_ = 0;
+  std::optional<ProgressLine> progress_;
+  std::unique_ptr<CsvLog> csv_;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+  // Workspace.
+  TransitionBatch<Scalar> learner_batch_, policy_batch_;
+  Matrix expert_batch_, learner_inputs_, z_, z_next_, reward_row_;
+};
+
+}  // namespace udil

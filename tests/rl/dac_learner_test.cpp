@@ -1,0 +1,144 @@
+#include <gtest/gtest.h>
+
+#include "dac_common.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <limits>
+
+namespace {
+
+using Learner = udil::DacLearner<udil::toy::PointMass>;
+
+udil::DacConfig tiny_config() {
+  auto c = udil::test::toy_dac_config();
+  c.td3.actor_hidden = {16, 16};
+  c.td3.critic_hidden = {16, 16};
+  c.td3.random_steps = 150;
+  c.discriminator.hidden = {16, 16};
+  c.evaluation_interval = 150;
+  c.evaluation_episodes = 3;
+  return c;
+}
+
+std::string temp_path(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / ("udil_rl_dac_" + name)).string();
+}
+
+TEST(DacLearner, ExpertTransitionsAreSubsampledAndStacked) {
+  auto c = tiny_config();
+  c.expert_subsampling = 4;
+  const auto demos = udil::test::point_mass_demonstrations(3);  // 15 transitions each
+  Learner learner(udil::toy::PointMass{}, demos, c, 0);
+  const auto& x = learner.expert_inputs();
+  ASSERT_EQ(x.rows(), 4);
+  // Each trajectory keeps every 4th transition from an offset in [0, 4): 3 or 4 of its 15.
+  EXPECT_GE(x.cols(), 9);
+  EXPECT_LE(x.cols(), 12);
+  for (Eigen::Index j = 0; j < x.cols(); ++j) {
+    bool found = false;  // every column is a real consecutive pair (z_t, z_t+1) of some trajectory
+    for (const auto& t : demos)
+      for (Eigen::Index r = 0; r + 1 < t.rows(); ++r)
+        found = found || ((t.row(r).transpose().cast<float>() - x.col(j).head(2)).norm() == 0 &&
+                          (t.row(r + 1).transpose().cast<float>() - x.col(j).tail(2)).norm() == 0);
+    EXPECT_TRUE(found) << "column " << j;
+  }
+  c.discriminator.transitions = false;
+  EXPECT_EQ(Learner(udil::toy::PointMass{}, demos, c, 0).expert_inputs().rows(), 2);
+}
+
+TEST(DacLearner, RejectsBadExpertDataAndSettings) {
+  auto c = tiny_config();
+  EXPECT_THROW(Learner(udil::toy::PointMass{}, {}, c, 0), udil::InvalidArgument);
+  EXPECT_THROW(Learner(udil::toy::PointMass{}, {Eigen::MatrixXd::Zero(1, 2)}, c, 0), udil::InvalidArgument);
+  auto demos = udil::test::point_mass_demonstrations(2);
+  demos[1](3, 1) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(Learner(udil::toy::PointMass{}, demos, c, 0), udil::InvalidArgument);
+  c.encoder_every = 0;
+  EXPECT_THROW(Learner(udil::toy::PointMass{}, udil::test::point_mass_demonstrations(2), c, 0), udil::InvalidArgument);
+  // An encoder whose sizes do not fit the learner state.
+  EXPECT_THROW(Learner(udil::toy::PointMass{}, udil::test::point_mass_demonstrations(2), tiny_config(), 0,
+                       Learner::Encoder::selection(3, {0, 1})),
+               udil::InvalidArgument);
+}
+
+TEST(DacLearner, RewardsFollowTheDiscriminatorLogit) {
+  auto c = tiny_config();
+  Learner airl(udil::toy::PointMass{}, udil::test::point_mass_demonstrations(2), c, 0);
+  c.reward = udil::RewardForm::gail;
+  Learner gail(udil::toy::PointMass{}, udil::test::point_mass_demonstrations(2), c, 0);
+  Eigen::MatrixXf s = Eigen::MatrixXf::Random(2, 5), s2 = Eigen::MatrixXf::Random(2, 5);
+  Eigen::MatrixXf ra, rg, logits, x;
+  airl.rewards(s, s2, ra);
+  gail.rewards(s, s2, rg);
+  // Same seed: same D and g; airl = logit, gail = -log(1 - sigmoid(logit) + 1e-8).
+  Eigen::MatrixXf z, z2;
+  airl.encoder().forward(s, z);
+  airl.encoder().forward(s2, z2);
+  udil::stack_transitions(z, z2, x);
+  airl.discriminator().logits(x, logits);
+  for (int j = 0; j < 5; ++j) {
+    EXPECT_FLOAT_EQ(ra(0, j), logits(0, j));
+    EXPECT_NEAR(rg(0, j), -std::log(1.0 - 1.0 / (1.0 + std::exp(-logits(0, j))) + 1e-8), 1e-5);
+  }
+}
+
+TEST(DacLearner, SameSeedSameCurveAndResumeEqualsUninterrupted) {
+  const auto demos = udil::test::point_mass_demonstrations(5);
+  for (auto schedule : {udil::UpdateSchedule::per_episode, udil::UpdateSchedule::per_step}) {
+    auto c = tiny_config();
+    c.schedule = schedule;
+    Learner a(udil::toy::PointMass{}, demos, c, 7), b(udil::toy::PointMass{}, demos, c, 7);
+    a.train(600);
+    b.train(300);
+    const auto path = temp_path("resume.ckpt");
+    b.save_checkpoint(path);
+    Learner resumed(udil::toy::PointMass{}, demos, c, 123);  // another seed: everything must come from the file
+    resumed.load_checkpoint(path);
+    resumed.train(300);
+    ASSERT_EQ(a.learning_curve().size(), 4u);
+    EXPECT_EQ(a.learning_curve(), resumed.learning_curve());
+    EXPECT_EQ(Eigen::VectorXf(a.td3().actor().parameters()), Eigen::VectorXf(resumed.td3().actor().parameters()));
+    EXPECT_EQ(Eigen::VectorXf(a.encoder().parameters()), Eigen::VectorXf(resumed.encoder().parameters()));
+    EXPECT_EQ(Eigen::VectorXf(a.discriminator().network().parameters()),
+              Eigen::VectorXf(resumed.discriminator().network().parameters()));
+    // And the encoder did learn (it is not frozen by default).
+    Learner fresh(udil::toy::PointMass{}, demos, c, 7);
+    EXPECT_NE(Eigen::VectorXf(a.encoder().parameters()), Eigen::VectorXf(fresh.encoder().parameters()));
+    std::filesystem::remove(path);
+  }
+}
+
+// Produces NaN observations from a given step on (a diverging simulator).
+struct Poisoned : udil::toy::PointMass {
+  int steps = 0;
+  udil::Step<Observation> step(const Action& a) {
+    auto s = PointMass::step(a);
+    if (++steps > 400) s.observation.setConstant(std::numeric_limits<double>::quiet_NaN());
+    return s;
+  }
+};
+
+TEST(DacLearner, NonFiniteLossStopsTrainingAndKeepsTheLastGoodCheckpoint) {
+  auto c = tiny_config();
+  c.checkpoint_path = temp_path("poisoned.ckpt");
+  c.checkpoint_interval = 150;
+  c.csv_path = temp_path("poisoned.csv");
+  udil::DacLearner<Poisoned> learner(Poisoned{}, udil::test::point_mass_demonstrations(3), c, 0);
+  EXPECT_THROW(learner.train(3000), udil::NumericalError);
+  // The last checkpoint (step 300 or earlier) is intact and loads.
+  udil::DacLearner<Poisoned> restored(Poisoned{}, udil::test::point_mass_demonstrations(3), c, 0);
+  restored.load_checkpoint(c.checkpoint_path);
+  EXPECT_GE(restored.env_steps(), 150u);
+  EXPECT_LE(restored.env_steps(), 405u);
+  EXPECT_TRUE(restored.td3().actor().parameters().allFinite());
+  // The CSV log has its header and one row per evaluation so far.
+  std::ifstream csv(c.csv_path);
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header.rfind("env_steps,wall_seconds,eval_mean,eval_stderr,discriminator_loss", 0), 0u);
+  std::filesystem::remove(c.checkpoint_path);
+  std::filesystem::remove(c.csv_path);
+}
+
+}  // namespace
