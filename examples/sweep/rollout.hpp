@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <string>
+#include <utility>
 
 #include <udil/core/demonstrations.hpp>
 #include <udil/core/random.hpp>
@@ -33,6 +34,23 @@ class RandomPolicy {
 
  private:
   Rng rng_;
+};
+
+/// Adapts any observation -> action callable (e.g. a trained actor network) to the policy
+/// interface of `run_episode` and `udil-sweep`'s rendering (`reset()`, `act(ArenaState)`).
+template <class Body, class F>
+class ObservationPolicy {
+ public:
+  using Action = typename SweepEnv<Body>::Action;  ///< As the environment's.
+  /// Wraps `f`, called as `f(observation)` and returning something convertible to Action.
+  explicit ObservationPolicy(F f) : f_(std::move(f)) {}
+  /// Does nothing (the callable holds no episode state).
+  void reset() {}
+  /// The callable's action for the observation of `state`.
+  Action act(const ArenaState& state) { return Action(f_(SweepEnv<Body>::observation(state))); }
+
+ private:
+  F f_;
 };
 
 /// Runs one episode of `policy` from `reset(seed)` and returns its trajectory: T + 1 observations

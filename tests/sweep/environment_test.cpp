@@ -6,6 +6,7 @@
 #include <cstring>
 #include <limits>
 #include <numbers>
+#include <functional>
 #include <set>
 
 #include "sweep/environment.hpp"
@@ -225,6 +226,27 @@ TEST(SweepArena, TurnRateSaturates) {
   env.step(SweepEnv<Shortstick>::Action(0.0, 1.0));
   // At most 2.5 rad/s: 0.3125 rad per env step once up to speed.
   EXPECT_NEAR(env.state().robot.angle - previous, drive::max_turn_rate / arena::steps_per_second, 0.01);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(SweepRollout, ObservationPolicySeesTheObservation) {
+  using namespace udil::sweep;
+  SweepEnv<Shortstick> env({.layout = Layout::demo});
+  int calls = 0;
+  // Drive forward while the robot is below y = 0.2, then stop: reads the observation's robot y.
+  ObservationPolicy<Shortstick, std::function<Eigen::Vector2d(const Eigen::VectorXd&)>> policy(
+      [&](const Eigen::VectorXd& o) {
+        ++calls;
+        EXPECT_EQ(o.size(), 16);
+        return Eigen::Vector2d(o(1) < 0.2 ? 1.0 : 0.0, 0.0);
+      });
+  const udil::Trajectory t = run_episode(env, policy, 0);
+  EXPECT_EQ(calls, Shortstick::episode_steps);
+  EXPECT_EQ(t.states.rows(), Shortstick::episode_steps + 1);
+  EXPECT_NEAR(t.states(Shortstick::episode_steps, 1), 0.2, 0.12);
 }
 
 }  // namespace
