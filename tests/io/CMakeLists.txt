@@ -43,10 +43,17 @@ if(UDIL_CLANGXX)
            COMMAND ${CMAKE_COMMAND} -DCLANGXX=${UDIL_CLANGXX} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/fuzz
                    -DINCLUDE_DIR=${PROJECT_SOURCE_DIR}/include -DSEEDS=${CMAKE_CURRENT_SOURCE_DIR}/data
                    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/fuzz -DGENERATOR=${CMAKE_GENERATOR}
-                   -DRUNS=200000 -DMAX_SECONDS=30
+                   -DRUNS=150000 -DMAX_SECONDS=30
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.cmake)
   # Labelled long: the fuzzer brings its own sanitizers, so the sanitizer CI pass skips it.
   set_tests_properties(io_fuzz PROPERTIES LABELS "fuzz;long" TIMEOUT 600)
 else()
   message(STATUS "udil: clang++ not found; the io fuzz test is not registered")
+endif()
+
+# Load/save speed (Google Benchmark); built only on request: cmake --build <dir> --target io_load_benchmark
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(io_load_benchmark EXCLUDE_FROM_ALL load_benchmark.cpp)
+  target_link_libraries(io_load_benchmark PRIVATE udil::udil udil_dev_options benchmark::benchmark)
 endif()

@@ -160,7 +160,10 @@ TEST(Npy, MalformedHeadersGiveTheProblem) {
   expect_error<FileError>(parse("{'descr': '<f8', 'fortran_order': False, 'shape': (1099511627777,), }", eight),
                           {"larger than 2^40"});
   expect_error<FileError>(parse("{'descr': '<f8', 'fortran_order': False, 'shape': (1099511627776, 1099511627776), }", eight),
-                          {"more than 2^62"});
+                          {"more than 2^56"});
+  // 2^62 elements of 8 bytes would wrap the byte count to 0 and match an empty data section.
+  expect_error<FileError>(parse("{'descr': '<f8', 'fortran_order': False, 'shape': (1099511627776, 4194304), }", {}),
+                          {"more than 2^56"});
   expect_error<FileError>(parse("{'descr': '<f8', 'fortran_order': False, 'shape': (), } x", eight), {"after the header"});
   expect_error<FileError>(parse("{'descr': '<f8', 'fortran_order': False, 'shape': (2,), }", eight),
                           {"truncated", "need 16 data bytes, the file has 8"});

@@ -19,8 +19,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
+#include <deque>
 #include <limits>
+#include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace udil {
@@ -94,14 +98,15 @@ inline std::string demonstrations_problem(const Demonstrations& demos) {
 }
 
 /// A 1-D view of `a`: its element count when it is (n,) or (n, 1), else -1.
-inline std::int64_t flat_length(const NpyArray& a) {
+inline std::int64_t flat_length(const NpyView& a) {
   if (a.shape.size() == 1) return static_cast<std::int64_t>(a.shape[0]);
   if (a.shape.size() == 2 && a.shape[1] == 1) return static_cast<std::int64_t>(a.shape[0]);
   return -1;
 }
 
 /// The shape as numpy prints it, e.g. "(3, 4)".
-inline std::string shape_text(const NpyArray& a) {
+template <class Array>
+std::string shape_text(const Array& a) {
   std::string s = "(";
   for (std::size_t i = 0; i < a.shape.size(); ++i) s += (i ? ", " : "") + std::to_string(a.shape[i]);
   return s + (a.shape.size() == 1 ? ",)" : ")");
@@ -115,23 +120,46 @@ inline bool has_npy_extension(const std::string& path) {
   return ext == ".npy";
 }
 
-/// Rejects non-finite states with the obs row, its trajectory and step.
-inline void check_obs_finite(const Eigen::MatrixXd& obs, const std::vector<Eigen::Index>& starts,
-                             const std::string& path) {
-  if (obs.allFinite()) return;
-  std::size_t trajectory = 0;
-  for (Eigen::Index r = 0; r < obs.rows(); ++r) {
-    while (trajectory + 1 < starts.size() && starts[trajectory + 1] <= r) ++trajectory;
-    for (Eigen::Index c = 0; c < obs.cols(); ++c)
-      if (!std::isfinite(obs(r, c)))
-        throw FileError(path, "obs row " + std::to_string(r) + " (trajectory " + std::to_string(trajectory) +
-                                  ", step " + std::to_string(r - starts[trajectory]) + "), column " +
-                                  std::to_string(c) + " is " + non_finite_name(obs(r, c)));
+/// Rows [begin, begin + count) of `a` laid out as NpyArray::to_matrix does, converted to double
+/// without converting the rest of the array (a trajectory at a time: no full-size temporary).
+/// Fortran-order arrays of more than two dimensions go through to_matrix instead.
+inline Eigen::MatrixXd npy_rows(const NpyView& a, Eigen::Index begin, Eigen::Index count) {
+  if (a.fortran_order && a.shape.size() > 2) {  // rare: rearrange a copy
+    NpyArray copy{a.type, a.shape, a.fortran_order, {a.data.begin(), a.data.end()}};
+    if (a.swapped) swap_bytes(copy.data.data(), copy.data.size(), npy_item_size(a.type));
+    return copy.to_matrix().middleRows(begin, count);
   }
+  if (static_cast<std::uint64_t>(a.data.size()) != a.size() * npy_item_size(a.type))
+    throw InvalidArgument("udil::NpyArray: data does not match the shape and type");
+  const auto n = static_cast<Eigen::Index>(a.shape.empty() ? 1 : a.shape[0]);
+  const auto cols = n == 0 ? Eigen::Index{0} : static_cast<Eigen::Index>(a.size()) / n;
+  Eigen::MatrixXd out(count, cols);
+  visit_npy_type(a.type, [&](auto tag) {
+    using T = decltype(tag);
+    const unsigned char* base = a.data.data();
+    const bool swapped = a.swapped;
+    const auto element = [base, swapped](Eigen::Index k) {
+      unsigned char raw[sizeof(T)];
+      std::memcpy(raw, base + static_cast<std::size_t>(k) * sizeof(T), sizeof(T));
+      if (swapped) std::reverse(raw, raw + sizeof(T));
+      T v;
+      std::memcpy(&v, raw, sizeof(T));
+      return static_cast<double>(v);
+    };
+    if (a.fortran_order && a.shape.size() == 2) {  // column j of row i at j * n + i
+      for (Eigen::Index j = 0; j < cols; ++j)
+        for (Eigen::Index i = 0; i < count; ++i) out(i, j) = element(j * n + begin + i);
+    } else {  // C order: row i at (begin + i) * cols
+      for (Eigen::Index i = 0; i < count; ++i)
+        for (Eigen::Index j = 0; j < cols; ++j) out(i, j) = element((begin + i) * cols + j);
+    }
+  });
+  return out;
 }
 
 /// The state array of a demonstrations file must be float32 or float64.
-inline void require_float(const NpyArray& a, const std::string& name, const std::string& path) {
+template <class Array>
+void require_float(const Array& a, const std::string& name, const std::string& path) {
   if (a.type != NpyType::float32 && a.type != NpyType::float64)
     throw FileError(path, name + " has dtype '" + std::string(npy_type_code(a.type)) +
                               "'; expected float32 (f4) or float64 (f8)");
@@ -149,16 +177,15 @@ inline void validate_demonstrations(const Demonstrations& demos) {
     throw InvalidArgument((demos.source.empty() ? std::string("demonstrations") : demos.source) + ": " + problem);
 }
 
-/// Demonstrations from the arrays of a Stable-Baselines expert dataset (see the file comment).
-/// `path` becomes `source` and names the file in errors. A trajectory whose last row has no action
-/// (all-NaN actions and NaN reward, as save_demonstrations writes for T-1 actions) loses that row
-/// of actions and rewards. Unknown keys are ignored.
-inline Demonstrations demonstrations_from_npz(const NpzArchive& arrays, const std::string& path) {
-  const auto get = [&](const char* key) -> const NpyArray* {
+namespace detail {
+
+/// demonstrations_from_npz on views of the arrays (no copy of the file's elements).
+inline Demonstrations demonstrations_from_views(const std::map<std::string, NpyView>& arrays, const std::string& path) {
+  const auto get = [&](const char* key) -> const NpyView* {
     const auto it = arrays.find(key);
     return it == arrays.end() ? nullptr : &it->second;
   };
-  const NpyArray* obs_array = get("obs");
+  const NpyView* obs_array = get("obs");
   if (!obs_array) {
     std::string keys;
     for (const auto& [k, v] : arrays) keys += (keys.empty() ? "" : ", ") + k;
@@ -170,7 +197,7 @@ inline Demonstrations demonstrations_from_npz(const NpzArchive& arrays, const st
   if (n == 0) throw FileError(path, "obs has no rows");
   if (obs_array->size() == 0) throw FileError(path, "obs has shape " + detail::shape_text(*obs_array) + ": no state dimensions");
 
-  const NpyArray* starts_array = get("episode_starts");
+  const NpyView* starts_array = get("episode_starts");
   if (!starts_array) throw FileError(path, "no 'episode_starts' array (required: true where a trajectory begins)");
   if (starts_array->type != NpyType::boolean)
     throw FileError(path, "episode_starts has dtype '" + std::string(npy_type_code(starts_array->type)) +
@@ -184,27 +211,23 @@ inline Demonstrations demonstrations_from_npz(const NpzArchive& arrays, const st
   for (std::uint64_t i = 1; i < n; ++i)
     if (starts_array->data[i] != 0) starts.push_back(static_cast<Eigen::Index>(i));
 
-  const NpyArray* actions_array = get("actions");
+  const NpyView* actions_array = get("actions");
   if (actions_array) {
     if (actions_array->shape.empty() || actions_array->shape[0] != n)
       throw FileError(path, "actions has shape " + detail::shape_text(*actions_array) + ", obs has " +
                                 std::to_string(n) + " rows");
     if (actions_array->size() == 0) throw FileError(path, "actions has no columns");
   }
-  const NpyArray* rewards_array = get("rewards");
+  const NpyView* rewards_array = get("rewards");
   if (rewards_array && detail::flat_length(*rewards_array) != static_cast<std::int64_t>(n))
     throw FileError(path, "rewards has shape " + detail::shape_text(*rewards_array) + ", obs has " +
                               std::to_string(n) + " rows");
-  if (const NpyArray* returns = get("episode_returns");
+  if (const NpyView* returns = get("episode_returns");
       returns && detail::flat_length(*returns) != static_cast<std::int64_t>(starts.size()))
     throw FileError(path, "episode_returns has shape " + detail::shape_text(*returns) + " but episode_starts marks " +
                               std::to_string(starts.size()) + " trajectories");
 
-  const Eigen::MatrixXd obs = obs_array->to_matrix<double>();
-  detail::check_obs_finite(obs, starts, path);
-  const Eigen::MatrixXd actions = actions_array ? actions_array->to_matrix<double>() : Eigen::MatrixXd();
-  const Eigen::VectorXd rewards = rewards_array ? rewards_array->to_vector<double>() : Eigen::VectorXd();
-
+  const Eigen::VectorXd rewards = rewards_array ? Eigen::VectorXd(detail::npy_rows(*rewards_array, 0, static_cast<Eigen::Index>(n)).col(0)) : Eigen::VectorXd();
   Demonstrations demos;
   demos.source = path;
   demos.trajectories.resize(starts.size());
@@ -212,18 +235,39 @@ inline Demonstrations demonstrations_from_npz(const NpzArchive& arrays, const st
     const Eigen::Index begin = starts[i];
     const Eigen::Index steps = (i + 1 < starts.size() ? starts[i + 1] : static_cast<Eigen::Index>(n)) - begin;
     Trajectory& t = demos.trajectories[i];
-    t.states = obs.middleRows(begin, steps);
-    const Eigen::Index last = begin + steps - 1;
+    t.states = detail::npy_rows(*obs_array, begin, steps);
+    if (!t.states.allFinite())
+      for (Eigen::Index r = 0; r < steps; ++r)
+        for (Eigen::Index c = 0; c < t.states.cols(); ++c)
+          if (!std::isfinite(t.states(r, c)))
+            throw FileError(path, "obs row " + std::to_string(begin + r) + " (trajectory " + std::to_string(i) +
+                                      ", step " + std::to_string(r) + "), column " + std::to_string(c) + " is " +
+                                      detail::non_finite_name(t.states(r, c)));
+    if (actions_array) t.actions = detail::npy_rows(*actions_array, begin, steps);
+    if (rewards_array) t.rewards = rewards.segment(begin, steps);
     const bool no_last_action = (actions_array || rewards_array) &&
-                                (!actions_array || actions.row(last).array().isNaN().all()) &&
-                                (!rewards_array || std::isnan(rewards(last)));
-    const Eigen::Index per_step = no_last_action ? steps - 1 : steps;
-    if (actions_array) t.actions = actions.middleRows(begin, per_step);
-    if (rewards_array) t.rewards = rewards.segment(begin, per_step);
+                                (!actions_array || t.actions.row(steps - 1).array().isNaN().all()) &&
+                                (!rewards_array || std::isnan(t.rewards(steps - 1)));
+    if (no_last_action) {
+      if (actions_array) t.actions = t.actions.topRows(steps - 1).eval();
+      if (rewards_array) t.rewards = t.rewards.head(steps - 1).eval();
+    }
   }
   if (const std::string problem = detail::demonstrations_problem(demos); !problem.empty())
     throw FileError(path, problem);
   return demos;
+}
+
+}  // namespace detail
+
+/// Demonstrations from the arrays of a Stable-Baselines expert dataset (see the file comment).
+/// `path` becomes `source` and names the file in errors. A trajectory whose last row has no action
+/// (all-NaN actions and NaN reward, as save_demonstrations writes for T-1 actions) loses that row
+/// of actions and rewards. Unknown keys are ignored.
+inline Demonstrations demonstrations_from_npz(const NpzArchive& arrays, const std::string& path) {
+  std::map<std::string, detail::NpyView> views;
+  for (const auto& [key, array] : arrays) views.emplace(key, detail::view_of(array));
+  return detail::demonstrations_from_views(views, path);
 }
 
 /// The arrays save_demonstrations writes to an .npz (Stable-Baselines keys; see the file comment).
@@ -296,7 +340,10 @@ inline Demonstrations demonstrations_from_npy(const NpyArray& array, const std::
 inline Demonstrations parse_demonstrations(detail::ByteView bytes, const std::string& path) {
   if (bytes.empty()) throw FileError(path, "the file is empty");
   if (bytes.size() >= 2 && bytes[0] == 'P' && bytes[1] == 'K')
-    return demonstrations_from_npz(parse_npz(bytes, path), path);
+  {
+    std::deque<detail::Bytes> inflated;
+    return detail::demonstrations_from_views(detail::parse_npz_views(bytes, path, inflated), path);
+  }
   if (bytes[0] == 0x93) return demonstrations_from_npy(parse_npy(bytes, path), path);
   throw FileError(path, "bad magic: neither an .npz (zip) nor an .npy file");
 }
@@ -304,7 +351,7 @@ inline Demonstrations parse_demonstrations(detail::ByteView bytes, const std::st
 /// Loads demonstrations from the .npz or .npy file at `path` (see the file comment); the result's
 /// `source` is `path`. Throws FileError naming the file and the problem.
 inline Demonstrations load_demonstrations(const std::string& path) {
-  return parse_demonstrations(detail::read_file(path), path);
+  return parse_demonstrations(detail::read_file(path).view(), path);
 }
 
 /// Saves `demos` atomically (an existing file is replaced whole or left untouched): states only

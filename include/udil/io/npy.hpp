@@ -19,6 +19,7 @@
 #include <string>
 #include <string_view>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace udil {
@@ -92,12 +93,13 @@ inline void swap_bytes(unsigned char* data, std::size_t bytes, std::size_t item)
   for (std::size_t i = 0; i + item <= bytes; i += item) std::reverse(data + i, data + i + item);
 }
 
-/// The product of the non-zero dimensions, or 0 when it exceeds 2^62 (too large to index).
+/// The product of the non-zero dimensions, or 0 when it exceeds 2^56 elements (so that the byte
+/// count, up to 8 bytes per element, cannot overflow 64 bits).
 inline std::uint64_t checked_extent(const std::vector<std::uint64_t>& shape) noexcept {
   std::uint64_t n = 1;
   for (const std::uint64_t d : shape) {
     if (d == 0) continue;
-    if (n > (std::uint64_t{1} << 62) / d) return 0;
+    if (n > (std::uint64_t{1} << 56) / d) return 0;
     n *= d;
   }
   return n;
@@ -131,10 +133,15 @@ struct NpyArray {
     const auto cols = static_cast<std::uint64_t>(values.cols());
     if constexpr (Derived::ColsAtCompileTime == 1) a.shape = {rows};
     else a.shape = {rows, cols};
-    // Row-major plain copy, then one memcpy: the C-order element sequence.
-    const Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> plain = values;
-    a.data.resize(static_cast<std::size_t>(plain.size()) * sizeof(T));
-    if (!a.data.empty()) std::memcpy(a.data.data(), plain.data(), a.data.size());
+    // eval() is a reference for a plain matrix and a temporary for an expression.
+    const auto& plain = values.eval();
+    a.data.resize(static_cast<std::size_t>(rows * cols) * sizeof(T));
+    unsigned char* out = a.data.data();
+    for (Eigen::Index i = 0; i < values.rows(); ++i)
+      for (Eigen::Index j = 0; j < values.cols(); ++j, out += sizeof(T)) {
+        const T v = plain(i, j);
+        std::memcpy(out, &v, sizeof(T));
+      }
     return a;
   }
 
@@ -179,6 +186,8 @@ struct NpyArray {
 
  private:
   void check_data() const {
+    if (!shape.empty() && detail::checked_extent(shape) == 0)
+      throw InvalidArgument("udil::NpyArray: the shape has more than 2^56 elements");
     if (static_cast<std::uint64_t>(data.size()) != size() * npy_item_size(type))
       throw InvalidArgument("udil::NpyArray: data holds " + std::to_string(data.size()) +
                             " bytes but the shape and type need " +
@@ -216,10 +225,25 @@ struct NpyArray {
   }
 };
 
-/// Parses the bytes of an .npy file. `path` (and `member`, for an .npz member) name the source in
-/// error messages; every size and offset is checked against the bytes present.
-inline NpyArray parse_npy(detail::ByteView bytes, const std::string& path,
-                          const std::string& member = {}) {
+namespace detail {
+
+/// A parsed .npy array whose elements stay where they are (in the file's byte order).
+struct NpyView {
+  NpyType type = NpyType::float64;   ///< Element type.
+  std::vector<std::uint64_t> shape;  ///< numpy's shape.
+  bool fortran_order = false;        ///< Column-major element order.
+  bool swapped = false;              ///< The elements are in the other byte order than this machine's.
+  ByteView data;                     ///< The element bytes.
+  /// The number of elements.
+  std::uint64_t size() const noexcept {
+    std::uint64_t n = 1;
+    for (const std::uint64_t d : shape) n *= d;
+    return n;
+  }
+};
+
+/// Parses and checks an .npy file without copying its elements (see parse_npy).
+inline NpyView parse_npy_view(ByteView bytes, const std::string& path, const std::string& member) {
   const auto fail = [&](const std::string& problem) -> FileError {
     return FileError(path, member.empty() ? problem : "member '" + member + "': " + problem);
   };
@@ -246,7 +270,7 @@ inline NpyArray parse_npy(detail::ByteView bytes, const std::string& path,
   const auto fields = detail::NpyHeaderParser(text).parse(error);
   if (!fields) throw fail("bad header: " + error);
 
-  NpyArray a;
+  NpyView a;
   a.fortran_order = fields->fortran_order;
   a.shape = fields->shape;
   const std::string& descr = fields->descr;
@@ -267,7 +291,7 @@ inline NpyArray parse_npy(detail::ByteView bytes, const std::string& path,
                     order != '=';
 
   if (a.shape.size() > 0 && detail::checked_extent(a.shape) == 0)
-    throw fail("shape too large: more than 2^62 elements");
+    throw fail("shape too large: more than 2^56 elements");
   const std::uint64_t need = a.size() * item;
   const std::uint64_t data_start = header_start + header_len;
   const std::uint64_t have = bytes.size() - data_start;
@@ -275,8 +299,8 @@ inline NpyArray parse_npy(detail::ByteView bytes, const std::string& path,
     throw fail(std::string(have < need ? "truncated" : "trailing bytes") + ": shape and dtype '" +
                descr + "' need " + std::to_string(need) + " data bytes, the file has " +
                std::to_string(have));
-  a.data.assign(bytes.begin() + static_cast<std::ptrdiff_t>(data_start), bytes.end());
-  if (swap) detail::swap_bytes(a.data.data(), a.data.size(), item);
+  a.data = bytes.subspan(static_cast<std::size_t>(data_start));
+  a.swapped = swap;
   if (a.type == NpyType::boolean)
     for (std::size_t i = 0; i < a.data.size(); ++i)
       if (a.data[i] > 1)
@@ -284,12 +308,48 @@ inline NpyArray parse_npy(detail::ByteView bytes, const std::string& path,
   return a;
 }
 
+// parse_npy, taking the element bytes from `owned` (the same bytes as `bytes`) when given, to
+// spare a copy of a large array.
+inline NpyArray parse_npy_impl(ByteView bytes, const std::string& path, const std::string& member, Bytes* owned) {
+  const NpyView view = parse_npy_view(bytes, path, member);
+  NpyArray a;
+  a.type = view.type;
+  a.shape = view.shape;
+  a.fortran_order = view.fortran_order;
+  if (owned) {
+    owned->erase(owned->begin(), owned->begin() + (view.data.data() - bytes.data()));
+    a.data = std::move(*owned);
+  } else {
+    a.data.assign(view.data.begin(), view.data.end());
+  }
+  if (view.swapped) swap_bytes(a.data.data(), a.data.size(), npy_item_size(a.type));
+  return a;
+}
+
+/// A view of an in-memory array.
+inline NpyView view_of(const NpyArray& a) {
+  return {a.type, a.shape, a.fortran_order, false, ByteView(a.data)};
+}
+
+}  // namespace detail
+
+/// Parses the bytes of an .npy file. `path` (and `member`, for an .npz member) name the source in
+/// error messages; every size and offset is checked against the bytes present.
+inline NpyArray parse_npy(detail::ByteView bytes, const std::string& path, const std::string& member = {}) {
+  return detail::parse_npy_impl(bytes, path, member, nullptr);
+}
+
+/// parse_npy for bytes the caller gives up: the elements are moved out instead of copied.
+inline NpyArray parse_npy(detail::Bytes&& bytes, const std::string& path, const std::string& member = {}) {
+  return detail::parse_npy_impl(bytes, path, member, &bytes);
+}
+
 /// The bytes of an .npy file holding `array` (version 1.0, or 2.0 for very long headers; header
 /// padded to 64 bytes like numpy's). Throws InvalidArgument when `array` is inconsistent.
 inline detail::Bytes encode_npy(const NpyArray& array, ByteOrder order = ByteOrder::little) {
   const std::size_t item = npy_item_size(array.type);
   if (array.shape.size() > 32 || (!array.shape.empty() && detail::checked_extent(array.shape) == 0))
-    throw InvalidArgument("udil::encode_npy: the shape has more than 32 dimensions or 2^62 elements");
+    throw InvalidArgument("udil::encode_npy: the shape has more than 32 dimensions or 2^56 elements");
   if (static_cast<std::uint64_t>(array.data.size()) != array.size() * item)
     throw InvalidArgument("udil::encode_npy: data holds " + std::to_string(array.data.size()) +
                           " bytes but the shape and type need " + std::to_string(array.size() * item));
@@ -309,14 +369,17 @@ inline detail::Bytes encode_npy(const NpyArray& array, ByteOrder order = ByteOrd
   }
   if (array.shape.size() == 1) header += ",";
   header += "), }";
-  const bool v2 = header.size() + 1 + 10 > 65535;
+  const bool v2 = header.size() + 10 + 64 > 65535;  // the padded length must fit 16 bits
   const std::size_t preamble = v2 ? 12 : 10;
   header.append(63 - (preamble + header.size()) % 64, ' ');
   header += '\n';
 
   detail::Bytes out;
   out.reserve(preamble + header.size() + array.data.size());
-  out.insert(out.end(), {0x93, 'N', 'U', 'M', 'P', 'Y', static_cast<unsigned char>(v2 ? 2 : 1), 0});
+  static constexpr unsigned char magic[] = {0x93, 'N', 'U', 'M', 'P', 'Y'};
+  out.insert(out.end(), std::begin(magic), std::end(magic));
+  out.push_back(v2 ? 2 : 1);
+  out.push_back(0);
   if (v2) detail::append_le32(out, static_cast<std::uint32_t>(header.size()));
   else detail::append_le16(out, static_cast<std::uint16_t>(header.size()));
   out.insert(out.end(), header.begin(), header.end());
@@ -328,7 +391,7 @@ inline detail::Bytes encode_npy(const NpyArray& array, ByteOrder order = ByteOrd
 }
 
 /// Reads the .npy file at `path`.
-inline NpyArray read_npy(const std::string& path) { return parse_npy(detail::read_file(path), path); }
+inline NpyArray read_npy(const std::string& path) { return parse_npy(detail::read_file(path).view(), path); }
 
 /// Writes `array` to the .npy file at `path` atomically (an existing file is replaced whole or
 /// left untouched).

@@ -9,8 +9,10 @@
 #include <udil/io/detail/zip.hpp>
 #include <udil/io/npy.hpp>
 
+#include <deque>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace udil {
@@ -18,17 +20,45 @@ namespace udil {
 /// The arrays of an .npz file by name (the member name without ".npy", as `np.load` shows them).
 using NpzArchive = std::map<std::string, NpyArray>;
 
+namespace detail {
+
+/// The array name of member `z` (its name without ".npy"), or "" for a directory entry to skip.
+inline std::string npz_key(const ZipEntry& z, const std::string& path) {
+  if (!z.name.empty() && z.name.back() == '/' && z.uncompressed_size == 0) return {};
+  if (z.name.size() <= 4 || z.name.compare(z.name.size() - 4, 4, ".npy") != 0)
+    throw FileError(path, "member '" + z.name + "' is not an .npy array (its name must end in .npy)");
+  return z.name.substr(0, z.name.size() - 4);
+}
+
+/// The arrays of an .npz file as views into `bytes` (stored members) or into `inflated` (deflated
+/// ones), so a large array is never copied; the same checks as parse_npz.
+inline std::map<std::string, NpyView> parse_npz_views(ByteView bytes, const std::string& path,
+                                                      std::deque<Bytes>& inflated) {
+  std::map<std::string, NpyView> views;
+  for (const ZipEntry& z : list_zip(bytes, path)) {
+    const std::string key = npz_key(z, path);
+    if (key.empty()) continue;
+    if (views.count(key) != 0) throw FileError(path, "member '" + z.name + "' appears twice");
+    inflated.emplace_back();
+    views.emplace(key, parse_npy_view(zip_member_bytes(bytes, z, path, inflated.back()), path, z.name));
+  }
+  return views;
+}
+
+}  // namespace detail
+
 /// Parses the bytes of an .npz file; `path` names it in error messages. Directory entries are
 /// skipped; a member that is not `<name>.npy`, or a duplicate name, is an error.
 inline NpzArchive parse_npz(detail::ByteView bytes, const std::string& path) {
   NpzArchive arrays;
   for (const detail::ZipEntry& z : detail::list_zip(bytes, path)) {
-    if (!z.name.empty() && z.name.back() == '/' && z.uncompressed_size == 0) continue;
-    if (z.name.size() <= 4 || z.name.compare(z.name.size() - 4, 4, ".npy") != 0)
-      throw FileError(path, "member '" + z.name + "' is not an .npy array (its name must end in .npy)");
-    const std::string key = z.name.substr(0, z.name.size() - 4);
+    const std::string key = detail::npz_key(z, path);
+    if (key.empty()) continue;
     if (arrays.count(key) != 0) throw FileError(path, "member '" + z.name + "' appears twice");
-    arrays.emplace(key, parse_npy(detail::extract_zip_member(bytes, z, path), path, z.name));
+    detail::Bytes inflated;
+    const detail::ByteView member = detail::zip_member_bytes(bytes, z, path, inflated);
+    arrays.emplace(key, inflated.empty() ? parse_npy(member, path, z.name)
+                                         : parse_npy(std::move(inflated), path, z.name));
   }
   return arrays;
 }
@@ -46,7 +76,7 @@ inline detail::Bytes encode_npz(const NpzArchive& arrays, bool compress = true) 
 }
 
 /// Reads the .npz file at `path`.
-inline NpzArchive read_npz(const std::string& path) { return parse_npz(detail::read_file(path), path); }
+inline NpzArchive read_npz(const std::string& path) { return parse_npz(detail::read_file(path).view(), path); }
 
 /// Writes `arrays` to the .npz file at `path` atomically (an existing file is replaced whole or
 /// left untouched).

@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>
@@ -56,8 +57,23 @@ inline bool in_range(std::uint64_t offset, std::uint64_t length, std::uint64_t t
 /// The text of errno value `e`.
 inline std::string errno_text(int e) { return std::strerror(e); }
 
+/// The content of a file in memory. Not a std::vector: its bytes are not zeroed before the read
+/// overwrites them (for a large file that first pass costs as much as the read).
+class FileBuffer {
+ public:
+  explicit FileBuffer(std::size_t size) : bytes_(size ? new unsigned char[size] : nullptr), size_(size) {}
+  unsigned char* data() noexcept { return bytes_.get(); }
+  std::size_t size() const noexcept { return size_; }
+  /// All the bytes.
+  ByteView view() const noexcept { return {bytes_.get(), size_}; }
+
+ private:
+  std::unique_ptr<unsigned char[]> bytes_;
+  std::size_t size_;
+};
+
 /// Reads the whole file at `path`; throws FileError when it cannot.
-inline Bytes read_file(const std::string& path) {
+inline FileBuffer read_file(const std::string& path) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) throw FileError(path, "cannot open for reading: " + errno_text(errno));
   struct stat st {};
@@ -70,7 +86,7 @@ inline Bytes read_file(const std::string& path) {
     ::close(fd);
     throw FileError(path, "not a regular file");
   }
-  Bytes bytes(static_cast<std::size_t>(st.st_size));
+  FileBuffer bytes(static_cast<std::size_t>(st.st_size));
   std::size_t done = 0;
   while (done < bytes.size()) {
     const ssize_t got = ::read(fd, bytes.data() + done, bytes.size() - done);

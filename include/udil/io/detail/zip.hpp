@@ -151,42 +151,43 @@ inline std::uint32_t crc32_of(ByteView data) {
   return static_cast<std::uint32_t>(crc);
 }
 
-/// The uncompressed bytes of member `z`, CRC-checked.
-inline Bytes extract_zip_member(ByteView bytes, const ZipEntry& z, const std::string& path) {
+/// The uncompressed bytes of member `z`, CRC-checked: a view into `bytes` for a stored member
+/// (no copy), or into `storage`, which receives the inflated bytes of a deflated one.
+inline ByteView zip_member_bytes(ByteView bytes, const ZipEntry& z, const std::string& path, Bytes& storage) {
   const std::string member = "member '" + z.name + "'";
   const ByteView packed = bytes.subspan(static_cast<std::size_t>(z.data_offset),
                                         static_cast<std::size_t>(z.compressed_size));
-  Bytes out;
   if (z.method == 0) {
-    out.assign(packed.begin(), packed.end());
-  } else {
-    out.resize(static_cast<std::size_t>(z.uncompressed_size));
-    z_stream s{};
-    if (inflateInit2(&s, -MAX_WBITS) != Z_OK) throw FileError(path, member + ": zlib failed to initialise");
-    std::size_t in_left = packed.size(), out_left = out.size();
-    s.next_in = const_cast<Bytef*>(packed.data());
-    s.next_out = out.data();
-    int rc = Z_OK;
-    while (rc == Z_OK) {
-      // Feed at most 1 GiB per call: zlib's counters are 32-bit.
-      const auto in_chunk = static_cast<uInt>(std::min<std::size_t>(in_left, 1u << 30));
-      const auto out_chunk = static_cast<uInt>(std::min<std::size_t>(out_left, 1u << 30));
-      s.avail_in = in_chunk;
-      s.avail_out = out_chunk;
-      rc = inflate(&s, Z_NO_FLUSH);
-      in_left -= in_chunk - s.avail_in;
-      out_left -= out_chunk - s.avail_out;
-      if (rc == Z_OK && s.avail_out == out_chunk && s.avail_in == in_chunk) rc = Z_BUF_ERROR;  // no progress
-    }
-    inflateEnd(&s);
-    if (rc != Z_STREAM_END) {
-      std::string why = rc == Z_DATA_ERROR ? "corrupt deflate data" : "the deflate stream ends early or runs long";
-      throw FileError(path, member + ": " + why);
-    }
-    if (out_left != 0)
-      throw FileError(path, member + ": inflates to " + std::to_string(out.size() - out_left) +
-                                " bytes, the directory says " + std::to_string(out.size()));
+    if (crc32_of(packed) != z.crc) throw FileError(path, member + ": CRC-32 mismatch (corrupt data)");
+    return packed;
   }
+  Bytes& out = storage;
+  out.resize(static_cast<std::size_t>(z.uncompressed_size));
+  z_stream s{};
+  if (inflateInit2(&s, -MAX_WBITS) != Z_OK) throw FileError(path, member + ": zlib failed to initialise");
+  std::size_t in_left = packed.size(), out_left = out.size();
+  s.next_in = const_cast<Bytef*>(packed.data());
+  s.next_out = out.data();
+  int rc = Z_OK;
+  while (rc == Z_OK) {
+    // Feed at most 1 GiB per call: zlib's counters are 32-bit.
+    const auto in_chunk = static_cast<uInt>(std::min<std::size_t>(in_left, 1u << 30));
+    const auto out_chunk = static_cast<uInt>(std::min<std::size_t>(out_left, 1u << 30));
+    s.avail_in = in_chunk;
+    s.avail_out = out_chunk;
+    rc = inflate(&s, Z_NO_FLUSH);
+    in_left -= in_chunk - s.avail_in;
+    out_left -= out_chunk - s.avail_out;
+    if (rc == Z_OK && s.avail_out == out_chunk && s.avail_in == in_chunk) rc = Z_BUF_ERROR;  // no progress
+  }
+  inflateEnd(&s);
+  if (rc != Z_STREAM_END) {
+    std::string why = rc == Z_DATA_ERROR ? "corrupt deflate data" : "the deflate stream ends early or runs long";
+    throw FileError(path, member + ": " + why);
+  }
+  if (out_left != 0)
+    throw FileError(path, member + ": inflates to " + std::to_string(out.size() - out_left) +
+                              " bytes, the directory says " + std::to_string(out.size()));
   if (crc32_of(out) != z.crc) throw FileError(path, member + ": CRC-32 mismatch (corrupt data)");
   return out;
 }
@@ -202,6 +203,9 @@ struct ZipInput {
 inline Bytes encode_zip(const std::vector<ZipInput>& members, bool compress) {
   if (members.size() >= 0xFFFF) throw InvalidArgument("udil: too many members for a zip archive without zip64");
   Bytes out, central;
+  std::size_t expected = 22;  // stored size: the usual upper bound, so `out` grows at most once
+  for (const ZipInput& m : members) expected += 76 + 2 * m.name.size() + m.data.size();
+  out.reserve(expected);
   const auto too_big = [](std::uint64_t v) { return v >= 0xFFFFFFFFu; };
   for (const ZipInput& m : members) {
     if (m.name.empty() || m.name.size() > 0xFFFF)
