@@ -3,12 +3,21 @@
 
 #include <cstdio>
 #include <exception>
+#include <fstream>
+#include <sstream>
 #include <string>
+#include <vector>
+
+#include <udil/embedding/task_relevant_embedding.hpp>
+#include <udil/io/demonstrations.hpp>
+#include <udil/rl/evaluation.hpp>
+#include <udil/rl/td3.hpp>
 
 #include "common/animation.hpp"
 #include "common/render.hpp"
 #include "walker/draw.hpp"
 #include "walker/environment.hpp"
+#include "walker/expert.hpp"
 
 namespace {
 
@@ -17,6 +26,7 @@ using namespace udil::walker;
 struct RenderOptions {
   std::string body = "hopper";
   std::string policy = "random";
+  std::string expert;
   std::string png;
   std::string animation;
   int steps = 200;
@@ -24,12 +34,35 @@ struct RenderOptions {
   std::uint64_t seed = 0;
 };
 
+// Mean return and distance of `policy` over `episodes` deterministic episodes (seeds base..).
+template <class Env, class Policy>
+void report_policy(Env& env, const Policy& policy, int episodes, std::uint64_t base_seed) {
+  double total_return = 0.0;
+  std::vector<double> distances;
+  for (int e = 0; e < episodes; ++e) {
+    auto o = env.reset(base_seed + static_cast<std::uint64_t>(e));
+    bool done = false;
+    while (!done) {
+      const auto s = env.step(policy(o));
+      total_return += s.reward;
+      o = s.observation;
+      done = s.terminated || s.truncated;
+    }
+    distances.push_back(env.task_metric());
+  }
+  const udil::Evaluation d = udil::summarise(distances);
+  std::printf("%s evaluation over %d episodes: return %.1f, distance %.2f +- %.2f m\n",
+              env.spec().name.c_str(), episodes, total_return / episodes, d.mean, d.standard_error);
+}
+
 // A rollout of a simple policy, written as a PNG of the last state and/or an animation.
 template <class Env>
 void render(const RenderOptions& o) {
   Env env;
   env.reset(o.seed);
   udil::Rng rng(o.seed + 1);
+  std::unique_ptr<ExpertPolicy> expert;
+  if (!o.expert.empty()) expert = std::make_unique<ExpertPolicy>(ExpertPolicy::load(o.expert));
   const DrawOptions draw;
   std::unique_ptr<udil::examples::AnimationWriter> anim;
   const double seconds_per_frame = env.spec().control_step * o.frame_every;
@@ -45,14 +78,121 @@ void render(const RenderOptions& o) {
     if (anim && t % o.frame_every == 0) anim->add_frame(draw_walker(env.spec(), env.link_poses(), draw, caption(t)));
     if (t == o.steps) break;
     typename Env::Action a = Env::Action::Zero();
-    if (o.policy == "random")
+    if (expert)
+      a = (*expert)(env.observation());
+    else if (o.policy == "random")
       for (Eigen::Index i = 0; i < a.size(); ++i) a(i) = rng.uniform(-1.0, 1.0);
     env.step(a);
   }
   if (anim) anim->close();
   if (!o.png.empty()) draw_walker(env.spec(), env.link_poses(), draw, caption(o.steps)).write_png(o.png);
   std::printf("%s: %d steps of the %s policy, distance %.3f m\n", env.spec().name.c_str(), o.steps,
-              o.policy.c_str(), env.task_metric());
+              expert ? "expert" : o.policy.c_str(), env.task_metric());
+}
+
+struct TrainOptions {
+  std::string body = "hopper";
+  std::uint64_t steps = 100000;
+  std::uint64_t seed = 0;
+  std::vector<Eigen::Index> hidden = {256, 256};
+  Eigen::Index batch = 256;
+  std::uint64_t random_steps = 10000;
+  std::string out;
+  std::string log;
+  std::uint64_t save_every = 10000;
+  int eval_episodes = 5;
+};
+
+// Trains a TD3 expert on the true reward; logs every episode; evaluates the deterministic policy.
+template <class Env>
+void train_expert(const TrainOptions& o) {
+  Env env;
+  udil::Td3Config config;
+  config.actor_hidden = config.critic_hidden = o.hidden;
+  config.batch_size = o.batch;
+  config.random_steps = o.random_steps;
+  std::ofstream log;
+  if (!o.log.empty()) {
+    log.open(o.log);
+    if (!log) throw udil::FileError(o.log, "cannot open for writing");
+    log << "env_steps,return,distance\n";
+  }
+  udil::Td3Callbacks callbacks;
+  callbacks.on_episode = [&](std::uint64_t t, double episode_return) {
+    std::printf("%s step %llu return %.1f distance %.2f\n", env.spec().name.c_str(),
+                static_cast<unsigned long long>(t), episode_return, env.task_metric());
+    std::fflush(stdout);
+    if (log) log << t << ',' << episode_return << ',' << env.task_metric() << '\n' << std::flush;
+  };
+  udil::Rng rng(o.seed);
+  udil::Td3<float> agent(env.observation_dim(), env.action_dim(), config, rng);
+  udil::ReplayBuffer<float> buffer(env.observation_dim(), env.action_dim(),
+                                   static_cast<Eigen::Index>(std::min<std::uint64_t>(o.steps, config.buffer_capacity)));
+  // Snapshots of the actor, so a run stopped early (e.g. by a time budget) still leaves an expert.
+  callbacks.evaluation_interval = o.out.empty() ? 0 : o.save_every;
+  callbacks.on_evaluation = [&](std::uint64_t) { ExpertPolicy(agent.actor()).save(o.out); };
+  udil::run_td3(env, agent, buffer, o.steps, rng, callbacks);
+  const ExpertPolicy expert(agent.actor());
+  if (!o.out.empty()) expert.save(o.out);
+  report_policy(env, expert, o.eval_episodes, 1000);
+}
+
+struct DemoOptions {
+  std::string body = "hopper";
+  std::string expert;
+  std::string out;
+  int count = 20;
+  std::uint64_t seed = 0;
+};
+
+// Records `count` full-horizon expert trajectories (states only: the initial observation and the
+// 1000 that follow) with reset seeds seed, seed + 1, ...
+template <class Env>
+void record_demos(const DemoOptions& o) {
+  Env env;
+  const ExpertPolicy expert = ExpertPolicy::load(o.expert);
+  udil::Demonstrations demos;
+  demos.source = env.spec().name + " expert " + o.expert;
+  std::vector<double> distances;
+  for (int e = 0; e < o.count; ++e) {
+    udil::Trajectory tr;
+    tr.states.resize(env.spec().horizon + 1, env.observation_dim());
+    auto obs = env.reset(o.seed + static_cast<std::uint64_t>(e));
+    tr.states.row(0) = obs.transpose();
+    for (int t = 0; t < env.spec().horizon; ++t) {
+      obs = env.step(expert(obs)).observation;
+      tr.states.row(t + 1) = obs.transpose();
+    }
+    distances.push_back(env.task_metric());
+    demos.trajectories.push_back(std::move(tr));
+  }
+  udil::save_demonstrations(o.out, demos);
+  const udil::Evaluation d = udil::summarise(distances);
+  std::printf("%s: %d demonstrations to %s, distance %.2f +- %.2f m\n", env.spec().name.c_str(), o.count,
+              o.out.c_str(), d.mean, d.standard_error);
+}
+
+struct EmbeddingCommandOptions {
+  std::string body = "hopper";
+  std::string demos;
+};
+
+// The task-relevant embedding of a demonstration set: per-dimension MI (named) and the selection.
+template <class Env>
+void embedding(const EmbeddingCommandOptions& o) {
+  const Env env;
+  const std::vector<std::string> names = observation_names(env.spec());
+  const udil::Demonstrations demos = udil::load_demonstrations(o.demos);
+  if (demos.state_dim() != env.observation_dim())
+    throw udil::InvalidArgument(o.demos + ": states of dimension " + std::to_string(demos.state_dim()) +
+                                ", the " + env.spec().name + " observes " + std::to_string(env.observation_dim()));
+  const udil::TaskRelevantEmbedding r = udil::find_task_relevant_embedding(demos);
+  std::printf("%s: MI per dimension (nats), by decreasing MI\n", env.spec().name.c_str());
+  for (Eigen::Index d : r.order)
+    std::printf("  %2ld %-28s %.4f\n", static_cast<long>(d), names[static_cast<std::size_t>(d)].c_str(), r.mi(d));
+  std::printf("elbow: %s\nselected:", r.elbow ? std::to_string(*r.elbow).c_str() : "none");
+  for (Eigen::Index d : r.selected) std::printf(" %s", names[static_cast<std::size_t>(d)].c_str());
+  std::printf("\n");
 }
 
 // Calls f.template operator()<Env>() for the environment named `body`.
@@ -80,10 +220,44 @@ int main(int argc, char** argv) {
   render_cmd->add_option("--frame-every", render_options.frame_every, "env steps per animation frame")->check(CLI::PositiveNumber);
   render_cmd->add_option("--seed", render_options.seed, "reset and policy seed");
 
+  render_cmd->add_option("--expert", render_options.expert, "expert file (overrides --policy)");
+
+  TrainOptions train_options;
+  CLI::App* train_cmd = app.add_subcommand("train-expert", "Train a TD3 expert on the true reward");
+  train_cmd->add_option("--body", train_options.body, "hopper, walker or cheetah")->check(CLI::IsMember({"hopper", "walker", "cheetah"}));
+  train_cmd->add_option("--steps", train_options.steps, "env steps of training");
+  train_cmd->add_option("--seed", train_options.seed, "seed of networks, exploration and resets");
+  train_cmd->add_option("--hidden", train_options.hidden, "hidden widths of actor and critics");
+  train_cmd->add_option("--batch", train_options.batch, "minibatch size");
+  train_cmd->add_option("--random-steps", train_options.random_steps, "initial uniformly random env steps");
+  train_cmd->add_option("--out", train_options.out, "expert file to write (actor only)");
+  train_cmd->add_option("--save-every", train_options.save_every, "env steps between snapshots of the expert file");
+  train_cmd->add_option("--log", train_options.log, "CSV of env_steps, return, distance per episode");
+  train_cmd->add_option("--eval-episodes", train_options.eval_episodes, "final evaluation episodes")->check(CLI::PositiveNumber);
+
+  DemoOptions demo_options;
+  CLI::App* demos_cmd = app.add_subcommand("demos", "Record expert demonstrations (states only, .npz)");
+  demos_cmd->add_option("--body", demo_options.body, "hopper, walker or cheetah")->check(CLI::IsMember({"hopper", "walker", "cheetah"}));
+  demos_cmd->add_option("--expert", demo_options.expert, "expert file from train-expert")->required();
+  demos_cmd->add_option("--out", demo_options.out, "demonstrations file (.npz)")->required();
+  demos_cmd->add_option("--count", demo_options.count, "trajectories")->check(CLI::PositiveNumber);
+  demos_cmd->add_option("--seed", demo_options.seed, "reset seed of the first trajectory");
+
+  EmbeddingCommandOptions embedding_options;
+  CLI::App* embedding_cmd = app.add_subcommand("embedding", "Task-relevant embedding of a demonstration set");
+  embedding_cmd->add_option("--body", embedding_options.body, "hopper, walker or cheetah")->check(CLI::IsMember({"hopper", "walker", "cheetah"}));
+  embedding_cmd->add_option("--demos", embedding_options.demos, "demonstrations file")->required();
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (*render_cmd)
       with_body(render_options.body, [&]<class Env>() { render<Env>(render_options); });
+    else if (*train_cmd)
+      with_body(train_options.body, [&]<class Env>() { train_expert<Env>(train_options); });
+    else if (*demos_cmd)
+      with_body(demo_options.body, [&]<class Env>() { record_demos<Env>(demo_options); });
+    else if (*embedding_cmd)
+      with_body(embedding_options.body, [&]<class Env>() { embedding<Env>(embedding_options); });
   } catch (const std::exception& e) {
     std::fprintf(stderr, "udil-walker: %s\n", e.what());
     return 1;
