@@ -1,9 +1,10 @@
-// One MLP training step (forward, MSE gradient, backward, Adam) at the sizes of the issue, and a
-// bare 256^3 matrix product as the machine's GEMM reference. Compare with mlp_pytorch.py through
-// run_comparison.sh (side by side in one run, one thread).
+// One MLP training step (forward, MSE gradient, backward, Adam) at the sizes of the issue, a DAC
+// discriminator update, and a bare matrix product as the machine's GEMM reference. Compare with
+// mlp_pytorch.py through run_comparison.sh (side by side in one run, one thread).
 #include <benchmark/benchmark.h>
 
 #include <udil/core/random.hpp>
+#include <udil/imitation/discriminator.hpp>
 #include <udil/nn/adam.hpp>
 #include <udil/nn/mlp.hpp>
 
@@ -71,6 +72,21 @@ void BM_Gemm(benchmark::State& state) {
                                                  benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_Gemm)->Arg(64)->Arg(256)->Unit(benchmark::kMicrosecond);
+
+// One DAC discriminator update: (z, z') with z of size 3, hidden 256-256 tanh, 100 expert + 100
+// learner samples, cross-entropy plus the gradient penalty (double backprop), Adam step.
+void BM_DiscriminatorUpdate(benchmark::State& state) {
+  const Eigen::Index dim = 3, batch = state.range(0);
+  udil::Rng rng(1);
+  udil::Discriminator<float> d({.embedding_dim = dim, .hidden = {256, 256}}, rng);
+  const Matrix<float> expert = Matrix<float>::Random(2 * dim, batch);
+  const Matrix<float> policy = Matrix<float>::Random(2 * dim, batch);
+  for (auto _ : state) {
+    const udil::DiscriminatorStats stats = d.update(expert, policy, rng);
+    benchmark::DoNotOptimize(stats.loss);
+  }
+}
+BENCHMARK(BM_DiscriminatorUpdate)->Arg(100)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

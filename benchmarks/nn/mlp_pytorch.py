@@ -62,6 +62,31 @@ def main():
 
         seconds = timed(predict, min_seconds)
         print(f"torch_MlpPredict/{hidden}/{batch} {seconds * 1e6:.2f} -")
+    # DAC discriminator update: (z, z') with z of size 3, 256-256 tanh, 100 + 100 samples,
+    # cross-entropy + 10 * gradient penalty through autograd's double backward, Adam.
+    dim, batch = 3, 100
+    disc = torch.nn.Sequential(torch.nn.Linear(2 * dim, 256), torch.nn.Tanh(),
+                               torch.nn.Linear(256, 256), torch.nn.Tanh(), torch.nn.Linear(256, 1))
+    for module in disc:
+        if isinstance(module, torch.nn.Linear):
+            torch.nn.init.orthogonal_(module.weight)
+            torch.nn.init.zeros_(module.bias)
+    disc_opt = torch.optim.Adam(disc.parameters(), lr=1e-3)
+    expert, policy = torch.rand(batch, 2 * dim) * 2 - 1, torch.rand(batch, 2 * dim) * 2 - 1
+    bce = torch.nn.functional.binary_cross_entropy_with_logits
+
+    def disc_update():
+        disc_opt.zero_grad()
+        loss = bce(disc(expert), torch.ones(batch, 1)) + bce(disc(policy), torch.zeros(batch, 1))
+        a = torch.rand(batch, 1)
+        mixed = (a * policy + (1 - a) * expert).requires_grad_(True)
+        grad, = torch.autograd.grad(disc(mixed).sum(), mixed, create_graph=True)
+        loss = loss + 10.0 * ((grad.norm(dim=1) - 1) ** 2).mean()
+        loss.backward()
+        disc_opt.step()
+
+    seconds = timed(disc_update, min_seconds)
+    print(f"torch_DiscriminatorUpdate/{batch} {seconds * 1e6:.2f} -")
     for n in (64, 256):
         a, b = torch.rand(n, n), torch.rand(n, n)
         c = torch.empty(n, n)

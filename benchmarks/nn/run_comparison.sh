@@ -37,7 +37,7 @@ median = {k: statistics.median(v) for k, v in times.items()}
 variants = [v for v in ["torch", "eigen", "openblas", "eigen-native", "openblas-native"]
             if any(k[0] == v for k in median)]
 cases = ["MlpTrainStep/64/100", "MlpTrainStep/256/256", "MlpPredict/64/100", "MlpPredict/256/256",
-         "Gemm/64", "Gemm/256"]
+         "DiscriminatorUpdate/100", "Gemm/64", "Gemm/256"]
 def flops(case):
     parts = case.split("/")
     if parts[0] == "Gemm":

@@ -271,13 +271,9 @@ class Discriminator {
     v_.resize(layers);
     u_bar_.resize(layers);
     a_bar_.resize(layers);
-    for (std::size_t l = 0; l < layers; ++l) {
-      const Matrix& h = network_.layer_output(l);
-      const nn::Activation act = network_.layer_activation(l);
-      derivative_[l] = h.unaryExpr([act](Scalar x) { return nn::detail::derivative_from_output(x, act); });
-      second_derivative_[l] =
-          h.unaryExpr([act](Scalar x) { return nn::detail::second_derivative_from_output(x, act); });
-    }
+    for (std::size_t l = 0; l < layers; ++l)
+      nn::detail::derivatives_from_output(network_.layer_output(l), network_.layer_activation(l),
+                                          derivative_[l], second_derivative_[l]);
     // Input gradient g (input_dim x n).
     u_[layers - 1].setOnes(1, n);
     for (std::size_t l = layers; l-- > 0;) {

@@ -37,18 +37,6 @@ void add_bias_and_activate(Eigen::MatrixBase<Derived>& y, const Eigen::MatrixBas
   }
 }
 
-/// y = activation(y) in place.
-template <class Derived>
-void activate(Eigen::MatrixBase<Derived>& y, Activation activation) {
-  using Scalar = typename Derived::Scalar;
-  switch (activation) {
-    case Activation::identity: break;
-    case Activation::relu: y = y.cwiseMax(Scalar(0)); break;
-    case Activation::tanh: y = y.array().tanh().matrix(); break;
-    case Activation::sigmoid: y = y.array().logistic().matrix(); break;
-  }
-}
-
 /// delta *= activation'(pre-activation), with the derivative computed from the output h.
 template <class DeltaDerived, class OutputDerived>
 void multiply_by_derivative(Eigen::MatrixBase<DeltaDerived>& delta,
@@ -64,28 +52,31 @@ void multiply_by_derivative(Eigen::MatrixBase<DeltaDerived>& delta,
   }
 }
 
-/// The derivative activation'(a) as a function of the output h = activation(a), element-wise.
-template <class Scalar>
-Scalar derivative_from_output(Scalar h, Activation activation) noexcept {
-  switch (activation) {
-    case Activation::identity: return Scalar(1);
-    case Activation::relu: return h > Scalar(0) ? Scalar(1) : Scalar(0);
-    case Activation::tanh: return Scalar(1) - h * h;
-    case Activation::sigmoid: return h * (Scalar(1) - h);
-  }
-  return Scalar(0);
-}
-
-/// The second derivative activation''(a) as a function of the output h (relu: 0 almost everywhere).
-template <class Scalar>
-Scalar second_derivative_from_output(Scalar h, Activation activation) noexcept {
+/// d = activation'(a) and dd = activation''(a) element-wise, both from the output h (vectorised).
+template <class H, class D, class DD>
+void derivatives_from_output(const Eigen::MatrixBase<H>& h, Activation activation,
+                             Eigen::PlainObjectBase<D>& d, Eigen::PlainObjectBase<DD>& dd) {
+  using Scalar = typename H::Scalar;
+  d.resize(h.rows(), h.cols());
+  dd.resize(h.rows(), h.cols());
   switch (activation) {
     case Activation::identity:
-    case Activation::relu: return Scalar(0);
-    case Activation::tanh: return Scalar(-2) * h * (Scalar(1) - h * h);
-    case Activation::sigmoid: return h * (Scalar(1) - h) * (Scalar(1) - Scalar(2) * h);
+      d.setOnes();
+      dd.setZero();
+      break;
+    case Activation::relu:
+      d = (h.array() > Scalar(0)).template cast<Scalar>().matrix();
+      dd.setZero();
+      break;
+    case Activation::tanh:
+      d = (Scalar(1) - h.array().square()).matrix();
+      dd = (Scalar(-2) * h.array() * d.array()).matrix();
+      break;
+    case Activation::sigmoid:
+      d = (h.array() * (Scalar(1) - h.array())).matrix();
+      dd = (d.array() * (Scalar(1) - Scalar(2) * h.array())).matrix();
+      break;
   }
-  return Scalar(0);
 }
 
 }  // namespace detail
