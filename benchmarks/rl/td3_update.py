@@ -1,6 +1,9 @@
 #!/usr/bin/env python3
 """The same TD3 update as td3_update.cpp in PyTorch (one thread, float32): sample a minibatch from
 a replay buffer, twin-critic step, delayed actor step with soft target updates (policy delay 2).
+With --mode dac, full DAC/UDIL updates: discriminator step (tanh MLP, B + B samples, WGAN-GP
+penalty through autograd's double backward), encoder step to fool it (sigmoid-bounded affine map),
+rewards recomputed from D for the TD3 minibatch, then the TD3 update.
 Last line: `updates_per_second X`."""
 import argparse
 import copy
@@ -30,6 +33,8 @@ def main():
     p.add_argument("--warmup", type=int, default=50)
     p.add_argument("--obs", type=int, default=17)
     p.add_argument("--act", type=int, default=6)
+    p.add_argument("--mode", choices=["td3", "dac"], default="td3")
+    p.add_argument("--embedding", type=int, default=2)
     a = p.parse_args()
     torch.set_num_threads(1)
     torch.manual_seed(0)
@@ -44,9 +49,45 @@ def main():
     ND = torch.ones(size, 1)
     gamma, tau, it = 0.99, 0.005, [0]
 
+    d = a.embedding
+    enc_raw = nn.Parameter((torch.rand(d, o) * 2 - 1) / o ** 0.5)
+    enc_opt = torch.optim.Adam([enc_raw], lr=1e-3)
+    disc = nn.Sequential(nn.Linear(2 * d, h), nn.Tanh(), nn.Linear(h, h), nn.Tanh(), nn.Linear(h, 1))
+    for m in disc:
+        if isinstance(m, nn.Linear):
+            nn.init.orthogonal_(m.weight)
+            nn.init.zeros_(m.bias)
+    disc_opt = torch.optim.Adam(disc.parameters(), lr=1e-3)
+    expert = torch.rand(5000, 2 * d) * 2 - 1
+
+    def encode(x):
+        return x @ (5.0 * torch.tanh(0.5 * enc_raw)).t()
+
+    def dac_step():
+        idx = torch.randint(0, size, (a.batch,))
+        learner = torch.cat([encode(S[idx]), encode(S2[idx])], 1)
+        xe = expert[torch.randint(0, 5000, (a.batch,))]
+        ce = F.binary_cross_entropy_with_logits(disc(xe), torch.ones(a.batch, 1)) + \
+            F.binary_cross_entropy_with_logits(disc(learner), torch.zeros(a.batch, 1))
+        alpha = torch.rand(a.batch, 1)
+        x_hat = (alpha * learner.detach() + (1 - alpha) * xe).requires_grad_(True)
+        grad = torch.autograd.grad(disc(x_hat).sum(), x_hat, create_graph=True)[0]
+        penalty = 10.0 * ((grad.norm(dim=1) - 1) ** 2).mean()
+        disc_opt.zero_grad()
+        enc_opt.zero_grad()
+        (ce + penalty).backward()
+        disc_opt.step()
+        enc_raw.grad.neg_()  # the encoder ascends D's loss: it is trained to fool D
+        enc_opt.step()
+
     def update():
+        if a.mode == "dac":
+            dac_step()
         idx = torch.randint(0, size, (a.batch,))
         s, act, r, s2, nd = S[idx], A[idx], R[idx], S2[idx], ND[idx]
+        if a.mode == "dac":
+            with torch.no_grad():
+                r = disc(torch.cat([encode(s), encode(s2)], 1))
         with torch.no_grad():
             noise = (torch.randn_like(act) * 0.2).clamp(-0.5, 0.5)
             a2 = (actor_t(s2) + noise).clamp(-1, 1)
@@ -75,7 +116,7 @@ def main():
     for _ in range(a.updates):
         update()
     seconds = time.perf_counter() - start
-    print(f"pytorch {torch.__version__} td3 update: hidden {h} batch {a.batch} obs {o} act {n}, "
+    print(f"pytorch {torch.__version__} {a.mode} update: hidden {h} batch {a.batch} obs {o} act {n}, "
           f"{a.updates} updates in {seconds:.3f} s")
     print(f"updates_per_second {a.updates / seconds:.1f}")
 

@@ -12,5 +12,10 @@ udil_add_compile_fail_test(NAME rl_wrapper_needs_environment SOURCE wrapper_of_n
   REGEX "udil::Environment: the type must have `Observation reset")
 
 # End-to-end imitation on the point-mass toys (same domain; cross domain with learned vs frozen g).
-udil_add_test(NAME rl_dac_learns SOURCES dac_learning_test.cpp LABELS long TIMEOUT 300)
+# One executable, two CTest entries so each stays well under two minutes.
+udil_add_test(NAME rl_dac_learns SOURCES dac_learning_test.cpp LABELS long TIMEOUT 200)
 target_include_directories(rl_dac_learns PRIVATE ${PROJECT_SOURCE_DIR}/examples)
+set_tests_properties(rl_dac_learns PROPERTIES ENVIRONMENT GTEST_FILTER=DacLearning.SameDomain*)
+add_test(NAME rl_dac_cross_domain COMMAND rl_dac_learns WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(rl_dac_cross_domain PROPERTIES LABELS long TIMEOUT 200
+                     ENVIRONMENT GTEST_FILTER=DacLearning.CrossDomain*)
