@@ -18,36 +18,13 @@
 #include <udil/core/demonstrations.hpp>
 #include <udil/core/errors.hpp>
 #include <udil/core/random.hpp>
+#include <udil/embedding/detail/check_demonstrations.hpp>
+#include <udil/embedding/embedding_options.hpp>
 #include <udil/embedding/expert_encoder.hpp>
 #include <udil/stats/elbow.hpp>
 #include <udil/stats/mi_estimator.hpp>
 
 namespace udil {
-
-/// What the MI of one state dimension n is measured on.
-enum class TransitionForm {
-  pair,        ///< The 2-D variable (s_n, s'_n), each column scaled to unit variance (the paper).
-  difference,  ///< The 1-D variable s'_n - s_n.
-};
-
-/// How many dimensions the encoder keeps.
-enum class EmbeddingSize {
-  elbow,  ///< Up to and including the elbow of the cumulative MI curve (the paper).
-  top_d,  ///< The `top_d` dimensions of highest MI (the paper's embedding-size ablation).
-  all,    ///< Every dimension (the ablation without the embedding).
-};
-
-/// Settings of find_task_relevant_embedding.
-struct EmbeddingOptions {
-  int frame_skip = 15;                              ///< Steps between s and s' of an expert transition (paper appendix: 15).
-  int k = 3;                                        ///< Neighbours of the Ross estimator (scikit-learn's default 3).
-  std::uint64_t seed = 0;                           ///< Seed of the pseudo-random pairs.
-  TransitionForm transition_form = TransitionForm::pair;  ///< The variable whose MI with the label is measured (paper: the pair).
-  EmbeddingSize size = EmbeddingSize::elbow;        ///< How the number of kept dimensions is chosen (paper: the elbow).
-  Eigen::Index top_d = 0;                           ///< Number of dimensions kept when size == top_d (1 .. state dimension).
-  double sensitivity = 1.0;                         ///< Kneedle sensitivity S of the elbow (kneed: 1).
-  int threads = 1;                                  ///< Worker threads over state dimensions (the result does not depend on it).
-};
 
 /// The result: per-dimension MI, the curve, the elbow and the encoder f.
 struct TaskRelevantEmbedding {
@@ -59,35 +36,6 @@ struct TaskRelevantEmbedding {
   ExpertEncoder encoder;               ///< f: state -> z = the selected dimensions.
   Eigen::Index transitions = 0;        ///< Expert transitions used (as many pseudo-random ones were drawn).
 };
-
-namespace detail {
-
-inline void check_demonstrations(const Demonstrations& demos, const EmbeddingOptions& options) {
-  const std::string where = "udil::find_task_relevant_embedding(" + demos.source + ")";
-  if (options.frame_skip < 1)
-    throw InvalidArgument(where + ": frame_skip must be >= 1, got " + std::to_string(options.frame_skip));
-  if (options.threads < 1)
-    throw InvalidArgument(where + ": threads must be >= 1, got " + std::to_string(options.threads));
-  if (demos.trajectories.empty()) throw InvalidArgument(where + ": there are no trajectories");
-  const Eigen::Index dim = demos.state_dim();
-  if (dim < 1) throw InvalidArgument(where + ": the states have no dimensions");
-  for (std::size_t t = 0; t < demos.trajectories.size(); ++t) {
-    const Eigen::MatrixXd& s = demos.trajectories[t].states;
-    if (s.cols() != dim)
-      throw InvalidArgument(where + ": trajectory " + std::to_string(t) + " has states of " +
-                            std::to_string(s.cols()) + " dimensions, trajectory 0 of " + std::to_string(dim));
-    for (Eigen::Index c = 0; c < s.cols(); ++c)
-      for (Eigen::Index r = 0; r < s.rows(); ++r)
-        if (!std::isfinite(s(r, c)))
-          throw InvalidArgument(where + ": trajectory " + std::to_string(t) + ", step " + std::to_string(r) +
-                                ", dimension " + std::to_string(c) + " is not finite");
-  }
-  if (options.size == EmbeddingSize::top_d && (options.top_d < 1 || options.top_d > dim))
-    throw InvalidArgument(where + ": top_d must be in [1, " + std::to_string(dim) + "], got " +
-                          std::to_string(options.top_d));
-}
-
-}  // namespace detail
 
 /// Finds the task-relevant dimensions of the expert state from the demonstrations alone.
 inline TaskRelevantEmbedding find_task_relevant_embedding(const Demonstrations& demos,
