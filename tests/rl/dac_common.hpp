@@ -8,9 +8,9 @@
 namespace udil::test {
 
 /// `n` scripted-expert trajectories of point-mass states (rows = time), from seeds 500, 501, ...
-inline std::vector<Eigen::MatrixXd> point_mass_demonstrations(int n) {
+inline std::vector<Eigen::MatrixXd> point_mass_demonstrations(int n, const toy::PointMass::Config& task = {}) {
   std::vector<Eigen::MatrixXd> out;
-  toy::PointMass env;
+  toy::PointMass env(task);
   for (int i = 0; i < n; ++i) {
     Eigen::MatrixXd states(16, 2);
     auto o = env.reset(500 + static_cast<std::uint64_t>(i));
