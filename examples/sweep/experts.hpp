@@ -21,6 +21,7 @@ struct ExpertConfig {
   double standoff = 0.06;         ///< Gap between robot and block where the robot turns to face the block.
   double align_tolerance = 0.08;  ///< Heading error (rad) accepted before pushing.
   bool low_travel = false;        ///< Travel sideways low enough to clear the row in any heading.
+  bool reverse_outward = false;   ///< Drive backward toward a side wall (keeps the Gripper's fingers off it).
   bool grip = true;               ///< Gripper: close the fingers while pushing.
 };
 
@@ -28,7 +29,8 @@ struct ExpertConfig {
 template <class Body>
 constexpr ExpertConfig default_expert_config() {
   if constexpr (Body::has_fingers) {
-    return {.push_until_y = 0.88, .margin = 0.06, .standoff = 0.18, .align_tolerance = 0.08, .low_travel = true, .grip = true};
+    return {.push_until_y = 0.88, .margin = 0.03, .standoff = 0.22, .align_tolerance = 0.08, .low_travel = true,
+            .reverse_outward = true, .grip = true};
   } else if constexpr (Body::width < 0.5) {
     return {.push_until_y = 0.88, .margin = 0.03, .standoff = 0.06, .align_tolerance = 0.08, .low_travel = false, .grip = false};
   } else if constexpr (Body::width < 1.0) {
@@ -180,9 +182,12 @@ class ScriptedExpert {
       // Optionally travel sideways low enough to clear the row in any heading (the Gripper's
       // fingers sweep wide when it turns); the last stretch is then straight up.
       const double clear_y = row_y(state) - 0.5 * arena::block_side - reach() - config_.margin;
+      // Driving backward toward a side wall leaves the front facing the centre, free to turn up.
+      const bool outward = std::abs(target.x()) > 0.5 && std::abs(target.x()) > std::abs(robot.position.x()) + 0.1;
+      const auto gear = config_.reverse_outward && outward ? detail::Gear::reverse : detail::Gear::either;
       if (config_.low_travel && std::abs(target.x() - robot.position.x()) > 0.05 && robot.position.y() > clear_y + 0.03)
-        return detail::drive_to(robot, {target.x(), std::min(clear_y, target.y())}, detail::Gear::either);
-      if ((target - robot.position).norm() > 0.05) return detail::drive_to(robot, target, detail::Gear::either);
+        return detail::drive_to(robot, {target.x(), std::min(clear_y, target.y())}, gear);
+      if ((target - robot.position).norm() > 0.05) return detail::drive_to(robot, target, gear);
       phase_ = Phase::align;
     }
     if (phase_ == Phase::align) {
@@ -209,7 +214,7 @@ class ScriptedExpert {
     }
     if (all_done) return {0.0, 0.0};
     // Keep the stick's ends off the side walls: wall friction would twist it.
-    const double x_limit = arena::wall_inner - 0.5 * Body::width - 0.08;
+    const double x_limit = arena::wall_inner - 0.5 * Body::width - 0.22;
     const double centre_x = std::clamp(0.5 * (x_min + x_max), -x_limit, x_limit);
     if (phase_ == Phase::approach) {
       const Eigen::Vector2d target(centre_x, y_min - contact_offset() - 0.15);

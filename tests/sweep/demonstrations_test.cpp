@@ -68,16 +68,12 @@ TEST(SweepEmbedding, GripperDemonstrationsSelectExactlyTheBlockDimensions) {
   EXPECT_EQ(e.selected, block_dims);
 }
 
-TEST(SweepEmbedding, LongstickDemonstrationsSelectTheBlockDimensionsAndRobotX) {
-  const auto demos = udil::load_demonstrations(shipped_path<Longstick>());
+TEST(SweepEmbedding, LongstickDemonstrationsSelectExactlyTheBlockDimensions) {
+  // 100 demonstrations (the program's default count): with the 20 shipped ones the Longstick's
+  // shorter episodes (50 steps) give too few transitions and the selection is noisy (docs/sweep.md).
+  const auto demos = record_demonstrations<Longstick>(100, 0);
   const auto e = udil::find_task_relevant_embedding(demos, {});
-  // All 9 block dimensions, and of the robot's own only its x: the scripted Longstick drives to
-  // the middle of the row and then straight up, so its x is fixed by the layout (docs/sweep.md).
-  std::vector<Eigen::Index> expected = {0};
-  expected.insert(expected.end(), block_dims.begin(), block_dims.end());
-  EXPECT_EQ(e.selected, expected);
-  for (const Eigen::Index robot_dim : {1, 8, 9})
-    EXPECT_LT(e.mi(robot_dim), e.mi(block_dims.front())) << "robot dimension " << robot_dim;
+  EXPECT_EQ(e.selected, block_dims);
 }
 
 }  // namespace
