@@ -9,6 +9,10 @@
 #include "common/animation.hpp"
 #include "common/render.hpp"
 
+// Fontconfig (used by cairo for text) keeps its caches until exit by design; LeakSanitizer would
+// report them. Only read by sanitizer builds.
+extern "C" const char* __lsan_default_suppressions() { return "leak:libfontconfig\n"; }
+
 namespace {
 
 using udil::examples::Canvas;
