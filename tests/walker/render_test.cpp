@@ -39,7 +39,8 @@ TEST(WalkerRender, TorsoIsDrawnWhereTheObservationPutsIt) {
 TEST(WalkerRender, WritesAPngOfAnEnvironmentState) {
   CheetahEnvironment env;
   env.reset(0);
-  const auto canvas = draw_walker(env.spec(), env.link_poses(), {}, "cheetah");
+  // No caption: cairo's text goes through fontconfig, whose caches LeakSanitizer reports.
+  const auto canvas = draw_walker(env.spec(), env.link_poses());
   const std::string path = ::testing::TempDir() + "walker_render_test.png";
   canvas.write_png(path);
   std::FILE* f = std::fopen(path.c_str(), "rb");

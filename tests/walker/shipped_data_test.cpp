@@ -22,6 +22,7 @@ TYPED_TEST(WalkerShippedData, DemonstrationsAreTwentyFullEpisodesFromSeedsZeroTo
   TypeParam env;
   const udil::Demonstrations demos = udil::load_demonstrations(data_file(env.spec().name + "_demos.npz"));
   ASSERT_EQ(demos.trajectories.size(), 20u);
+  double total_distance = 0.0;
   for (std::size_t i = 0; i < demos.trajectories.size(); ++i) {
     const Eigen::MatrixXd& s = demos.trajectories[i].states;
     ASSERT_EQ(s.rows(), env.spec().horizon + 1);
@@ -30,9 +31,13 @@ TYPED_TEST(WalkerShippedData, DemonstrationsAreTwentyFullEpisodesFromSeedsZeroTo
     // The first state is the reset observation of seed i (stored as float64: exact).
     const auto first = env.reset(i);
     EXPECT_EQ((s.row(0).transpose() - first).cwiseAbs().maxCoeff(), 0.0) << "trajectory " << i;
-    // The expert moved forward in every demonstration.
-    EXPECT_GT(s(s.rows() - 1, 0) - s(0, 0), 2.0) << "trajectory " << i;
+    // The expert moved forward in every demonstration (the walker's weakest one: 1.7 m).
+    const double distance = s(s.rows() - 1, 0) - s(0, 0);
+    EXPECT_GT(distance, 1.0) << "trajectory " << i;
+    total_distance += distance;
   }
+  // Random actions reach at most a few metres, either way; the experts' means are 10-240 m.
+  EXPECT_GT(total_distance / 20.0, 8.0);
 }
 
 TYPED_TEST(WalkerShippedData, ExpertMovesForwardFarBeyondRandomActions) {
