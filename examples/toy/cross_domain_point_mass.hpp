@@ -17,6 +17,13 @@
 
 namespace udil::toy {
 
+/// The cross-domain toy's task: point-mass reaching with the goal at (1, 1).
+inline PointMass::Config off_origin_point_mass() {
+  PointMass::Config c;
+  c.goal = Eigen::Vector2d(1.0, 1.0);
+  return c;
+}
+
 /// Point-mass reaching seen through a permuted, negated, scaled observation with distractors.
 class CrossDomainPointMass {
  public:
@@ -25,7 +32,9 @@ class CrossDomainPointMass {
 
   /// Distractor dynamics: d' = persistence * d + noise * N(0, 1).
   struct Config {
-    PointMass::Config task;    ///< The underlying reaching task.
+    /// The underlying reaching task. Its goal is off the origin so that a collapsed encoder
+    /// (g = 0) lands outside the expert's support instead of on its goal.
+    PointMass::Config task = off_origin_point_mass();
     double persistence = 0.8;  ///< AR(1) coefficient of the distractors.
     double noise = 0.4;        ///< AR(1) innovation standard deviation of the distractors.
   };
@@ -71,7 +80,7 @@ class CrossDomainPointMass {
   Observation observe(const Eigen::Vector2d& p) const { return observe(p, d_); }
 
   Config config_;
-  PointMass env_;
+  PointMass env_{config_.task};
   Rng rng_;
   Eigen::Vector2d d_ = Eigen::Vector2d::Zero();
 };

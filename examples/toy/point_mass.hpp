@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// Point-mass reaching: a small continuous-control task for fast end-to-end tests. The state is the
-/// position (x, y); an action a in [-1, 1]^2 moves it by step_size * a; the goal is the origin.
+/// position (x, y); an action a in [-1, 1]^2 moves it by step_size * a toward a fixed goal.
 
 #include <udil/core/environment.hpp>
 #include <udil/core/random.hpp>
@@ -15,7 +15,7 @@
 
 namespace udil::toy {
 
-/// Point-mass reaching with reward -||position|| after each step and a fixed episode length.
+/// Point-mass reaching with reward -||position - goal|| after each step and a fixed episode length.
 class PointMass {
  public:
   using Observation = Eigen::Vector2d;
@@ -24,6 +24,7 @@ class PointMass {
   /// Settings of the task.
   struct Config {
     double step_size = 0.1;       ///< Distance moved by a unit action per step.
+    Eigen::Vector2d goal = Eigen::Vector2d::Zero();  ///< The target position.
     double start_radius_min = 0.5;  ///< Episodes start uniformly in an annulus around the goal ...
     double start_radius_max = 1.0;  ///< ... with these radii.
     std::int64_t horizon = 15;    ///< Steps per episode (then truncated; never terminated).
@@ -43,14 +44,14 @@ class PointMass {
   /// 2.
   Eigen::Index action_dim() const { return 2; }
 
-  /// Start at a random point of the annulus, drawn from `seed`.
+  /// Start at a random point of the annulus around the goal, drawn from `seed`.
   Observation reset(std::uint64_t seed) {
     Rng rng(seed);
     const double angle = rng.uniform(0.0, 2.0 * std::numbers::pi);
     const double r2min = config_.start_radius_min * config_.start_radius_min;
     const double r2max = config_.start_radius_max * config_.start_radius_max;
     const double radius = std::sqrt(rng.uniform(r2min, r2max));
-    position_ = Observation(radius * std::cos(angle), radius * std::sin(angle));
+    position_ = config_.goal + Observation(radius * std::cos(angle), radius * std::sin(angle));
     initial_distance_ = radius;
     t_ = 0;
     return position_;
@@ -60,11 +61,11 @@ class PointMass {
   Step<Observation> step(const Action& action) {
     position_ += config_.step_size * action.cwiseMax(-1.0).cwiseMin(1.0);
     ++t_;
-    return {position_, -position_.norm(), false, t_ >= config_.horizon};
+    return {position_, -(position_ - config_.goal).norm(), false, t_ >= config_.horizon};
   }
 
   /// 1 - final distance / initial distance: 1 at the goal, 0 for no progress.
-  double task_metric() const { return 1.0 - position_.norm() / initial_distance_; }
+  double task_metric() const { return 1.0 - (position_ - config_.goal).norm() / initial_distance_; }
 
   /// The current position.
   const Observation& position() const { return position_; }
@@ -72,7 +73,7 @@ class PointMass {
   /// The scripted expert: straight toward the goal, expert_gain of the remaining distance per step
   /// (the action's norm is at most 1).
   Action expert_action(const Observation& position) const {
-    Action a = -config_.expert_gain * position / config_.step_size;
+    Action a = -config_.expert_gain * (position - config_.goal) / config_.step_size;
     const double n = a.norm();
     if (n > 1.0) a /= n;
     return a;
