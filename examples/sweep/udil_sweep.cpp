@@ -75,8 +75,8 @@ void render_with(const RenderOptions& o, Policy& policy) {
     }
     writer.close();
   }
-  std::printf("%s: %s policy, seed %llu, final score %.3f -> %s\n", std::string(Body::name).c_str(),
-              o.policy.c_str(), static_cast<unsigned long long>(o.seed), env.task_metric(), o.out.c_str());
+  std::printf("%s: %s policy, seed %llu, score %.3f after %d steps -> %s\n", std::string(Body::name).c_str(),
+              o.policy.c_str(), static_cast<unsigned long long>(o.seed), env.task_metric(), env.steps_taken(), o.out.c_str());
 }
 
 template <class Body>
