@@ -1,15 +1,14 @@
 // Speed of load_demonstrations / save_demonstrations on a 100k x 20 float64 dataset (100
 // trajectories of 1000 states), stored and deflated. Not a test: built on request only
-// (target io_load_benchmark); results and command in docs/benchmarks-io.md.
+// (target io_load_benchmark); results and command in docs/benchmarks-io.md. The files stay in
+// /tmp (udil_io_benchmark_{stored,deflate}.npz) for load_benchmark_numpy.py to time np.load on.
 
 #include <udil/core/random.hpp>
 #include <udil/io/demonstrations.hpp>
 
 #include <benchmark/benchmark.h>
 
-#include <cstdio>
 #include <string>
-#include <unistd.h>
 
 namespace {
 
@@ -30,7 +29,7 @@ udil::Demonstrations dataset() {
 }
 
 std::string file_for(bool compress) {
-  return "/tmp/udil_io_benchmark_" + std::to_string(::getpid()) + (compress ? "_deflate.npz" : "_stored.npz");
+  return std::string("/tmp/udil_io_benchmark_") + (compress ? "deflate.npz" : "stored.npz");
 }
 
 void load(benchmark::State& state) {
@@ -39,7 +38,6 @@ void load(benchmark::State& state) {
   udil::save_demonstrations(path, dataset(), compress);
   for (auto _ : state) benchmark::DoNotOptimize(udil::load_demonstrations(path));
   state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations()) * 100000 * 20 * 8);
-  std::remove(path.c_str());
 }
 
 void save(benchmark::State& state) {
@@ -48,7 +46,6 @@ void save(benchmark::State& state) {
   const udil::Demonstrations d = dataset();
   for (auto _ : state) udil::save_demonstrations(path, d, compress);
   state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations()) * 100000 * 20 * 8);
-  std::remove(path.c_str());
 }
 
 }  // namespace

@@ -16,6 +16,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <iterator>
 #include <string>
 #include <string_view>
 #include <type_traits>
@@ -374,17 +375,16 @@ inline detail::Bytes encode_npy(const NpyArray& array, ByteOrder order = ByteOrd
   header.append(63 - (preamble + header.size()) % 64, ' ');
   header += '\n';
 
-  detail::Bytes out;
-  out.reserve(preamble + header.size() + array.data.size());
+  // Sized once and filled by memcpy (GCC 12 misreports inserts after reserve as overflows).
+  const std::size_t data_start = preamble + header.size();
+  detail::Bytes out(data_start + array.data.size());
   static constexpr unsigned char magic[] = {0x93, 'N', 'U', 'M', 'P', 'Y'};
-  out.insert(out.end(), std::begin(magic), std::end(magic));
-  out.push_back(v2 ? 2 : 1);
-  out.push_back(0);
-  if (v2) detail::append_le32(out, static_cast<std::uint32_t>(header.size()));
-  else detail::append_le16(out, static_cast<std::uint16_t>(header.size()));
-  out.insert(out.end(), header.begin(), header.end());
-  const std::size_t data_start = out.size();
-  out.insert(out.end(), array.data.begin(), array.data.end());
+  std::memcpy(out.data(), magic, sizeof magic);
+  out[6] = v2 ? 2 : 1;
+  out[7] = 0;
+  for (std::size_t i = 0; i < preamble - 8; ++i) out[8 + i] = static_cast<unsigned char>(header.size() >> (8 * i));
+  std::memcpy(out.data() + preamble, header.data(), header.size());
+  if (!array.data.empty()) std::memcpy(out.data() + data_start, array.data.data(), array.data.size());
   if ((order == ByteOrder::big) != (std::endian::native == std::endian::big))
     detail::swap_bytes(out.data() + data_start, array.data.size(), item);
   return out;

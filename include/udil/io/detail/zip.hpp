@@ -15,6 +15,8 @@
 #include <climits>
 #include <cstdint>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 namespace udil::detail {
