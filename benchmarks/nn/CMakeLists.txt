@@ -5,4 +5,5 @@ target_link_libraries(nn_mlp_benchmark PRIVATE udil::udil udil_dev_options udil_
 # Eigen picks its SIMD kernels at compile time, OpenBLAS and PyTorch pick theirs at run time.
 add_executable(nn_mlp_benchmark_native mlp_benchmark.cpp)
 target_link_libraries(nn_mlp_benchmark_native PRIVATE udil::udil udil_dev_options udil_blas benchmark::benchmark)
-target_compile_options(nn_mlp_benchmark_native PRIVATE -march=native)
+# GCC 12 warns about its own AVX-512 intrinsics headers under -Wextra; silence that noise only.
+target_compile_options(nn_mlp_benchmark_native PRIVATE -march=native -Wno-maybe-uninitialized)
