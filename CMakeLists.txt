@@ -40,7 +40,10 @@ option(UDIL_BUILD_TESTS "Build the tests" ON)
 option(UDIL_BUILD_EXAMPLES "Build the example programs and environments" ON)
 option(UDIL_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(UDIL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-option(UDIL_USE_OPENBLAS "Route Eigen's large matrix products in examples and benchmarks to OpenBLAS" OFF)
+# Measured (docs/benchmarks-nn.md): with portable flags OpenBLAS is faster at 64- and 256-wide
+# layers; with -march=native Eigen's own kernels are faster at both and OpenBLAS should be off.
+option(UDIL_USE_OPENBLAS "Route Eigen's matrix products in examples and benchmarks to OpenBLAS" ON)
+option(UDIL_NATIVE_ARCH "Compile examples and benchmarks for this CPU (-march=native); results then differ in the last bits from portable builds" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -65,6 +68,10 @@ if(UDIL_USE_OPENBLAS)
   message(STATUS "udil: matrix products in examples and benchmarks use OpenBLAS (${UDIL_OPENBLAS_LIBRARY})")
 else()
   message(STATUS "udil: matrix products in examples and benchmarks use Eigen's own kernels")
+endif()
+if(UDIL_NATIVE_ARCH)
+  target_compile_options(udil_blas INTERFACE -march=native)
+  message(STATUS "udil: examples and benchmarks are compiled for this CPU (-march=native)")
 endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)

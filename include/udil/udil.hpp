@@ -2,7 +2,31 @@
 /// @file
 /// The umbrella header: everything udil offers. Each module header can also be included alone.
 
+#include <udil/baselines/goal_distance.hpp>
 #include <udil/core/demonstrations.hpp>
 #include <udil/core/environment.hpp>
 #include <udil/core/errors.hpp>
 #include <udil/core/random.hpp>
+#include <udil/embedding/embedding_options.hpp>
+#include <udil/embedding/expert_encoder.hpp>
+#include <udil/embedding/task_relevant_embedding.hpp>
+#include <udil/imitation/affine_encoder.hpp>
+#include <udil/imitation/discriminator.hpp>
+#include <udil/io/checkpoint.hpp>
+#include <udil/io/demonstrations.hpp>
+#include <udil/io/npy.hpp>
+#include <udil/io/npz.hpp>
+#include <udil/nn/activation.hpp>
+#include <udil/nn/adam.hpp>
+#include <udil/nn/init.hpp>
+#include <udil/nn/mlp.hpp>
+#include <udil/nn/schedule.hpp>
+#include <udil/nn/serialization.hpp>
+#include <udil/rl/dac_learner.hpp>
+#include <udil/rl/evaluation.hpp>
+#include <udil/rl/replay_buffer.hpp>
+#include <udil/rl/td3.hpp>
+#include <udil/rl/training_log.hpp>
+#include <udil/rl/wrappers.hpp>
+#include <udil/stats/elbow.hpp>
+#include <udil/stats/mi_estimator.hpp>

@@ -2,9 +2,12 @@
 /// @file
 /// udil's random number generator. There is no global RNG: every stochastic call takes an `Rng&`.
 /// The generator and its distributions are written here (not taken from <random>, whose
-/// distributions differ between standard libraries) so a seed gives the same numbers everywhere.
+/// distributions differ between standard libraries). The integer and uniform streams are the same
+/// on every platform; normal() goes through libm's log/sin/cos, so it is bit-for-bit reproducible
+/// for the same binary and libm.
 
 #include <array>
+#include <cassert>
 #include <cmath>
 #include <cstdint>
 #include <numbers>
@@ -48,11 +51,15 @@ class Rng {
   /// Uniform in [0, 1), 53 random bits.
   double uniform() noexcept { return static_cast<double>((*this)() >> 11) * 0x1.0p-53; }
 
-  /// Uniform in [lo, hi).
-  double uniform(double lo, double hi) noexcept { return lo + (hi - lo) * uniform(); }
+  /// Uniform in [lo, hi) (the rounded product could reach hi; it is kept below).
+  double uniform(double lo, double hi) noexcept {
+    const double x = lo + (hi - lo) * uniform();
+    return x < hi ? x : std::nextafter(hi, lo);
+  }
 
   /// Uniform integer in [0, n), without modulo bias (Lemire's method). Requires n > 0.
   std::uint64_t uniform_index(std::uint64_t n) noexcept {
+    assert(n > 0 && "udil::Rng::uniform_index: n must be positive");
     u128 m = static_cast<u128>((*this)()) * n;
     auto low = static_cast<std::uint64_t>(m);
     if (low < n) {
