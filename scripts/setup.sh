@@ -20,7 +20,7 @@ fi
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
 cmake --build build
 
-# The main example, on a small default (see README.md).
-if [ -x build/examples/main_example ]; then
-  build/examples/main_example
-fi
+# The main example on a small default: the Longstick learns SweepToTop from the Gripper's
+# demonstrations only (task-relevant embedding, then simplified UDIL), 5,000 env steps.
+build/examples/sweep/udil-sweep-imitate --expert gripper --learner longstick --method goal \
+  --steps 5000 --eval-interval 2500 --eval-episodes 10 --hidden 64

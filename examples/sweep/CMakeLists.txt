@@ -8,3 +8,16 @@ target_link_libraries(udil_sweep INTERFACE udil::udil box2d::box2d)
 
 add_executable(udil-sweep udil_sweep.cpp)
 target_link_libraries(udil-sweep PRIVATE udil_sweep udil_examples_common)
+
+# udil-sweep-imitate: one body learns from another's demonstrations (UDIL, ablations, baselines).
+add_executable(udil-sweep-imitate udil_sweep_imitate.cpp)
+target_link_libraries(udil-sweep-imitate PRIVATE udil_sweep udil_examples_common)
+target_compile_definitions(udil-sweep-imitate PRIVATE UDIL_SWEEP_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+if(UDIL_BUILD_TESTS)
+  # End to end: the Gripper's embedding (the 9 block dimensions) drives a short Longstick run.
+  add_test(NAME sweep_imitate_smoke
+           COMMAND udil-sweep-imitate --expert gripper --learner longstick --method goal --steps 1500
+                   --eval-interval 500 --eval-episodes 2 --hidden 32)
+  set_tests_properties(sweep_imitate_smoke PROPERTIES
+    PASS_REGULAR_EXPRESSION "embedding of 9 dimensions: 2 3 4 5 6 7 13 14 15\n.*steps +1500 +score")
+endif()

@@ -23,6 +23,7 @@
 #include <Eigen/Core>
 
 #include <chrono>
+#include <concepts>
 #include <cmath>
 #include <cstdint>
 #include <memory>
@@ -118,13 +119,21 @@ class DacLearner {
   /// at least 2 rows); g is a trainable affine map from the learner state to the d-dim embedding.
   DacLearner(Env env, const std::vector<Eigen::MatrixXd>& expert_embedded, const DacConfig& config,
              std::uint64_t seed)
-      : DacLearner(std::move(env), expert_embedded, config, seed, std::nullopt) {}
+    requires std::copy_constructible<Env>
+      : DacLearner(env, std::move(env), expert_embedded, config, seed, std::nullopt) {}
+
+  /// As above for environments that cannot be copied: `evaluation_env` (an equal, fresh instance)
+  /// runs the evaluation episodes, so they never disturb the training episode.
+  DacLearner(Env env, Env evaluation_env, const std::vector<Eigen::MatrixXd>& expert_embedded,
+             const DacConfig& config, std::uint64_t seed)
+      : DacLearner(std::move(env), std::move(evaluation_env), expert_embedded, config, seed, std::nullopt) {}
 
   /// As above with a given encoder (e.g. `Encoder::selection(...)` when the domains share a layout,
   /// the paper's oracle baseline); a non-trainable encoder is never updated.
   DacLearner(Env env, const std::vector<Eigen::MatrixXd>& expert_embedded, const DacConfig& config,
              std::uint64_t seed, Encoder encoder)
-      : DacLearner(std::move(env), expert_embedded, config, seed, std::optional<Encoder>(std::move(encoder))) {}
+    requires std::copy_constructible<Env>
+      : DacLearner(env, std::move(env), expert_embedded, config, seed, std::optional<Encoder>(std::move(encoder))) {}
 
   /// Train for `steps` more env steps (whole episodes: may overrun by less than one episode).
   /// Throws `NumericalError` if a loss becomes non-finite; the last checkpoint on disk is kept.
@@ -220,11 +229,11 @@ class DacLearner {
   }
 
  private:
-  DacLearner(Env env, const std::vector<Eigen::MatrixXd>& expert_embedded, const DacConfig& config,
-             std::uint64_t seed, std::optional<Encoder> encoder)
+  DacLearner(Env env, Env evaluation_env, const std::vector<Eigen::MatrixXd>& expert_embedded,
+             const DacConfig& config, std::uint64_t seed, std::optional<Encoder> encoder)
       : config_((config.validate(), config)),
-        env_(env),
-        eval_env_(std::move(env)),
+        env_(std::move(env)),
+        eval_env_(std::move(evaluation_env)),
         rng_(seed),
         expert_(expert_inputs(expert_embedded, config_, rng_)),
         encoder_(encoder ? std::move(*encoder) : make_encoder(env_, embedding_dim(expert_embedded), config_, rng_)),
