@@ -7,7 +7,6 @@
 //
 // Without a file it uses built-in synthetic demonstrations (13-D states; dimensions 2, 7 and 11
 // follow each trajectory's path, the rest are noise), which --save-demos writes out.
-#include <udil/core/random.hpp>
 #include <udil/embedding/task_relevant_embedding.hpp>
 #include <udil/io/demonstrations.hpp>
 
@@ -18,34 +17,10 @@
 #include <fstream>
 #include <iostream>
 #include <map>
-#include <numbers>
 #include <string>
 
 #include "common/plot.hpp"
-
-namespace {
-
-udil::Demonstrations synthetic_demonstrations(std::uint64_t seed) {
-  udil::Rng rng(seed);
-  udil::Demonstrations demos;
-  demos.source = "synthetic demonstrations";
-  for (int t = 0; t < 10; ++t) {
-    udil::Trajectory traj;
-    traj.states.resize(100, 13);
-    const double start = rng.uniform(-1.0, 1.0), phase = rng.uniform(0.0, 1.0);
-    for (int i = 0; i < 100; ++i) {
-      const double time = i / 100.0;
-      for (Eigen::Index d = 0; d < 13; ++d) traj.states(i, d) = rng.normal(0.5 * static_cast<double>(d), 1.0);
-      traj.states(i, 2) = start + 3.0 * time + 0.01 * rng.normal();
-      traj.states(i, 7) = std::sin(std::numbers::pi * (time + phase)) + 0.01 * rng.normal();
-      traj.states(i, 11) = -2.0 * time * time + 0.5 * start + 0.01 * rng.normal();
-    }
-    demos.trajectories.push_back(std::move(traj));
-  }
-  return demos;
-}
-
-}  // namespace
+#include "embedding/synthetic_demonstrations.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"udil-embedding: the task-relevant dimensions of expert demonstrations"};
@@ -78,7 +53,7 @@ int main(int argc, char** argv) {
       options.size = udil::EmbeddingSize::all;
     }
     const udil::Demonstrations demos =
-        demos_path.empty() ? synthetic_demonstrations(options.seed) : udil::load_demonstrations(demos_path);
+        demos_path.empty() ? udil::examples::synthetic_demonstrations(10, 100, options.seed) : udil::load_demonstrations(demos_path);
     if (!save_path.empty()) udil::save_demonstrations(save_path, demos);
     std::printf("%s: %zu trajectories, %lld states of %lld dimensions\n", demos.source.c_str(),
                 demos.trajectories.size(), static_cast<long long>(demos.total_states()),

@@ -1,4 +1,5 @@
 udil_add_test(NAME embedding_tests SOURCES task_relevant_embedding_test.cpp TIMEOUT 120)
+target_include_directories(embedding_tests PRIVATE ${PROJECT_SOURCE_DIR}/examples)
 
 # The code block of docs/embedding.md, compiled and run so the documentation cannot rot.
 file(READ ${PROJECT_SOURCE_DIR}/docs/embedding.md embedding_doc)

@@ -2,44 +2,25 @@
 // its options, determinism, the expert encoder, and input errors.
 #include <udil/embedding/task_relevant_embedding.hpp>
 
+#include "embedding/synthetic_demonstrations.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <numbers>
+#include <iterator>
 
 namespace {
 
 using udil::EmbeddingOptions;
 using udil::EmbeddingSize;
 using udil::TransitionForm;
+using udil::examples::synthetic_demonstrations;
 
-const std::vector<Eigen::Index> relevant = {2, 7, 11};
-
-// 13-D states: dimensions 2, 7, 11 follow each trajectory's own smooth path over time (a
-// start drawn per trajectory plus steady progress); the other 10 are i.i.d. noise around a
-// value that is the same for every trajectory.
-udil::Demonstrations synthetic(int trajectories, int steps, std::uint64_t seed) {
-  udil::Rng rng(seed);
-  udil::Demonstrations demos;
-  demos.source = "synthetic";
-  for (int t = 0; t < trajectories; ++t) {
-    udil::Trajectory traj;
-    traj.states.resize(steps, 13);
-    const double start = rng.uniform(-1.0, 1.0), phase = rng.uniform(0.0, 1.0);
-    for (int i = 0; i < steps; ++i) {
-      const double time = static_cast<double>(i) / steps;
-      for (Eigen::Index d = 0; d < 13; ++d) traj.states(i, d) = rng.normal(0.5 * static_cast<double>(d), 1.0);
-      traj.states(i, 2) = start + 3.0 * time + 0.01 * rng.normal();
-      traj.states(i, 7) = std::sin(std::numbers::pi * (time + phase)) + 0.01 * rng.normal();
-      traj.states(i, 11) = -2.0 * time * time + 0.5 * start + 0.01 * rng.normal();
-    }
-    demos.trajectories.push_back(std::move(traj));
-  }
-  return demos;
-}
+const std::vector<Eigen::Index> relevant(std::begin(udil::examples::synthetic_relevant_dimensions),
+                                         std::end(udil::examples::synthetic_relevant_dimensions));
 
 TEST(TaskRelevantEmbedding, SelectsExactlyTheKnownDimensions) {
-  const auto demos = synthetic(12, 120, 1);
+  const auto demos = synthetic_demonstrations(12, 120, 1);
   for (const auto form : {TransitionForm::pair, TransitionForm::difference}) {
     const auto e = udil::find_task_relevant_embedding(demos, EmbeddingOptions{.transition_form = form});
     ASSERT_TRUE(e.elbow.has_value());
@@ -69,7 +50,7 @@ TEST(TaskRelevantEmbedding, SelectsExactlyTheKnownDimensions) {
 }
 
 TEST(TaskRelevantEmbedding, DeterministicAndIndependentOfThreads) {
-  const auto demos = synthetic(6, 80, 2);
+  const auto demos = synthetic_demonstrations(6, 80, 2);
   const auto a = udil::find_task_relevant_embedding(demos, EmbeddingOptions{.seed = 5});
   const auto b = udil::find_task_relevant_embedding(demos, EmbeddingOptions{.seed = 5, .threads = 3});
   const auto c = udil::find_task_relevant_embedding(demos, EmbeddingOptions{.seed = 6});
@@ -79,7 +60,7 @@ TEST(TaskRelevantEmbedding, DeterministicAndIndependentOfThreads) {
 }
 
 TEST(TaskRelevantEmbedding, SizeOverrides) {
-  const auto demos = synthetic(6, 80, 3);
+  const auto demos = synthetic_demonstrations(6, 80, 3);
   const auto base = udil::find_task_relevant_embedding(demos);
   const auto top5 = udil::find_task_relevant_embedding(demos, EmbeddingOptions{.size = EmbeddingSize::top_d, .top_d = 5});
   ASSERT_EQ(top5.selected.size(), 5u);
@@ -92,7 +73,7 @@ TEST(TaskRelevantEmbedding, SizeOverrides) {
 }
 
 TEST(TaskRelevantEmbedding, FrameSkipSetsTheTransitions) {
-  const auto demos = synthetic(4, 50, 4);
+  const auto demos = synthetic_demonstrations(4, 50, 4);
   const auto e = udil::find_task_relevant_embedding(demos, EmbeddingOptions{.frame_skip = 1});
   EXPECT_EQ(e.transitions, 4 * 49);
 }
@@ -127,15 +108,15 @@ TEST(TaskRelevantEmbedding, BadInputThrowsWithAMessage) {
   udil::Demonstrations empty;
   empty.source = "empty.npz";
   EXPECT_NE(message(empty, {}).find("empty.npz"), std::string::npos);
-  auto shortd = synthetic(2, 10, 5);
+  auto shortd = synthetic_demonstrations(2, 10, 5);
   EXPECT_NE(message(shortd, {}).find("0 expert transitions"), std::string::npos);
-  auto nan = synthetic(2, 40, 6);
+  auto nan = synthetic_demonstrations(2, 40, 6);
   nan.trajectories[1].states(3, 4) = std::nan("");
   EXPECT_NE(message(nan, {}).find("trajectory 1, step 3, dimension 4 is not finite"), std::string::npos);
-  auto mixed = synthetic(2, 40, 7);
+  auto mixed = synthetic_demonstrations(2, 40, 7);
   mixed.trajectories[1].states.conservativeResize(40, 12);
   EXPECT_NE(message(mixed, {}).find("trajectory 1 has states of 12"), std::string::npos);
-  const auto good = synthetic(2, 40, 8);
+  const auto good = synthetic_demonstrations(2, 40, 8);
   EXPECT_NE(message(good, EmbeddingOptions{.size = EmbeddingSize::top_d, .top_d = 14}).find("top_d"), std::string::npos);
   EXPECT_NE(message(good, EmbeddingOptions{.frame_skip = 0}).find("frame_skip"), std::string::npos);
   EXPECT_NE(message(good, EmbeddingOptions{.k = 0}).find("k must be"), std::string::npos);
