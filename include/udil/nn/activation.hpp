@@ -25,15 +25,26 @@ constexpr std::string_view to_string(Activation activation) noexcept {
 namespace detail {
 
 /// y = activation(y + bias per column), in one pass over y (bias add fused with the nonlinearity).
+/// Column by column: Eigen 3.4 gives `y.colwise() + bias` (a Replicate) no packet access, so the
+/// whole-matrix form ran scalar, tanh included; each column expression is vectorised.
 template <class Derived, class BiasDerived>
 void add_bias_and_activate(Eigen::MatrixBase<Derived>& y, const Eigen::MatrixBase<BiasDerived>& bias,
                            Activation activation) {
   using Scalar = typename Derived::Scalar;
+  const Eigen::Index cols = y.cols();
   switch (activation) {
-    case Activation::identity: y.colwise() += bias; break;
-    case Activation::relu: y = (y.colwise() + bias).cwiseMax(Scalar(0)); break;
-    case Activation::tanh: y = (y.colwise() + bias).array().tanh().matrix(); break;
-    case Activation::sigmoid: y = (y.colwise() + bias).array().logistic().matrix(); break;
+    case Activation::identity:
+      for (Eigen::Index j = 0; j < cols; ++j) y.col(j) += bias;
+      break;
+    case Activation::relu:
+      for (Eigen::Index j = 0; j < cols; ++j) y.col(j) = (y.col(j) + bias).cwiseMax(Scalar(0));
+      break;
+    case Activation::tanh:
+      for (Eigen::Index j = 0; j < cols; ++j) y.col(j) = (y.col(j) + bias).array().tanh().matrix();
+      break;
+    case Activation::sigmoid:
+      for (Eigen::Index j = 0; j < cols; ++j) y.col(j) = (y.col(j) + bias).array().logistic().matrix();
+      break;
   }
 }
 
@@ -45,7 +56,11 @@ void multiply_by_derivative(Eigen::MatrixBase<DeltaDerived>& delta,
   switch (activation) {
     case Activation::identity: break;
     case Activation::relu:
-      delta = (h.array() > Scalar(0)).select(delta.array(), Scalar(0)).matrix();
+      // A plain conditional loop, which the compiler turns into masks and vectorises; Eigen 3.4's
+      // select() is scalar and branches on a pattern the predictor cannot learn.
+      for (Eigen::Index j = 0; j < delta.cols(); ++j)
+        for (Eigen::Index i = 0; i < delta.rows(); ++i)
+          delta.coeffRef(i, j) = h.coeff(i, j) > Scalar(0) ? delta.coeff(i, j) : Scalar(0);
       break;
     case Activation::tanh: delta.array() *= Scalar(1) - h.array().square(); break;
     case Activation::sigmoid: delta.array() *= h.array() * (Scalar(1) - h.array()); break;
