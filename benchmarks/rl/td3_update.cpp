@@ -2,7 +2,9 @@
 // sampling from a replay buffer), float, one thread; with --mode dac, full DAC/UDIL updates: one
 // discriminator step (batch B + B, gradient penalty), one encoder step to fool it, rewards
 // recomputed from D for the TD3 minibatch, one TD3 update (the steps DacLearner takes).
-// Last line: `updates_per_second X`.
+// Timed by the process's CPU time (one thread, so that is the work done; other load on the machine
+// inflates it far less than wall time); the wall time is printed too. Last line:
+// `updates_per_second X` (timed updates / CPU seconds).
 #include <udil/imitation/affine_encoder.hpp>
 #include <udil/imitation/discriminator.hpp>
 #include <udil/nn/adam.hpp>
@@ -13,6 +15,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <string>
 
 int main(int argc, char** argv) {
@@ -82,11 +85,18 @@ int main(int argc, char** argv) {
   };
   double sink = 0;
   for (long i = 0; i < warmup; ++i) sink += one();
+  const auto cpu_seconds = [] {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+  };
   const auto start = std::chrono::steady_clock::now();
+  const double cpu_start = cpu_seconds();
   for (long i = 0; i < updates; ++i) sink += one();
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("udil %s update: hidden %ld batch %ld obs %ld act %ld, %ld updates in %.3f s (loss sum %.3g)\n",
+  const double cpu = cpu_seconds() - cpu_start;
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf("udil %s update: hidden %ld batch %ld obs %ld act %ld, %ld updates in %.3f s CPU, %.3f s wall (loss sum %.3g)\n",
               mode.c_str(), static_cast<long>(hidden), static_cast<long>(batch), static_cast<long>(observation_dim),
-              static_cast<long>(action_dim), updates, seconds, sink);
-  std::printf("updates_per_second %.1f\n", static_cast<double>(updates) / seconds);
+              static_cast<long>(action_dim), updates, cpu, wall, sink);
+  std::printf("updates_per_second %.1f\n", static_cast<double>(updates) / cpu);
 }

@@ -4,7 +4,8 @@ a replay buffer, twin-critic step, delayed actor step with soft target updates (
 With --mode dac, full DAC/UDIL updates: discriminator step (tanh MLP, B + B samples, WGAN-GP
 penalty through autograd's double backward), encoder step to fool it (sigmoid-bounded affine map),
 rewards recomputed from D for the TD3 minibatch, then the TD3 update.
-Last line: `updates_per_second X`."""
+Timed by the process's CPU time (time.process_time; one thread), the wall time printed too.
+Last line: `updates_per_second X` (timed updates / CPU seconds)."""
 import argparse
 import copy
 import time
@@ -112,13 +113,13 @@ def main():
 
     for _ in range(a.warmup):
         update()
-    start = time.perf_counter()
+    start, cpu_start = time.perf_counter(), time.process_time()
     for _ in range(a.updates):
         update()
-    seconds = time.perf_counter() - start
+    cpu, wall = time.process_time() - cpu_start, time.perf_counter() - start
     print(f"pytorch {torch.__version__} {a.mode} update: hidden {h} batch {a.batch} obs {o} act {n}, "
-          f"{a.updates} updates in {seconds:.3f} s")
-    print(f"updates_per_second {a.updates / seconds:.1f}")
+          f"{a.updates} updates in {cpu:.3f} s CPU, {wall:.3f} s wall")
+    print(f"updates_per_second {a.updates / cpu:.1f}")
 
 
 if __name__ == "__main__":

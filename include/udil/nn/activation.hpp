@@ -4,7 +4,10 @@
 /// the activation's output (so backward passes need only the cached outputs).
 
 #include <Eigen/Core>
+#include <bit>
+#include <cstdint>
 #include <string_view>
+#include <type_traits>
 
 namespace udil::nn {
 
@@ -53,14 +56,18 @@ template <class DeltaDerived, class OutputDerived>
 void multiply_by_derivative(Eigen::MatrixBase<DeltaDerived>& delta,
                             const Eigen::MatrixBase<OutputDerived>& h, Activation activation) {
   using Scalar = typename DeltaDerived::Scalar;
+  using Bits = std::conditional_t<sizeof(Scalar) == 4, std::uint32_t, std::uint64_t>;
+  static_assert(sizeof(Bits) == sizeof(Scalar), "udil::nn: activations support float and double");
   switch (activation) {
     case Activation::identity: break;
     case Activation::relu:
-      // A plain conditional loop, which the compiler turns into masks and vectorises; Eigen 3.4's
-      // select() is scalar and branches on a pattern the predictor cannot learn.
+      // delta AND a bit mask of (h > 0): the compiler vectorises it. Eigen 3.4's select(), and
+      // a conditional assignment (compiled to a conditional store), branch on a random pattern.
       for (Eigen::Index j = 0; j < delta.cols(); ++j)
-        for (Eigen::Index i = 0; i < delta.rows(); ++i)
-          delta.coeffRef(i, j) = h.coeff(i, j) > Scalar(0) ? delta.coeff(i, j) : Scalar(0);
+        for (Eigen::Index i = 0; i < delta.rows(); ++i) {
+          const Bits mask = h.coeff(i, j) > Scalar(0) ? ~Bits(0) : Bits(0);
+          delta.coeffRef(i, j) = std::bit_cast<Scalar>(std::bit_cast<Bits>(delta.coeff(i, j)) & mask);
+        }
       break;
     case Activation::tanh: delta.array() *= Scalar(1) - h.array().square(); break;
     case Activation::sigmoid: delta.array() *= h.array() * (Scalar(1) - h.array()); break;
