@@ -65,6 +65,15 @@ TEST_P(MlpGradient, ParameterAndInputGradientsMatchFiniteDifferences) {
   net.forward(x);
   net.accumulate_gradients(r);
   EXPECT_LT(udil::test::relative_error(net.gradients(), 2.0 * once), 1e-14);
+
+  // input_gradient() gives rows of the same dL/dx and leaves the parameter gradients alone.
+  net.forward(x);
+  const Matrix<double> rows = net.input_gradient(r, 1, 2);
+  ASSERT_EQ(rows.rows(), 2);
+  EXPECT_LT((rows - dx.middleRows(1, 2)).cwiseAbs().maxCoeff(), 1e-14);
+  EXPECT_LT(udil::test::relative_error(net.gradients(), 2.0 * once), 1e-14);
+  EXPECT_EQ(net.input_gradient(r, 0, 4), dx);
+  EXPECT_THROW(net.input_gradient(r, 3, 2), udil::InvalidArgument);
 }
 
 INSTANTIATE_TEST_SUITE_P(Activations, MlpGradient,

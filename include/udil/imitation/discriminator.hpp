@@ -109,19 +109,28 @@ class Discriminator {
                                        const Eigen::Ref<const Vector>& expert_weights = Vector(),
                                        const Eigen::Ref<const Vector>& policy_weights = Vector()) {
     check_batches(expert, policy, expert_weights, policy_weights);
-    const Eigen::Index ne = expert.cols(), np = policy.cols(), n = ne + np;
+    const bool penalty = config_.gradient_penalty > 0.0;
+    if (penalty && interpolation.size() != expert.cols())
+      throw InvalidArgument("udil::Discriminator::compute_gradients: " + std::to_string(interpolation.size()) +
+                            " interpolation coefficients for " + std::to_string(expert.cols()) + " sample pairs");
+    const Eigen::Index ne = expert.cols(), np = policy.cols(), nc = ne + np, n = nc + (penalty ? ne : 0);
     network_.zero_gradients();
     DiscriminatorStats stats;
 
-    // Cross-entropy on one stacked batch [expert | policy]: one forward, one backward.
+    // One forward pass over [expert | policy | x_hat]: the cross-entropy samples and the penalty's
+    // interpolates share every product (and the network's buffers keep one size, so no reallocation).
     batch_.resize(input_dim(), n);
     batch_.leftCols(ne) = expert;
-    batch_.rightCols(np) = policy;
+    batch_.middleCols(ne, np) = policy;
+    for (Eigen::Index i = 0; penalty && i < ne; ++i) {
+      const Scalar a = interpolation(i);
+      batch_.col(nc + i) = a * policy.col(i) + (Scalar(1) - a) * expert.col(i);
+    }
     const Matrix& d = network_.forward(batch_);
-    grad_logits_.resize(1, n);
+    grad_logits_.resize(1, nc);
     double ce = 0.0;
     Eigen::Index expert_right = 0, policy_right = 0;
-    for (Eigen::Index i = 0; i < n; ++i) {
+    for (Eigen::Index i = 0; i < nc; ++i) {
       const bool is_expert = i < ne;
       const double logit = static_cast<double>(d(0, i));
       const double w = static_cast<double>(
@@ -135,19 +144,12 @@ class Discriminator {
       grad_logits_(0, i) = static_cast<Scalar>(w / count * (is_expert ? p - 1.0 : p));
       if (is_expert ? logit > 0.0 : logit < 0.0) ++(is_expert ? expert_right : policy_right);
     }
-    const Matrix& grad_inputs = network_.backward(grad_logits_);
-    policy_input_gradient_ = grad_inputs.rightCols(np);
     stats.cross_entropy = ce;
     stats.expert_accuracy = static_cast<double>(expert_right) / static_cast<double>(ne);
     stats.policy_accuracy = static_cast<double>(policy_right) / static_cast<double>(np);
-    stats.accuracy = static_cast<double>(expert_right + policy_right) / static_cast<double>(n);
-
-    if (config_.gradient_penalty > 0.0) {
-      if (interpolation.size() != ne)
-        throw InvalidArgument("udil::Discriminator::compute_gradients: " + std::to_string(interpolation.size()) +
-                              " interpolation coefficients for " + std::to_string(ne) + " sample pairs");
-      stats.penalty = add_gradient_penalty(expert, policy, interpolation);
-    }
+    stats.accuracy = static_cast<double>(expert_right + policy_right) / static_cast<double>(nc);
+    if (penalty) stats.penalty = penalty_adjoints(nc, interpolation.size());
+    backpropagate(ne, np, penalty);
     stats.loss = stats.cross_entropy + stats.penalty;
     return stats;
   }
@@ -251,20 +253,14 @@ class Discriminator {
     check_weights(policy_weights, policy.cols(), "policy_weights");
   }
 
-  // Adds the exact parameter gradient of lambda/n sum_i (||grad_x D(x_hat_i)|| - 1)^2 to the
-  // network's gradients and returns the penalty. Notation per layer l: a_l = W_l h_{l-1} + b_l,
+  // The WGAN-GP penalty lambda/m sum_i (||grad_x D(x_hat_i)|| - 1)^2 over the m interpolates in
+  // columns [first, first + m) of the last forward pass. Notation per layer l: a_l = W_l h_{l-1} + b_l,
   // h_l = s_l(a_l). The input gradient is g = u_{-1} with u_{L-1} = 1, v_l = u_l .* s'_l,
-  // u_{l-1} = W_l^T v_l. Reverse mode through that computation, then through the forward pass.
-  double add_gradient_penalty(const Eigen::Ref<const Matrix>& expert, const Eigen::Ref<const Matrix>& policy,
-                              const Eigen::Ref<const Vector>& interpolation) {
-    const Eigen::Index n = expert.cols();
+  // u_{l-1} = W_l^T v_l. Reverse mode through that computation adds its direct parameter gradient
+  // (v_l u_bar_{l-1}^T) and leaves in a_bar_[l] the adjoint of each a_l, which backpropagate() sends
+  // back through the forward pass together with the cross-entropy's. Returns the penalty.
+  double penalty_adjoints(Eigen::Index first, Eigen::Index m) {
     const std::size_t layers = network_.layer_count();
-    mixed_.resize(input_dim(), n);
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const Scalar a = interpolation(i);
-      mixed_.col(i) = a * policy.col(i) + (Scalar(1) - a) * expert.col(i);
-    }
-    network_.forward(mixed_);
     derivative_.resize(layers);
     second_derivative_.resize(layers);
     u_.resize(layers);
@@ -272,32 +268,32 @@ class Discriminator {
     u_bar_.resize(layers);
     a_bar_.resize(layers);
     for (std::size_t l = 0; l < layers; ++l)
-      nn::detail::derivatives_from_output(network_.layer_output(l), network_.layer_activation(l),
+      nn::detail::derivatives_from_output(network_.layer_output(l).middleCols(first, m), network_.layer_activation(l),
                                           derivative_[l], second_derivative_[l]);
-    // Input gradient g (input_dim x n).
-    u_[layers - 1].setOnes(1, n);
+    // Input gradient g (input_dim x m).
+    u_[layers - 1].setOnes(1, m);
     for (std::size_t l = layers; l-- > 0;) {
       v_[l] = u_[l].cwiseProduct(derivative_[l]);
       Matrix& below = l == 0 ? input_gradient_ : u_[l - 1];
-      below.resize(network_.layer_weights(l).cols(), n);
+      below.resize(network_.layer_weights(l).cols(), m);
       below.noalias() = network_.layer_weights(l).transpose() * v_[l];
     }
     // Penalty and its gradient with respect to g. The tiny constant keeps the norm differentiable at 0.
     double penalty = 0.0;
     const double lambda = config_.gradient_penalty;
-    g_bar_.resize(input_gradient_.rows(), n);
-    for (Eigen::Index i = 0; i < n; ++i) {
+    g_bar_.resize(input_gradient_.rows(), m);
+    for (Eigen::Index i = 0; i < m; ++i) {
       const double norm = std::sqrt(static_cast<double>(input_gradient_.col(i).squaredNorm()) + 1e-12);
       penalty += (norm - 1.0) * (norm - 1.0);
-      g_bar_.col(i) = input_gradient_.col(i) * static_cast<Scalar>(2.0 * lambda / n * (norm - 1.0) / norm);
+      g_bar_.col(i) = input_gradient_.col(i) * static_cast<Scalar>(2.0 * lambda / m * (norm - 1.0) / norm);
     }
-    penalty *= lambda / static_cast<double>(n);
+    penalty *= lambda / static_cast<double>(m);
     // Reverse through u_{l-1} = W_l^T v_l and v_l = u_l .* s'_l(a_l), from the input upwards.
     const Matrix* u_bar_below = &g_bar_;
     for (std::size_t l = 0; l < layers; ++l) {
       const auto w = network_.layer_weights(l);
       network_.layer_weight_gradients(l).noalias() += v_[l] * u_bar_below->transpose();
-      v_bar_.resize(w.rows(), n);
+      v_bar_.resize(w.rows(), m);
       v_bar_.noalias() = w * (*u_bar_below);
       a_bar_[l] = v_bar_.cwiseProduct(u_[l]).cwiseProduct(second_derivative_[l]);
       if (l + 1 < layers) {
@@ -305,26 +301,42 @@ class Discriminator {
         u_bar_below = &u_bar_[l];
       }
     }
-    // Reverse through the forward pass, with a_bar injected at every layer.
-    for (std::size_t l = layers; l-- > 0;) {
-      if (l + 1 < layers) a_bar_[l] += h_bar_.cwiseProduct(derivative_[l]);
-      const Matrix& below = l == 0 ? network_.cached_input() : network_.layer_output(l - 1);
-      network_.layer_weight_gradients(l).noalias() += a_bar_[l] * below.transpose();
-      network_.layer_bias_gradients(l) += a_bar_[l].rowwise().sum();
-      if (l > 0) {
-        h_bar_.resize(below.rows(), n);
-        h_bar_.noalias() = network_.layer_weights(l).transpose() * a_bar_[l];
-      }
-    }
     return penalty;
+  }
+
+  // One reverse pass through the last forward pass for all its columns: the cross-entropy enters
+  // at the logits of the first ne + np columns (grad_logits_), the penalty's adjoints a_bar_ at every
+  // layer of the interpolate columns. Adds dL/dW, dL/db; fills policy_input_gradient_ (cross-entropy only).
+  void backpropagate(Eigen::Index ne, Eigen::Index np, bool penalty) {
+    const std::size_t layers = network_.layer_count();
+    const Eigen::Index nc = ne + np, n = nc + (penalty ? ne : 0);
+    delta_.resize(layers);
+    // The output layer is linear (network_config), so dL/da there is the logits' gradient.
+    delta_[layers - 1].resize(1, n);
+    delta_[layers - 1].leftCols(nc) = grad_logits_;
+    if (penalty) delta_[layers - 1].rightCols(ne) = a_bar_[layers - 1];
+    for (std::size_t l = layers; l-- > 0;) {
+      const Matrix& delta = delta_[l];
+      const Matrix& below = l == 0 ? network_.cached_input() : network_.layer_output(l - 1);
+      network_.layer_weight_gradients(l).noalias() += delta * below.transpose();
+      network_.layer_bias_gradients(l) += delta.rowwise().sum();
+      if (l == 0) break;
+      Matrix& next = delta_[l - 1];
+      next.resize(below.rows(), n);
+      next.noalias() = network_.layer_weights(l).transpose() * delta;
+      nn::detail::multiply_by_derivative(next, below, network_.layer_activation(l - 1));
+      if (penalty) next.rightCols(ne) += a_bar_[l - 1];
+    }
+    policy_input_gradient_.resize(input_dim(), np);
+    policy_input_gradient_.noalias() = network_.layer_weights(0).transpose() * delta_[0].middleCols(ne, np);
   }
 
   DiscriminatorConfig config_;
   nn::Mlp<Scalar> network_;
   nn::Adam<Scalar> optimizer_;
-  Matrix batch_, grad_logits_, policy_input_gradient_, mixed_, input_gradient_, g_bar_, v_bar_, h_bar_;
+  Matrix batch_, grad_logits_, policy_input_gradient_, input_gradient_, g_bar_, v_bar_;
   Vector interpolation_;
-  std::vector<Matrix> derivative_, second_derivative_, u_, v_, u_bar_, a_bar_;
+  std::vector<Matrix> derivative_, second_derivative_, u_, v_, u_bar_, a_bar_, delta_;
 };
 
 /// Compile-time check that an encoder feeds a discriminator: both sizes must agree when both are fixed.

@@ -144,6 +144,21 @@ class Mlp {
     backpropagate(grad_output, "accumulate_gradients");
   }
 
+  /// dL/dx rows [first_row, first_row + rows) for the batch of the last forward(), given dL/dy;
+  /// gradients() is left untouched (no parameter-gradient products). For a network that is only
+  /// differentiated through, e.g. TD3's critic on [s; a] in the actor step (rows of a only).
+  const Matrix<Scalar>& input_gradient(const Eigen::Ref<const Matrix<Scalar>>& grad_output, Eigen::Index first_row,
+                                       Eigen::Index rows) {
+    if (first_row < 0 || rows < 0 || first_row + rows > input_dim())
+      throw InvalidArgument("udil::nn::Mlp::input_gradient: rows [" + std::to_string(first_row) + ", " +
+                            std::to_string(first_row + rows) + ") are outside the input's " +
+                            std::to_string(input_dim()) + " rows");
+    backpropagate(grad_output, "input_gradient", false);
+    input_gradient_.resize(rows, input_.cols());
+    input_gradient_.noalias() = layer_weights(0).middleCols(first_row, rows).transpose() * deltas_.front();
+    return input_gradient_;
+  }
+
   /// All weights and biases, one contiguous buffer: per layer W (out x in, column-major) then b.
   Eigen::Map<Vector<Scalar>> parameters() noexcept {
     return Eigen::Map<Vector<Scalar>>(parameters_.data(), parameters_.size());
@@ -208,7 +223,9 @@ class Mlp {
                             std::to_string(input_dim()));
   }
 
-  void backpropagate(const Eigen::Ref<const Matrix<Scalar>>& grad_output, const char* where) {
+  // Fills deltas_ (dL/da per layer) and, with parameter_gradients, adds dL/dW and dL/db.
+  void backpropagate(const Eigen::Ref<const Matrix<Scalar>>& grad_output, const char* where,
+                     bool parameter_gradients = true) {
     if (!has_forward_)
       throw InvalidArgument(std::string("udil::nn::Mlp::") + where + ": called before forward()");
     if (grad_output.rows() != output_dim() || grad_output.cols() != input_.cols())
@@ -225,6 +242,7 @@ class Mlp {
         delta.noalias() = layer_weights(k + 1).transpose() * deltas_[k + 1];
       }
       detail::multiply_by_derivative(delta, outputs_[k], layers_[k].activation);
+      if (!parameter_gradients) continue;
       const Matrix<Scalar>& previous = k == 0 ? input_ : outputs_[k - 1];
       layer_weight_gradients(k).noalias() += delta * previous.transpose();
       layer_bias_gradients(k) += delta.rowwise().sum();

@@ -171,16 +171,14 @@ class Td3 {
     if (updates_ % config_.policy_delay == 0) {
       actor_.zero_gradients();
       state_action_.bottomRows(a) = actor_.forward(batch.observations);
-      critic1_.zero_gradients();
       const Matrix& q = critic1_.forward(state_action_);
       losses.actor = -static_cast<double>(q.sum() * inv_b);
       if (!std::isfinite(losses.actor))
         throw NumericalError("Td3::update: the actor loss is not finite at update " + std::to_string(updates_) +
                              "; training stopped");
       grad_q_.setConstant(1, b, -inv_b);
-      const Matrix& grad_input = critic1_.backward(grad_q_);
-      actor_.accumulate_gradients(grad_input.bottomRows(a));
-      critic1_.zero_gradients();  // the actor's pass must not leak into the critic's next step
+      // Only dQ1/da is needed: no critic parameter gradients, no dQ1/ds.
+      actor_.accumulate_gradients(critic1_.input_gradient(grad_q_, o, a));
       actor_adam_.step(actor_.parameters(), actor_.gradients());
       soft_update(actor_target_, actor_);
       soft_update(critic1_target_, critic1_);
