@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "dac_common.hpp"
+#include <toy/imitation_setup.hpp>
 
 #include <filesystem>
 #include <fstream>
@@ -11,7 +11,7 @@ namespace {
 using Learner = udil::DacLearner<udil::toy::PointMass>;
 
 udil::DacConfig tiny_config() {
-  auto c = udil::test::toy_dac_config();
+  auto c = udil::toy::small_dac_config();
   c.td3.actor_hidden = {16, 16};
   c.td3.critic_hidden = {16, 16};
   c.td3.random_steps = 150;
@@ -28,7 +28,7 @@ std::string temp_path(const std::string& name) {
 TEST(DacLearner, ExpertTransitionsAreSubsampledAndStacked) {
   auto c = tiny_config();
   c.expert_subsampling = 4;
-  const auto demos = udil::test::point_mass_demonstrations(3);  // 15 transitions each
+  const auto demos = udil::toy::expert_trajectories(3);  // 15 transitions each
   Learner learner(udil::toy::PointMass{}, demos, c, 0);
   const auto& x = learner.expert_inputs();
   ASSERT_EQ(x.rows(), 4);
@@ -51,22 +51,22 @@ TEST(DacLearner, RejectsBadExpertDataAndSettings) {
   auto c = tiny_config();
   EXPECT_THROW(Learner(udil::toy::PointMass{}, {}, c, 0), udil::InvalidArgument);
   EXPECT_THROW(Learner(udil::toy::PointMass{}, {Eigen::MatrixXd::Zero(1, 2)}, c, 0), udil::InvalidArgument);
-  auto demos = udil::test::point_mass_demonstrations(2);
+  auto demos = udil::toy::expert_trajectories(2);
   demos[1](3, 1) = std::numeric_limits<double>::quiet_NaN();
   EXPECT_THROW(Learner(udil::toy::PointMass{}, demos, c, 0), udil::InvalidArgument);
   c.encoder_every = 0;
-  EXPECT_THROW(Learner(udil::toy::PointMass{}, udil::test::point_mass_demonstrations(2), c, 0), udil::InvalidArgument);
+  EXPECT_THROW(Learner(udil::toy::PointMass{}, udil::toy::expert_trajectories(2), c, 0), udil::InvalidArgument);
   // An encoder whose sizes do not fit the learner state.
-  EXPECT_THROW(Learner(udil::toy::PointMass{}, udil::test::point_mass_demonstrations(2), tiny_config(), 0,
+  EXPECT_THROW(Learner(udil::toy::PointMass{}, udil::toy::expert_trajectories(2), tiny_config(), 0,
                        Learner::Encoder::selection(3, {0, 1})),
                udil::InvalidArgument);
 }
 
 TEST(DacLearner, RewardsFollowTheDiscriminatorLogit) {
   auto c = tiny_config();
-  Learner airl(udil::toy::PointMass{}, udil::test::point_mass_demonstrations(2), c, 0);
+  Learner airl(udil::toy::PointMass{}, udil::toy::expert_trajectories(2), c, 0);
   c.reward = udil::RewardForm::gail;
-  Learner gail(udil::toy::PointMass{}, udil::test::point_mass_demonstrations(2), c, 0);
+  Learner gail(udil::toy::PointMass{}, udil::toy::expert_trajectories(2), c, 0);
   Eigen::MatrixXf s = Eigen::MatrixXf::Random(2, 5), s2 = Eigen::MatrixXf::Random(2, 5);
   Eigen::MatrixXf ra, rg, logits, x;
   airl.rewards(s, s2, ra);
@@ -84,7 +84,7 @@ TEST(DacLearner, RewardsFollowTheDiscriminatorLogit) {
 }
 
 TEST(DacLearner, SameSeedSameCurveAndResumeEqualsUninterrupted) {
-  const auto demos = udil::test::point_mass_demonstrations(5);
+  const auto demos = udil::toy::expert_trajectories(5);
   for (auto schedule : {udil::UpdateSchedule::per_episode, udil::UpdateSchedule::per_step}) {
     auto c = tiny_config();
     c.schedule = schedule;
@@ -124,10 +124,10 @@ TEST(DacLearner, NonFiniteLossStopsTrainingAndKeepsTheLastGoodCheckpoint) {
   c.checkpoint_path = temp_path("poisoned.ckpt");
   c.checkpoint_interval = 150;
   c.csv_path = temp_path("poisoned.csv");
-  udil::DacLearner<Poisoned> learner(Poisoned{}, udil::test::point_mass_demonstrations(3), c, 0);
+  udil::DacLearner<Poisoned> learner(Poisoned{}, udil::toy::expert_trajectories(3), c, 0);
   EXPECT_THROW(learner.train(3000), udil::NumericalError);
   // The last checkpoint (step 300 or earlier) is intact and loads.
-  udil::DacLearner<Poisoned> restored(Poisoned{}, udil::test::point_mass_demonstrations(3), c, 0);
+  udil::DacLearner<Poisoned> restored(Poisoned{}, udil::toy::expert_trajectories(3), c, 0);
   restored.load_checkpoint(c.checkpoint_path);
   EXPECT_GE(restored.env_steps(), 150u);
   EXPECT_LE(restored.env_steps(), 405u);

@@ -1,17 +1,16 @@
 // End-to-end imitation on the point-mass toys: same domain, and across domains with learned g.
 #include <gtest/gtest.h>
 
-#include "dac_common.hpp"
-
 #include <toy/cross_domain_point_mass.hpp>
+#include <toy/imitation_setup.hpp>
 
 #include <algorithm>
 #include <iostream>
 
 namespace {
 
-using udil::test::point_mass_demonstrations;
-using udil::test::toy_dac_config;
+using udil::toy::expert_trajectories;
+using udil::toy::small_dac_config;
 
 double expert_score(const udil::toy::PointMass::Config& task = {}) {
   udil::toy::PointMass env(task);
@@ -26,8 +25,8 @@ void print_curve(const char* name, const std::vector<udil::EvaluationPoint>& cur
 
 TEST(DacLearning, SameDomainReachesEightyPercentOfTheExpert) {
   using Learner = udil::DacLearner<udil::toy::PointMass>;
-  auto config = toy_dac_config();
-  Learner learner(udil::toy::PointMass{}, point_mass_demonstrations(20), config, 0,
+  auto config = small_dac_config();
+  Learner learner(udil::toy::PointMass{}, expert_trajectories(20), config, 0,
                   Learner::Encoder::selection(2, {0, 1}));
   learner.train(12000);
   print_curve("same domain", learner.learning_curve());
@@ -47,8 +46,8 @@ double best(const std::vector<udil::EvaluationPoint>& curve) {
 // of the expert's 0.97 and the curve is not stable; see docs/rl.md.)
 TEST(DacLearning, CrossDomainNeedsTheLearnedEncoder) {
   using Learner = udil::DacLearner<udil::toy::CrossDomainPointMass>;
-  auto config = toy_dac_config();
-  const auto demos = point_mass_demonstrations(20, udil::toy::off_origin_point_mass());
+  auto config = small_dac_config();
+  const auto demos = expert_trajectories(20, udil::toy::off_origin_point_mass());
   Learner learned(udil::toy::CrossDomainPointMass{}, demos, config, 1);
   learned.train(9000);
   print_curve("learned g", learned.learning_curve());

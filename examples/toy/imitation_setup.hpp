@@ -1,0 +1,51 @@
+#pragma once
+/// @file
+/// What the point-mass imitation runs share (tests and the udil-toy-cross-domain program): the
+/// scripted expert's trajectories and DAC settings scaled down to these 15-step toys.
+#include "point_mass.hpp"
+
+#include <udil/rl/dac_learner.hpp>
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <vector>
+
+namespace udil::toy {
+
+/// `n` trajectories of the scripted expert's point-mass states (16 x 2 each, rows = time), reset
+/// with seeds 500, 501, ...: already the expert's embedding, as DacLearner takes it.
+inline std::vector<Eigen::MatrixXd> expert_trajectories(int n, const PointMass::Config& task = {}) {
+  std::vector<Eigen::MatrixXd> out;
+  PointMass env(task);
+  for (int i = 0; i < n; ++i) {
+    Eigen::MatrixXd states(task.horizon + 1, 2);
+    auto o = env.reset(500 + static_cast<std::uint64_t>(i));
+    states.row(0) = o.transpose();
+    for (Eigen::Index t = 1; t < states.rows(); ++t) {
+      o = env.step(env.expert_action(o)).observation;
+      states.row(t) = o.transpose();
+    }
+    out.push_back(states);
+  }
+  return out;
+}
+
+/// DAC settings scaled down for the toys: 64-64 networks, 600 random steps, no actor learning-rate
+/// halving, every expert transition, one encoder step per discriminator step, evaluations of 20
+/// episodes every 1500 env steps.
+inline DacConfig small_dac_config() {
+  DacConfig c;
+  c.td3.actor_hidden = {64, 64};
+  c.td3.critic_hidden = {64, 64};
+  c.td3.random_steps = 600;
+  c.td3.actor_lr_halving_period = 0;
+  c.discriminator.hidden = {64, 64};
+  c.expert_subsampling = 1;
+  c.encoder_every = 1;
+  c.evaluation_interval = 1500;
+  c.evaluation_episodes = 20;
+  return c;
+}
+
+}  // namespace udil::toy
