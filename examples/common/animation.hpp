@@ -14,15 +14,13 @@
 #include <string>
 #include <vector>
 
-#include "common/render.hpp"
 #include <udil/core/errors.hpp>
+#include "common/render.hpp"
 
 namespace udil::examples {
 
 /// True when an `ffmpeg` executable is found on PATH.
-inline bool ffmpeg_available() {
-  return std::system("command -v ffmpeg >/dev/null 2>&1") == 0;
-}
+inline bool ffmpeg_available() { return std::system("command -v ffmpeg >/dev/null 2>&1") == 0; }
 
 /// Writes frames into an animated, looping GIF. The palette is a fixed 6x6x6 colour cube plus 40
 /// greys, so every frame maps without per-frame quantisation and the output is deterministic.
@@ -35,10 +33,12 @@ class GifWriter {
       throw InvalidArgument("GifWriter: frame size must be in [1, 65535], got " +
                             std::to_string(width) + " x " + std::to_string(height));
     if (delay_cs < 0 || delay_cs > 65535)
-      throw InvalidArgument("GifWriter: delay_cs must be in [0, 65535], got " + std::to_string(delay_cs));
+      throw InvalidArgument("GifWriter: delay_cs must be in [0, 65535], got " +
+                            std::to_string(delay_cs));
     int error = 0;
     gif_ = EGifOpenFileName(path.c_str(), false, &error);
-    if (gif_ == nullptr) throw FileError(path, std::string("cannot open GIF: ") + GifErrorString(error));
+    if (gif_ == nullptr)
+      throw FileError(path, std::string("cannot open GIF: ") + GifErrorString(error));
     EGifSetGifVersion(gif_, true);
     ColorMapObject* map = GifMakeMapObject(256, nullptr);
     if (map == nullptr) fail("out of memory for the palette");
@@ -59,7 +59,8 @@ class GifWriter {
     const unsigned char loop[] = {1, 0, 0};
     if (EGifPutExtensionLeader(gif_, APPLICATION_EXT_FUNC_CODE) == GIF_ERROR ||
         EGifPutExtensionBlock(gif_, 11, app) == GIF_ERROR ||
-        EGifPutExtensionBlock(gif_, 3, loop) == GIF_ERROR || EGifPutExtensionTrailer(gif_) == GIF_ERROR)
+        EGifPutExtensionBlock(gif_, 3, loop) == GIF_ERROR ||
+        EGifPutExtensionTrailer(gif_) == GIF_ERROR)
       fail("cannot write the loop extension");
   }
   GifWriter(const GifWriter&) = delete;
@@ -98,7 +99,8 @@ class GifWriter {
     int error = 0;
     const int status = EGifCloseFile(gif_, &error);
     gif_ = nullptr;
-    if (status == GIF_ERROR) throw FileError(path_, std::string("cannot close GIF: ") + GifErrorString(error));
+    if (status == GIF_ERROR)
+      throw FileError(path_, std::string("cannot close GIF: ") + GifErrorString(error));
   }
 
  private:
@@ -118,7 +120,8 @@ class GifWriter {
     const int code = gif_ != nullptr ? gif_->Error : 0;
     if (gif_ != nullptr) EGifCloseFile(gif_, nullptr);
     gif_ = nullptr;
-    throw FileError(path_, what + " (" + (GifErrorString(code) ? GifErrorString(code) : "giflib error") + ")");
+    throw FileError(
+        path_, what + " (" + (GifErrorString(code) ? GifErrorString(code) : "giflib error") + ")");
   }
 
   std::string path_;
@@ -137,7 +140,8 @@ class Mp4Writer {
     if (width <= 0 || height <= 0 || width % 2 != 0 || height % 2 != 0)
       throw InvalidArgument("Mp4Writer: frame size must be positive and even (yuv420p), got " +
                             std::to_string(width) + " x " + std::to_string(height));
-    if (fps <= 0) throw InvalidArgument("Mp4Writer: fps must be positive, got " + std::to_string(fps));
+    if (fps <= 0)
+      throw InvalidArgument("Mp4Writer: fps must be positive, got " + std::to_string(fps));
     if (path.find('\'') != std::string::npos)
       throw InvalidArgument("Mp4Writer: the path must not contain a single quote: " + path);
     const std::string command = "ffmpeg -loglevel error -y -f rawvideo -pix_fmt rgb24 -s " +
@@ -168,7 +172,8 @@ class Mp4Writer {
     if (pipe_ == nullptr) return;
     const int status = pclose(pipe_);
     pipe_ = nullptr;
-    if (status != 0) throw FileError(path_, "ffmpeg failed (exit status " + std::to_string(status) + ")");
+    if (status != 0)
+      throw FileError(path_, "ffmpeg failed (exit status " + std::to_string(status) + ")");
   }
 
  private:
@@ -183,7 +188,8 @@ class AnimationWriter {
  public:
   /// Opens `path`; `fps` frames per second. ".mp4" requires ffmpeg on PATH (FileError otherwise).
   AnimationWriter(const std::string& path, int width, int height, int fps) {
-    if (fps <= 0) throw InvalidArgument("AnimationWriter: fps must be positive, got " + std::to_string(fps));
+    if (fps <= 0)
+      throw InvalidArgument("AnimationWriter: fps must be positive, got " + std::to_string(fps));
     if (ends_with(path, ".gif")) {
       gif_ = std::make_unique<GifWriter>(path, width, height, (100 + fps / 2) / fps);
     } else if (ends_with(path, ".mp4")) {
@@ -196,19 +202,24 @@ class AnimationWriter {
 
   /// Appends one frame.
   void add_frame(const Canvas& canvas) {
-    if (gif_) gif_->add_frame(canvas);
-    else mp4_->add_frame(canvas);
+    if (gif_)
+      gif_->add_frame(canvas);
+    else
+      mp4_->add_frame(canvas);
   }
 
   /// Finishes the file.
   void close() {
-    if (gif_) gif_->close();
-    else mp4_->close();
+    if (gif_)
+      gif_->close();
+    else
+      mp4_->close();
   }
 
  private:
   static bool ends_with(const std::string& s, const std::string& suffix) {
-    return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+    return s.size() >= suffix.size() &&
+           s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
   }
   std::unique_ptr<GifWriter> gif_;
   std::unique_ptr<Mp4Writer> mp4_;

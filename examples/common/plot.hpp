@@ -23,18 +23,18 @@ namespace udil::examples {
 
 /// One curve of a plot.
 struct PlotSeries {
-  std::vector<double> x;     ///< Abscissae (same length as y).
-  std::vector<double> y;     ///< Ordinates.
-  std::string label;         ///< Legend text (empty: not in the legend).
+  std::vector<double> x;               ///< Abscissae (same length as y).
+  std::vector<double> y;               ///< Ordinates.
+  std::string label;                   ///< Legend text (empty: not in the legend).
   Color color{0.12, 0.35, 0.70, 1.0};  ///< Line and marker colour.
-  bool markers = true;       ///< Draw a dot at every point.
+  bool markers = true;                 ///< Draw a dot at every point.
 };
 
 /// A vertical line at x, e.g. a selected elbow.
 struct PlotMarker {
-  double x = 0.0;                       ///< Position on the x axis.
-  std::string label;                    ///< Text beside the line.
-  Color color{0.80, 0.15, 0.15, 1.0};   ///< Line colour.
+  double x = 0.0;                      ///< Position on the x axis.
+  std::string label;                   ///< Text beside the line.
+  Color color{0.80, 0.15, 0.15, 1.0};  ///< Line colour.
 };
 
 /// A line plot: what to draw and the picture size.
@@ -77,8 +77,9 @@ inline void write_line_plot_png(const std::string& path, const LinePlot& plot) {
   double x_lo = std::numeric_limits<double>::infinity(), x_hi = -x_lo, y_lo = x_lo, y_hi = -x_lo;
   for (const PlotSeries& s : plot.series) {
     if (s.x.size() != s.y.size())
-      throw InvalidArgument("write_line_plot_png: series '" + s.label + "' has " + std::to_string(s.x.size()) +
-                            " x values but " + std::to_string(s.y.size()) + " y values");
+      throw InvalidArgument("write_line_plot_png: series '" + s.label + "' has " +
+                            std::to_string(s.x.size()) + " x values but " +
+                            std::to_string(s.y.size()) + " y values");
     for (std::size_t i = 0; i < s.x.size(); ++i) {
       if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
       x_lo = std::min(x_lo, s.x[i]);
@@ -87,7 +88,8 @@ inline void write_line_plot_png(const std::string& path, const LinePlot& plot) {
       y_hi = std::max(y_hi, s.y[i]);
     }
   }
-  if (!(x_lo <= x_hi)) throw InvalidArgument("write_line_plot_png: nothing finite to plot in " + path);
+  if (!(x_lo <= x_hi))
+    throw InvalidArgument("write_line_plot_png: nothing finite to plot in " + path);
   if (x_hi - x_lo <= 0.0) x_hi = x_lo + 1.0;
   if (y_hi - y_lo <= 0.0) y_hi = y_lo + 1.0;
   const double y_pad = 0.05 * (y_hi - y_lo);
@@ -95,8 +97,10 @@ inline void write_line_plot_png(const std::string& path, const LinePlot& plot) {
   y_hi += y_pad;
 
   const auto surface = std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)>(
-      cairo_image_surface_create(CAIRO_FORMAT_ARGB32, plot.width, plot.height), &cairo_surface_destroy);
-  const auto cr_owner = std::unique_ptr<cairo_t, decltype(&cairo_destroy)>(cairo_create(surface.get()), &cairo_destroy);
+      cairo_image_surface_create(CAIRO_FORMAT_ARGB32, plot.width, plot.height),
+      &cairo_surface_destroy);
+  const auto cr_owner = std::unique_ptr<cairo_t, decltype(&cairo_destroy)>(
+      cairo_create(surface.get()), &cairo_destroy);
   cairo_t* cr = cr_owner.get();
   const double left = 80, right = 24, top = 44, bottom = 60;
   const double pw = plot.width - left - right, ph = plot.height - top - bottom;
@@ -168,8 +172,10 @@ inline void write_line_plot_png(const std::string& path, const LinePlot& plot) {
         pen_down = false;
         continue;
       }
-      if (pen_down) cairo_line_to(cr, px(s.x[i]), py(s.y[i]));
-      else cairo_move_to(cr, px(s.x[i]), py(s.y[i]));
+      if (pen_down)
+        cairo_line_to(cr, px(s.x[i]), py(s.y[i]));
+      else
+        cairo_move_to(cr, px(s.x[i]), py(s.y[i]));
       pen_down = true;
     }
     cairo_stroke(cr);

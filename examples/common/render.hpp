@@ -7,6 +7,7 @@
 #include <cairo.h>
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <memory>
@@ -15,7 +16,6 @@
 #include <string>
 #include <utility>
 #include <vector>
-#include <algorithm>
 
 #include <udil/core/errors.hpp>
 
@@ -141,7 +141,8 @@ class Canvas {
     std::vector<std::uint8_t> out(static_cast<std::size_t>(width_) * height_ * 3);
     std::size_t k = 0;
     for (int y = 0; y < height_; ++y) {
-      const auto* row = reinterpret_cast<const std::uint32_t*>(data + static_cast<std::ptrdiff_t>(y) * stride);
+      const auto* row =
+          reinterpret_cast<const std::uint32_t*>(data + static_cast<std::ptrdiff_t>(y) * stride);
       for (int x = 0; x < width_; ++x) {
         const std::uint32_t p = row[x];  // RGB24: 0x00RRGGBB in native endianness
         out[k++] = static_cast<std::uint8_t>((p >> 16) & 0xff);

@@ -24,28 +24,39 @@
 
 int main(int argc, char** argv) {
   CLI::App app{"udil-embedding: the task-relevant dimensions of expert demonstrations"};
-  std::string demos_path, save_path, csv_path = "embedding_curve.csv", png_path = "embedding_curve.png";
+  std::string demos_path, save_path, csv_path = "embedding_curve.csv",
+                                     png_path = "embedding_curve.png";
   std::string form = "pair";
   udil::EmbeddingOptions options;
   Eigen::Index top_d = 0;
   bool all = false;
-  app.add_option("demos", demos_path, "Demonstrations (.npz with obs/episode_starts, or .npy); default: synthetic");
-  app.add_option("--save-demos", save_path, "Also save the demonstrations used to this .npz/.npy file");
-  app.add_option("--frame-skip", options.frame_skip, "Steps between s and s' of an expert transition")->capture_default_str();
+  app.add_option("demos", demos_path,
+                 "Demonstrations (.npz with obs/episode_starts, or .npy); default: synthetic");
+  app.add_option("--save-demos", save_path,
+                 "Also save the demonstrations used to this .npz/.npy file");
+  app.add_option("--frame-skip", options.frame_skip,
+                 "Steps between s and s' of an expert transition")
+      ->capture_default_str();
   app.add_option("-k", options.k, "Neighbours of the MI estimator")->capture_default_str();
-  app.add_option("--seed", options.seed, "Seed of the pseudo-random transitions")->capture_default_str();
+  app.add_option("--seed", options.seed, "Seed of the pseudo-random transitions")
+      ->capture_default_str();
   app.add_option("--form", form, "Transition form per dimension: pair or difference")
       ->check(CLI::IsMember({"pair", "difference"}))
       ->capture_default_str();
-  auto* top_opt = app.add_option("--top-d", top_d, "Keep the D dimensions of highest MI instead of the elbow");
+  auto* top_opt =
+      app.add_option("--top-d", top_d, "Keep the D dimensions of highest MI instead of the elbow");
   app.add_flag("--all", all, "Keep every dimension")->excludes(top_opt);
-  app.add_option("--threads", options.threads, "Worker threads over dimensions")->capture_default_str();
-  app.add_option("--csv", csv_path, "Output: the cumulative MI curve as CSV")->capture_default_str();
-  app.add_option("--png", png_path, "Output: the cumulative MI curve as a PNG plot")->capture_default_str();
+  app.add_option("--threads", options.threads, "Worker threads over dimensions")
+      ->capture_default_str();
+  app.add_option("--csv", csv_path, "Output: the cumulative MI curve as CSV")
+      ->capture_default_str();
+  app.add_option("--png", png_path, "Output: the cumulative MI curve as a PNG plot")
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
   try {
-    options.transition_form = form == "pair" ? udil::TransitionForm::pair : udil::TransitionForm::difference;
+    options.transition_form =
+        form == "pair" ? udil::TransitionForm::pair : udil::TransitionForm::difference;
     if (top_opt->count() > 0) {
       options.size = udil::EmbeddingSize::top_d;
       options.top_d = top_d;
@@ -53,15 +64,17 @@ int main(int argc, char** argv) {
       options.size = udil::EmbeddingSize::all;
     }
     const udil::Demonstrations demos =
-        demos_path.empty() ? udil::examples::synthetic_demonstrations(10, 100, options.seed) : udil::load_demonstrations(demos_path);
+        demos_path.empty() ? udil::examples::synthetic_demonstrations(10, 100, options.seed)
+                           : udil::load_demonstrations(demos_path);
     if (!save_path.empty()) udil::save_demonstrations(save_path, demos);
     std::printf("%s: %zu trajectories, %lld states of %lld dimensions\n", demos.source.c_str(),
                 demos.trajectories.size(), static_cast<long long>(demos.total_states()),
                 static_cast<long long>(demos.state_dim()));
 
     const udil::TaskRelevantEmbedding e = udil::find_task_relevant_embedding(demos, options);
-    std::printf("%lld expert and as many pseudo-random transitions (frame skip %d, k = %d, %s form)\n\n",
-                static_cast<long long>(e.transitions), options.frame_skip, options.k, form.c_str());
+    std::printf(
+        "%lld expert and as many pseudo-random transitions (frame skip %d, k = %d, %s form)\n\n",
+        static_cast<long long>(e.transitions), options.frame_skip, options.k, form.c_str());
     std::printf("rank  dimension  MI (nats)  cumulative  selected\n");
     for (std::size_t r = 0; r < e.order.size(); ++r) {
       const Eigen::Index d = e.order[r];
@@ -69,8 +82,10 @@ int main(int argc, char** argv) {
       std::printf("%4zu  %9lld  %9.5f  %10.5f  %s\n", r + 1, static_cast<long long>(d), e.mi[d],
                   e.cumulative[static_cast<Eigen::Index>(r) + 1], kept ? "yes" : "");
     }
-    if (e.elbow) std::printf("\nelbow: %lld dimensions\n", static_cast<long long>(*e.elbow));
-    else std::printf("\nelbow: none (the curve has no knee)\n");
+    if (e.elbow)
+      std::printf("\nelbow: %lld dimensions\n", static_cast<long long>(*e.elbow));
+    else
+      std::printf("\nelbow: none (the curve has no knee)\n");
     std::printf("selected dimensions (%zu):", e.selected.size());
     for (const Eigen::Index d : e.selected) std::printf(" %lld", static_cast<long long>(d));
     std::printf("\n");
@@ -80,7 +95,8 @@ int main(int argc, char** argv) {
     csv << "0,,," << e.cumulative[0] << "\n";
     csv.precision(17);
     for (std::size_t r = 0; r < e.order.size(); ++r)
-      csv << r + 1 << "," << e.order[r] << "," << e.mi[e.order[r]] << "," << e.cumulative[static_cast<Eigen::Index>(r) + 1] << "\n";
+      csv << r + 1 << "," << e.order[r] << "," << e.mi[e.order[r]] << ","
+          << e.cumulative[static_cast<Eigen::Index>(r) + 1] << "\n";
     if (!csv) throw udil::FileError(csv_path, "could not write the CSV file");
 
     udil::examples::LinePlot plot;

@@ -29,7 +29,8 @@ inline Demonstrations synthetic_demonstrations(int trajectories, int steps, std:
     const double start = rng.uniform(-1.0, 1.0), phase = rng.uniform(0.0, 1.0);
     for (int i = 0; i < steps; ++i) {
       const double time = static_cast<double>(i) / steps;
-      for (Eigen::Index d = 0; d < 13; ++d) traj.states(i, d) = rng.normal(0.5 * static_cast<double>(d), 1.0);
+      for (Eigen::Index d = 0; d < 13; ++d)
+        traj.states(i, d) = rng.normal(0.5 * static_cast<double>(d), 1.0);
       traj.states(i, 2) = start + 3.0 * time + 0.01 * rng.normal();
       traj.states(i, 7) = std::sin(std::numbers::pi * (time + phase)) + 0.01 * rng.normal();
       traj.states(i, 11) = -2.0 * time * time + 0.5 * start + 0.01 * rng.normal();

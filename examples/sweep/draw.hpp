@@ -23,14 +23,16 @@ namespace detail {
 
 inline Eigen::Vector2d body_to_world(const Pose& pose, const Eigen::Vector2d& local) {
   const double c = std::cos(pose.angle), s = std::sin(pose.angle);
-  return pose.position + Eigen::Vector2d(c * local.x() - s * local.y(), s * local.x() + c * local.y());
+  return pose.position +
+         Eigen::Vector2d(c * local.x() - s * local.y(), s * local.x() + c * local.y());
 }
 
 }  // namespace detail
 
 /// Draws `state` for robot `Body`; `caption` (e.g. "step 12  score 0.67") goes in the top-left.
 template <class Body>
-void draw_state(examples::Canvas& canvas, const ArenaState& state, const std::string& caption = "") {
+void draw_state(examples::Canvas& canvas, const ArenaState& state,
+                const std::string& caption = "") {
   using examples::Color;
   const Color floor{0.93, 0.93, 0.90}, wall{0.35, 0.35, 0.38}, goal{0.75, 0.90, 0.75};
   const Color block_out{0.85, 0.45, 0.25}, block_in{0.20, 0.60, 0.30}, robot{0.25, 0.40, 0.75};
@@ -42,7 +44,8 @@ void draw_state(examples::Canvas& canvas, const ArenaState& state, const std::st
                                                   w - arena::goal_y_min, 0.0),
                       goal);
   for (const auto& b : state.blocks) {
-    const auto corners = examples::rectangle_corners(b.position, arena::block_side, arena::block_side, b.angle);
+    const auto corners =
+        examples::rectangle_corners(b.position, arena::block_side, arena::block_side, b.angle);
     canvas.fill_polygon(corners, block_in_goal(b) ? block_in : block_out);
     canvas.stroke_polygon(corners, outline, 1.0);
   }
@@ -56,8 +59,9 @@ void draw_state(examples::Canvas& canvas, const ArenaState& state, const std::st
       const Eigen::Vector2d tip(-sign * std::sin(t) * F, L + std::cos(t) * F);
       const auto arm = examples::rectangle_corners(detail::body_to_world(finger, {0, 0.5 * L}),
                                                    Body::finger_width, L, finger.angle);
-      const auto fore = examples::rectangle_corners(detail::body_to_world(finger, 0.5 * (Eigen::Vector2d(0, L) + tip)),
-                                                    Body::finger_width, F, finger.angle + sign * t);
+      const auto fore = examples::rectangle_corners(
+          detail::body_to_world(finger, 0.5 * (Eigen::Vector2d(0, L) + tip)), Body::finger_width, F,
+          finger.angle + sign * t);
       canvas.fill_polygon(arm, robot);
       canvas.fill_polygon(fore, robot);
       canvas.stroke_polygon(arm, outline, 1.0);

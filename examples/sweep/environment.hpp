@@ -26,8 +26,8 @@ namespace udil::sweep {
 
 /// How an episode is set up.
 struct SweepConfig {
-  Layout layout = Layout::test;             ///< Block layout (TestLayout: randomised by the seed).
-  RewardKind reward = RewardKind::sparse;   ///< Reward returned by step (X-Magical default: sparse).
+  Layout layout = Layout::test;            ///< Block layout (TestLayout: randomised by the seed).
+  RewardKind reward = RewardKind::sparse;  ///< Reward returned by step (X-Magical default: sparse).
 };
 
 namespace detail {
@@ -37,7 +37,8 @@ namespace detail {
 class ProductFriction final : public b2ContactListener {
  public:
   void BeginContact(b2Contact* contact) override {
-    contact->SetFriction(contact->GetFixtureA()->GetFriction() * contact->GetFixtureB()->GetFriction());
+    contact->SetFriction(contact->GetFixtureA()->GetFriction() *
+                         contact->GetFixtureB()->GetFriction());
   }
 };
 
@@ -45,11 +46,14 @@ inline b2Vec2 to_b2(double x, double y) {
   return {static_cast<float>(x * arena::world_scale), static_cast<float>(y * arena::world_scale)};
 }
 inline Eigen::Vector2d from_b2(const b2Vec2& v) {
-  return {static_cast<double>(v.x) / arena::world_scale, static_cast<double>(v.y) / arena::world_scale};
+  return {static_cast<double>(v.x) / arena::world_scale,
+          static_cast<double>(v.y) / arena::world_scale};
 }
 // Forces scale with length (same masses), torques and inertias with length squared.
 inline float force_b2(double f) { return static_cast<float>(f * arena::world_scale); }
-inline float torque_b2(double t) { return static_cast<float>(t * arena::world_scale * arena::world_scale); }
+inline float torque_b2(double t) {
+  return static_cast<float>(t * arena::world_scale * arena::world_scale);
+}
 inline float length_b2(double l) { return static_cast<float>(l * arena::world_scale); }
 
 }  // namespace detail
@@ -58,9 +62,10 @@ inline float length_b2(double l) { return static_cast<float>(l * arena::world_sc
 template <class Body>
 class SweepEnv {
  public:
-  using Observation = Eigen::Matrix<double, Body::observation_dim, 1>;  ///< 16 (sticks) or 17 (Gripper).
-  using Action = Eigen::Matrix<double, Body::action_dim, 1>;            ///< In [-1, 1]^n (clipped).
-  static constexpr int episode_steps = Body::episode_steps;             ///< Time limit, env steps.
+  using Observation =
+      Eigen::Matrix<double, Body::observation_dim, 1>;        ///< 16 (sticks) or 17 (Gripper).
+  using Action = Eigen::Matrix<double, Body::action_dim, 1>;  ///< In [-1, 1]^n (clipped).
+  static constexpr int episode_steps = Body::episode_steps;   ///< Time limit, env steps.
 
   /// An arena with the given layout and reward; call reset before step.
   explicit SweepEnv(SweepConfig config = {}) : config_(config) { build(0); }
@@ -85,15 +90,18 @@ class SweepEnv {
   /// Applies `action` for one env step (10 physics sub-steps). Throws InvalidArgument on a
   /// non-finite action or a step after the time limit.
   Step<Observation> step(const Action& action) {
-    if (!action.allFinite()) throw InvalidArgument("SweepEnv::step: the action contains NaN or infinity");
+    if (!action.allFinite())
+      throw InvalidArgument("SweepEnv::step: the action contains NaN or infinity");
     if (steps_ >= episode_steps)
-      throw InvalidArgument("SweepEnv::step: the episode ended after " + std::to_string(episode_steps) +
-                            " steps; call reset");
+      throw InvalidArgument("SweepEnv::step: the episode ended after " +
+                            std::to_string(episode_steps) + " steps; call reset");
     const Action a = action.cwiseMax(-1.0).cwiseMin(1.0);
     const double speed = std::clamp(a(0), -drive::max_speed, drive::max_speed);
-    const double turn_rate = std::clamp(drive::turn_gain * a(1), -drive::max_turn_rate, drive::max_turn_rate);
+    const double turn_rate =
+        std::clamp(drive::turn_gain * a(1), -drive::max_turn_rate, drive::max_turn_rate);
     double finger_target = 0.0;
-    if constexpr (Body::has_fingers) finger_target = std::clamp(Body::finger_range - a(2), 0.0, Body::finger_range);
+    if constexpr (Body::has_fingers)
+      finger_target = std::clamp(Body::finger_range - a(2), 0.0, Body::finger_range);
     const float speed_b2 = detail::length_b2(speed);
     for (int k = 0; k < arena::substeps; ++k) {
       // The servo's target follows the current heading, so the drive never pushes sideways.
@@ -101,10 +109,13 @@ class SweepEnv {
       control_->SetLinearVelocity({-std::sin(angle) * speed_b2, std::cos(angle) * speed_b2});
       control_->SetAngularVelocity(static_cast<float>(turn_rate));
       if constexpr (Body::has_fingers) {
-        finger_joint_[0]->SetMotorSpeed(finger_speed(finger_target - finger_joint_[0]->GetJointAngle()));
-        finger_joint_[1]->SetMotorSpeed(finger_speed(-finger_target - finger_joint_[1]->GetJointAngle()));
+        finger_joint_[0]->SetMotorSpeed(
+            finger_speed(finger_target - finger_joint_[0]->GetJointAngle()));
+        finger_joint_[1]->SetMotorSpeed(
+            finger_speed(-finger_target - finger_joint_[1]->GetJointAngle()));
       }
-      world_->Step(static_cast<float>(arena::substep_dt), arena::velocity_iterations, arena::position_iterations);
+      world_->Step(static_cast<float>(arena::substep_dt), arena::velocity_iterations,
+                   arena::position_iterations);
     }
     ++steps_;
     const ArenaState s = state();
@@ -147,7 +158,8 @@ class SweepEnv {
   }
 
   static float finger_speed(double error) {
-    return static_cast<float>(std::clamp(Body::finger_gain * error, -Body::finger_max_rate, Body::finger_max_rate));
+    return static_cast<float>(
+        std::clamp(Body::finger_gain * error, -Body::finger_max_rate, Body::finger_max_rate));
   }
 
   void build(std::uint64_t seed) {
@@ -169,7 +181,8 @@ class SweepEnv {
     }};
     for (const auto& w : walls) {
       b2PolygonShape box;
-      box.SetAsBox(detail::length_b2(w[2]), detail::length_b2(w[3]), detail::to_b2(w[0], w[1]), 0.0f);
+      box.SetAsBox(detail::length_b2(w[2]), detail::length_b2(w[3]), detail::to_b2(w[0], w[1]),
+                   0.0f);
       b2FixtureDef fixture;
       fixture.shape = &box;
       fixture.friction = static_cast<float>(arena::wall_friction);
@@ -246,16 +259,14 @@ class SweepEnv {
     world_->CreateJoint(&servo);
   }
 
-  void build_fingers()
-    requires Body::has_fingers
-  {
+  void build_fingers() requires Body::has_fingers {
     const float w = detail::length_b2(0.5 * Body::finger_width);
     const float upper = detail::length_b2(Body::upper_arm_length);
     const float fore = detail::length_b2(Body::forearm_length);
     const double tilt = Body::forearm_tilt;
     const float finger_area = 2.0f * w * (upper + fore);
     for (int side = 0; side < 2; ++side) {
-      const double sign = side == 0 ? -1.0 : 1.0;  // left finger root at x = -0.09
+      const double sign = side == 0 ? -1.0 : 1.0;            // left finger root at x = -0.09
       const double open_angle = -sign * Body::finger_range;  // left opens to +pi/8, right to -pi/8
       b2BodyDef def;
       def.type = b2_dynamicBody;
@@ -272,7 +283,8 @@ class SweepEnv {
       fixture.shape = &arm;
       finger->CreateFixture(&fixture);
       // The forearm starts at the upper arm's tip and leans toward the body's centre line.
-      const float dx = static_cast<float>(-sign * std::sin(tilt)), dy = static_cast<float>(std::cos(tilt));
+      const float dx = static_cast<float>(-sign * std::sin(tilt)),
+                  dy = static_cast<float>(std::cos(tilt));
       b2PolygonShape forearm;
       forearm.SetAsBox(w, 0.5f * fore, {0.5f * fore * dx, upper + 0.5f * fore * dy},
                        static_cast<float>(sign * tilt));

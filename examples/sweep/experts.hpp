@@ -16,27 +16,49 @@ namespace udil::sweep {
 
 /// Tuning of the scripted experts (arena units).
 struct ExpertConfig {
-  double push_until_y = 0.93;     ///< A block counts as delivered once its centre is above this (zone: 0.866).
-  double margin = 0.06;           ///< Clearance kept between the robot and blocks it drives past.
-  double standoff = 0.06;         ///< Gap between robot and block where the robot turns to face the block.
+  double push_until_y =
+      0.93;  ///< A block counts as delivered once its centre is above this (zone: 0.866).
+  double margin = 0.06;    ///< Clearance kept between the robot and blocks it drives past.
+  double standoff = 0.06;  ///< Gap between robot and block where the robot turns to face the block.
   double align_tolerance = 0.08;  ///< Heading error (rad) accepted before pushing.
   bool low_travel = false;        ///< Travel sideways low enough to clear the row in any heading.
-  bool reverse_outward = false;   ///< Drive backward toward a side wall (keeps the Gripper's fingers off it).
-  bool grip = true;               ///< Gripper: close the fingers while pushing.
+  bool reverse_outward =
+      false;         ///< Drive backward toward a side wall (keeps the Gripper's fingers off it).
+  bool grip = true;  ///< Gripper: close the fingers while pushing.
 };
 
 /// The tuned configuration for each body (chosen on seeds 0-99 of TestLayout; docs/sweep.md).
 template <class Body>
 constexpr ExpertConfig default_expert_config() {
   if constexpr (Body::has_fingers) {
-    return {.push_until_y = 0.88, .margin = 0.03, .standoff = 0.22, .align_tolerance = 0.08, .low_travel = true,
-            .reverse_outward = true, .grip = true};
+    return {.push_until_y = 0.88,
+            .margin = 0.03,
+            .standoff = 0.22,
+            .align_tolerance = 0.08,
+            .low_travel = true,
+            .reverse_outward = true,
+            .grip = true};
   } else if constexpr (Body::width < 0.5) {
-    return {.push_until_y = 0.88, .margin = 0.03, .standoff = 0.06, .align_tolerance = 0.08, .low_travel = false, .grip = false};
+    return {.push_until_y = 0.88,
+            .margin = 0.03,
+            .standoff = 0.06,
+            .align_tolerance = 0.08,
+            .low_travel = false,
+            .grip = false};
   } else if constexpr (Body::width < 1.0) {
-    return {.push_until_y = 0.88, .margin = 0.14, .standoff = 0.14, .align_tolerance = 0.08, .low_travel = false, .grip = false};
+    return {.push_until_y = 0.88,
+            .margin = 0.14,
+            .standoff = 0.14,
+            .align_tolerance = 0.08,
+            .low_travel = false,
+            .grip = false};
   } else {
-    return {.push_until_y = 0.93, .margin = 0.06, .standoff = 0.06, .align_tolerance = 0.08, .low_travel = false, .grip = false};
+    return {.push_until_y = 0.93,
+            .margin = 0.06,
+            .standoff = 0.06,
+            .align_tolerance = 0.08,
+            .low_travel = false,
+            .grip = false};
   }
 }
 
@@ -73,7 +95,9 @@ inline std::array<double, 2> drive_to(const Pose& robot, const Eigen::Vector2d& 
   // a1 is a relative target angle reached in one env step (bodies.hpp): steer by the error.
   const double turn = std::clamp(error, -1.0, 1.0);
   const double alignment = std::max(0.0, std::cos(error));
-  const double speed = std::abs(error) > 0.9 ? 0.0 : std::min(drive::max_speed, 8.0 * distance) * alignment * alignment;
+  const double speed = std::abs(error) > 0.9
+                           ? 0.0
+                           : std::min(drive::max_speed, 8.0 * distance) * alignment * alignment;
   return {direction * speed, turn};
 }
 
@@ -105,8 +129,10 @@ class ScriptedExpert {
   Action act(const ArenaState& state) {
     if (!planned_) plan(state);
     std::array<double, 2> command{0.0, 0.0};
-    if constexpr (sweeps_all()) command = act_sweep_all(state);
-    else command = act_one_by_one(state);
+    if constexpr (sweeps_all())
+      command = act_sweep_all(state);
+    else
+      command = act_one_by_one(state);
     Action a;
     a(0) = command[0];
     a(1) = command[1];
@@ -121,34 +147,44 @@ class ScriptedExpert {
   // the Gripper's fingertips at 45 degrees, a stick's half diagonal.
   static constexpr double reach() {
     if constexpr (Body::has_fingers)
-      return (Body::root_y + Body::upper_arm_length + Body::forearm_length) * std::numbers::sqrt2 / 2.0;
-    else return 0.5 * std::hypot(Body::width, Body::depth);
+      return (Body::root_y + Body::upper_arm_length + Body::forearm_length) * std::numbers::sqrt2 /
+             2.0;
+    else
+      return 0.5 * std::hypot(Body::width, Body::depth);
   }
   // How far the robot reaches behind or beside its centre (the front may reach further).
   static constexpr double side_reach() {
-    if constexpr (Body::has_fingers) return Body::radius;
-    else return 0.5 * std::hypot(Body::width, Body::depth);
+    if constexpr (Body::has_fingers)
+      return Body::radius;
+    else
+      return 0.5 * std::hypot(Body::width, Body::depth);
   }
   // Distance from the robot's centre to the block's centre when pushing it.
   static constexpr double contact_offset() {
-    if constexpr (Body::has_fingers) return Body::radius + 0.5 * arena::block_side;
-    else return 0.5 * Body::depth + 0.5 * arena::block_side;
+    if constexpr (Body::has_fingers)
+      return Body::radius + 0.5 * arena::block_side;
+    else
+      return 0.5 * Body::depth + 0.5 * arena::block_side;
   }
 
   // A stick wider than the block row pushes all blocks at once.
   static constexpr bool sweeps_all() {
-    if constexpr (Body::has_fingers) return false;
-    else return Body::width > 1.0;
+    if constexpr (Body::has_fingers)
+      return false;
+    else
+      return Body::width > 1.0;
   }
 
   void plan(const ArenaState& state) {
     planned_ = true;
     // Visit the blocks from one end of the row to the other, starting at the end nearer the robot.
     std::array<int, 3> idx{0, 1, 2};
-    std::sort(idx.begin(), idx.end(),
-              [&](int a, int b) { return state.blocks[a].position.x() < state.blocks[b].position.x(); });
+    std::sort(idx.begin(), idx.end(), [&](int a, int b) {
+      return state.blocks[a].position.x() < state.blocks[b].position.x();
+    });
     const double rx = state.robot.position.x();
-    if (std::abs(state.blocks[idx[2]].position.x() - rx) < std::abs(state.blocks[idx[0]].position.x() - rx))
+    if (std::abs(state.blocks[idx[2]].position.x() - rx) <
+        std::abs(state.blocks[idx[0]].position.x() - rx))
       std::reverse(idx.begin(), idx.end());
     order_ = idx;
   }
@@ -183,9 +219,12 @@ class ScriptedExpert {
       // fingers sweep wide when it turns); the last stretch is then straight up.
       const double clear_y = row_y(state) - 0.5 * arena::block_side - reach() - config_.margin;
       // Driving backward toward a side wall leaves the front facing the centre, free to turn up.
-      const bool outward = std::abs(target.x()) > 0.5 && std::abs(target.x()) > std::abs(robot.position.x()) + 0.1;
-      const auto gear = config_.reverse_outward && outward ? detail::Gear::reverse : detail::Gear::either;
-      if (config_.low_travel && std::abs(target.x() - robot.position.x()) > 0.05 && robot.position.y() > clear_y + 0.03)
+      const bool outward =
+          std::abs(target.x()) > 0.5 && std::abs(target.x()) > std::abs(robot.position.x()) + 0.1;
+      const auto gear =
+          config_.reverse_outward && outward ? detail::Gear::reverse : detail::Gear::either;
+      if (config_.low_travel && std::abs(target.x() - robot.position.x()) > 0.05 &&
+          robot.position.y() > clear_y + 0.03)
         return detail::drive_to(robot, {target.x(), std::min(clear_y, target.y())}, gear);
       if ((target - robot.position).norm() > 0.05) return detail::drive_to(robot, target, gear);
       phase_ = Phase::align;

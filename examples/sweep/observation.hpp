@@ -16,19 +16,20 @@ namespace udil::sweep {
 /// Indices of the observation's entries (the same for every body; `finger_opening` only exists
 /// for the Gripper).
 namespace obs_index {
-inline constexpr int robot_x = 0;            ///< Robot x.
-inline constexpr int robot_y = 1;            ///< Robot y.
-inline constexpr int block_x0 = 2;           ///< Block i's x is at block_x0 + 2 i, its y one further.
-inline constexpr int cos_heading = 8;        ///< cos(theta).
-inline constexpr int sin_heading = 9;        ///< sin(theta).
-inline constexpr int robot_block_dist0 = 10; ///< |robot - block_i| / D_MAX at 10 + i.
-inline constexpr int goal_dist0 = 13;        ///< |y_i - 1| / D_MAX at 13 + i.
-inline constexpr int finger_opening = 16;    ///< Gripper: clip(deg(theta_L - theta_R) / 45, 0, 1).
+inline constexpr int robot_x = 0;      ///< Robot x.
+inline constexpr int robot_y = 1;      ///< Robot y.
+inline constexpr int block_x0 = 2;     ///< Block i's x is at block_x0 + 2 i, its y one further.
+inline constexpr int cos_heading = 8;  ///< cos(theta).
+inline constexpr int sin_heading = 9;  ///< sin(theta).
+inline constexpr int robot_block_dist0 = 10;  ///< |robot - block_i| / D_MAX at 10 + i.
+inline constexpr int goal_dist0 = 13;         ///< |y_i - 1| / D_MAX at 13 + i.
+inline constexpr int finger_opening = 16;     ///< Gripper: clip(deg(theta_L - theta_R) / 45, 0, 1).
 }  // namespace obs_index
 
 /// Writes the observation of `state` into `out` (16 entries, or 17 when `with_fingers`).
 template <class Derived>
-void write_observation(const ArenaState& state, bool with_fingers, Eigen::MatrixBase<Derived>& out) {
+void write_observation(const ArenaState& state, bool with_fingers,
+                       Eigen::MatrixBase<Derived>& out) {
   const Eigen::Vector2d& r = state.robot.position;
   out(obs_index::robot_x) = r.x();
   out(obs_index::robot_y) = r.y();

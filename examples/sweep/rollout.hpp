@@ -80,8 +80,9 @@ Demonstrations record_demonstrations(int count, std::uint64_t seed, SweepConfig 
   SweepEnv<Body> env(config);
   ScriptedExpert<Body> expert;
   Demonstrations demos;
-  demos.source = "udil-sweep scripted " + std::string(Body::name) + " expert, " + to_string(config.layout) +
-                 " layout, seeds " + std::to_string(seed) + ".." + std::to_string(seed + count - 1);
+  demos.source = "udil-sweep scripted " + std::string(Body::name) + " expert, " +
+                 to_string(config.layout) + " layout, seeds " + std::to_string(seed) + ".." +
+                 std::to_string(seed + count - 1);
   for (int i = 0; i < count; ++i)
     demos.trajectories.push_back(run_episode(env, expert, seed + static_cast<std::uint64_t>(i)));
   return demos;

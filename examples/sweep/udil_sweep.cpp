@@ -33,7 +33,8 @@ void for_body(const std::string& name, F&& f) {
   one.template operator()<Mediumstick>();
   one.template operator()<Longstick>();
   if (!found)
-    throw udil::InvalidArgument("unknown body '" + name + "' (gripper, shortstick, mediumstick, longstick or all)");
+    throw udil::InvalidArgument("unknown body '" + name +
+                                "' (gripper, shortstick, mediumstick, longstick or all)");
 }
 
 struct RenderOptions {
@@ -53,8 +54,8 @@ void render_with(const RenderOptions& o, Policy& policy) {
   policy.reset();
   const auto caption = [&] {
     char text[96];
-    std::snprintf(text, sizeof text, "%s  step %d  score %.2f", std::string(Body::name).c_str(), env.steps_taken(),
-                  env.task_metric());
+    std::snprintf(text, sizeof text, "%s  step %d  score %.2f", std::string(Body::name).c_str(),
+                  env.steps_taken(), env.task_metric());
     return std::string(text);
   };
   udil::examples::Canvas canvas(o.size, o.size, arena_view());
@@ -65,7 +66,8 @@ void render_with(const RenderOptions& o, Policy& policy) {
     draw_state<Body>(canvas, env.state(), caption());
     canvas.write_png(o.out);
   } else {
-    udil::examples::AnimationWriter writer(o.out, o.size, o.size, udil::sweep::arena::steps_per_second);
+    udil::examples::AnimationWriter writer(o.out, o.size, o.size,
+                                           udil::sweep::arena::steps_per_second);
     draw_state<Body>(canvas, env.state(), caption());
     writer.add_frame(canvas);
     while (env.steps_taken() < Body::episode_steps) {
@@ -75,8 +77,10 @@ void render_with(const RenderOptions& o, Policy& policy) {
     }
     writer.close();
   }
-  std::printf("%s: %s policy, seed %llu, score %.3f after %d steps -> %s\n", std::string(Body::name).c_str(),
-              o.policy.c_str(), static_cast<unsigned long long>(o.seed), env.task_metric(), env.steps_taken(), o.out.c_str());
+  std::printf("%s: %s policy, seed %llu, score %.3f after %d steps -> %s\n",
+              std::string(Body::name).c_str(), o.policy.c_str(),
+              static_cast<unsigned long long>(o.seed), env.task_metric(), env.steps_taken(),
+              o.out.c_str());
 }
 
 template <class Body>
@@ -101,29 +105,39 @@ int main(int argc, char** argv) {
   std::string demo_body = "all", demo_dir = ".", demo_layout = "test";
   int demo_count = 100;
   std::uint64_t demo_seed = 0;
-  auto* demos = app.add_subcommand("demos", "write scripted-expert demonstrations <dir>/<body>.npz");
-  demos->add_option("--body", demo_body, "gripper, shortstick, mediumstick, longstick or all")->capture_default_str();
-  demos->add_option("--count", demo_count, "demonstrations per body")->capture_default_str()->check(CLI::PositiveNumber);
+  auto* demos =
+      app.add_subcommand("demos", "write scripted-expert demonstrations <dir>/<body>.npz");
+  demos->add_option("--body", demo_body, "gripper, shortstick, mediumstick, longstick or all")
+      ->capture_default_str();
+  demos->add_option("--count", demo_count, "demonstrations per body")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   demos->add_option("--seed", demo_seed, "episode i uses reset(seed + i)")->capture_default_str();
   demos->add_option("--layout", demo_layout, "test (randomised) or demo")->capture_default_str();
   demos->add_option("--out", demo_dir, "output directory")->capture_default_str();
 
   RenderOptions ro;
   auto* render_cmd = app.add_subcommand("render", "PNG of a state, or GIF/MP4 of a rollout");
-  render_cmd->add_option("--body", ro.body, "gripper, shortstick, mediumstick or longstick")->capture_default_str();
+  render_cmd->add_option("--body", ro.body, "gripper, shortstick, mediumstick or longstick")
+      ->capture_default_str();
   render_cmd->add_option("--policy", ro.policy, "scripted or random")->capture_default_str();
   render_cmd->add_option("--layout", ro.layout, "test or demo")->capture_default_str();
-  render_cmd->add_option("--seed", ro.seed, "episode seed (also the random policy's)")->capture_default_str();
-  render_cmd->add_option("--step", ro.step, "PNG: the state after this many steps (default: the start)");
+  render_cmd->add_option("--seed", ro.seed, "episode seed (also the random policy's)")
+      ->capture_default_str();
+  render_cmd->add_option("--step", ro.step,
+                         "PNG: the state after this many steps (default: the start)");
   render_cmd->add_option("--size", ro.size, "image side in pixels (even)")->capture_default_str();
-  render_cmd->add_option("--out", ro.out, "file ending in .png, .gif or .mp4 (ffmpeg)")->capture_default_str();
+  render_cmd->add_option("--out", ro.out, "file ending in .png, .gif or .mp4 (ffmpeg)")
+      ->capture_default_str();
 
   std::string score_body = "all", score_layout = "test";
   int score_count = 100;
   std::uint64_t score_seed = 0;
   auto* score = app.add_subcommand("score", "mean final score of the scripted experts");
   score->add_option("--body", score_body, "a body or all")->capture_default_str();
-  score->add_option("--count", score_count, "episodes (seeds seed .. seed + count - 1)")->capture_default_str()->check(CLI::PositiveNumber);
+  score->add_option("--count", score_count, "episodes (seeds seed .. seed + count - 1)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   score->add_option("--seed", score_seed, "first seed")->capture_default_str();
   score->add_option("--layout", score_layout, "test or demo")->capture_default_str();
 
@@ -132,22 +146,26 @@ int main(int argc, char** argv) {
     if (*demos) {
       std::filesystem::create_directories(demo_dir);
       for_body(demo_body, [&]<class Body>() {
-        const auto d = record_demonstrations<Body>(demo_count, demo_seed, {.layout = parse_layout(demo_layout)});
+        const auto d = record_demonstrations<Body>(demo_count, demo_seed,
+                                                   {.layout = parse_layout(demo_layout)});
         const std::string path = demo_dir + "/" + std::string(Body::name) + ".npz";
         udil::save_demonstrations(path, d);
         double final_score = 0.0;
         for (const auto& t : d.trajectories) final_score += t.rewards(t.rewards.size() - 1);
-        std::printf("%s: %d demonstrations (mean final score %.3f) -> %s\n", std::string(Body::name).c_str(),
-                    demo_count, final_score / demo_count, path.c_str());
+        std::printf("%s: %d demonstrations (mean final score %.3f) -> %s\n",
+                    std::string(Body::name).c_str(), demo_count, final_score / demo_count,
+                    path.c_str());
       });
     } else if (*render_cmd) {
       for_body(ro.body, [&]<class Body>() { render<Body>(ro); });
     } else if (*score) {
       for_body(score_body, [&]<class Body>() {
-        const double s = scripted_score<Body>(score_count, score_seed, {.layout = parse_layout(score_layout)});
-        std::printf("%-12s scripted expert: mean final score %.3f over %d seeds from %llu (%s layout)\n",
-                    std::string(Body::name).c_str(), s, score_count, static_cast<unsigned long long>(score_seed),
-                    score_layout.c_str());
+        const double s =
+            scripted_score<Body>(score_count, score_seed, {.layout = parse_layout(score_layout)});
+        std::printf(
+            "%-12s scripted expert: mean final score %.3f over %d seeds from %llu (%s layout)\n",
+            std::string(Body::name).c_str(), s, score_count,
+            static_cast<unsigned long long>(score_seed), score_layout.c_str());
       });
     }
   } catch (const std::exception& e) {

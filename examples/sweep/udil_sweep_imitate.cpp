@@ -41,8 +41,8 @@ udil::ExpertEncoder shared_layout_encoder(Eigen::Index learner_dim, const udil::
   for (const Eigen::Index d : f.dims())
     if (d >= learner_dim)
       throw udil::InvalidArgument("expert dimension " + std::to_string(d) +
-                                  " has no counterpart in the learner's " + std::to_string(learner_dim) +
-                                  "-dimensional observation");
+                                  " has no counterpart in the learner's " +
+                                  std::to_string(learner_dim) + "-dimensional observation");
   return udil::ExpertEncoder(learner_dim, f.dims());
 }
 
@@ -66,16 +66,19 @@ int run(const Options& o) {
   const Eigen::Index learner_dim = probe.observation_dim();
 
   // Part 1: what matters, from the expert's demonstrations alone.
-  const udil::TaskRelevantEmbedding embedding = udil::find_task_relevant_embedding(demos, {.seed = o.seed});
+  const udil::TaskRelevantEmbedding embedding =
+      udil::find_task_relevant_embedding(demos, {.seed = o.seed});
   udil::ExpertEncoder f = embedding.encoder;
-  if (o.method == "goal-full") f = first_dims(demos.state_dim(), std::min(demos.state_dim(), learner_dim));
+  if (o.method == "goal-full")
+    f = first_dims(demos.state_dim(), std::min(demos.state_dim(), learner_dim));
   std::vector<Eigen::MatrixXd> expert;
   for (const udil::Trajectory& t : demos.trajectories) expert.push_back(f.encode(t.states));
   std::printf("expert %s: %zu demonstrations, embedding of %td dimensions:", o.expert.c_str(),
               demos.trajectories.size(), f.output_dim());
   for (const Eigen::Index d : f.dims()) std::printf(" %td", d);
-  std::printf("\nlearner %s, method %s, %llu env steps, seed %llu\n", o.learner.c_str(), o.method.c_str(),
-              static_cast<unsigned long long>(o.steps), static_cast<unsigned long long>(o.seed));
+  std::printf("\nlearner %s, method %s, %llu env steps, seed %llu\n", o.learner.c_str(),
+              o.method.c_str(), static_cast<unsigned long long>(o.steps),
+              static_cast<unsigned long long>(o.seed));
 
   std::FILE* csv = o.csv.empty() ? nullptr : std::fopen(o.csv.c_str(), "w");
   if (!o.csv.empty() && !csv) throw udil::FileError(o.csv, "cannot open for writing");
@@ -83,7 +86,9 @@ int run(const Options& o) {
   const auto report = [&](std::uint64_t steps, const udil::Evaluation& e) {
     std::printf("steps %8llu  score %.3f +- %.3f\n", static_cast<unsigned long long>(steps), e.mean,
                 e.standard_error);
-    if (csv) std::fprintf(csv, "%llu,%.6f,%.6f\n", static_cast<unsigned long long>(steps), e.mean, e.standard_error);
+    if (csv)
+      std::fprintf(csv, "%llu,%.6f,%.6f\n", static_cast<unsigned long long>(steps), e.mean,
+                   e.standard_error);
     std::fflush(stdout);
   };
   const std::uint64_t eval_seed = 1'000'000;
@@ -91,17 +96,21 @@ int run(const Options& o) {
   if (o.method == "goal" || o.method == "goal-full") {
     // Simplified UDIL (goal distance in f) or the XIRL-style baseline on the shared full state.
     const udil::ExpertEncoder f_learner = shared_layout_encoder(learner_dim, f);
-    udil::GoalDistanceEnvironment env(Env{}, udil::GoalDistanceReward(expert),
-                                      [f_learner](const typename Env::Observation& s) { return f_learner(s); });
+    udil::GoalDistanceEnvironment env(
+        Env{}, udil::GoalDistanceReward(expert),
+        [f_learner](const typename Env::Observation& s) { return f_learner(s); });
     udil::Rng rng(o.seed);
     udil::Td3<float> agent(env.observation_dim(), env.action_dim(), td3_config(o), rng);
     udil::ReplayBuffer<float> buffer(env.observation_dim(), env.action_dim(),
                                      static_cast<Eigen::Index>(o.steps) + 1);
     Env eval_env;
     const auto evaluate = [&](std::uint64_t steps) {
-      report(steps, udil::evaluate(eval_env, [&](const typename Env::Observation& s) {
-                       return typename Env::Action(agent.act(s));
-                     }, o.eval_episodes, eval_seed));
+      report(steps, udil::evaluate(
+                        eval_env,
+                        [&](const typename Env::Observation& s) {
+                          return typename Env::Action(agent.act(s));
+                        },
+                        o.eval_episodes, eval_seed));
     };
     udil::Td3Callbacks callbacks;
     callbacks.evaluation_interval = o.eval_interval;
@@ -126,9 +135,11 @@ int run(const Options& o) {
         report(p.env_steps, udil::Evaluation{{}, p.mean, p.standard_error});
       }
     }
-    if (learner.learning_curve().empty() || learner.learning_curve().back().env_steps != learner.env_steps())
+    if (learner.learning_curve().empty() ||
+        learner.learning_curve().back().env_steps != learner.env_steps())
       report(learner.env_steps(), learner.evaluate_policy());
-    std::printf("discriminator accuracy %.3f, |W| of g %.3f\n", learner.statistics().discriminator_accuracy,
+    std::printf("discriminator accuracy %.3f, |W| of g %.3f\n",
+                learner.statistics().discriminator_accuracy,
                 static_cast<double>(learner.encoder().weights().norm()));
   }
   if (csv) std::fclose(csv);
@@ -139,21 +150,34 @@ int run(const Options& o) {
 
 int main(int argc, char** argv) {
   Options o;
-  CLI::App app{"Cross-domain imitation on the sweep arena: learn from another body's demonstrations"};
+  CLI::App app{
+      "Cross-domain imitation on the sweep arena: learn from another body's demonstrations"};
   const std::vector<std::string> bodies{"gripper", "shortstick", "mediumstick", "longstick"};
-  app.add_option("--expert", o.expert, "body that demonstrated")->check(CLI::IsMember(bodies))->capture_default_str();
-  app.add_option("--learner", o.learner, "body that learns")->check(CLI::IsMember(bodies))->capture_default_str();
-  app.add_option("--method", o.method,
-                 "udil (learned g), udil-frozen-g, udil-states (D on single states), goal (simplified "
-                 "UDIL: goal distance in f), goal-full (goal distance in the full shared state)")
+  app.add_option("--expert", o.expert, "body that demonstrated")
+      ->check(CLI::IsMember(bodies))
+      ->capture_default_str();
+  app.add_option("--learner", o.learner, "body that learns")
+      ->check(CLI::IsMember(bodies))
+      ->capture_default_str();
+  app.add_option(
+         "--method", o.method,
+         "udil (learned g), udil-frozen-g, udil-states (D on single states), goal (simplified "
+         "UDIL: goal distance in f), goal-full (goal distance in the full shared state)")
       ->check(CLI::IsMember({"udil", "udil-frozen-g", "udil-states", "goal", "goal-full"}))
       ->capture_default_str();
-  app.add_option("--demos", o.demos, "expert demonstrations (default: the shipped set of --expert)");
+  app.add_option("--demos", o.demos,
+                 "expert demonstrations (default: the shipped set of --expert)");
   app.add_option("--steps", o.steps, "learner env steps")->capture_default_str();
   app.add_option("--seed", o.seed, "seed of everything stochastic")->capture_default_str();
-  app.add_option("--eval-episodes", o.eval_episodes, "episodes per evaluation")->check(CLI::PositiveNumber)->capture_default_str();
-  app.add_option("--eval-interval", o.eval_interval, "env steps between evaluations")->check(CLI::PositiveNumber)->capture_default_str();
-  app.add_option("--hidden", o.hidden, "width of the two hidden layers of actor and critics")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--eval-episodes", o.eval_episodes, "episodes per evaluation")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--eval-interval", o.eval_interval, "env steps between evaluations")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--hidden", o.hidden, "width of the two hidden layers of actor and critics")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   app.add_option("--csv", o.csv, "learning curve as CSV");
   CLI11_PARSE(app, argc, argv);
   if (o.demos.empty()) o.demos = std::string(UDIL_SWEEP_DATA_DIR) + "/" + o.expert + ".npz";

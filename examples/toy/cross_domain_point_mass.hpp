@@ -53,7 +53,8 @@ class CrossDomainPointMass {
   Observation reset(std::uint64_t seed) {
     const auto p = env_.reset(seed);
     rng_.reseed(seed ^ 0x5bd1e995u);
-    const double stationary = config_.noise / std::sqrt(1.0 - config_.persistence * config_.persistence);
+    const double stationary =
+        config_.noise / std::sqrt(1.0 - config_.persistence * config_.persistence);
     d_ = Eigen::Vector2d(stationary * rng_.normal(), stationary * rng_.normal());
     return observe(p);
   }

@@ -23,11 +23,11 @@ class PointMass {
 
   /// Settings of the task.
   struct Config {
-    double step_size = 0.1;       ///< Distance moved by a unit action per step.
+    double step_size = 0.1;                          ///< Distance moved by a unit action per step.
     Eigen::Vector2d goal = Eigen::Vector2d::Zero();  ///< The target position.
     double start_radius_min = 0.5;  ///< Episodes start uniformly in an annulus around the goal ...
     double start_radius_max = 1.0;  ///< ... with these radii.
-    std::int64_t horizon = 15;    ///< Steps per episode (then truncated; never terminated).
+    std::int64_t horizon = 15;      ///< Steps per episode (then truncated; never terminated).
     /// The scripted expert moves this fraction of the remaining distance per step (at most one
     /// unit action), so it approaches the goal without ever standing still: no expert transition
     /// has z' = z, the degenerate point a collapsed encoder could hide in.

@@ -2,10 +2,10 @@
 /// @file
 /// The paper's appendix example on time invariance. Expert transitions (z, z') are uniform on
 /// [0, 1]^2 with z' < z; learner transitions (s, s') are uniform with s' > s. A map applied to the
-/// pair, g(s, s') = (a s + b, c s' + d), can send every learner pair into the expert's support while
-/// ignoring its input (a = c = 0, b > d): a degenerate constant map. A time-invariant map applies the
-/// same g'(s) = a s + b at both steps; with a = 0 it gives z' = z, outside the support, so the only
-/// way in is a < 0 (negating the input).
+/// pair, g(s, s') = (a s + b, c s' + d), can send every learner pair into the expert's support
+/// while ignoring its input (a = c = 0, b > d): a degenerate constant map. A time-invariant map
+/// applies the same g'(s) = a s + b at both steps; with a = 0 it gives z' = z, outside the support,
+/// so the only way in is a < 0 (negating the input).
 
 #include <udil/core/random.hpp>
 

@@ -3,7 +3,8 @@
 // the final discriminator accuracy and g's weights (columns: -2y, d1, 0.5x, d2).
 //
 //   udil-toy-cross-domain [--steps 12000] [--seed 1] [--gradient-penalty 10] [--encoder-lr 1e-3]
-//                         [--encoder-every 1] [--encoder-bias] [--frozen] [--oracle] [--csv run.csv]
+//                         [--encoder-every 1] [--encoder-bias] [--frozen] [--oracle] [--csv
+//                         run.csv]
 #include <toy/cross_domain_point_mass.hpp>
 #include <toy/imitation_setup.hpp>
 
@@ -26,7 +27,8 @@ void set_oracle_map(Learner& learner) {
   auto theta = encoder.parameters();
   // Raw parameters are column-major, and W = M tanh(theta / 2).
   for (Eigen::Index j = 0; j < w.cols(); ++j)
-    for (Eigen::Index i = 0; i < w.rows(); ++i) theta(j * w.rows() + i) = 2.0f * std::atanh(w(i, j) / bound);
+    for (Eigen::Index i = 0; i < w.rows(); ++i)
+      theta(j * w.rows() + i) = 2.0f * std::atanh(w(i, j) / bound);
 }
 
 }  // namespace
@@ -39,12 +41,16 @@ int main(int argc, char** argv) {
   udil::DacConfig config = udil::toy::small_dac_config();
   app.add_option("--steps", steps, "learner env steps")->capture_default_str();
   app.add_option("--seed", seed, "seed of everything stochastic")->capture_default_str();
-  app.add_option("--gradient-penalty", config.discriminator.gradient_penalty, "WGAN-GP coefficient of D")
-      ->check(CLI::NonNegativeNumber)->capture_default_str();
+  app.add_option("--gradient-penalty", config.discriminator.gradient_penalty,
+                 "WGAN-GP coefficient of D")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   app.add_option("--encoder-lr", config.encoder_learning_rate, "Adam step size of g")
-      ->check(CLI::PositiveNumber)->capture_default_str();
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   app.add_option("--encoder-every", config.encoder_every, "discriminator steps per encoder step")
-      ->check(CLI::PositiveNumber)->capture_default_str();
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   app.add_flag("--encoder-bias", config.encoder_bias, "learn a bias in g");
   app.add_flag("--frozen", frozen, "never train g (the ablation)");
   app.add_flag("--oracle", oracle, "start g at the exact map back to the expert's coordinates");
@@ -54,12 +60,14 @@ int main(int argc, char** argv) {
 
   try {
     const auto expert = udil::toy::expert_trajectories(20, udil::toy::off_origin_point_mass());
-    udil::DacLearner<udil::toy::CrossDomainPointMass> learner(udil::toy::CrossDomainPointMass{}, expert, config, seed);
+    udil::DacLearner<udil::toy::CrossDomainPointMass> learner(udil::toy::CrossDomainPointMass{},
+                                                              expert, config, seed);
     if (oracle) set_oracle_map(learner);
     learner.train(steps);
     std::cout << "learning curve (env steps: task metric):";
     for (const auto& p : learner.learning_curve()) std::cout << ' ' << p.env_steps << ':' << p.mean;
-    std::cout << "\ndiscriminator accuracy " << learner.statistics().discriminator_accuracy << "\ng weights\n"
+    std::cout << "\ndiscriminator accuracy " << learner.statistics().discriminator_accuracy
+              << "\ng weights\n"
               << learner.encoder().weights() << '\n';
   } catch (const std::exception& e) {
     std::cerr << "udil-toy-cross-domain: " << e.what() << '\n';

@@ -34,7 +34,9 @@ TEST(GoalDistance, EnvironmentRewardsTheEmbeddedNextStateAndKeepsTheMetric) {
   // Demonstrations embedded by f = the x coordinate only: goal x = 0.
   Eigen::MatrixXd demo(2, 1);
   demo << 0.8, 0.0;
-  const auto embed = [](const PointMass::Observation& s) { return Eigen::VectorXd::Constant(1, s.x()); };
+  const auto embed = [](const PointMass::Observation& s) {
+    return Eigen::VectorXd::Constant(1, s.x());
+  };
   udil::GoalDistanceEnvironment env(PointMass{}, udil::GoalDistanceReward({demo}), embed);
   static_assert(udil::EnvironmentWithMetric<decltype(env)>);
   const auto start = env.reset(3);

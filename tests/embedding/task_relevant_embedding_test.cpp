@@ -22,7 +22,8 @@ const std::vector<Eigen::Index> relevant(std::begin(udil::examples::synthetic_re
 TEST(TaskRelevantEmbedding, SelectsExactlyTheKnownDimensions) {
   const auto demos = synthetic_demonstrations(12, 120, 1);
   for (const auto form : {TransitionForm::pair, TransitionForm::difference}) {
-    const auto e = udil::find_task_relevant_embedding(demos, EmbeddingOptions{.transition_form = form});
+    const auto e =
+        udil::find_task_relevant_embedding(demos, EmbeddingOptions{.transition_form = form});
     ASSERT_TRUE(e.elbow.has_value());
     EXPECT_EQ(*e.elbow, 3);
     EXPECT_EQ(e.selected, relevant);
@@ -41,9 +42,11 @@ TEST(TaskRelevantEmbedding, SelectsExactlyTheKnownDimensions) {
     ASSERT_EQ(e.cumulative.size(), 14);
     EXPECT_EQ(e.cumulative[0], 0.0);
     for (Eigen::Index j = 0; j < 13; ++j) {
-      EXPECT_NEAR(e.cumulative[j + 1] - e.cumulative[j], e.mi[e.order[static_cast<std::size_t>(j)]], 1e-12);
+      EXPECT_NEAR(e.cumulative[j + 1] - e.cumulative[j], e.mi[e.order[static_cast<std::size_t>(j)]],
+                  1e-12);
       if (j > 0) {
-        EXPECT_GE(e.mi[e.order[static_cast<std::size_t>(j - 1)]], e.mi[e.order[static_cast<std::size_t>(j)]]);
+        EXPECT_GE(e.mi[e.order[static_cast<std::size_t>(j - 1)]],
+                  e.mi[e.order[static_cast<std::size_t>(j)]]);
       }
     }
   }
@@ -52,7 +55,8 @@ TEST(TaskRelevantEmbedding, SelectsExactlyTheKnownDimensions) {
 TEST(TaskRelevantEmbedding, DeterministicAndIndependentOfThreads) {
   const auto demos = synthetic_demonstrations(6, 80, 2);
   const auto a = udil::find_task_relevant_embedding(demos, EmbeddingOptions{.seed = 5});
-  const auto b = udil::find_task_relevant_embedding(demos, EmbeddingOptions{.seed = 5, .threads = 3});
+  const auto b =
+      udil::find_task_relevant_embedding(demos, EmbeddingOptions{.seed = 5, .threads = 3});
   const auto c = udil::find_task_relevant_embedding(demos, EmbeddingOptions{.seed = 6});
   EXPECT_EQ(a.mi, b.mi);  // bit for bit
   EXPECT_EQ(a.selected, b.selected);
@@ -62,13 +66,15 @@ TEST(TaskRelevantEmbedding, DeterministicAndIndependentOfThreads) {
 TEST(TaskRelevantEmbedding, SizeOverrides) {
   const auto demos = synthetic_demonstrations(6, 80, 3);
   const auto base = udil::find_task_relevant_embedding(demos);
-  const auto top5 = udil::find_task_relevant_embedding(demos, EmbeddingOptions{.size = EmbeddingSize::top_d, .top_d = 5});
+  const auto top5 = udil::find_task_relevant_embedding(
+      demos, EmbeddingOptions{.size = EmbeddingSize::top_d, .top_d = 5});
   ASSERT_EQ(top5.selected.size(), 5u);
   std::vector<Eigen::Index> expected(base.order.begin(), base.order.begin() + 5);
   std::sort(expected.begin(), expected.end());
   EXPECT_EQ(top5.selected, expected);
   EXPECT_EQ(top5.elbow, base.elbow);  // the elbow is still reported
-  const auto all = udil::find_task_relevant_embedding(demos, EmbeddingOptions{.size = EmbeddingSize::all});
+  const auto all =
+      udil::find_task_relevant_embedding(demos, EmbeddingOptions{.size = EmbeddingSize::all});
   EXPECT_EQ(all.encoder.output_dim(), 13);
 }
 
@@ -112,12 +118,15 @@ TEST(TaskRelevantEmbedding, BadInputThrowsWithAMessage) {
   EXPECT_NE(message(shortd, {}).find("0 expert transitions"), std::string::npos);
   auto nan = synthetic_demonstrations(2, 40, 6);
   nan.trajectories[1].states(3, 4) = std::nan("");
-  EXPECT_NE(message(nan, {}).find("trajectory 1, step 3, dimension 4 is not finite"), std::string::npos);
+  EXPECT_NE(message(nan, {}).find("trajectory 1, step 3, dimension 4 is not finite"),
+            std::string::npos);
   auto mixed = synthetic_demonstrations(2, 40, 7);
   mixed.trajectories[1].states.conservativeResize(40, 12);
   EXPECT_NE(message(mixed, {}).find("trajectory 1 has states of 12"), std::string::npos);
   const auto good = synthetic_demonstrations(2, 40, 8);
-  EXPECT_NE(message(good, EmbeddingOptions{.size = EmbeddingSize::top_d, .top_d = 14}).find("top_d"), std::string::npos);
+  EXPECT_NE(
+      message(good, EmbeddingOptions{.size = EmbeddingSize::top_d, .top_d = 14}).find("top_d"),
+      std::string::npos);
   EXPECT_NE(message(good, EmbeddingOptions{.frame_skip = 0}).find("frame_skip"), std::string::npos);
   EXPECT_NE(message(good, EmbeddingOptions{.k = 0}).find("k must be"), std::string::npos);
 }

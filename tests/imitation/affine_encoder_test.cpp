@@ -35,10 +35,13 @@ void check_gradient(Encoder encoder, udil::Rng& rng) {
 
 TEST(AffineEncoder, GradientsMatchFiniteDifferences) {
   udil::Rng rng(4);
-  check_gradient(AffineEncoder<3, double>({.input_dim = 5, .use_bias = true, .init_scale = 3.0}, rng), rng);
-  check_gradient(AffineEncoder<3, double>({.input_dim = 5, .use_bias = false, .init_scale = 3.0}, rng), rng);
   check_gradient(
-      AffineEncoder<Eigen::Dynamic, double>({.input_dim = 4, .output_dim = 2, .use_bias = true}, rng), rng);
+      AffineEncoder<3, double>({.input_dim = 5, .use_bias = true, .init_scale = 3.0}, rng), rng);
+  check_gradient(
+      AffineEncoder<3, double>({.input_dim = 5, .use_bias = false, .init_scale = 3.0}, rng), rng);
+  check_gradient(AffineEncoder<Eigen::Dynamic, double>(
+                     {.input_dim = 4, .output_dim = 2, .use_bias = true}, rng),
+                 rng);
 }
 
 TEST(AffineEncoder, ForwardIsAffineWithBoundedEntries) {
@@ -82,7 +85,8 @@ TEST(AffineEncoder, RejectsBadConfigAndInputs) {
   AffineEncoder<3> g({.input_dim = 4}, rng);
   Matrix<float> z;
   EXPECT_THROW(g.forward(Matrix<float>::Zero(5, 2), z), udil::InvalidArgument);
-  EXPECT_THROW(g.backward(Matrix<float>::Zero(4, 2), Matrix<float>::Zero(3, 3)), udil::InvalidArgument);
+  EXPECT_THROW(g.backward(Matrix<float>::Zero(4, 2), Matrix<float>::Zero(3, 3)),
+               udil::InvalidArgument);
 }
 
 }  // namespace

@@ -14,7 +14,8 @@ using udil::nn::Activation;
 using udil::nn::Matrix;
 using udil::nn::Vector;
 
-Matrix<double> random_matrix(Eigen::Index rows, Eigen::Index cols, udil::Rng& rng, double mean = 0.0) {
+Matrix<double> random_matrix(Eigen::Index rows, Eigen::Index cols, udil::Rng& rng,
+                             double mean = 0.0) {
   Matrix<double> m(rows, cols);
   for (Eigen::Index j = 0; j < cols; ++j)
     for (Eigen::Index i = 0; i < rows; ++i) m(i, j) = mean + rng.normal();
@@ -34,12 +35,18 @@ class DiscriminatorGradient : public ::testing::TestWithParam<PenaltyCase> {};
 TEST_P(DiscriminatorGradient, ParameterGradientMatchesFiniteDifferences) {
   udil::Rng rng(21);
   const PenaltyCase c = GetParam();
-  Discriminator<double> d({.embedding_dim = 2, .transitions = true, .hidden = {6, 5},
-                           .activation = c.activation, .gain = 1.3, .gradient_penalty = c.penalty},
+  Discriminator<double> d({.embedding_dim = 2,
+                           .transitions = true,
+                           .hidden = {6, 5},
+                           .activation = c.activation,
+                           .gain = 1.3,
+                           .gradient_penalty = c.penalty},
                           rng);
   // Bias the network so tanh/sigmoid units are away from their symmetric point.
-  for (Eigen::Index i = 0; i < d.network().parameter_count(); ++i) d.network().parameters()(i) += 0.2 * rng.normal();
-  const Matrix<double> expert = random_matrix(4, 5, rng, 0.5), policy = random_matrix(4, 5, rng, -0.5);
+  for (Eigen::Index i = 0; i < d.network().parameter_count(); ++i)
+    d.network().parameters()(i) += 0.2 * rng.normal();
+  const Matrix<double> expert = random_matrix(4, 5, rng, 0.5),
+                       policy = random_matrix(4, 5, rng, -0.5);
   Vector<double> a(5), we(5), wp(5);
   for (int i = 0; i < 5; ++i) {
     a(i) = rng.uniform();
@@ -53,7 +60,8 @@ TEST_P(DiscriminatorGradient, ParameterGradientMatchesFiniteDifferences) {
     copy.network().parameters() = p;
     return copy.compute_gradients(expert, policy, a, we, wp).loss;
   };
-  const Eigen::VectorXd numeric = udil::test::numerical_gradient(loss, d.network().parameters(), 1e-5);
+  const Eigen::VectorXd numeric =
+      udil::test::numerical_gradient(loss, d.network().parameters(), 1e-5);
   EXPECT_LT(udil::test::relative_error(analytic, numeric), 1e-6);
   if (c.penalty > 0.0) {
     EXPECT_GT(stats.penalty, 1e-3);  // the penalty term is really exercised
@@ -80,9 +88,10 @@ TEST(Discriminator, PolicyInputGradientMatchesFiniteDifferences) {
     const Matrix<double> p = Eigen::Map<const Matrix<double>>(flat.data(), 4, 6);
     return copy.compute_gradients(expert, p, Vector<double>(), Vector<double>(), wp).cross_entropy;
   };
-  const Eigen::VectorXd numeric =
-      udil::test::numerical_gradient(loss, Eigen::Map<const Eigen::VectorXd>(policy.data(), policy.size()));
-  EXPECT_LT(udil::test::relative_error(Eigen::Map<const Eigen::VectorXd>(analytic.data(), analytic.size()), numeric),
+  const Eigen::VectorXd numeric = udil::test::numerical_gradient(
+      loss, Eigen::Map<const Eigen::VectorXd>(policy.data(), policy.size()));
+  EXPECT_LT(udil::test::relative_error(
+                Eigen::Map<const Eigen::VectorXd>(analytic.data(), analytic.size()), numeric),
             1e-6);
   // The learner-only evaluation gives the same gradient and leaves D's gradients at zero.
   const Matrix<double> alone = d.policy_input_gradient(policy, wp);
@@ -173,7 +182,8 @@ TEST(Discriminator, RejectsBadInputs) {
   EXPECT_EQ(d.input_dim(), 6);
   const Matrix<float> e = Matrix<float>::Zero(6, 4);
   EXPECT_THROW(d.update(Matrix<float>::Zero(3, 4), e, rng), udil::InvalidArgument);
-  EXPECT_THROW(d.update(e, Matrix<float>::Zero(6, 5), rng), udil::InvalidArgument);  // GP pairs samples
+  EXPECT_THROW(d.update(e, Matrix<float>::Zero(6, 5), rng),
+               udil::InvalidArgument);  // GP pairs samples
   EXPECT_THROW(d.update(e, e, rng, Vector<float>::Ones(3)), udil::InvalidArgument);
   Matrix<float> x;
   EXPECT_THROW(udil::stack_transitions(Matrix<float>::Zero(3, 2), Matrix<float>::Zero(3, 1), x),

@@ -1,4 +1,5 @@
-// Must not compile: a 3-dimensional encoder cannot feed a discriminator on 4-dimensional embeddings.
+// Must not compile: a 3-dimensional encoder cannot feed a discriminator on 4-dimensional
+// embeddings.
 #include <udil/imitation/affine_encoder.hpp>
 #include <udil/imitation/discriminator.hpp>
 

@@ -24,7 +24,8 @@ using udil::test::TempDir;
 
 // Trajectories of `lengths` states (dimension 3); with actions of dimension 2 and rewards, one per
 // state, or one fewer when `short_actions`.
-Demonstrations make_demos(std::vector<Eigen::Index> lengths, bool actions, bool short_actions = false) {
+Demonstrations make_demos(std::vector<Eigen::Index> lengths, bool actions,
+                          bool short_actions = false) {
   Demonstrations d;
   d.source = "made in memory";
   double v = 0.0;
@@ -71,7 +72,8 @@ TEST(Demonstrations, SavedFileHasStableBaselinesKeys) {
   const NpzArchive z = udil::read_npz(path);
   std::vector<std::string> keys;
   for (const auto& [k, v] : z) keys.push_back(k);
-  EXPECT_EQ(keys, (std::vector<std::string>{"actions", "episode_returns", "episode_starts", "obs", "rewards"}));
+  EXPECT_EQ(keys, (std::vector<std::string>{"actions", "episode_returns", "episode_starts", "obs",
+                                            "rewards"}));
   EXPECT_EQ(z.at("obs").shape, (std::vector<std::uint64_t>{5, 3}));
   EXPECT_EQ(z.at("obs").type, udil::NpyType::float64);
   EXPECT_EQ(z.at("episode_starts").type, udil::NpyType::boolean);
@@ -95,7 +97,8 @@ TEST(Demonstrations, SplitsAtEpisodeStartsAndConvertsTypes) {
   Eigen::Matrix<bool, Eigen::Dynamic, 1> starts(5);
   starts << false, false, true, false, true;  // row 0 always starts a trajectory
   z["episode_starts"] = NpyArray::from_eigen(starts);
-  z["actions"] = NpyArray::from_eigen(Eigen::Matrix<std::int64_t, Eigen::Dynamic, 1>::LinSpaced(5, 0, 4));
+  z["actions"] =
+      NpyArray::from_eigen(Eigen::Matrix<std::int64_t, Eigen::Dynamic, 1>::LinSpaced(5, 0, 4));
   z["extra"] = NpyArray::from_eigen(Eigen::VectorXd::Zero(1));  // unknown keys are ignored
   const Demonstrations d = udil::demonstrations_from_npz(z, "x.npz");
   ASSERT_EQ(d.trajectories.size(), 3u);
@@ -115,10 +118,14 @@ TEST(Demonstrations, NpyHoldsStatesOnly) {
     EXPECT_EQ(raw.shape.size(), demos.trajectories.size() == 1 ? 2u : 3u);
     expect_same(demos, udil::load_demonstrations(dir.file("s.npy")));
   }
-  expect_error<InvalidArgument>([&] { udil::save_demonstrations(dir.file("u.npy"), make_demos({4, 5}, false)); },
-                                {"u.npy", "trajectories of one length", "trajectory 1 has 5 states"});
-  expect_error<InvalidArgument>([&] { udil::save_demonstrations(dir.file("a.NPY"), make_demos({4}, true)); },
-                                {"holds states only"});
+  expect_error<InvalidArgument>(
+      [&] {
+        udil::save_demonstrations(dir.file("u.npy"), make_demos({4, 5}, false));
+      },
+      {"u.npy", "trajectories of one length", "trajectory 1 has 5 states"});
+  expect_error<InvalidArgument>(
+      [&] { udil::save_demonstrations(dir.file("a.NPY"), make_demos({4}, true)); },
+      {"holds states only"});
   // A 1-D array is one trajectory of a one-dimensional state.
   udil::write_npy(dir.file("v.npy"), NpyArray::from_eigen(Eigen::VectorXf::LinSpaced(4, 0, 3)));
   const Demonstrations v = udil::load_demonstrations(dir.file("v.npy"));
@@ -139,7 +146,8 @@ TEST(Demonstrations, SavingIsAtomic) {
   expect_same(good, udil::load_demonstrations(path));
   // Saving over a directory fails at the rename; the temporary file is removed.
   std::filesystem::create_directory(dir.file("sub.npz"));
-  expect_error<FileError>([&] { udil::save_demonstrations(dir.file("sub.npz"), good); }, {"sub.npz", "cannot replace"});
+  expect_error<FileError>([&] { udil::save_demonstrations(dir.file("sub.npz"), good); },
+                          {"sub.npz", "cannot replace"});
   // Replacing works, and nothing but the two names is left in the folder.
   udil::save_demonstrations(path, make_demos({5}, false));
   EXPECT_EQ(udil::load_demonstrations(path).trajectories.size(), 1u);
@@ -149,7 +157,9 @@ TEST(Demonstrations, SavingIsAtomic) {
 }
 
 TEST(Demonstrations, ValidationNamesSourceTrajectoryAndStep) {
-  const auto problem = [](const Demonstrations& d) { return [d] { udil::validate_demonstrations(d); }; };
+  const auto problem = [](const Demonstrations& d) {
+    return [d] { udil::validate_demonstrations(d); };
+  };
   EXPECT_NO_THROW(udil::validate_demonstrations(make_demos({2, 3}, true)));
   EXPECT_NO_THROW(udil::validate_demonstrations(make_demos({2, 3}, true, true)));
   expect_error<InvalidArgument>(problem(Demonstrations{}), {"demonstrations: no trajectories"});
@@ -158,10 +168,12 @@ TEST(Demonstrations, ValidationNamesSourceTrajectoryAndStep) {
   expect_error<InvalidArgument>(problem(d), {"made in memory: trajectory 1 has no states"});
   d = make_demos({2, 3}, false);
   d.trajectories[1].states = Eigen::MatrixXd::Zero(3, 4);
-  expect_error<InvalidArgument>(problem(d), {"trajectory 1 has state dimension 4, trajectory 0 has 3"});
+  expect_error<InvalidArgument>(problem(d),
+                                {"trajectory 1 has state dimension 4, trajectory 0 has 3"});
   d = make_demos({2, 3}, false);
   d.trajectories[0].states(1, 0) = std::numeric_limits<double>::infinity();
-  expect_error<InvalidArgument>(problem(d), {"trajectory 0, step 1: state dimension 0 is infinite"});
+  expect_error<InvalidArgument>(problem(d),
+                                {"trajectory 0, step 1: state dimension 0 is infinite"});
   d = make_demos({2, 3}, true);
   d.trajectories[1].actions = Eigen::MatrixXd::Zero(1, 2);
   expect_error<InvalidArgument>(problem(d), {"trajectory 1 has 1 action rows for 3 states"});
@@ -171,7 +183,8 @@ TEST(Demonstrations, ValidationNamesSourceTrajectoryAndStep) {
   expect_error<InvalidArgument>(problem(d), {"trajectory 0 has action dimension 0, expected 2"});
   d = make_demos({2, 3}, true);
   d.trajectories[1].rewards = Eigen::VectorXd::Zero(2);
-  expect_error<InvalidArgument>(problem(d), {"trajectory 1 has 2 rewards for 3 states and 3 actions"});
+  expect_error<InvalidArgument>(problem(d),
+                                {"trajectory 1 has 2 rewards for 3 states and 3 actions"});
   d = make_demos({2, 3}, true);
   d.trajectories[1].actions(2, 1) = std::numeric_limits<double>::quiet_NaN();
   expect_error<InvalidArgument>(problem(d), {"trajectory 1, step 2: action dimension 1 is NaN"});
@@ -192,7 +205,8 @@ void expect_file_error(const NpzArchive& z, std::initializer_list<std::string> p
     udil::load_demonstrations(dir.file("bad.npz"));
     ADD_FAILURE() << "loaded a bad file; expected: " << *parts.begin();
   } catch (const FileError& e) {
-    for (const auto& p : with_path) EXPECT_NE(std::string(e.what()).find(p), std::string::npos) << e.what();
+    for (const auto& p : with_path)
+      EXPECT_NE(std::string(e.what()).find(p), std::string::npos) << e.what();
     EXPECT_EQ(e.path(), dir.file("bad.npz"));
   }
 }
@@ -200,7 +214,8 @@ void expect_file_error(const NpzArchive& z, std::initializer_list<std::string> p
 TEST(Demonstrations, RejectedFilesNameTheFileAndTheProblem) {
   auto z = valid_arrays();
   z.erase("obs");
-  expect_file_error(z, {"no 'obs' array (keys present: actions, episode_returns, episode_starts, rewards)"});
+  expect_file_error(
+      z, {"no 'obs' array (keys present: actions, episode_returns, episode_starts, rewards)"});
   z = valid_arrays();
   z["obs"] = NpyArray::from_eigen(Eigen::MatrixXi::Zero(5, 3));
   expect_file_error(z, {"obs has dtype 'i4'; expected float32"});
@@ -211,7 +226,8 @@ TEST(Demonstrations, RejectedFilesNameTheFileAndTheProblem) {
   z["episode_starts"] = NpyArray::from_eigen(Eigen::VectorXd::Zero(5));
   expect_file_error(z, {"episode_starts has dtype 'f8'; expected bool"});
   z = valid_arrays();
-  z["episode_starts"] = NpyArray::from_eigen(Eigen::Matrix<bool, Eigen::Dynamic, 1>::Constant(4, false));
+  z["episode_starts"] =
+      NpyArray::from_eigen(Eigen::Matrix<bool, Eigen::Dynamic, 1>::Constant(4, false));
   expect_file_error(z, {"episode_starts has shape (4,), obs has 5 rows"});
   z = valid_arrays();
   z["actions"] = NpyArray::from_eigen(Eigen::MatrixXd::Zero(6, 2));
@@ -242,16 +258,19 @@ TEST(Demonstrations, UnreadableFilesNameTheFile) {
   expect_error<FileError>([&] { udil::load_demonstrations(dir.file("missing.npz")); },
                           {"missing.npz: cannot open for reading"});
   udil::test::write_bytes(dir.file("empty.npz"), {});
-  expect_error<FileError>([&] { udil::load_demonstrations(dir.file("empty.npz")); }, {"empty.npz: the file is empty"});
+  expect_error<FileError>([&] { udil::load_demonstrations(dir.file("empty.npz")); },
+                          {"empty.npz: the file is empty"});
   udil::test::write_bytes(dir.file("text.npz"), {'h', 'e', 'l', 'l', 'o'});
   expect_error<FileError>([&] { udil::load_demonstrations(dir.file("text.npz")); },
                           {"text.npz: bad magic: neither an .npz (zip) nor an .npy file"});
   udil::write_npy(dir.file("i.npy"), NpyArray::from_eigen(Eigen::MatrixXi::Zero(2, 2)));
-  expect_error<FileError>([&] { udil::load_demonstrations(dir.file("i.npy")); }, {"i.npy: the array has dtype 'i4'"});
+  expect_error<FileError>([&] { udil::load_demonstrations(dir.file("i.npy")); },
+                          {"i.npy: the array has dtype 'i4'"});
   NpyArray cube = NpyArray::from_eigen(Eigen::VectorXd::Zero(0));
   cube.shape = {1000000, 0, 3};
   udil::write_npy(dir.file("c.npy"), cube);
-  expect_error<FileError>([&] { udil::load_demonstrations(dir.file("c.npy")); }, {"c.npy: the array has shape (1000000, 0, 3): no states"});
+  expect_error<FileError>([&] { udil::load_demonstrations(dir.file("c.npy")); },
+                          {"c.npy: the array has shape (1000000, 0, 3): no states"});
 }
 
 }  // namespace

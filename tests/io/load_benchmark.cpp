@@ -22,7 +22,8 @@ udil::Demonstrations dataset() {
     t.states.resize(1000, 20);
     t.states.row(0).setZero();
     for (Eigen::Index i = 1; i < 1000; ++i)
-      for (Eigen::Index j = 0; j < 20; ++j) t.states(i, j) = t.states(i - 1, j) + 0.01 * rng.normal();
+      for (Eigen::Index j = 0; j < 20; ++j)
+        t.states(i, j) = t.states(i - 1, j) + 0.01 * rng.normal();
     d.trajectories.push_back(std::move(t));
   }
   return d;

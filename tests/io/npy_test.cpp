@@ -19,13 +19,17 @@ using udil::NpyType;
 using udil::test::expect_error;
 
 // An .npy file with the given header text (padded like numpy's) and data bytes.
-std::vector<unsigned char> make_npy(std::string header, const std::vector<unsigned char>& data, int version = 1) {
+std::vector<unsigned char> make_npy(std::string header, const std::vector<unsigned char>& data,
+                                    int version = 1) {
   const std::size_t preamble = version == 1 ? 10 : 12;
   header.append(63 - (preamble + header.size()) % 64, ' ');
   header += '\n';
-  std::vector<unsigned char> out = {0x93, 'N', 'U', 'M', 'P', 'Y', static_cast<unsigned char>(version), 0};
-  if (version == 1) udil::detail::append_le16(out, static_cast<std::uint16_t>(header.size()));
-  else udil::detail::append_le32(out, static_cast<std::uint32_t>(header.size()));
+  std::vector<unsigned char> out = {
+      0x93, 'N', 'U', 'M', 'P', 'Y', static_cast<unsigned char>(version), 0};
+  if (version == 1)
+    udil::detail::append_le16(out, static_cast<std::uint16_t>(header.size()));
+  else
+    udil::detail::append_le32(out, static_cast<std::uint32_t>(header.size()));
   out.insert(out.end(), header.begin(), header.end());
   out.insert(out.end(), data.begin(), data.end());
   return out;
@@ -65,9 +69,12 @@ TEST(Npy, HeaderIsNumpysDictPaddedTo64Bytes) {
   const std::size_t header_len = udil::detail::load_le16(&bytes[8]);
   EXPECT_EQ((10 + header_len) % 64, 0u);
   EXPECT_EQ(bytes[10 + header_len - 1], '\n');
-  const std::string header(bytes.begin() + 10, bytes.begin() + 10 + static_cast<std::ptrdiff_t>(header_len));
-  EXPECT_EQ(header.rfind("{'descr': '>f8', 'fortran_order': False, 'shape': (5,), }", 0), 0u) << header;
-  // Big-endian doubles: the most significant byte (sign and exponent) comes first; 1.0 = 3f f0 00 ...
+  const std::string header(bytes.begin() + 10,
+                           bytes.begin() + 10 + static_cast<std::ptrdiff_t>(header_len));
+  EXPECT_EQ(header.rfind("{'descr': '>f8', 'fortran_order': False, 'shape': (5,), }", 0), 0u)
+      << header;
+  // Big-endian doubles: the most significant byte (sign and exponent) comes first; 1.0 = 3f f0 00
+  // ...
   EXPECT_EQ(bytes[bytes.size() - 8], 0x3f);
   EXPECT_EQ(bytes[bytes.size() - 7], 0xf0);
 }
@@ -75,8 +82,10 @@ TEST(Npy, HeaderIsNumpysDictPaddedTo64Bytes) {
 TEST(Npy, FortranOrderIsReadAsColumnMajor) {
   // A (2, 3) Fortran array 0..5 in memory: element [i, j] = i + 2 j.
   std::vector<unsigned char> data;
-  for (std::int32_t v = 0; v < 6; ++v) udil::detail::append_le32(data, static_cast<std::uint32_t>(v));
-  const NpyArray a = udil::parse_npy(make_npy("{'descr': '<i4', 'fortran_order': True, 'shape': (2, 3), }", data), "f.npy");
+  for (std::int32_t v = 0; v < 6; ++v)
+    udil::detail::append_le32(data, static_cast<std::uint32_t>(v));
+  const NpyArray a = udil::parse_npy(
+      make_npy("{'descr': '<i4', 'fortran_order': True, 'shape': (2, 3), }", data), "f.npy");
   EXPECT_TRUE(a.fortran_order);
   Eigen::MatrixXd want(2, 3);
   want << 0, 2, 4, 1, 3, 5;
@@ -93,7 +102,8 @@ TEST(Npy, FortranOrderOfThreeDimensionsFlattensTrailingDimensionsInCOrder) {
   for (int k = 0; k < 2; ++k)
     for (int j = 0; j < 3; ++j)
       for (int i = 0; i < 2; ++i) data.push_back(static_cast<unsigned char>(100 * i + 10 * j + k));
-  const NpyArray a = udil::parse_npy(make_npy("{'descr': '|u1', 'fortran_order': True, 'shape': (2, 3, 2), }", data), "f.npy");
+  const NpyArray a = udil::parse_npy(
+      make_npy("{'descr': '|u1', 'fortran_order': True, 'shape': (2, 3, 2), }", data), "f.npy");
   const Eigen::MatrixXd m = a.to_matrix();
   ASSERT_EQ(m.rows(), 2);
   ASSERT_EQ(m.cols(), 6);
@@ -106,16 +116,19 @@ TEST(Npy, ShapesOfZeroOneAndThreeDimensions) {
   std::vector<unsigned char> one(8);
   const double v = -1.5;
   std::memcpy(one.data(), &v, 8);
-  const NpyArray scalar = udil::parse_npy(make_npy("{'descr': '<f8', 'fortran_order': False, 'shape': (), }", one), "s.npy");
+  const NpyArray scalar = udil::parse_npy(
+      make_npy("{'descr': '<f8', 'fortran_order': False, 'shape': (), }", one), "s.npy");
   EXPECT_TRUE(scalar.shape.empty());
   EXPECT_EQ(scalar.size(), 1u);
   EXPECT_EQ(scalar.to_matrix()(0, 0), -1.5);
-  const NpyArray empty = udil::parse_npy(make_npy("{'descr': '<f8', 'fortran_order': False, 'shape': (0, 7), }", {}), "e.npy");
+  const NpyArray empty = udil::parse_npy(
+      make_npy("{'descr': '<f8', 'fortran_order': False, 'shape': (0, 7), }", {}), "e.npy");
   EXPECT_EQ(empty.to_matrix().rows(), 0);
   EXPECT_EQ(empty.to_matrix().cols(), 7);
   std::vector<unsigned char> cube(12);
   for (int i = 0; i < 12; ++i) cube[static_cast<std::size_t>(i)] = static_cast<unsigned char>(i);
-  const NpyArray c = udil::parse_npy(make_npy("{'descr': '|i1', 'fortran_order': False, 'shape': (2, 3, 2), }", cube), "c.npy");
+  const NpyArray c = udil::parse_npy(
+      make_npy("{'descr': '|i1', 'fortran_order': False, 'shape': (2, 3, 2), }", cube), "c.npy");
   const Eigen::MatrixXd m = c.to_matrix();
   ASSERT_EQ(m.rows(), 2);
   EXPECT_EQ(m(1, 0), 6);
@@ -125,7 +138,8 @@ TEST(Npy, ShapesOfZeroOneAndThreeDimensions) {
 TEST(Npy, AcceptsVersion2PythonTwoIntegersAndDoubleQuotes) {
   std::vector<unsigned char> data(16, 0);
   const NpyArray a = udil::parse_npy(
-      make_npy("{\"descr\": \"<i8\", \"fortran_order\": False, \"shape\": (2L,)}", data, 2), "old.npy");
+      make_npy("{\"descr\": \"<i8\", \"fortran_order\": False, \"shape\": (2L,)}", data, 2),
+      "old.npy");
   EXPECT_EQ(a.type, NpyType::int64);
   EXPECT_EQ(a.shape, (std::vector<std::uint64_t>{2}));
 }
@@ -134,8 +148,10 @@ TEST(Npy, EveryTruncationThrowsAFileErrorNamingTheFile) {
   const Eigen::MatrixXf m = Eigen::VectorXf::LinSpaced(12, -1, 1).reshaped(4, 3);
   const auto bytes = udil::encode_npy(NpyArray::from_eigen(m));
   for (std::size_t n = 0; n < bytes.size(); ++n) {
-    const std::vector<unsigned char> prefix(bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(n));
-    expect_error<FileError>([&] { udil::parse_npy(prefix, "cut.npy"); }, {"cut.npy: ", "truncated"});
+    const std::vector<unsigned char> prefix(bytes.begin(),
+                                            bytes.begin() + static_cast<std::ptrdiff_t>(n));
+    expect_error<FileError>([&] { udil::parse_npy(prefix, "cut.npy"); },
+                            {"cut.npy: ", "truncated"});
   }
 }
 
@@ -144,37 +160,53 @@ TEST(Npy, MalformedHeadersGiveTheProblem) {
   const auto parse = [&](const std::string& header, const std::vector<unsigned char>& data) {
     return [=] { udil::parse_npy(make_npy(header, data), "bad.npy", "obs.npy"); };
   };
-  expect_error<FileError>(parse("{'descr': '<c16', 'fortran_order': False, 'shape': (), }", std::vector<unsigned char>(16)),
+  expect_error<FileError>(parse("{'descr': '<c16', 'fortran_order': False, 'shape': (), }",
+                                std::vector<unsigned char>(16)),
                           {"bad.npy: member 'obs.npy': ", "unsupported dtype '<c16'"});
-  expect_error<FileError>(parse("{'descr': '<U4', 'fortran_order': False, 'shape': (), }", std::vector<unsigned char>(16)),
+  expect_error<FileError>(parse("{'descr': '<U4', 'fortran_order': False, 'shape': (), }",
+                                std::vector<unsigned char>(16)),
                           {"unsupported dtype"});
-  expect_error<FileError>(parse("{'descr': [('a', '<f8')], 'fortran_order': False, 'shape': (), }", eight),
-                          {"structured"});
-  expect_error<FileError>(parse("{'descr': '|f8', 'fortran_order': False, 'shape': (), }", eight), {"no byte order"});
+  expect_error<FileError>(
+      parse("{'descr': [('a', '<f8')], 'fortran_order': False, 'shape': (), }", eight),
+      {"structured"});
+  expect_error<FileError>(parse("{'descr': '|f8', 'fortran_order': False, 'shape': (), }", eight),
+                          {"no byte order"});
   expect_error<FileError>(parse("{'descr': '<f8', 'shape': (), }", eight), {"no 'fortran_order'"});
-  expect_error<FileError>(parse("{'descr': '<f8', 'fortran_order': 0, 'shape': (), }", eight), {"True or False"});
-  expect_error<FileError>(parse("{'descr': '<f8', 'fortran_order': False, 'shape': (-1,), }", eight),
-                          {"non-negative integers"});
-  expect_error<FileError>(parse("{'descr': '<f8', 'fortran_order': False, 'shape': (2,), 'x': 1}", eight),
-                          {"unexpected key 'x'"});
-  expect_error<FileError>(parse("{'descr': '<f8', 'fortran_order': False, 'shape': (1099511627777,), }", eight),
-                          {"larger than 2^40"});
-  expect_error<FileError>(parse("{'descr': '<f8', 'fortran_order': False, 'shape': (1099511627776, 1099511627776), }", eight),
-                          {"more than 2^56"});
+  expect_error<FileError>(parse("{'descr': '<f8', 'fortran_order': 0, 'shape': (), }", eight),
+                          {"True or False"});
+  expect_error<FileError>(
+      parse("{'descr': '<f8', 'fortran_order': False, 'shape': (-1,), }", eight),
+      {"non-negative integers"});
+  expect_error<FileError>(
+      parse("{'descr': '<f8', 'fortran_order': False, 'shape': (2,), 'x': 1}", eight),
+      {"unexpected key 'x'"});
+  expect_error<FileError>(
+      parse("{'descr': '<f8', 'fortran_order': False, 'shape': (1099511627777,), }", eight),
+      {"larger than 2^40"});
+  expect_error<FileError>(
+      parse("{'descr': '<f8', 'fortran_order': False, 'shape': (1099511627776, 1099511627776), }",
+            eight),
+      {"more than 2^56"});
   // 2^62 elements of 8 bytes would wrap the byte count to 0 and match an empty data section.
-  expect_error<FileError>(parse("{'descr': '<f8', 'fortran_order': False, 'shape': (1099511627776, 4194304), }", {}),
-                          {"more than 2^56"});
-  expect_error<FileError>(parse("{'descr': '<f8', 'fortran_order': False, 'shape': (), } x", eight), {"after the header"});
+  expect_error<FileError>(
+      parse("{'descr': '<f8', 'fortran_order': False, 'shape': (1099511627776, 4194304), }", {}),
+      {"more than 2^56"});
+  expect_error<FileError>(parse("{'descr': '<f8', 'fortran_order': False, 'shape': (), } x", eight),
+                          {"after the header"});
   expect_error<FileError>(parse("{'descr': '<f8', 'fortran_order': False, 'shape': (2,), }", eight),
                           {"truncated", "need 16 data bytes, the file has 8"});
-  expect_error<FileError>(parse("{'descr': '<f8', 'fortran_order': False, 'shape': (), }", std::vector<unsigned char>(9)),
+  expect_error<FileError>(parse("{'descr': '<f8', 'fortran_order': False, 'shape': (), }",
+                                std::vector<unsigned char>(9)),
                           {"trailing bytes"});
-  expect_error<FileError>(parse("{'descr': '|b1', 'fortran_order': False, 'shape': (2,), }", {1, 2}),
-                          {"bool element 1 holds byte value 2"});
-  std::vector<unsigned char> wrong_magic = make_npy("{'descr': '<f8', 'fortran_order': False, 'shape': (), }", eight);
+  expect_error<FileError>(
+      parse("{'descr': '|b1', 'fortran_order': False, 'shape': (2,), }", {1, 2}),
+      {"bool element 1 holds byte value 2"});
+  std::vector<unsigned char> wrong_magic =
+      make_npy("{'descr': '<f8', 'fortran_order': False, 'shape': (), }", eight);
   wrong_magic[1] = 'X';
   expect_error<FileError>([&] { udil::parse_npy(wrong_magic, "m.npy"); }, {"m.npy: bad magic"});
-  std::vector<unsigned char> version9 = make_npy("{'descr': '<f8', 'fortran_order': False, 'shape': (), }", eight);
+  std::vector<unsigned char> version9 =
+      make_npy("{'descr': '<f8', 'fortran_order': False, 'shape': (), }", eight);
   version9[6] = 9;
   expect_error<FileError>([&] { udil::parse_npy(version9, "v.npy"); }, {"version 9.0"});
 }

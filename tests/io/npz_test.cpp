@@ -19,9 +19,10 @@ using udil::test::expect_error;
 
 NpzArchive sample() {
   NpzArchive arrays;
-  arrays["obs"] = NpyArray::from_eigen(Eigen::MatrixXd::NullaryExpr(20, 3, [](Eigen::Index i, Eigen::Index j) {
-    return std::sin(static_cast<double>(7 * i + j));
-  }));
+  arrays["obs"] =
+      NpyArray::from_eigen(Eigen::MatrixXd::NullaryExpr(20, 3, [](Eigen::Index i, Eigen::Index j) {
+        return std::sin(static_cast<double>(7 * i + j));
+      }));
   arrays["zeros"] = NpyArray::from_eigen(Eigen::MatrixXf::Zero(500, 4));
   arrays["flags"] = NpyArray::from_eigen(Eigen::Matrix<bool, Eigen::Dynamic, 1>::Constant(7, true));
   return arrays;
@@ -48,7 +49,9 @@ TEST(Npz, OutputIsDeterministic) {
 
 TEST(Npz, EmptyArchiveAndDirectoryEntries) {
   EXPECT_TRUE(udil::parse_npz(udil::encode_npz({}), "e.npz").empty());
-  const auto zip = udil::detail::encode_zip({{"dir/", {}}, {"a.npy", udil::encode_npy(NpyArray::from_eigen(Eigen::VectorXd::Ones(2)))}}, false);
+  const auto zip = udil::detail::encode_zip(
+      {{"dir/", {}}, {"a.npy", udil::encode_npy(NpyArray::from_eigen(Eigen::VectorXd::Ones(2)))}},
+      false);
   const NpzArchive arrays = udil::parse_npz(zip, "d.npz");
   ASSERT_EQ(arrays.size(), 1u);
   EXPECT_EQ(arrays.begin()->first, "a");
@@ -57,7 +60,8 @@ TEST(Npz, EmptyArchiveAndDirectoryEntries) {
 TEST(Npz, EveryTruncationThrowsAFileError) {
   const auto bytes = udil::encode_npz(sample(), true);
   for (std::size_t n = 0; n < bytes.size(); ++n) {
-    const std::vector<unsigned char> prefix(bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(n));
+    const std::vector<unsigned char> prefix(bytes.begin(),
+                                            bytes.begin() + static_cast<std::ptrdiff_t>(n));
     expect_error<FileError>([&] { udil::parse_npz(prefix, "cut.npz"); }, {"cut.npz: "});
   }
 }
@@ -87,7 +91,8 @@ TEST(Npz, EverySingleByteCorruptionIsCaughtOrHarmless) {
 TEST(Npz, CorruptDataFailsTheCrc) {
   auto bytes = udil::encode_npz(sample(), false);
   bytes[30 + 9 + 128 + 3] ^= 1;  // a data byte of the first member (flags.npy: 128-byte header)
-  expect_error<FileError>([&] { udil::parse_npz(bytes, "crc.npz"); }, {"crc.npz: member 'flags.npy'", "CRC-32 mismatch"});
+  expect_error<FileError>([&] { udil::parse_npz(bytes, "crc.npz"); },
+                          {"crc.npz: member 'flags.npy'", "CRC-32 mismatch"});
 }
 
 TEST(Npz, UnsupportedArchivesSaySo) {
@@ -117,12 +122,14 @@ TEST(Npz, UnsupportedArchivesSaySo) {
   {
     auto bytes = good;
     bytes[end_record(bytes) + 19] = 0x7f;  // central directory offset far past the end
-    expect_error<FileError>([&] { udil::parse_npz(bytes, "z.npz"); }, {"central directory", "outside the file"});
+    expect_error<FileError>([&] { udil::parse_npz(bytes, "z.npz"); },
+                            {"central directory", "outside the file"});
   }
   {
     auto bytes = good;
     bytes[cd + 45] = 0x7f;  // local header offset past the central directory
-    expect_error<FileError>([&] { udil::parse_npz(bytes, "z.npz"); }, {"local header", "missing or corrupt"});
+    expect_error<FileError>([&] { udil::parse_npz(bytes, "z.npz"); },
+                            {"local header", "missing or corrupt"});
   }
   {
     auto bytes = good;
@@ -135,13 +142,17 @@ TEST(Npz, UnsupportedArchivesSaySo) {
 
 TEST(Npz, MembersMustBeNpyArrays) {
   const auto text = udil::detail::encode_zip({{"readme.txt", {'h', 'i'}}}, true);
-  expect_error<FileError>([&] { udil::parse_npz(text, "t.npz"); }, {"member 'readme.txt' is not an .npy array"});
+  expect_error<FileError>([&] { udil::parse_npz(text, "t.npz"); },
+                          {"member 'readme.txt' is not an .npy array"});
   const auto twice = udil::detail::encode_zip(
       {{"a.npy", udil::encode_npy(NpyArray::from_eigen(Eigen::VectorXd::Ones(2)))},
-       {"a.npy", udil::encode_npy(NpyArray::from_eigen(Eigen::VectorXd::Ones(2)))}}, false);
+       {"a.npy", udil::encode_npy(NpyArray::from_eigen(Eigen::VectorXd::Ones(2)))}},
+      false);
   expect_error<FileError>([&] { udil::parse_npz(twice, "t.npz"); }, {"appears twice"});
-  const auto junk = udil::detail::encode_zip({{"a.npy", {'n', 'o', 'p', 'e', 0, 0, 0, 0, 0, 0, 0}}}, true);
-  expect_error<FileError>([&] { udil::parse_npz(junk, "t.npz"); }, {"t.npz: member 'a.npy': bad magic"});
+  const auto junk =
+      udil::detail::encode_zip({{"a.npy", {'n', 'o', 'p', 'e', 0, 0, 0, 0, 0, 0, 0}}}, true);
+  expect_error<FileError>([&] { udil::parse_npz(junk, "t.npz"); },
+                          {"t.npz: member 'a.npy': bad magic"});
 }
 
 TEST(Npz, FilesRoundTripAtomically) {

@@ -29,7 +29,8 @@ std::string numpy_file(const std::string& name) {
 Eigen::MatrixXd grid(Eigen::Index rows, Eigen::Index cols) {
   Eigen::MatrixXd m(rows, cols);
   for (Eigen::Index i = 0; i < rows; ++i)
-    for (Eigen::Index j = 0; j < cols; ++j) m(i, j) = static_cast<double>(i) - static_cast<double>(j) / 4.0;
+    for (Eigen::Index j = 0; j < cols; ++j)
+      m(i, j) = static_cast<double>(i) - static_cast<double>(j) / 4.0;
   return m;
 }
 
@@ -48,8 +49,10 @@ TEST(NumpyFiles, ArraysOfEveryTypeAndOrder) {
   EXPECT_EQ(udil::read_npy(numpy_file("i4.npy")).to_matrix<int>(), i4);
   const NpyArray i8 = udil::read_npy(numpy_file("i8_big.npy"));
   EXPECT_EQ(i8.type, NpyType::int64);
-  EXPECT_EQ(i8.to_vector<std::int64_t>(), (Eigen::Matrix<std::int64_t, Eigen::Dynamic, 1>::LinSpaced(6, -3, 2)));
-  EXPECT_EQ(udil::read_npy(numpy_file("u1.npy")).to_vector<int>(), Eigen::VectorXi::LinSpaced(6, 250, 255));
+  EXPECT_EQ(i8.to_vector<std::int64_t>(),
+            (Eigen::Matrix<std::int64_t, Eigen::Dynamic, 1>::LinSpaced(6, -3, 2)));
+  EXPECT_EQ(udil::read_npy(numpy_file("u1.npy")).to_vector<int>(),
+            Eigen::VectorXi::LinSpaced(6, 250, 255));
   const NpyArray b1 = udil::read_npy(numpy_file("b1.npy"));
   EXPECT_EQ(b1.type, NpyType::boolean);
   EXPECT_EQ(b1.data, (std::vector<unsigned char>{1, 0, 0, 1}));
@@ -66,8 +69,8 @@ TEST(NumpyFiles, ArraysOfEveryTypeAndOrder) {
 }
 
 // numpy_files.py's expert(): obs row r = [r + c / 8], actions [-(2 r + k)], rewards r / 4.
-void expect_expert(const udil::Demonstrations& d, std::vector<Eigen::Index> lengths, Eigen::Index dim,
-                   Eigen::Index action_dim) {
+void expect_expert(const udil::Demonstrations& d, std::vector<Eigen::Index> lengths,
+                   Eigen::Index dim, Eigen::Index action_dim) {
   ASSERT_EQ(d.trajectories.size(), lengths.size());
   Eigen::Index row = 0;
   for (std::size_t e = 0; e < lengths.size(); ++e) {
@@ -75,9 +78,11 @@ void expect_expert(const udil::Demonstrations& d, std::vector<Eigen::Index> leng
     ASSERT_EQ(t.states.rows(), lengths[e]);
     ASSERT_EQ(t.states.cols(), dim);
     for (Eigen::Index s = 0; s < lengths[e]; ++s, ++row) {
-      for (Eigen::Index c = 0; c < dim; ++c) EXPECT_EQ(t.states(s, c), static_cast<double>(row) + static_cast<double>(c) / 8.0);
+      for (Eigen::Index c = 0; c < dim; ++c)
+        EXPECT_EQ(t.states(s, c), static_cast<double>(row) + static_cast<double>(c) / 8.0);
       if (action_dim > 0) {
-        for (Eigen::Index k = 0; k < action_dim; ++k) EXPECT_EQ(t.actions(s, k), -(2.0 * static_cast<double>(row) + static_cast<double>(k)));
+        for (Eigen::Index k = 0; k < action_dim; ++k)
+          EXPECT_EQ(t.actions(s, k), -(2.0 * static_cast<double>(row) + static_cast<double>(k)));
         EXPECT_EQ(t.rewards(s), static_cast<double>(row) * 0.25);
       }
     }
@@ -86,14 +91,16 @@ void expect_expert(const udil::Demonstrations& d, std::vector<Eigen::Index> leng
 
 TEST(NumpyFiles, StableBaselinesExpertDatasets) {
   expect_expert(udil::load_demonstrations(numpy_file("expert_stored.npz")), {4, 2, 3}, 3, 2);
-  const udil::Demonstrations compressed = udil::load_demonstrations(numpy_file("expert_compressed.npz"));
+  const udil::Demonstrations compressed =
+      udil::load_demonstrations(numpy_file("expert_compressed.npz"));
   EXPECT_EQ(compressed.source, numpy_file("expert_compressed.npz"));
   expect_expert(compressed, {5, 1, 6}, 4, 1);
   const udil::Demonstrations minimal = udil::load_demonstrations(numpy_file("expert_minimal.npz"));
   expect_expert(minimal, {3, 3}, 2, 0);
   EXPECT_EQ(minimal.trajectories[0].actions.size(), 0);
-  udil::test::expect_error<udil::FileError>([] { udil::load_demonstrations(numpy_file("expert_nan.npz")); },
-                                            {"expert_nan.npz: obs row 5 (trajectory 1, step 1), column 1 is NaN"});
+  udil::test::expect_error<udil::FileError>(
+      [] { udil::load_demonstrations(numpy_file("expert_nan.npz")); },
+      {"expert_nan.npz: obs row 5 (trajectory 1, step 1), column 1 is NaN"});
   // (E, T, d) states: arange(30).reshape(2, 5, 3) / 2.
   const udil::Demonstrations cube = udil::load_demonstrations(numpy_file("states_3d.npy"));
   ASSERT_EQ(cube.trajectories.size(), 2u);
@@ -104,16 +111,20 @@ TEST(NumpyFiles, StableBaselinesExpertDatasets) {
 TEST(NumpyInterop, WriteFilesForNumpy) {
   udil::test::TempDir scratch;
   const char* out = std::getenv("UDIL_NUMPY_OUT");
-  const auto file = [&](const std::string& name) { return out && *out ? std::string(out) + "/" + name : scratch.file(name); };
+  const auto file = [&](const std::string& name) {
+    return out && *out ? std::string(out) + "/" + name : scratch.file(name);
+  };
   std::vector<std::pair<std::string, NpyArray>> written;
-  const auto put = [&](const std::string& name, const NpyArray& a, udil::ByteOrder order = udil::ByteOrder::little) {
+  const auto put = [&](const std::string& name, const NpyArray& a,
+                       udil::ByteOrder order = udil::ByteOrder::little) {
     udil::write_npy(file(name), a, order);
     written.emplace_back(name, a);
   };
   put("udil_f8.npy", NpyArray::from_eigen(grid(3, 4)));
   put("udil_f8_big.npy", NpyArray::from_eigen(grid(3, 4)), udil::ByteOrder::big);
   put("udil_f4.npy", NpyArray::from_eigen(grid(2, 5).cast<float>()));
-  put("udil_i8.npy", NpyArray::from_eigen(Eigen::Matrix<std::int64_t, Eigen::Dynamic, 1>::LinSpaced(6, -3, 2)));
+  put("udil_i8.npy",
+      NpyArray::from_eigen(Eigen::Matrix<std::int64_t, Eigen::Dynamic, 1>::LinSpaced(6, -3, 2)));
   Eigen::Matrix<bool, Eigen::Dynamic, 1> flags(4);
   flags << true, false, false, true;
   put("udil_b1.npy", NpyArray::from_eigen(flags));
@@ -135,8 +146,10 @@ TEST(NumpyInterop, WriteFilesForNumpy) {
     t.actions.resize(length, 2);
     t.rewards.resize(length);
     for (Eigen::Index s = 0; s < length; ++s, ++row) {
-      for (Eigen::Index c = 0; c < 3; ++c) t.states(s, c) = static_cast<double>(row) + static_cast<double>(c) / 8.0;
-      for (Eigen::Index k = 0; k < 2; ++k) t.actions(s, k) = -(2.0 * static_cast<double>(row) + static_cast<double>(k));
+      for (Eigen::Index c = 0; c < 3; ++c)
+        t.states(s, c) = static_cast<double>(row) + static_cast<double>(c) / 8.0;
+      for (Eigen::Index k = 0; k < 2; ++k)
+        t.actions(s, k) = -(2.0 * static_cast<double>(row) + static_cast<double>(k));
       t.rewards(s) = static_cast<double>(row) * 0.25;
     }
     demos.trajectories.push_back(t);
@@ -148,10 +161,14 @@ TEST(NumpyInterop, WriteFilesForNumpy) {
 
   // Two trajectories with T-1 actions: numpy sees NaN where the last state has no action.
   udil::Demonstrations short_actions;
-  short_actions.trajectories.push_back({Eigen::MatrixXd::Zero(3, 1), Eigen::Vector2d(1, 2), Eigen::Vector2d(0.5, 1.5)});
-  short_actions.trajectories.push_back({Eigen::MatrixXd::Ones(2, 1), Eigen::VectorXd::Constant(1, 3), Eigen::VectorXd::Constant(1, 2.5)});
+  short_actions.trajectories.push_back(
+      {Eigen::MatrixXd::Zero(3, 1), Eigen::Vector2d(1, 2), Eigen::Vector2d(0.5, 1.5)});
+  short_actions.trajectories.push_back({Eigen::MatrixXd::Ones(2, 1),
+                                        Eigen::VectorXd::Constant(1, 3),
+                                        Eigen::VectorXd::Constant(1, 2.5)});
   udil::save_demonstrations(file("udil_expert_short_actions.npz"), short_actions);
-  const udil::Demonstrations back = udil::load_demonstrations(file("udil_expert_short_actions.npz"));
+  const udil::Demonstrations back =
+      udil::load_demonstrations(file("udil_expert_short_actions.npz"));
   ASSERT_EQ(back.trajectories.size(), 2u);
   EXPECT_EQ(back.trajectories[0].actions, short_actions.trajectories[0].actions);
   EXPECT_EQ(back.trajectories[1].rewards, short_actions.trajectories[1].rewards);
@@ -164,7 +181,8 @@ TEST(NumpyInterop, WriteFilesForNumpy) {
     cube.trajectories.push_back({s, {}, {}});
   }
   udil::save_demonstrations(file("udil_states_3d.npy"), cube);
-  EXPECT_EQ(udil::read_npy(file("udil_states_3d.npy")).shape, (std::vector<std::uint64_t>{2, 5, 3}));
+  EXPECT_EQ(udil::read_npy(file("udil_states_3d.npy")).shape,
+            (std::vector<std::uint64_t>{2, 5, 3}));
 }
 
 }  // namespace

@@ -50,12 +50,14 @@ TEST(DacLearner, ExpertTransitionsAreSubsampledAndStacked) {
 TEST(DacLearner, RejectsBadExpertDataAndSettings) {
   auto c = tiny_config();
   EXPECT_THROW(Learner(udil::toy::PointMass{}, {}, c, 0), udil::InvalidArgument);
-  EXPECT_THROW(Learner(udil::toy::PointMass{}, {Eigen::MatrixXd::Zero(1, 2)}, c, 0), udil::InvalidArgument);
+  EXPECT_THROW(Learner(udil::toy::PointMass{}, {Eigen::MatrixXd::Zero(1, 2)}, c, 0),
+               udil::InvalidArgument);
   auto demos = udil::toy::expert_trajectories(2);
   demos[1](3, 1) = std::numeric_limits<double>::quiet_NaN();
   EXPECT_THROW(Learner(udil::toy::PointMass{}, demos, c, 0), udil::InvalidArgument);
   c.encoder_every = 0;
-  EXPECT_THROW(Learner(udil::toy::PointMass{}, udil::toy::expert_trajectories(2), c, 0), udil::InvalidArgument);
+  EXPECT_THROW(Learner(udil::toy::PointMass{}, udil::toy::expert_trajectories(2), c, 0),
+               udil::InvalidArgument);
   // An encoder whose sizes do not fit the learner state.
   EXPECT_THROW(Learner(udil::toy::PointMass{}, udil::toy::expert_trajectories(2), tiny_config(), 0,
                        Learner::Encoder::selection(3, {0, 1})),
@@ -93,18 +95,22 @@ TEST(DacLearner, SameSeedSameCurveAndResumeEqualsUninterrupted) {
     b.train(300);
     const auto path = temp_path("resume.ckpt");
     b.save_checkpoint(path);
-    Learner resumed(udil::toy::PointMass{}, demos, c, 123);  // another seed: everything must come from the file
+    Learner resumed(udil::toy::PointMass{}, demos, c,
+                    123);  // another seed: everything must come from the file
     resumed.load_checkpoint(path);
     resumed.train(300);
     ASSERT_EQ(a.learning_curve().size(), 4u);
     EXPECT_EQ(a.learning_curve(), resumed.learning_curve());
-    EXPECT_EQ(Eigen::VectorXf(a.td3().actor().parameters()), Eigen::VectorXf(resumed.td3().actor().parameters()));
-    EXPECT_EQ(Eigen::VectorXf(a.encoder().parameters()), Eigen::VectorXf(resumed.encoder().parameters()));
+    EXPECT_EQ(Eigen::VectorXf(a.td3().actor().parameters()),
+              Eigen::VectorXf(resumed.td3().actor().parameters()));
+    EXPECT_EQ(Eigen::VectorXf(a.encoder().parameters()),
+              Eigen::VectorXf(resumed.encoder().parameters()));
     EXPECT_EQ(Eigen::VectorXf(a.discriminator().network().parameters()),
               Eigen::VectorXf(resumed.discriminator().network().parameters()));
     // And the encoder did learn (it is not frozen by default).
     Learner fresh(udil::toy::PointMass{}, demos, c, 7);
-    EXPECT_NE(Eigen::VectorXf(a.encoder().parameters()), Eigen::VectorXf(fresh.encoder().parameters()));
+    EXPECT_NE(Eigen::VectorXf(a.encoder().parameters()),
+              Eigen::VectorXf(fresh.encoder().parameters()));
     std::filesystem::remove(path);
   }
 }

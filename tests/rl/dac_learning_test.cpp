@@ -14,7 +14,9 @@ using udil::toy::small_dac_config;
 
 double expert_score(const udil::toy::PointMass::Config& task = {}) {
   udil::toy::PointMass env(task);
-  return udil::evaluate(env, [&](const Eigen::Vector2d& o) { return env.expert_action(o); }, 20, 1'000'000).mean;
+  return udil::evaluate(
+             env, [&](const Eigen::Vector2d& o) { return env.expert_action(o); }, 20, 1'000'000)
+      .mean;
 }
 
 void print_curve(const char* name, const std::vector<udil::EvaluationPoint>& curve) {
@@ -57,10 +59,12 @@ TEST(DacLearning, CrossDomainNeedsTheLearnedEncoder) {
   Learner frozen(udil::toy::CrossDomainPointMass{}, demos, config, 1);
   frozen.train(9000);
   print_curve("frozen g", frozen.learning_curve());
-  const double distractors = std::max(w.col(1).cwiseAbs().maxCoeff(), w.col(3).cwiseAbs().maxCoeff());
+  const double distractors =
+      std::max(w.col(1).cwiseAbs().maxCoeff(), w.col(3).cwiseAbs().maxCoeff());
   const double signal = std::max(w.col(0).cwiseAbs().maxCoeff(), w.col(2).cwiseAbs().maxCoeff());
   EXPECT_LT(distractors, 0.25 * signal);
-  EXPECT_LT(learned.statistics().discriminator_accuracy, frozen.statistics().discriminator_accuracy - 0.2);
+  EXPECT_LT(learned.statistics().discriminator_accuracy,
+            frozen.statistics().discriminator_accuracy - 0.2);
   EXPECT_GT(best(learned.learning_curve()), best(frozen.learning_curve()) + 0.3);
 }
 

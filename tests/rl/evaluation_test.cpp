@@ -18,8 +18,12 @@ TEST(Evaluation, SummaryHasMeanAndStandardError) {
 
 TEST(Evaluation, ScoresByTaskMetricWithSeededEpisodes) {
   udil::toy::PointMass env;
-  const auto expert = [&](const udil::toy::PointMass::Observation& o) { return env.expert_action(o); };
-  const auto still = [](const udil::toy::PointMass::Observation&) { return Eigen::Vector2d::Zero().eval(); };
+  const auto expert = [&](const udil::toy::PointMass::Observation& o) {
+    return env.expert_action(o);
+  };
+  const auto still = [](const udil::toy::PointMass::Observation&) {
+    return Eigen::Vector2d::Zero().eval();
+  };
   const auto good = udil::evaluate(env, expert, 10, 100);
   const auto bad = udil::evaluate(env, still, 10, 100);
   EXPECT_EQ(good.values.size(), 10u);

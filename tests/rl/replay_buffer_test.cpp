@@ -9,12 +9,13 @@ namespace {
 TEST(ReplayBuffer, StoresCastsAndWrapsAround) {
   udil::ReplayBuffer<float> buffer(2, 1, 3);
   for (int i = 0; i < 5; ++i)
-    buffer.add(Eigen::Vector2d(i, -i), Eigen::VectorXd::Constant(1, 0.5 * i), 10.0 * i, Eigen::Vector2d(i + 1, 0),
-               i == 4);
+    buffer.add(Eigen::Vector2d(i, -i), Eigen::VectorXd::Constant(1, 0.5 * i), 10.0 * i,
+               Eigen::Vector2d(i + 1, 0), i == 4);
   EXPECT_EQ(buffer.size(), 3);
   // Transitions 2, 3, 4 remain (0 and 1 were overwritten).
   std::set<float> first_coordinates;
-  for (Eigen::Index j = 0; j < buffer.size(); ++j) first_coordinates.insert(buffer.observations()(0, j));
+  for (Eigen::Index j = 0; j < buffer.size(); ++j)
+    first_coordinates.insert(buffer.observations()(0, j));
   EXPECT_EQ(first_coordinates, (std::set<float>{2.f, 3.f, 4.f}));
 
   udil::Rng rng(1);
@@ -33,7 +34,9 @@ TEST(ReplayBuffer, StoresCastsAndWrapsAround) {
 
 TEST(ReplayBuffer, SamplingIsSeededAndCoversTheBuffer) {
   udil::ReplayBuffer<double> buffer(1, 1, 10);
-  for (int i = 0; i < 10; ++i) buffer.add(Eigen::VectorXd::Constant(1, i), Eigen::VectorXd::Zero(1), 0, Eigen::VectorXd::Zero(1), false);
+  for (int i = 0; i < 10; ++i)
+    buffer.add(Eigen::VectorXd::Constant(1, i), Eigen::VectorXd::Zero(1), 0,
+               Eigen::VectorXd::Zero(1), false);
   udil::Rng a(7), b(7);
   udil::TransitionBatch<double> x, y;
   buffer.sample(500, a, x);
@@ -49,14 +52,16 @@ TEST(ReplayBuffer, RejectsBadInput) {
   udil::Rng rng;
   udil::TransitionBatch<float> batch;
   EXPECT_THROW(buffer.sample(1, rng, batch), udil::InvalidArgument);
-  EXPECT_THROW(buffer.add(Eigen::Vector3d::Zero(), Eigen::VectorXd::Zero(1), 0, Eigen::Vector2d::Zero(), false),
+  EXPECT_THROW(buffer.add(Eigen::Vector3d::Zero(), Eigen::VectorXd::Zero(1), 0,
+                          Eigen::Vector2d::Zero(), false),
                udil::InvalidArgument);
 }
 
 TEST(ReplayBuffer, CheckpointRoundTrip) {
   udil::ReplayBuffer<float> buffer(2, 1, 4), restored(2, 1, 4), small(2, 1, 3);
   for (int i = 0; i < 6; ++i)
-    buffer.add(Eigen::Vector2d(i, 1), Eigen::VectorXd::Constant(1, i), i, Eigen::Vector2d(0, i), i % 2 == 0);
+    buffer.add(Eigen::Vector2d(i, 1), Eigen::VectorXd::Constant(1, i), i, Eigen::Vector2d(0, i),
+               i % 2 == 0);
   udil::Checkpoint c;
   buffer.save(c, "buffer/");
   restored.load(c, "buffer/");

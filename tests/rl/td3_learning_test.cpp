@@ -17,7 +17,8 @@ TEST(Td3Learning, SolvesPointMassReaching) {
   auto agent = udil::train_td3(env, config, 6000, rng);
   const auto policy = [&](const Eigen::Vector2d& o) { return Eigen::Vector2d(agent.act(o)); };
   const auto result = udil::evaluate(env, policy, 20, 1'000'000);
-  EXPECT_GT(result.mean, 0.9) << "mean task metric " << result.mean << " +- " << result.standard_error;
+  EXPECT_GT(result.mean, 0.9) << "mean task metric " << result.mean << " +- "
+                              << result.standard_error;
 }
 
 }  // namespace

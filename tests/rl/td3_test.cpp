@@ -15,12 +15,14 @@ udil::Td3Config small_config() {
 }
 
 template <class Scalar = double>
-udil::TransitionBatch<Scalar> random_batch(Eigen::Index o, Eigen::Index a, Eigen::Index b, udil::Rng& rng) {
+udil::TransitionBatch<Scalar> random_batch(Eigen::Index o, Eigen::Index a, Eigen::Index b,
+                                           udil::Rng& rng) {
   udil::TransitionBatch<Scalar> batch;
   using M = typename udil::TransitionBatch<Scalar>::Matrix;
   const auto fill = [&](M& m, Eigen::Index rows, double lo, double hi) {
     m.resize(rows, b);
-    for (Eigen::Index i = 0; i < m.size(); ++i) m.data()[i] = static_cast<Scalar>(rng.uniform(lo, hi));
+    for (Eigen::Index i = 0; i < m.size(); ++i)
+      m.data()[i] = static_cast<Scalar>(rng.uniform(lo, hi));
   };
   fill(batch.observations, o, -1, 1);
   fill(batch.actions, a, -1, 1);
@@ -79,7 +81,8 @@ TEST(Td3, ActorClimbsTheCritic) {
   udil::TransitionBatch<double> batch = random_batch(1, 1, 256, rng);
   batch.rewards = -(batch.actions.array() - 0.5).square().matrix();
   for (int i = 0; i < 3000; ++i) agent.update(batch, rng);
-  for (double s : {-0.8, 0.0, 0.8}) EXPECT_NEAR(agent.act(Eigen::VectorXd::Constant(1, s))(0), 0.5, 0.1);
+  for (double s : {-0.8, 0.0, 0.8})
+    EXPECT_NEAR(agent.act(Eigen::VectorXd::Constant(1, s))(0), 0.5, 0.1);
 }
 
 TEST(Td3, DelayedActorAndSoftTargets) {
@@ -132,7 +135,8 @@ TEST(Td3, SameSeedSameAgentAndCheckpointResumesExactly) {
   run(a, ra, 5);
   run(resumed, rr, 5);
   EXPECT_EQ(Eigen::VectorXf(a.actor().parameters()), Eigen::VectorXf(resumed.actor().parameters()));
-  EXPECT_EQ(Eigen::VectorXf(a.critic2().parameters()), Eigen::VectorXf(resumed.critic2().parameters()));
+  EXPECT_EQ(Eigen::VectorXf(a.critic2().parameters()),
+            Eigen::VectorXf(resumed.critic2().parameters()));
   EXPECT_EQ(a.update_count(), resumed.update_count());
 }
 

@@ -17,9 +17,11 @@ Eigen::VectorXd vec(std::initializer_list<double> v) {
 }
 const Eigen::VectorXd x10 = Eigen::VectorXd::LinSpaced(10, 0.0, 9.0);
 
-std::optional<Eigen::Index> knee(const Eigen::VectorXd& x, const Eigen::VectorXd& y, Curve c, Direction d,
-                                 bool online = false) {
-  return ElbowSelector(ElbowOptions{.sensitivity = 1.0, .curve = c, .direction = d, .online = online}).find(x, y);
+std::optional<Eigen::Index> knee(const Eigen::VectorXd& x, const Eigen::VectorXd& y, Curve c,
+                                 Direction d, bool online = false) {
+  return ElbowSelector(
+             ElbowOptions{.sensitivity = 1.0, .curve = c, .direction = d, .online = online})
+      .find(x, y);
 }
 
 TEST(ElbowReference, PaperFigureTwo) {
@@ -32,14 +34,23 @@ TEST(ElbowReference, PaperFigureTwo) {
 }
 
 TEST(ElbowReference, FourShapes) {
-  EXPECT_EQ(knee(x10, vec({0, 60, 80, 85, 90, 95, 96, 97, 98, 99}), Curve::concave, Direction::increasing), 2);
-  EXPECT_EQ(knee(x10, vec({99, 98, 97, 96, 95, 90, 85, 80, 60, 0}), Curve::concave, Direction::decreasing), 7);
-  EXPECT_EQ(knee(x10, vec({1, 2, 3, 4, 5, 10, 15, 20, 40, 100}), Curve::convex, Direction::increasing), 7);
-  EXPECT_EQ(knee(x10, vec({100, 40, 20, 15, 10, 5, 4, 3, 2, 1}), Curve::convex, Direction::decreasing), 2);
+  EXPECT_EQ(knee(x10, vec({0, 60, 80, 85, 90, 95, 96, 97, 98, 99}), Curve::concave,
+                 Direction::increasing),
+            2);
+  EXPECT_EQ(knee(x10, vec({99, 98, 97, 96, 95, 90, 85, 80, 60, 0}), Curve::concave,
+                 Direction::decreasing),
+            7);
+  EXPECT_EQ(
+      knee(x10, vec({1, 2, 3, 4, 5, 10, 15, 20, 40, 100}), Curve::convex, Direction::increasing),
+      7);
+  EXPECT_EQ(
+      knee(x10, vec({100, 40, 20, 15, 10, 5, 4, 3, 2, 1}), Curve::convex, Direction::decreasing),
+      2);
 }
 
 TEST(ElbowReference, ShortConvexDecreasingHasNoKnee) {
-  EXPECT_FALSE(knee(vec({1, 2, 3}), vec({0.90483742, 0.81873075, 0.74081822}), Curve::convex, Direction::decreasing));
+  EXPECT_FALSE(knee(vec({1, 2, 3}), vec({0.90483742, 0.81873075, 0.74081822}), Curve::convex,
+                    Direction::decreasing));
 }
 
 TEST(Elbow, DefaultOptionsAreKneedsDefaults) {
@@ -58,8 +69,8 @@ TEST(Elbow, FlatOrTinyCurvesHaveNoKnee) {
   EXPECT_FALSE(ElbowSelector().find(x10, x10));  // a straight line: the difference curve is flat
 }
 
-// Two knees: at x = 2 and, after a plateau and a second rise, at x = 6. Offline stops at the first, online
-// returns the last one found.
+// Two knees: at x = 2 and, after a plateau and a second rise, at x = 6. Offline stops at the first,
+// online returns the last one found.
 TEST(Elbow, OnlineModeReturnsTheLastKnee) {
   const Eigen::VectorXd y = vec({0, 40, 60, 61, 62, 63, 95, 97, 98, 99});
   const auto offline = knee(x10, y, Curve::concave, Direction::increasing, false);
@@ -106,7 +117,8 @@ TEST(Elbow, PolynomialSmoothingFindsTheKneeOfANoisyCurve) {
 TEST(Elbow, BadInputThrows) {
   EXPECT_THROW(ElbowSelector().find(x10, vec({1, 2})), std::invalid_argument);
   EXPECT_THROW(ElbowSelector().find(vec({0, 1, 1}), vec({0, 1, 2})), std::invalid_argument);
-  EXPECT_THROW(ElbowSelector().find(vec({0, 1, 2}), vec({0, std::nan(""), 2})), std::invalid_argument);
+  EXPECT_THROW(ElbowSelector().find(vec({0, 1, 2}), vec({0, std::nan(""), 2})),
+               std::invalid_argument);
   EXPECT_THROW(ElbowSelector(ElbowOptions{.sensitivity = -1.0}), std::invalid_argument);
   EXPECT_THROW(ElbowSelector(ElbowOptions{.smoothing_degree = -2}), std::invalid_argument);
 }

@@ -29,9 +29,10 @@ TEST(MIEstimatorReference, GolombRulerTenExact) {
   const Eigen::VectorXi halves = ivec({0, 0, 0, 0, 0, 1, 1, 1, 1, 1});
   EXPECT_NEAR(MIEstimator<double>(3).estimate(ruler10, halves), 0.5246825396825394, 1e-12);
   EXPECT_NEAR(MIEstimator<double>(1).estimate(ruler10, halves), 0.49563492063492076, 1e-12);
-  EXPECT_NEAR(MIEstimator<double>(3).estimate(ruler10, ivec({0, 1, 0, 1, 0, 1, 0, 1, 0, 1})), 0.0, 1e-15);
-  EXPECT_NEAR(MIEstimator<double>(3).estimate(ruler10, ivec({0, 0, 0, 1, 1, 1, 1, 2, 2, 2})), 0.9056349206349207,
-              1e-12);
+  EXPECT_NEAR(MIEstimator<double>(3).estimate(ruler10, ivec({0, 1, 0, 1, 0, 1, 0, 1, 0, 1})), 0.0,
+              1e-15);
+  EXPECT_NEAR(MIEstimator<double>(3).estimate(ruler10, ivec({0, 0, 0, 1, 1, 1, 1, 2, 2, 2})),
+              0.9056349206349207, 1e-12);
 }
 
 TEST(MIEstimatorReference, GolombRulerTwelveExact) {
@@ -45,8 +46,10 @@ TEST(MIEstimatorReference, GolombRulerTwelveExact) {
 
 TEST(MIEstimatorReference, FloatAgreesOnExactCases) {
   const Eigen::VectorXf x = ruler10.cast<float>();
-  EXPECT_NEAR(MIEstimator<float>(3).estimate(x, ivec({0, 0, 0, 0, 0, 1, 1, 1, 1, 1})), 0.5246825396825394, 1e-6);
-  EXPECT_NEAR(MIEstimator<float>(3).estimate(x, ivec({0, 0, 0, 1, 1, 1, 1, 2, 2, 2})), 0.9056349206349207, 1e-6);
+  EXPECT_NEAR(MIEstimator<float>(3).estimate(x, ivec({0, 0, 0, 0, 0, 1, 1, 1, 1, 1})),
+              0.5246825396825394, 1e-6);
+  EXPECT_NEAR(MIEstimator<float>(3).estimate(x, ivec({0, 0, 0, 1, 1, 1, 1, 2, 2, 2})),
+              0.9056349206349207, 1e-6);
 }
 
 // The unclipped alternating case is -0.121...; the clip must hold at 0 also with more columns
@@ -75,8 +78,9 @@ Mixed mixed_sample(double p, Eigen::Index n, std::uint64_t seed) {
 
 TEST(MIEstimatorReference, MixedDistributionWithinTenPercent) {
   for (const double p : {0.3, 0.5, 0.7}) {
-    const double truth = -0.5 * ((1 - p) * std::log(0.5 * (1 - p)) + p * std::log(0.5 * p) + std::log(0.5)) -
-                         std::log(2.0);
+    const double truth =
+        -0.5 * ((1 - p) * std::log(0.5 * (1 - p)) + p * std::log(0.5 * p) + std::log(0.5)) -
+        std::log(2.0);
     EXPECT_NEAR(truth, p == 0.5 ? 0.3465735902799726 : 0.3054321510274468, 1e-15);
     for (const int k : {3, 5, 7}) {
       for (const std::uint64_t seed : {1u, 2u, 3u}) {
@@ -118,7 +122,8 @@ TEST(MIEstimatorInvariance, SamplePermutation) {
   std::vector<Eigen::Index> perm(500);
   for (Eigen::Index i = 0; i < 500; ++i) perm[static_cast<std::size_t>(i)] = i;
   for (Eigen::Index i = 499; i > 0; --i)
-    std::swap(perm[static_cast<std::size_t>(i)], perm[rng.uniform_index(static_cast<std::uint64_t>(i + 1))]);
+    std::swap(perm[static_cast<std::size_t>(i)],
+              perm[rng.uniform_index(static_cast<std::uint64_t>(i + 1))]);
   Eigen::MatrixXd x2(500, 2);
   x2.col(0) = s.c;
   for (Eigen::Index i = 0; i < 500; ++i) x2(i, 1) = rng.normal();
@@ -164,7 +169,8 @@ TEST(MIEstimatorInvariance, FarAwayUniqueLabelSampleChangesNothing) {
   y << s.y, 5;
   EXPECT_EQ(est.estimate(c, y), est.estimate(s.c, s.y));
   EXPECT_EQ(est.estimate(ruler10, ivec({0, 0, 0, 0, 0, 1, 1, 1, 1, 1})),
-            est.estimate(vec({0, 1, 6, 10, 23, 26, 34, 41, 53, 55, 1000}), ivec({0, 0, 0, 0, 0, 1, 1, 1, 1, 1, 2})));
+            est.estimate(vec({0, 1, 6, 10, 23, 26, 34, 41, 53, 55, 1000}),
+                         ivec({0, 0, 0, 0, 0, 1, 1, 1, 1, 1, 2})));
 }
 
 // The same formulas evaluated by brute force in O(N^2), max-norm, after unit-variance scaling.
@@ -175,7 +181,9 @@ double brute_ross(Eigen::MatrixXd x, const Eigen::VectorXi& y, int k) {
       const double mean = x.col(c).mean();
       x.col(c) /= std::sqrt((x.col(c).array() - mean).square().mean());
     }
-  const auto dist = [&](Eigen::Index a, Eigen::Index b) { return (x.row(a) - x.row(b)).cwiseAbs().maxCoeff(); };
+  const auto dist = [&](Eigen::Index a, Eigen::Index b) {
+    return (x.row(a) - x.row(b)).cwiseAbs().maxCoeff();
+  };
   double sum = 0.0;
   for (Eigen::Index i = 0; i < n; ++i) {
     std::vector<double> same;
@@ -186,7 +194,8 @@ double brute_ross(Eigen::MatrixXd x, const Eigen::VectorXi& y, int k) {
     const double d = same[static_cast<std::size_t>(ki - 1)];
     Eigen::Index m = 1;
     for (Eigen::Index j = 0; j < n; ++j) m += (j != i && dist(i, j) < d) ? 1 : 0;
-    sum += udil::detail::digamma_int(ki) - udil::detail::digamma_int(static_cast<Eigen::Index>(same.size()) + 1) -
+    sum += udil::detail::digamma_int(ki) -
+           udil::detail::digamma_int(static_cast<Eigen::Index>(same.size()) + 1) -
            udil::detail::digamma_int(m);
   }
   return std::max(0.0, udil::detail::digamma_int(n) + sum / static_cast<double>(n));
@@ -221,7 +230,8 @@ TEST(MIEstimatorTree, OneDimensionMatchesBruteForceWithTies) {
     y[i] = static_cast<int>(rng.uniform_index(2));
     x[i] = std::round(4.0 * rng.normal(y[i], 1.0));  // heavy ties
   }
-  for (const int k : {1, 3, 5}) EXPECT_NEAR(MIEstimator<double>(k).estimate(x, y), brute_ross(x, y, k), 1e-12);
+  for (const int k : {1, 3, 5})
+    EXPECT_NEAR(MIEstimator<double>(k).estimate(x, y), brute_ross(x, y, k), 1e-12);
 }
 
 double brute_ksg(Eigen::MatrixXd x, Eigen::MatrixXd y, int k) {
@@ -244,11 +254,14 @@ double brute_ksg(Eigen::MatrixXd x, Eigen::MatrixXd y, int k) {
     for (Eigen::Index j = 0; j < n; ++j) {
       if (j == i) continue;
       nx += (joint.row(i).head(dx) - joint.row(j).head(dx)).cwiseAbs().maxCoeff() < eps;
-      ny += (joint.row(i).tail(joint.cols() - dx) - joint.row(j).tail(joint.cols() - dx)).cwiseAbs().maxCoeff() < eps;
+      ny += (joint.row(i).tail(joint.cols() - dx) - joint.row(j).tail(joint.cols() - dx))
+                .cwiseAbs()
+                .maxCoeff() < eps;
     }
     sum += udil::detail::digamma_int(nx + 1) + udil::detail::digamma_int(ny + 1);
   }
-  return std::max(0.0, udil::detail::digamma_int(n) + udil::detail::digamma_int(k) - sum / static_cast<double>(n));
+  return std::max(0.0, udil::detail::digamma_int(n) + udil::detail::digamma_int(k) -
+                           sum / static_cast<double>(n));
 }
 
 TEST(MIEstimatorKsg, MatchesBruteForce) {
@@ -261,7 +274,8 @@ TEST(MIEstimatorKsg, MatchesBruteForce) {
     y1(i, 0) = x(i, 0) + 0.5 * x(i, 1) + rng.normal();
   }
   for (const int k : {1, 3, 6}) {
-    EXPECT_NEAR(MIEstimator<double>(k).estimate_continuous(x.col(0), y1), brute_ksg(x.col(0), y1, k), 1e-12);
+    EXPECT_NEAR(MIEstimator<double>(k).estimate_continuous(x.col(0), y1),
+                brute_ksg(x.col(0), y1, k), 1e-12);
     const double multi = MIEstimator<double>(k).estimate_continuous(x, y1);
     EXPECT_GT(multi, 0.2);
     EXPECT_NEAR(multi, brute_ksg(x, y1, k), 1e-12);
@@ -275,14 +289,17 @@ TEST(MIEstimatorColumns, EachColumnOnItsOwnAnyThreadCount) {
   Eigen::VectorXi y(n);
   for (Eigen::Index i = 0; i < n; ++i) {
     y[i] = static_cast<int>(rng.uniform_index(2));
-    for (Eigen::Index c = 0; c < cols; ++c) x(i, c) = rng.normal(0.2 * static_cast<double>(c) * y[i], 1.0);
+    for (Eigen::Index c = 0; c < cols; ++c)
+      x(i, c) = rng.normal(0.2 * static_cast<double>(c) * y[i], 1.0);
   }
   const Eigen::VectorXd one = MIEstimator<double>(3, 1).estimate_columns(x, y);
   ASSERT_EQ(one.size(), cols);
-  for (Eigen::Index c = 0; c < cols; ++c) EXPECT_EQ(one[c], MIEstimator<double>(3).estimate(x.col(c), y));
+  for (Eigen::Index c = 0; c < cols; ++c)
+    EXPECT_EQ(one[c], MIEstimator<double>(3).estimate(x.col(c), y));
   EXPECT_LT(one[0], 0.02);  // independent of the label
   EXPECT_GT(one[6], 0.1);
-  for (const int threads : {2, 3, 16}) EXPECT_EQ(MIEstimator<double>(3, threads).estimate_columns(x, y), one);
+  for (const int threads : {2, 3, 16})
+    EXPECT_EQ(MIEstimator<double>(3, threads).estimate_columns(x, y), one);
   const Eigen::VectorXf f = MIEstimator<float>(3, 2).estimate_columns(x.cast<float>(), y);
   EXPECT_LT((f.cast<double>() - one).cwiseAbs().maxCoeff(), 1e-4);
 }
@@ -296,25 +313,34 @@ TEST(MIEstimatorErrors, BadInputThrowsWithAMessage) {
     }
     return std::string("no exception");
   };
-  EXPECT_NE(message([] { (void)MIEstimator<double>(0); }).find("k must be >= 1"), std::string::npos);
-  EXPECT_NE(message([] { MIEstimator<double>(3).estimate(ruler10, ivec({0, 1})); }).find("10 rows"),
+  EXPECT_NE(message([] { (void)MIEstimator<double>(0); }).find("k must be >= 1"),
+            std::string::npos);
+  EXPECT_NE(message([] {
+              MIEstimator<double>(3).estimate(ruler10, ivec({0, 1}));
+            }).find("10 rows"),
             std::string::npos);
   Eigen::VectorXd nan = ruler10;
   nan[4] = std::nan("");
-  EXPECT_NE(message([&] { MIEstimator<double>(3).estimate(nan, ivec({0, 0, 0, 0, 0, 1, 1, 1, 1, 1})); })
-                .find("x(4, 0) is not finite"),
+  EXPECT_NE(message([&] {
+              MIEstimator<double>(3).estimate(nan, ivec({0, 0, 0, 0, 0, 1, 1, 1, 1, 1}));
+            }).find("x(4, 0) is not finite"),
             std::string::npos);
   Eigen::VectorXd inf = ruler10;
   inf[2] = std::numeric_limits<double>::infinity();
-  EXPECT_NE(message([&] { MIEstimator<double>(3).estimate_columns(inf, ivec({0, 0, 0, 0, 0, 1, 1, 1, 1, 1})); })
-                .find("not finite"),
+  EXPECT_NE(message([&] {
+              MIEstimator<double>(3).estimate_columns(inf, ivec({0, 0, 0, 0, 0, 1, 1, 1, 1, 1}));
+            }).find("not finite"),
             std::string::npos);
-  EXPECT_NE(message([] { MIEstimator<double>(3).estimate(ruler10, ivec({0, 1, 2, 3, 4, 5, 6, 7, 8, 9})); })
-                .find("no class has two or more samples"),
+  EXPECT_NE(message([] {
+              MIEstimator<double>(3).estimate(ruler10, ivec({0, 1, 2, 3, 4, 5, 6, 7, 8, 9}));
+            }).find("no class has two or more samples"),
             std::string::npos);
-  EXPECT_NE(message([] { MIEstimator<double>(3).estimate_continuous(ruler10, ruler12); }).find("rows"),
-            std::string::npos);
-  EXPECT_NE(message([] { MIEstimator<double>(12).estimate_continuous(ruler10, ruler10); }).find("too few"),
+  EXPECT_NE(
+      message([] { MIEstimator<double>(3).estimate_continuous(ruler10, ruler12); }).find("rows"),
+      std::string::npos);
+  EXPECT_NE(message([] {
+              MIEstimator<double>(12).estimate_continuous(ruler10, ruler10);
+            }).find("too few"),
             std::string::npos);
 }
 

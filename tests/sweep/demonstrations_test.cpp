@@ -1,8 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <vector>
 #include <string>
+#include <vector>
 
 #include <udil/embedding/task_relevant_embedding.hpp>
 #include <udil/io/demonstrations.hpp>
@@ -70,7 +70,8 @@ TEST(SweepEmbedding, GripperDemonstrationsSelectExactlyTheBlockDimensions) {
 
 TEST(SweepEmbedding, LongstickDemonstrationsSelectExactlyTheBlockDimensions) {
   // 100 demonstrations (the program's default count): with the 20 shipped ones the Longstick's
-  // shorter episodes (50 steps) give too few transitions and the selection is noisy (docs/sweep.md).
+  // shorter episodes (50 steps) give too few transitions and the selection is noisy
+  // (docs/sweep.md).
   const auto demos = record_demonstrations<Longstick>(100, 0);
   const auto e = udil::find_task_relevant_embedding(demos, {});
   EXPECT_EQ(e.selected, block_dims);

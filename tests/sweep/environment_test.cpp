@@ -4,9 +4,9 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <functional>
 #include <limits>
 #include <numbers>
-#include <functional>
 #include <set>
 
 #include "sweep/environment.hpp"
@@ -22,7 +22,8 @@ using Bodies = ::testing::Types<Gripper, Shortstick, Mediumstick, Longstick>;
 TYPED_TEST_SUITE(SweepBodyTest, Bodies);
 
 bool inside_arena(const Pose& block) {
-  const double half = 0.5 * arena::block_side * (std::abs(std::cos(block.angle)) + std::abs(std::sin(block.angle)));
+  const double half =
+      0.5 * arena::block_side * (std::abs(std::cos(block.angle)) + std::abs(std::sin(block.angle)));
   const double tolerance = 0.01;  // Box2D's contact slop, scaled back to arena units, is 0.0005
   return std::abs(block.position.x()) + half <= arena::wall_inner + tolerance &&
          std::abs(block.position.y()) + half <= arena::wall_inner + tolerance;
@@ -60,7 +61,8 @@ TYPED_TEST(SweepBodyTest, BlocksStayInsideAndSpeedIsBounded) {
       env.step(action);
       ++steps;
       const ArenaState after = env.state();
-      for (const auto& b : after.blocks) ASSERT_TRUE(inside_arena(b)) << "block at " << b.position.transpose();
+      for (const auto& b : after.blocks)
+        ASSERT_TRUE(inside_arena(b)) << "block at " << b.position.transpose();
       max_speed = std::max(max_speed, after.robot_velocity.norm());
       max_move = std::max(max_move, (after.robot.position - before.robot.position).norm());
     }
@@ -68,7 +70,8 @@ TYPED_TEST(SweepBodyTest, BlocksStayInsideAndSpeedIsBounded) {
   // a0 is clipped to 0.8 units/s; contacts may add a little (Box2D's solver is not exact).
   EXPECT_LE(max_speed, drive::max_speed * 1.05);
   EXPECT_LE(max_move, drive::max_speed / arena::steps_per_second * 1.05);
-  EXPECT_GT(max_speed, drive::max_speed * 0.95);  // the bound is reached, so it is the clip that holds
+  EXPECT_GT(max_speed,
+            drive::max_speed * 0.95);  // the bound is reached, so it is the clip that holds
 }
 
 TYPED_TEST(SweepBodyTest, ObservationLayoutMatchesTheReference) {
@@ -141,8 +144,8 @@ TEST(SweepArena, LayoutsFollowTheReference) {
       EXPECT_GE(b.position.y(), -0.1);
       EXPECT_LT(b.position.y(), 0.5);
       EXPECT_EQ(b.angle, 0.0);
-      EXPECT_TRUE(std::find(arena::test_x_choices.begin(), arena::test_x_choices.end(), b.position.x()) !=
-                  arena::test_x_choices.end());
+      EXPECT_TRUE(std::find(arena::test_x_choices.begin(), arena::test_x_choices.end(),
+                            b.position.x()) != arena::test_x_choices.end());
       xs.insert(b.position.x());
       columns_seen.insert(b.position.x());
     }
@@ -225,7 +228,8 @@ TEST(SweepArena, TurnRateSaturates) {
   previous = env.state().robot.angle;
   env.step(SweepEnv<Shortstick>::Action(0.0, 1.0));
   // At most 2.5 rad/s: 0.3125 rad per env step once up to speed.
-  EXPECT_NEAR(env.state().robot.angle - previous, drive::max_turn_rate / arena::steps_per_second, 0.01);
+  EXPECT_NEAR(env.state().robot.angle - previous, drive::max_turn_rate / arena::steps_per_second,
+              0.01);
 }
 
 }  // namespace

@@ -38,8 +38,8 @@ TEST(SweepRender, FilledShapesColourTheirPixels) {
     const std::size_t k = (static_cast<std::size_t>(y) * 40 + x) * 3;
     return std::array<int, 3>{rgb[k], rgb[k + 1], rgb[k + 2]};
   };
-  EXPECT_EQ(pixel(10, 30), (std::array<int, 3>{255, 0, 0}));   // world (1, 1)
-  EXPECT_EQ(pixel(30, 10), (std::array<int, 3>{0, 0, 255}));   // world (3, 3)
+  EXPECT_EQ(pixel(10, 30), (std::array<int, 3>{255, 0, 0}));  // world (1, 1)
+  EXPECT_EQ(pixel(30, 10), (std::array<int, 3>{0, 0, 255}));  // world (3, 3)
   EXPECT_EQ(pixel(30, 30), (std::array<int, 3>{255, 255, 255}));
 }
 

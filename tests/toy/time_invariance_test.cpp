@@ -30,7 +30,8 @@ TEST_F(TimeInvariance, TheGeneralAffineMapAdmitsTheDegenerateConstantSolution) {
 
 // With time invariance (c = a, d = b), scan the whole parameter grid: no constant map (a = 0)
 // puts any learner pair into the support, and every map that puts (almost) all of them there has
-// a < 0 and a non-degenerate output (its spread is about 0.66 |a| with |a| >= 0.05 on the grid): the input must be negated, as the appendix argues.
+// a < 0 and a non-degenerate output (its spread is about 0.66 |a| with |a| >= 0.05 on the grid):
+// the input must be negated, as the appendix argues.
 TEST_F(TimeInvariance, TheInvariantMapMustNegateAndCannotCollapse) {
   double best_constant = 0.0, best_overall = 0.0, best_a = 0.0;
   int good_maps = 0;
@@ -57,7 +58,8 @@ TEST_F(TimeInvariance, TheInvariantMapMustNegateAndCannotCollapse) {
   EXPECT_EQ(best_overall, 1.0);
   EXPECT_LT(best_a, 0.0);
   EXPECT_GT(good_maps, 0);
-  // The simplest such map: a = -1, b = 1 (s -> 1 - s) maps the learner's support exactly onto the expert's.
+  // The simplest such map: a = -1, b = 1 (s -> 1 - s) maps the learner's support exactly onto the
+  // expert's.
   EXPECT_EQ(fraction_in_expert_support(PairMap::invariant(-1.0, 1.0)(learner)), 1.0);
 }
 

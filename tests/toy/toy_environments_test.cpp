@@ -31,7 +31,8 @@ TEST(PointMass, ExpertReachesTheGoalAndEpisodesTruncateAtTheHorizon) {
   // Actions are clipped to [-1, 1] per dimension.
   env.reset(11);
   const PointMass::Observation start_position = PointMass().reset(11);
-  const PointMass::Observation moved = env.step(PointMass::Action(5.0, -5.0)).observation - start_position;
+  const PointMass::Observation moved =
+      env.step(PointMass::Action(5.0, -5.0)).observation - start_position;
   EXPECT_NEAR(moved.x(), 0.1, 1e-12);
   EXPECT_NEAR(moved.y(), -0.1, 1e-12);
 }

@@ -31,26 +31,30 @@ class GoalDistanceReward {
     for (std::size_t i = 0; i < embedded_trajectories.size(); ++i) {
       const auto& t = embedded_trajectories[i];
       if (t.rows() == 0 || t.cols() != d)
-        throw InvalidArgument("GoalDistanceReward: trajectory " + std::to_string(i) + " has shape " +
-                              std::to_string(t.rows()) + "x" + std::to_string(t.cols()) +
-                              ", expected at least one row and " + std::to_string(d) + " columns");
+        throw InvalidArgument("GoalDistanceReward: trajectory " + std::to_string(i) +
+                              " has shape " + std::to_string(t.rows()) + "x" +
+                              std::to_string(t.cols()) + ", expected at least one row and " +
+                              std::to_string(d) + " columns");
       goal_ += t.row(t.rows() - 1).transpose();
     }
     goal_ /= static_cast<double>(embedded_trajectories.size());
     double mean_start_distance = 0.0;
-    for (const auto& t : embedded_trajectories) mean_start_distance += (t.row(0).transpose() - goal_).norm();
+    for (const auto& t : embedded_trajectories)
+      mean_start_distance += (t.row(0).transpose() - goal_).norm();
     mean_start_distance /= static_cast<double>(embedded_trajectories.size());
     if (!(mean_start_distance > 0.0) || !std::isfinite(mean_start_distance))
-      throw InvalidArgument("GoalDistanceReward: the demonstrations start at their goal (mean start distance " +
-                            std::to_string(mean_start_distance) + "), so the distance cannot be scaled");
+      throw InvalidArgument(
+          "GoalDistanceReward: the demonstrations start at their goal (mean start distance " +
+          std::to_string(mean_start_distance) + "), so the distance cannot be scaled");
     scale_ = 1.0 / mean_start_distance;
   }
 
   /// The reward for reaching embedded state `z_next`.
   double operator()(const Eigen::Ref<const Eigen::VectorXd>& z_next) const {
     if (z_next.size() != goal_.size())
-      throw InvalidArgument("GoalDistanceReward: embedding of size " + std::to_string(z_next.size()) +
-                            ", expected " + std::to_string(goal_.size()));
+      throw InvalidArgument("GoalDistanceReward: embedding of size " +
+                            std::to_string(z_next.size()) + ", expected " +
+                            std::to_string(goal_.size()));
     return -scale_ * (z_next - goal_).norm();
   }
 
@@ -65,10 +69,11 @@ class GoalDistanceReward {
 };
 
 /// Replaces an environment's reward by the goal-distance reward of `embed(next observation)`, where
-/// `embed` maps a learner observation into the expert's embedding (f_L). Training any RL agent on it
-/// is the simplified UDIL of the paper's sweep experiments. Dynamics and task metric are unchanged.
+/// `embed` maps a learner observation into the expert's embedding (f_L). Training any RL agent on
+/// it is the simplified UDIL of the paper's sweep experiments. Dynamics and task metric are
+/// unchanged.
 template <Environment Env, class Embed>
-  requires std::is_invocable_r_v<Eigen::VectorXd, Embed&, const typename Env::Observation&>
+requires std::is_invocable_r_v<Eigen::VectorXd, Embed&, const typename Env::Observation&>
 class GoalDistanceEnvironment {
  public:
   using Observation = typename Env::Observation;
@@ -91,11 +96,7 @@ class GoalDistanceEnvironment {
     return s;
   }
   /// The wrapped environment's task metric.
-  double task_metric() const
-    requires EnvironmentWithMetric<Env>
-  {
-    return env_.task_metric();
-  }
+  double task_metric() const requires EnvironmentWithMetric<Env> { return env_.task_metric(); }
   /// The reward in use.
   const GoalDistanceReward& reward() const { return reward_; }
   /// The wrapped environment.

@@ -22,15 +22,19 @@ struct Step {
 namespace detail {
 
 template <class T>
-concept eigen_double_vector =
-    std::is_base_of_v<Eigen::MatrixBase<T>, T> && std::same_as<typename T::Scalar, double> &&
-    T::ColsAtCompileTime == 1;
+concept eigen_double_vector = std::is_base_of_v<Eigen::MatrixBase<T>, T> &&
+                              std::same_as<typename T::Scalar, double> && T::ColsAtCompileTime == 1;
 
 template <class E>
-concept has_observation_type = requires { typename E::Observation; } &&
-                               eigen_double_vector<typename E::Observation>;
+concept has_observation_type = requires {
+  typename E::Observation;
+}
+&&eigen_double_vector<typename E::Observation>;
 template <class E>
-concept has_action_type = requires { typename E::Action; } && eigen_double_vector<typename E::Action>;
+concept has_action_type = requires {
+  typename E::Action;
+}
+&&eigen_double_vector<typename E::Action>;
 template <class E>
 concept has_dims = requires(const E& env) {
   { env.observation_dim() } -> std::convertible_to<Eigen::Index>;
@@ -42,9 +46,9 @@ concept has_reset = has_observation_type<E> && requires(E& env, std::uint64_t se
 };
 template <class E>
 concept has_step = has_observation_type<E> && has_action_type<E> &&
-                   requires(E& env, const typename E::Action& action) {
-                     { env.step(action) } -> std::convertible_to<Step<typename E::Observation>>;
-                   };
+    requires(E& env, const typename E::Action& action) {
+  { env.step(action) } -> std::convertible_to<Step<typename E::Observation>>;
+};
 
 }  // namespace detail
 
@@ -53,7 +57,7 @@ concept has_step = has_observation_type<E> && has_action_type<E> &&
 /// `step(action)` -> `Step<Observation>`.
 template <class E>
 concept Environment = detail::has_observation_type<E> && detail::has_action_type<E> &&
-                      detail::has_dims<E> && detail::has_reset<E> && detail::has_step<E>;
+    detail::has_dims<E> && detail::has_reset<E> && detail::has_step<E>;
 
 /// An environment that also reports the task metric of the current episode (e.g. the final score
 /// of the sweep arena, the distance a walker travelled), used by evaluators.
@@ -63,7 +67,8 @@ concept EnvironmentWithMetric = Environment<E> && requires(const E& env) {
 };
 
 /// Checks `Environment<E>` one requirement at a time, so a type that misses one gets a sentence
-/// naming it instead of a page of concept diagnostics. Use as `static_assert(check_environment<E>())`.
+/// naming it instead of a page of concept diagnostics. Use as
+/// `static_assert(check_environment<E>())`.
 template <class E>
 consteval bool check_environment() {
   static_assert(detail::has_observation_type<E>,
@@ -77,8 +82,9 @@ consteval bool check_environment() {
                 "`Eigen::Index action_dim() const`.");
   static_assert(detail::has_reset<E>,
                 "udil::Environment: the type must have `Observation reset(std::uint64_t seed)`.");
-  static_assert(detail::has_step<E>,
-                "udil::Environment: the type must have `udil::Step<Observation> step(const Action&)`.");
+  static_assert(
+      detail::has_step<E>,
+      "udil::Environment: the type must have `udil::Step<Observation> step(const Action&)`.");
   return Environment<E>;
 }
 

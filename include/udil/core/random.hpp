@@ -23,7 +23,6 @@ class Rng {
   __extension__ using u128 = unsigned __int128;
 
  public:
-
   explicit Rng(std::uint64_t seed = 0) noexcept { reseed(seed); }
 
   /// Restart the stream from `seed`.

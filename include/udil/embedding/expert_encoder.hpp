@@ -18,14 +18,17 @@ class ExpertEncoder {
   ExpertEncoder() = default;
 
   /// Keeps `dims` (distinct, each in [0, input_dim)) of states of `input_dim` dimensions.
-  ExpertEncoder(Eigen::Index input_dim, std::vector<Eigen::Index> dims) : input_dim_(input_dim), dims_(std::move(dims)) {
+  ExpertEncoder(Eigen::Index input_dim, std::vector<Eigen::Index> dims)
+      : input_dim_(input_dim), dims_(std::move(dims)) {
     std::sort(dims_.begin(), dims_.end());
     for (std::size_t i = 0; i < dims_.size(); ++i) {
       if (dims_[i] < 0 || dims_[i] >= input_dim_)
         throw InvalidArgument("udil::ExpertEncoder: dimension " + std::to_string(dims_[i]) +
-                              " is outside a state of " + std::to_string(input_dim_) + " dimensions");
+                              " is outside a state of " + std::to_string(input_dim_) +
+                              " dimensions");
       if (i > 0 && dims_[i] == dims_[i - 1])
-        throw InvalidArgument("udil::ExpertEncoder: dimension " + std::to_string(dims_[i]) + " is selected twice");
+        throw InvalidArgument("udil::ExpertEncoder: dimension " + std::to_string(dims_[i]) +
+                              " is selected twice");
     }
   }
 
@@ -35,17 +38,20 @@ class ExpertEncoder {
       throw InvalidArgument("udil::ExpertEncoder: the state has " + std::to_string(state.size()) +
                             " dimensions, the encoder expects " + std::to_string(input_dim_));
     Eigen::VectorXd z(output_dim());
-    for (Eigen::Index j = 0; j < output_dim(); ++j) z[j] = state[dims_[static_cast<std::size_t>(j)]];
+    for (Eigen::Index j = 0; j < output_dim(); ++j)
+      z[j] = state[dims_[static_cast<std::size_t>(j)]];
     return z;
   }
 
   /// f applied to every row of `states` (rows = samples): a rows x output_dim() matrix.
   Eigen::MatrixXd encode(const Eigen::Ref<const Eigen::MatrixXd>& states) const {
     if (states.cols() != input_dim_)
-      throw InvalidArgument("udil::ExpertEncoder::encode: the states have " + std::to_string(states.cols()) +
-                            " columns, the encoder expects " + std::to_string(input_dim_));
+      throw InvalidArgument("udil::ExpertEncoder::encode: the states have " +
+                            std::to_string(states.cols()) + " columns, the encoder expects " +
+                            std::to_string(input_dim_));
     Eigen::MatrixXd z(states.rows(), output_dim());
-    for (Eigen::Index j = 0; j < output_dim(); ++j) z.col(j) = states.col(dims_[static_cast<std::size_t>(j)]);
+    for (Eigen::Index j = 0; j < output_dim(); ++j)
+      z.col(j) = states.col(dims_[static_cast<std::size_t>(j)]);
     return z;
   }
 

@@ -28,13 +28,16 @@ namespace udil {
 
 /// The result: per-dimension MI, the curve, the elbow and the encoder f.
 struct TaskRelevantEmbedding {
-  Eigen::VectorXd mi;                  ///< MI (nats) between dimension n's transition and the expert/random label.
-  std::vector<Eigen::Index> order;     ///< Dimensions by decreasing MI (ties: lower index first).
-  Eigen::VectorXd cumulative;          ///< cumulative[j] = summed MI of the j best dimensions, j = 0..state_dim.
-  std::optional<Eigen::Index> elbow;   ///< The elbow j of `cumulative` (Kneedle, concave increasing), if there is one.
+  Eigen::VectorXd mi;  ///< MI (nats) between dimension n's transition and the expert/random label.
+  std::vector<Eigen::Index> order;  ///< Dimensions by decreasing MI (ties: lower index first).
+  Eigen::VectorXd
+      cumulative;  ///< cumulative[j] = summed MI of the j best dimensions, j = 0..state_dim.
+  std::optional<Eigen::Index>
+      elbow;  ///< The elbow j of `cumulative` (Kneedle, concave increasing), if there is one.
   std::vector<Eigen::Index> selected;  ///< The kept dimensions, increasing (= encoder.dims()).
   ExpertEncoder encoder;               ///< f: state -> z = the selected dimensions.
-  Eigen::Index transitions = 0;        ///< Expert transitions used (as many pseudo-random ones were drawn).
+  Eigen::Index transitions =
+      0;  ///< Expert transitions used (as many pseudo-random ones were drawn).
 };
 
 /// Finds the task-relevant dimensions of the expert state from the demonstrations alone.
@@ -57,9 +60,10 @@ inline TaskRelevantEmbedding find_task_relevant_embedding(const Demonstrations& 
   }
   const auto m = static_cast<Eigen::Index>(pairs.size());
   if (m < 2)
-    throw InvalidArgument("udil::find_task_relevant_embedding(" + demos.source + "): " + std::to_string(m) +
-                          " expert transitions; need at least 2 (trajectories longer than frame_skip = " +
-                          std::to_string(options.frame_skip) + ")");
+    throw InvalidArgument(
+        "udil::find_task_relevant_embedding(" + demos.source + "): " + std::to_string(m) +
+        " expert transitions; need at least 2 (trajectories longer than frame_skip = " +
+        std::to_string(options.frame_skip) + ")");
   // As many pseudo-random pairs: two states drawn independently from all demonstration states.
   Rng rng(options.seed);
   for (Eigen::Index i = 0; i < m; ++i) {
@@ -101,14 +105,18 @@ inline TaskRelevantEmbedding find_task_relevant_embedding(const Demonstrations& 
   std::stable_sort(out.order.begin(), out.order.end(),
                    [&](Eigen::Index a, Eigen::Index b) { return out.mi[a] > out.mi[b]; });
   out.cumulative.setZero(dim + 1);
-  for (Eigen::Index j = 0; j < dim; ++j) out.cumulative[j + 1] = out.cumulative[j] + out.mi[out.order[static_cast<std::size_t>(j)]];
+  for (Eigen::Index j = 0; j < dim; ++j)
+    out.cumulative[j + 1] = out.cumulative[j] + out.mi[out.order[static_cast<std::size_t>(j)]];
   const Eigen::VectorXd x_axis = Eigen::VectorXd::LinSpaced(dim + 1, 0.0, static_cast<double>(dim));
-  out.elbow = ElbowSelector(ElbowOptions{.sensitivity = options.sensitivity}).find(x_axis, out.cumulative);
+  out.elbow =
+      ElbowSelector(ElbowOptions{.sensitivity = options.sensitivity}).find(x_axis, out.cumulative);
 
   // Without an elbow (or at 0) the curve singles out nothing, so every dimension is kept.
   Eigen::Index keep = dim;
-  if (options.size == EmbeddingSize::top_d) keep = options.top_d;
-  else if (options.size == EmbeddingSize::elbow && out.elbow && *out.elbow > 0) keep = *out.elbow;
+  if (options.size == EmbeddingSize::top_d)
+    keep = options.top_d;
+  else if (options.size == EmbeddingSize::elbow && out.elbow && *out.elbow > 0)
+    keep = *out.elbow;
   out.selected.assign(out.order.begin(), out.order.begin() + keep);
   out.encoder = ExpertEncoder(dim, out.selected);
   out.selected = out.encoder.dims();

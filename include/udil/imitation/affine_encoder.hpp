@@ -8,19 +8,20 @@
 #include <cmath>
 #include <string>
 #include <type_traits>
-#include <vector>
 #include <udil/core/errors.hpp>
 #include <udil/core/random.hpp>
 #include <udil/nn/mlp.hpp>
+#include <vector>
 
 namespace udil {
 
 /// Settings of an AffineEncoder.
 struct AffineEncoderConfig {
   Eigen::Index input_dim = 0;                ///< learner state size (> 0)
-  Eigen::Index output_dim = Eigen::Dynamic;  ///< embedding size; required when Dim is Eigen::Dynamic, else Dim or left unset
-  bool use_bias = false;                     ///< learn b too (paper: HalfCheetah yes, Hopper and Walker no)
-  double max_magnitude = 5.0;                ///< bound M on |W_ij| and |b_i| (paper: 5)
+  Eigen::Index output_dim = Eigen::Dynamic;  ///< embedding size; required when Dim is
+                                             ///< Eigen::Dynamic, else Dim or left unset
+  bool use_bias = false;       ///< learn b too (paper: HalfCheetah yes, Hopper and Walker no)
+  double max_magnitude = 5.0;  ///< bound M on |W_ij| and |b_i| (paper: 5)
   /// Raw parameters start ~ U(-a, a) with a = init_scale / sqrt(input_dim), i.e. PyTorch's
   /// nn.Linear default for init_scale = 1; W then starts near M/2 times that.
   double init_scale = 1.0;
@@ -31,8 +32,10 @@ struct AffineEncoderConfig {
 /// (selection()) copies chosen state entries and has no trainable parameters.
 template <int Dim, class Scalar = float>
 class AffineEncoder {
-  static_assert(Dim == Eigen::Dynamic || Dim > 0, "udil::AffineEncoder<Dim>: Dim must be positive or Eigen::Dynamic");
-  static_assert(std::is_floating_point_v<Scalar>, "udil::AffineEncoder: Scalar must be float or double");
+  static_assert(Dim == Eigen::Dynamic || Dim > 0,
+                "udil::AffineEncoder<Dim>: Dim must be positive or Eigen::Dynamic");
+  static_assert(std::is_floating_point_v<Scalar>,
+                "udil::AffineEncoder: Scalar must be float or double");
 
  public:
   /// The embedding size fixed at compile time (Eigen::Dynamic if chosen at run time).
@@ -65,7 +68,8 @@ class AffineEncoder {
     if (Dim != Eigen::Dynamic && static_cast<Eigen::Index>(dims.size()) != Dim)
       throw InvalidArgument("udil::AffineEncoder::selection: " + std::to_string(dims.size()) +
                             " dimensions selected but the encoder's Dim is " + std::to_string(Dim));
-    if (dims.empty()) throw InvalidArgument("udil::AffineEncoder::selection: no dimensions selected");
+    if (dims.empty())
+      throw InvalidArgument("udil::AffineEncoder::selection: no dimensions selected");
     AffineEncoder encoder;
     encoder.config_.input_dim = input_dim;
     encoder.config_.output_dim = static_cast<Eigen::Index>(dims.size());
@@ -73,8 +77,8 @@ class AffineEncoder {
     encoder.bias_.setZero(encoder.config_.output_dim);
     for (std::size_t k = 0; k < dims.size(); ++k) {
       if (dims[k] < 0 || dims[k] >= input_dim)
-        throw InvalidArgument("udil::AffineEncoder::selection: dims[" + std::to_string(k) + "] = " +
-                              std::to_string(dims[k]) + " is outside the state of size " +
+        throw InvalidArgument("udil::AffineEncoder::selection: dims[" + std::to_string(k) +
+                              "] = " + std::to_string(dims[k]) + " is outside the state of size " +
                               std::to_string(input_dim));
       encoder.weights_(static_cast<Eigen::Index>(k), dims[k]) = Scalar(1);
     }
@@ -95,7 +99,8 @@ class AffineEncoder {
 
   /// z = W s + b for a batch of states (input_dim x batch); z becomes (output_dim x batch).
   template <class OutDerived>
-  void forward(const Eigen::Ref<const nn::Matrix<Scalar>>& states, Eigen::PlainObjectBase<OutDerived>& z) {
+  void forward(const Eigen::Ref<const nn::Matrix<Scalar>>& states,
+               Eigen::PlainObjectBase<OutDerived>& z) {
     check_states(states, "forward");
     update_effective();
     z.resize(output_dim(), states.cols());
@@ -103,14 +108,16 @@ class AffineEncoder {
     if (config_.use_bias && !selection_) z.colwise() += bias_;
   }
 
-  /// Adds dL/dtheta into gradients() given dL/dz (output_dim x batch) for `states` (input_dim x batch).
+  /// Adds dL/dtheta into gradients() given dL/dz (output_dim x batch) for `states` (input_dim x
+  /// batch).
   void backward(const Eigen::Ref<const nn::Matrix<Scalar>>& states,
                 const Eigen::Ref<const nn::Matrix<Scalar>>& grad_z) {
     check_states(states, "backward");
     if (grad_z.rows() != output_dim() || grad_z.cols() != states.cols())
-      throw InvalidArgument("udil::AffineEncoder::backward: gradient is " + std::to_string(grad_z.rows()) +
-                            " x " + std::to_string(grad_z.cols()) + " but the embedding batch is " +
-                            std::to_string(output_dim()) + " x " + std::to_string(states.cols()));
+      throw InvalidArgument("udil::AffineEncoder::backward: gradient is " +
+                            std::to_string(grad_z.rows()) + " x " + std::to_string(grad_z.cols()) +
+                            " but the embedding batch is " + std::to_string(output_dim()) + " x " +
+                            std::to_string(states.cols()));
     if (selection_) return;
     const Eigen::Index out = output_dim(), in = input_dim();
     Eigen::Map<const nn::Matrix<Scalar>> theta_w(parameters_.data(), out, in);
@@ -138,13 +145,17 @@ class AffineEncoder {
   }
 
   /// Raw parameters theta (theta_W column-major, then theta_b), one flat buffer.
-  Eigen::Map<nn::Vector<Scalar>> parameters() noexcept { return {parameters_.data(), parameters_.size()}; }
+  Eigen::Map<nn::Vector<Scalar>> parameters() noexcept {
+    return {parameters_.data(), parameters_.size()};
+  }
   /// Read-only raw parameters.
   Eigen::Map<const nn::Vector<Scalar>> parameters() const noexcept {
     return {parameters_.data(), parameters_.size()};
   }
   /// Accumulated dL/dtheta, same layout as parameters().
-  Eigen::Map<nn::Vector<Scalar>> gradients() noexcept { return {gradients_.data(), gradients_.size()}; }
+  Eigen::Map<nn::Vector<Scalar>> gradients() noexcept {
+    return {gradients_.data(), gradients_.size()};
+  }
   /// Read-only gradients.
   Eigen::Map<const nn::Vector<Scalar>> gradients() const noexcept {
     return {gradients_.data(), gradients_.size()};
@@ -159,11 +170,14 @@ class AffineEncoder {
     if (Dim != Eigen::Dynamic) {
       if (config_.output_dim == Eigen::Dynamic) config_.output_dim = Dim;
       if (config_.output_dim != Dim)
-        throw InvalidArgument("udil::AffineEncoderConfig::output_dim: " + std::to_string(config_.output_dim) +
-                              " disagrees with the encoder's fixed Dim " + std::to_string(Dim));
+        throw InvalidArgument(
+            "udil::AffineEncoderConfig::output_dim: " + std::to_string(config_.output_dim) +
+            " disagrees with the encoder's fixed Dim " + std::to_string(Dim));
     }
     if (config_.output_dim <= 0)
-      throw InvalidArgument("udil::AffineEncoderConfig::output_dim: must be set (> 0) for AffineEncoder<Eigen::Dynamic>");
+      throw InvalidArgument(
+          "udil::AffineEncoderConfig::output_dim: must be set (> 0) for "
+          "AffineEncoder<Eigen::Dynamic>");
     if (config_.input_dim <= 0)
       throw InvalidArgument("udil::AffineEncoderConfig::input_dim: must be > 0, got " +
                             std::to_string(config_.input_dim));

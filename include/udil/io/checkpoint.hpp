@@ -4,15 +4,16 @@
 /// written atomically (temporary file, flush to disk, rename) and verified by a CRC-32 on load.
 /// Format (little endian), version 1:
 ///   "UDILCKPT" | u32 version | u32 entry count |
-///   per entry: u32 name length | name bytes | u8 type (1 f32, 2 f64, 3 u64) | u64 rows | u64 cols |
+///   per entry: u32 name length | name bytes | u8 type (1 f32, 2 f64, 3 u64) | u64 rows | u64 cols
+///   |
 ///              rows*cols values, column-major |
 ///   u32 CRC-32 (zlib) of every preceding byte.
 
 #include <udil/core/errors.hpp>
 #include <udil/core/random.hpp>
 
-#include <Eigen/Core>
 #include <zlib.h>
+#include <Eigen/Core>
 
 #include <bit>
 #include <cstdint>
@@ -73,9 +74,9 @@ class Checkpoint {
   /// Store a generator's complete state under `name`.
   void put_rng(const std::string& name, const Rng& rng) {
     const Rng::State s = rng.state();
-    put_integers(name, {s.words[0], s.words[1], s.words[2], s.words[3],
-                        std::bit_cast<std::uint64_t>(s.spare_normal),
-                        s.has_spare_normal ? 1u : 0u});
+    put_integers(name,
+                 {s.words[0], s.words[1], s.words[2], s.words[3],
+                  std::bit_cast<std::uint64_t>(s.spare_normal), s.has_spare_normal ? 1u : 0u});
   }
 
   /// Whether an entry called `name` exists.
@@ -97,8 +98,9 @@ class Checkpoint {
     using Scalar = typename Derived::Scalar;
     const auto m = matrix<Scalar>(name);
     if (m.rows() != out.rows() || m.cols() != out.cols())
-      throw FileError(source_, "checkpoint entry '" + name + "' has shape " + shape(m.rows(), m.cols()) +
-                                   ", expected " + shape(out.rows(), out.cols()));
+      throw FileError(source_, "checkpoint entry '" + name + "' has shape " +
+                                   shape(m.rows(), m.cols()) + ", expected " +
+                                   shape(out.rows(), out.cols()));
     out = m;
   }
   /// Overload for temporaries such as `Eigen::Map`.
@@ -133,14 +135,15 @@ class Checkpoint {
   }
 
   /// Write the file atomically: a temporary file next to `path` is written, flushed to disk and
-  /// renamed over `path`, so a crash leaves either the old or the new checkpoint, never half of one.
+  /// renamed over `path`, so a crash leaves either the old or the new checkpoint, never half of
+  /// one.
   void save(const std::string& path) const {
     const std::vector<unsigned char> bytes = serialise();
     const std::string tmp = path + ".tmp";
     std::FILE* f = std::fopen(tmp.c_str(), "wb");
     if (f == nullptr) throw FileError(tmp, "cannot open for writing");
-    const bool written = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size() &&
-                         std::fflush(f) == 0;
+    const bool written =
+        std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size() && std::fflush(f) == 0;
 #if defined(__unix__) || defined(__APPLE__)
     const bool synced = written && ::fsync(::fileno(f)) == 0;
 #else
@@ -192,7 +195,8 @@ class Checkpoint {
     for (std::uint32_t i = 0; i < count; ++i) {
       std::uint32_t name_length = 0;
       take(&name_length, 4);
-      if (name_length > body - pos) throw FileError(source, "bad name length in entry " + std::to_string(i));
+      if (name_length > body - pos)
+        throw FileError(source, "bad name length in entry " + std::to_string(i));
       std::string name(name_length, '\0');
       take(name.data(), name_length);
       Entry e;
@@ -216,8 +220,9 @@ class Checkpoint {
 
   /// The bytes `save` writes.
   std::vector<unsigned char> serialise() const {
-    static_assert(std::endian::native == std::endian::little,
-                  "udil::Checkpoint writes little-endian files and supports little-endian hosts only.");
+    static_assert(
+        std::endian::native == std::endian::little,
+        "udil::Checkpoint writes little-endian files and supports little-endian hosts only.");
     std::vector<unsigned char> out(magic, magic + 8);
     const auto append = [&](const void* src, std::size_t n) {
       const auto* p = static_cast<const unsigned char*>(src);

@@ -59,14 +59,14 @@ inline std::string demonstrations_problem(const Demonstrations& demos) {
     const Eigen::Index steps = t.states.rows();
     if (steps == 0) return where + " has no states";
     if (t.states.cols() != dim)
-      return where + " has state dimension " + std::to_string(t.states.cols()) + ", trajectory 0 has " +
-             std::to_string(dim);
+      return where + " has state dimension " + std::to_string(t.states.cols()) +
+             ", trajectory 0 has " + std::to_string(dim);
     if (!t.states.allFinite())
       for (Eigen::Index r = 0; r < steps; ++r)
         for (Eigen::Index c = 0; c < dim; ++c)
           if (!std::isfinite(t.states(r, c)))
-            return where + ", step " + std::to_string(r) + ": state dimension " + std::to_string(c) +
-                   " is " + non_finite_name(t.states(r, c));
+            return where + ", step " + std::to_string(r) + ": state dimension " +
+                   std::to_string(c) + " is " + non_finite_name(t.states(r, c));
     Eigen::Index per_step = steps;  // rows of actions (and entries of rewards)
     if (has_actions) {
       if (t.actions.cols() != action_dim)
@@ -74,24 +74,26 @@ inline std::string demonstrations_problem(const Demonstrations& demos) {
                std::to_string(action_dim);
       per_step = t.actions.rows();
       if (per_step != steps && per_step != steps - 1)
-        return where + " has " + std::to_string(per_step) + " action rows for " + std::to_string(steps) +
-               " states (expected T or T-1)";
+        return where + " has " + std::to_string(per_step) + " action rows for " +
+               std::to_string(steps) + " states (expected T or T-1)";
       if (!t.actions.allFinite())
         for (Eigen::Index r = 0; r < per_step; ++r)
           for (Eigen::Index c = 0; c < action_dim; ++c)
             if (!std::isfinite(t.actions(r, c)))
-              return where + ", step " + std::to_string(r) + ": action dimension " + std::to_string(c) +
-                     " is " + non_finite_name(t.actions(r, c));
+              return where + ", step " + std::to_string(r) + ": action dimension " +
+                     std::to_string(c) + " is " + non_finite_name(t.actions(r, c));
     }
     if (has_rewards) {
       const Eigen::Index n = t.rewards.size();
       if (has_actions ? n != per_step : (n != steps && n != steps - 1))
-        return where + " has " + std::to_string(n) + " rewards for " + std::to_string(steps) + " states and " +
+        return where + " has " + std::to_string(n) + " rewards for " + std::to_string(steps) +
+               " states and " +
                (has_actions ? std::to_string(per_step) + " actions" : std::string("no actions")) +
                " (expected one per action, T or T-1)";
       for (Eigen::Index r = 0; r < n; ++r)
         if (!std::isfinite(t.rewards(r)))
-          return where + ", step " + std::to_string(r) + ": reward is " + non_finite_name(t.rewards(r));
+          return where + ", step " + std::to_string(r) + ": reward is " +
+                 non_finite_name(t.rewards(r));
     }
   }
   return {};
@@ -108,7 +110,8 @@ inline std::int64_t flat_length(const NpyView& a) {
 template <class Array>
 std::string shape_text(const Array& a) {
   std::string s = "(";
-  for (std::size_t i = 0; i < a.shape.size(); ++i) s += (i ? ", " : "") + std::to_string(a.shape[i]);
+  for (std::size_t i = 0; i < a.shape.size(); ++i)
+    s += (i ? ", " : "") + std::to_string(a.shape[i]);
   return s + (a.shape.size() == 1 ? ",)" : ")");
 }
 
@@ -174,13 +177,15 @@ void require_float(const Array& a, const std::string& name, const std::string& p
 inline void validate_demonstrations(const Demonstrations& demos) {
   const std::string problem = detail::demonstrations_problem(demos);
   if (!problem.empty())
-    throw InvalidArgument((demos.source.empty() ? std::string("demonstrations") : demos.source) + ": " + problem);
+    throw InvalidArgument((demos.source.empty() ? std::string("demonstrations") : demos.source) +
+                          ": " + problem);
 }
 
 namespace detail {
 
 /// demonstrations_from_npz on views of the arrays (no copy of the file's elements).
-inline Demonstrations demonstrations_from_views(const std::map<std::string, NpyView>& arrays, const std::string& path) {
+inline Demonstrations demonstrations_from_views(const std::map<std::string, NpyView>& arrays,
+                                                const std::string& path) {
   const auto get = [&](const char* key) -> const NpyView* {
     const auto it = arrays.find(key);
     return it == arrays.end() ? nullptr : &it->second;
@@ -189,24 +194,30 @@ inline Demonstrations demonstrations_from_views(const std::map<std::string, NpyV
   if (!obs_array) {
     std::string keys;
     for (const auto& [k, v] : arrays) keys += (keys.empty() ? "" : ", ") + k;
-    throw FileError(path, "no 'obs' array (keys present: " + (keys.empty() ? std::string("none") : keys) + ")");
+    throw FileError(
+        path, "no 'obs' array (keys present: " + (keys.empty() ? std::string("none") : keys) + ")");
   }
   detail::require_float(*obs_array, "obs", path);
   if (obs_array->shape.empty()) throw FileError(path, "obs is a 0-d array; expected shape (N, d)");
   const std::uint64_t n = obs_array->shape[0];
   if (n == 0) throw FileError(path, "obs has no rows");
-  if (obs_array->size() == 0) throw FileError(path, "obs has shape " + detail::shape_text(*obs_array) + ": no state dimensions");
+  if (obs_array->size() == 0)
+    throw FileError(path,
+                    "obs has shape " + detail::shape_text(*obs_array) + ": no state dimensions");
 
   const NpyView* starts_array = get("episode_starts");
-  if (!starts_array) throw FileError(path, "no 'episode_starts' array (required: true where a trajectory begins)");
+  if (!starts_array)
+    throw FileError(path, "no 'episode_starts' array (required: true where a trajectory begins)");
   if (starts_array->type != NpyType::boolean)
-    throw FileError(path, "episode_starts has dtype '" + std::string(npy_type_code(starts_array->type)) +
+    throw FileError(path, "episode_starts has dtype '" +
+                              std::string(npy_type_code(starts_array->type)) +
                               "'; expected bool (b1)");
   if (detail::flat_length(*starts_array) != static_cast<std::int64_t>(n))
-    throw FileError(path, "episode_starts has shape " + detail::shape_text(*starts_array) + ", obs has " +
-                              std::to_string(n) + " rows");
+    throw FileError(path, "episode_starts has shape " + detail::shape_text(*starts_array) +
+                              ", obs has " + std::to_string(n) + " rows");
   if (starts_array->data.size() != n)
-    throw InvalidArgument("udil::demonstrations_from_npz: episode_starts holds the wrong number of bytes");
+    throw InvalidArgument(
+        "udil::demonstrations_from_npz: episode_starts holds the wrong number of bytes");
   std::vector<Eigen::Index> starts{0};
   for (std::uint64_t i = 1; i < n; ++i)
     if (starts_array->data[i] != 0) starts.push_back(static_cast<Eigen::Index>(i));
@@ -214,8 +225,8 @@ inline Demonstrations demonstrations_from_views(const std::map<std::string, NpyV
   const NpyView* actions_array = get("actions");
   if (actions_array) {
     if (actions_array->shape.empty() || actions_array->shape[0] != n)
-      throw FileError(path, "actions has shape " + detail::shape_text(*actions_array) + ", obs has " +
-                                std::to_string(n) + " rows");
+      throw FileError(path, "actions has shape " + detail::shape_text(*actions_array) +
+                                ", obs has " + std::to_string(n) + " rows");
     if (actions_array->size() == 0) throw FileError(path, "actions has no columns");
   }
   const NpyView* rewards_array = get("rewards");
@@ -224,30 +235,37 @@ inline Demonstrations demonstrations_from_views(const std::map<std::string, NpyV
                               std::to_string(n) + " rows");
   if (const NpyView* returns = get("episode_returns");
       returns && detail::flat_length(*returns) != static_cast<std::int64_t>(starts.size()))
-    throw FileError(path, "episode_returns has shape " + detail::shape_text(*returns) + " but episode_starts marks " +
-                              std::to_string(starts.size()) + " trajectories");
+    throw FileError(path, "episode_returns has shape " + detail::shape_text(*returns) +
+                              " but episode_starts marks " + std::to_string(starts.size()) +
+                              " trajectories");
 
-  const Eigen::VectorXd rewards = rewards_array ? Eigen::VectorXd(detail::npy_rows(*rewards_array, 0, static_cast<Eigen::Index>(n)).col(0)) : Eigen::VectorXd();
+  const Eigen::VectorXd rewards =
+      rewards_array ? Eigen::VectorXd(
+                          detail::npy_rows(*rewards_array, 0, static_cast<Eigen::Index>(n)).col(0))
+                    : Eigen::VectorXd();
   Demonstrations demos;
   demos.source = path;
   demos.trajectories.resize(starts.size());
   for (std::size_t i = 0; i < starts.size(); ++i) {
     const Eigen::Index begin = starts[i];
-    const Eigen::Index steps = (i + 1 < starts.size() ? starts[i + 1] : static_cast<Eigen::Index>(n)) - begin;
+    const Eigen::Index steps =
+        (i + 1 < starts.size() ? starts[i + 1] : static_cast<Eigen::Index>(n)) - begin;
     Trajectory& t = demos.trajectories[i];
     t.states = detail::npy_rows(*obs_array, begin, steps);
     if (!t.states.allFinite())
       for (Eigen::Index r = 0; r < steps; ++r)
         for (Eigen::Index c = 0; c < t.states.cols(); ++c)
           if (!std::isfinite(t.states(r, c)))
-            throw FileError(path, "obs row " + std::to_string(begin + r) + " (trajectory " + std::to_string(i) +
-                                      ", step " + std::to_string(r) + "), column " + std::to_string(c) + " is " +
+            throw FileError(path, "obs row " + std::to_string(begin + r) + " (trajectory " +
+                                      std::to_string(i) + ", step " + std::to_string(r) +
+                                      "), column " + std::to_string(c) + " is " +
                                       detail::non_finite_name(t.states(r, c)));
     if (actions_array) t.actions = detail::npy_rows(*actions_array, begin, steps);
     if (rewards_array) t.rewards = rewards.segment(begin, steps);
-    const bool no_last_action = (actions_array || rewards_array) &&
-                                (!actions_array || t.actions.row(steps - 1).array().isNaN().all()) &&
-                                (!rewards_array || std::isnan(t.rewards(steps - 1)));
+    const bool no_last_action =
+        (actions_array || rewards_array) &&
+        (!actions_array || t.actions.row(steps - 1).array().isNaN().all()) &&
+        (!rewards_array || std::isnan(t.rewards(steps - 1)));
     if (no_last_action) {
       if (actions_array) t.actions = t.actions.topRows(steps - 1).eval();
       if (rewards_array) t.rewards = t.rewards.head(steps - 1).eval();
@@ -279,11 +297,13 @@ inline NpzArchive demonstrations_to_npz(const Demonstrations& demos) {
   const Eigen::Index n = demos.total_states(), dim = demos.state_dim();
   const auto& ts = demos.trajectories;
   const bool has_actions = ts.front().actions.cols() > 0;
-  const bool has_rewards = std::any_of(ts.begin(), ts.end(), [](const Trajectory& t) { return t.rewards.size() > 0; });
+  const bool has_rewards =
+      std::any_of(ts.begin(), ts.end(), [](const Trajectory& t) { return t.rewards.size() > 0; });
   const double nan = std::numeric_limits<double>::quiet_NaN();
   Eigen::MatrixXd obs(n, dim);
   Eigen::Matrix<bool, Eigen::Dynamic, 1> starts = Eigen::Matrix<bool, Eigen::Dynamic, 1>::Zero(n);
-  Eigen::MatrixXd actions = Eigen::MatrixXd::Constant(has_actions ? n : 0, ts.front().actions.cols(), nan);
+  Eigen::MatrixXd actions =
+      Eigen::MatrixXd::Constant(has_actions ? n : 0, ts.front().actions.cols(), nan);
   Eigen::VectorXd rewards = Eigen::VectorXd::Constant(has_rewards ? n : 0, nan);
   Eigen::VectorXd returns = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(ts.size()));
   Eigen::Index row = 0;
@@ -315,8 +335,10 @@ inline Demonstrations demonstrations_from_npy(const NpyArray& array, const std::
   detail::require_float(array, "the array", path);
   const auto& s = array.shape;
   if (s.empty() || s.size() > 3)
-    throw FileError(path, "the array has shape " + detail::shape_text(array) + "; expected (T, d) or (E, T, d)");
-  if (array.size() == 0) throw FileError(path, "the array has shape " + detail::shape_text(array) + ": no states");
+    throw FileError(path, "the array has shape " + detail::shape_text(array) +
+                              "; expected (T, d) or (E, T, d)");
+  if (array.size() == 0)
+    throw FileError(path, "the array has shape " + detail::shape_text(array) + ": no states");
   Demonstrations demos;
   demos.source = path;
   if (s.size() <= 2) {
@@ -339,8 +361,7 @@ inline Demonstrations demonstrations_from_npy(const NpyArray& array, const std::
 /// becomes `source` and names the file in errors.
 inline Demonstrations parse_demonstrations(detail::ByteView bytes, const std::string& path) {
   if (bytes.empty()) throw FileError(path, "the file is empty");
-  if (bytes.size() >= 2 && bytes[0] == 'P' && bytes[1] == 'K')
-  {
+  if (bytes.size() >= 2 && bytes[0] == 'P' && bytes[1] == 'K') {
     std::deque<detail::Bytes> inflated;
     return detail::demonstrations_from_views(detail::parse_npz_views(bytes, path, inflated), path);
   }
@@ -358,7 +379,8 @@ inline Demonstrations load_demonstrations(const std::string& path) {
 /// to an .npy when `path` ends in ".npy" (all trajectories of one length; no actions or rewards),
 /// otherwise an .npz with Stable-Baselines keys, deflate-compressed when `compress`. Throws
 /// InvalidArgument for demonstrations that fail validation or do not fit the format.
-inline void save_demonstrations(const std::string& path, const Demonstrations& demos, bool compress = true) {
+inline void save_demonstrations(const std::string& path, const Demonstrations& demos,
+                                bool compress = true) {
   if (!detail::has_npy_extension(path)) {
     write_npz(path, demonstrations_to_npz(demos), compress);
     return;
@@ -367,13 +389,14 @@ inline void save_demonstrations(const std::string& path, const Demonstrations& d
   const auto& ts = demos.trajectories;
   for (std::size_t i = 0; i < ts.size(); ++i) {
     if (ts[i].actions.size() > 0 || ts[i].rewards.size() > 0)
-      throw InvalidArgument(path + ": an .npy file holds states only; trajectory " + std::to_string(i) +
+      throw InvalidArgument(path + ": an .npy file holds states only; trajectory " +
+                            std::to_string(i) +
                             " has actions or rewards (save to .npz to keep them)");
     if (ts[i].states.rows() != ts.front().states.rows())
       throw InvalidArgument(path + ": an .npy file holds trajectories of one length; trajectory " +
                             std::to_string(i) + " has " + std::to_string(ts[i].states.rows()) +
-                            " states, trajectory 0 has " + std::to_string(ts.front().states.rows()) +
-                            " (save to .npz instead)");
+                            " states, trajectory 0 has " +
+                            std::to_string(ts.front().states.rows()) + " (save to .npz instead)");
   }
   if (ts.size() == 1) {
     write_npy(path, NpyArray::from_eigen(ts.front().states));
@@ -382,7 +405,8 @@ inline void save_demonstrations(const std::string& path, const Demonstrations& d
   const Eigen::Index steps = ts.front().states.rows(), dim = demos.state_dim();
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> stacked(
       static_cast<Eigen::Index>(ts.size()) * steps, dim);
-  for (std::size_t e = 0; e < ts.size(); ++e) stacked.middleRows(static_cast<Eigen::Index>(e) * steps, steps) = ts[e].states;
+  for (std::size_t e = 0; e < ts.size(); ++e)
+    stacked.middleRows(static_cast<Eigen::Index>(e) * steps, steps) = ts[e].states;
   NpyArray array = NpyArray::from_eigen(stacked);
   array.shape = {ts.size(), static_cast<std::uint64_t>(steps), static_cast<std::uint64_t>(dim)};
   write_npy(path, array);

@@ -27,16 +27,35 @@ namespace udil {
 
 /// Element type of an .npy array (numpy's dtype without byte order).
 enum class NpyType : std::uint8_t {
-  boolean, int8, int16, int32, int64, uint8, uint16, uint32, uint64, float32, float64
+  boolean,
+  int8,
+  int16,
+  int32,
+  int64,
+  uint8,
+  uint16,
+  uint32,
+  uint64,
+  float32,
+  float64
 };
 
 /// Bytes per element of `type`.
 constexpr std::size_t npy_item_size(NpyType type) noexcept {
   switch (type) {
-    case NpyType::boolean: case NpyType::int8: case NpyType::uint8: return 1;
-    case NpyType::int16: case NpyType::uint16: return 2;
-    case NpyType::int32: case NpyType::uint32: case NpyType::float32: return 4;
-    default: return 8;
+    case NpyType::boolean:
+    case NpyType::int8:
+    case NpyType::uint8:
+      return 1;
+    case NpyType::int16:
+    case NpyType::uint16:
+      return 2;
+    case NpyType::int32:
+    case NpyType::uint32:
+    case NpyType::float32:
+      return 4;
+    default:
+      return 8;
   }
 }
 
@@ -55,36 +74,60 @@ namespace detail {
 /// The NpyType of a C++ element type; other types fail to compile with a sentence.
 template <class T>
 constexpr NpyType npy_type_of() {
-  if constexpr (std::is_same_v<T, bool>) return NpyType::boolean;
-  else if constexpr (std::is_same_v<T, std::int8_t>) return NpyType::int8;
-  else if constexpr (std::is_same_v<T, std::int16_t>) return NpyType::int16;
-  else if constexpr (std::is_same_v<T, std::int32_t>) return NpyType::int32;
-  else if constexpr (std::is_same_v<T, std::int64_t>) return NpyType::int64;
-  else if constexpr (std::is_same_v<T, std::uint8_t>) return NpyType::uint8;
-  else if constexpr (std::is_same_v<T, std::uint16_t>) return NpyType::uint16;
-  else if constexpr (std::is_same_v<T, std::uint32_t>) return NpyType::uint32;
-  else if constexpr (std::is_same_v<T, std::uint64_t>) return NpyType::uint64;
-  else if constexpr (std::is_same_v<T, float>) return NpyType::float32;
-  else if constexpr (std::is_same_v<T, double>) return NpyType::float64;
-  else static_assert(sizeof(T) == 0, "udil::NpyArray: the element type must be bool, a fixed-width "
-                                     "integer (int8_t ... uint64_t), float or double.");
+  if constexpr (std::is_same_v<T, bool>)
+    return NpyType::boolean;
+  else if constexpr (std::is_same_v<T, std::int8_t>)
+    return NpyType::int8;
+  else if constexpr (std::is_same_v<T, std::int16_t>)
+    return NpyType::int16;
+  else if constexpr (std::is_same_v<T, std::int32_t>)
+    return NpyType::int32;
+  else if constexpr (std::is_same_v<T, std::int64_t>)
+    return NpyType::int64;
+  else if constexpr (std::is_same_v<T, std::uint8_t>)
+    return NpyType::uint8;
+  else if constexpr (std::is_same_v<T, std::uint16_t>)
+    return NpyType::uint16;
+  else if constexpr (std::is_same_v<T, std::uint32_t>)
+    return NpyType::uint32;
+  else if constexpr (std::is_same_v<T, std::uint64_t>)
+    return NpyType::uint64;
+  else if constexpr (std::is_same_v<T, float>)
+    return NpyType::float32;
+  else if constexpr (std::is_same_v<T, double>)
+    return NpyType::float64;
+  else
+    static_assert(sizeof(T) == 0,
+                  "udil::NpyArray: the element type must be bool, a fixed-width "
+                  "integer (int8_t ... uint64_t), float or double.");
 }
 
 /// Calls `f(T{})` with the C++ element type of `type`.
 template <class F>
 decltype(auto) visit_npy_type(NpyType type, F&& f) {
   switch (type) {
-    case NpyType::boolean: return f(bool{});
-    case NpyType::int8: return f(std::int8_t{});
-    case NpyType::int16: return f(std::int16_t{});
-    case NpyType::int32: return f(std::int32_t{});
-    case NpyType::int64: return f(std::int64_t{});
-    case NpyType::uint8: return f(std::uint8_t{});
-    case NpyType::uint16: return f(std::uint16_t{});
-    case NpyType::uint32: return f(std::uint32_t{});
-    case NpyType::uint64: return f(std::uint64_t{});
-    case NpyType::float32: return f(float{});
-    default: return f(double{});
+    case NpyType::boolean:
+      return f(bool{});
+    case NpyType::int8:
+      return f(std::int8_t{});
+    case NpyType::int16:
+      return f(std::int16_t{});
+    case NpyType::int32:
+      return f(std::int32_t{});
+    case NpyType::int64:
+      return f(std::int64_t{});
+    case NpyType::uint8:
+      return f(std::uint8_t{});
+    case NpyType::uint16:
+      return f(std::uint16_t{});
+    case NpyType::uint32:
+      return f(std::uint32_t{});
+    case NpyType::uint64:
+      return f(std::uint64_t{});
+    case NpyType::float32:
+      return f(float{});
+    default:
+      return f(double{});
   }
 }
 
@@ -132,8 +175,10 @@ struct NpyArray {
     a.type = detail::npy_type_of<T>();
     const auto rows = static_cast<std::uint64_t>(values.rows());
     const auto cols = static_cast<std::uint64_t>(values.cols());
-    if constexpr (Derived::ColsAtCompileTime == 1) a.shape = {rows};
-    else a.shape = {rows, cols};
+    if constexpr (Derived::ColsAtCompileTime == 1)
+      a.shape = {rows};
+    else
+      a.shape = {rows, cols};
     // eval() is a reference for a plain matrix and a temporary for an expression.
     const auto& plain = values.eval();
     a.data.resize(static_cast<std::size_t>(rows * cols) * sizeof(T));
@@ -161,13 +206,14 @@ struct NpyArray {
       cols = static_cast<Eigen::Index>(rest);
     }
     check_data();
-    return detail::visit_npy_type(type, [&](auto tag) -> Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> {
-      using T = decltype(tag);
-      if (shape.size() <= 1 || (shape.size() == 2 && fortran_order))
-        return raw<T>(data, rows, cols).template cast<Scalar>();
-      if (!fortran_order) return raw<T>(data, cols, rows).transpose().template cast<Scalar>();
-      return raw<T>(c_order_data(), cols, rows).transpose().template cast<Scalar>();
-    });
+    return detail::visit_npy_type(
+        type, [&](auto tag) -> Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> {
+          using T = decltype(tag);
+          if (shape.size() <= 1 || (shape.size() == 2 && fortran_order))
+            return raw<T>(data, rows, cols).template cast<Scalar>();
+          if (!fortran_order) return raw<T>(data, cols, rows).transpose().template cast<Scalar>();
+          return raw<T>(c_order_data(), cols, rows).transpose().template cast<Scalar>();
+        });
   }
 
   /// All elements as a vector of `Scalar`, in C order (row by row), whatever the shape.
@@ -196,10 +242,11 @@ struct NpyArray {
   }
   // The bytes as a column-major rows x cols matrix of T (memcpy: no aliasing or alignment issues).
   template <class T>
-  static Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> raw(const std::vector<unsigned char>& bytes,
-                                                               Eigen::Index rows, Eigen::Index cols) {
+  static Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> raw(
+      const std::vector<unsigned char>& bytes, Eigen::Index rows, Eigen::Index cols) {
     Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> m(rows, cols);
-    if (m.size() > 0) std::memcpy(m.data(), bytes.data(), static_cast<std::size_t>(m.size()) * sizeof(T));
+    if (m.size() > 0)
+      std::memcpy(m.data(), bytes.data(), static_cast<std::size_t>(m.size()) * sizeof(T));
     return m;
   }
   // The elements of a Fortran-order array rearranged into C order.
@@ -233,8 +280,8 @@ struct NpyView {
   NpyType type = NpyType::float64;   ///< Element type.
   std::vector<std::uint64_t> shape;  ///< numpy's shape.
   bool fortran_order = false;        ///< Column-major element order.
-  bool swapped = false;              ///< The elements are in the other byte order than this machine's.
-  ByteView data;                     ///< The element bytes.
+  bool swapped = false;  ///< The elements are in the other byte order than this machine's.
+  ByteView data;         ///< The element bytes.
   /// The number of elements.
   std::uint64_t size() const noexcept {
     std::uint64_t n = 1;
@@ -250,12 +297,14 @@ inline NpyView parse_npy_view(ByteView bytes, const std::string& path, const std
   };
   static constexpr unsigned char magic[] = {0x93, 'N', 'U', 'M', 'P', 'Y'};
   if (bytes.size() < 10)
-    throw fail("truncated: " + std::to_string(bytes.size()) + " bytes, an .npy file has at least 10");
+    throw fail("truncated: " + std::to_string(bytes.size()) +
+               " bytes, an .npy file has at least 10");
   if (!std::equal(std::begin(magic), std::end(magic), bytes.begin()))
     throw fail("bad magic: not an .npy array (expected \\x93NUMPY)");
   const unsigned major = bytes[6], minor = bytes[7];
   if (major < 1 || major > 3 || minor != 0)
-    throw fail("unsupported .npy format version " + std::to_string(major) + "." + std::to_string(minor));
+    throw fail("unsupported .npy format version " + std::to_string(major) + "." +
+               std::to_string(minor));
   std::uint64_t header_start = 10, header_len = detail::load_le16(&bytes[8]);
   if (major >= 2) {
     if (bytes.size() < 12) throw fail("truncated: the version-2 header length is cut off");
@@ -275,7 +324,8 @@ inline NpyView parse_npy_view(ByteView bytes, const std::string& path, const std
   a.fortran_order = fields->fortran_order;
   a.shape = fields->shape;
   const std::string& descr = fields->descr;
-  const std::string_view code = descr.size() == 3 ? std::string_view(descr).substr(1) : std::string_view{};
+  const std::string_view code =
+      descr.size() == 3 ? std::string_view(descr).substr(1) : std::string_view{};
   bool found = false;
   for (std::uint8_t t = 0; t <= static_cast<std::uint8_t>(NpyType::float64); ++t)
     if (code == npy_type_code(static_cast<NpyType>(t))) {
@@ -288,8 +338,8 @@ inline NpyView parse_npy_view(ByteView bytes, const std::string& path, const std
   const std::size_t item = npy_item_size(a.type);
   if (order == '|' && item != 1)
     throw fail("dtype '" + descr + "' has no byte order but more than one byte per element");
-  const bool swap = (order == '>') != (std::endian::native == std::endian::big) && order != '|' &&
-                    order != '=';
+  const bool swap =
+      (order == '>') != (std::endian::native == std::endian::big) && order != '|' && order != '=';
 
   if (a.shape.size() > 0 && detail::checked_extent(a.shape) == 0)
     throw fail("shape too large: more than 2^56 elements");
@@ -305,13 +355,15 @@ inline NpyView parse_npy_view(ByteView bytes, const std::string& path, const std
   if (a.type == NpyType::boolean)
     for (std::size_t i = 0; i < a.data.size(); ++i)
       if (a.data[i] > 1)
-        throw fail("bool element " + std::to_string(i) + " holds byte value " + std::to_string(a.data[i]));
+        throw fail("bool element " + std::to_string(i) + " holds byte value " +
+                   std::to_string(a.data[i]));
   return a;
 }
 
 // parse_npy, taking the element bytes from `owned` (the same bytes as `bytes`) when given, to
 // spare a copy of a large array.
-inline NpyArray parse_npy_impl(ByteView bytes, const std::string& path, const std::string& member, Bytes* owned) {
+inline NpyArray parse_npy_impl(ByteView bytes, const std::string& path, const std::string& member,
+                               Bytes* owned) {
   const NpyView view = parse_npy_view(bytes, path, member);
   NpyArray a;
   a.type = view.type;
@@ -336,12 +388,14 @@ inline NpyView view_of(const NpyArray& a) {
 
 /// Parses the bytes of an .npy file. `path` (and `member`, for an .npz member) name the source in
 /// error messages; every size and offset is checked against the bytes present.
-inline NpyArray parse_npy(detail::ByteView bytes, const std::string& path, const std::string& member = {}) {
+inline NpyArray parse_npy(detail::ByteView bytes, const std::string& path,
+                          const std::string& member = {}) {
   return detail::parse_npy_impl(bytes, path, member, nullptr);
 }
 
 /// parse_npy for bytes the caller gives up: the elements are moved out instead of copied.
-inline NpyArray parse_npy(detail::Bytes&& bytes, const std::string& path, const std::string& member = {}) {
+inline NpyArray parse_npy(detail::Bytes&& bytes, const std::string& path,
+                          const std::string& member = {}) {
   return detail::parse_npy_impl(bytes, path, member, &bytes);
 }
 
@@ -350,10 +404,12 @@ inline NpyArray parse_npy(detail::Bytes&& bytes, const std::string& path, const 
 inline detail::Bytes encode_npy(const NpyArray& array, ByteOrder order = ByteOrder::little) {
   const std::size_t item = npy_item_size(array.type);
   if (array.shape.size() > 32 || (!array.shape.empty() && detail::checked_extent(array.shape) == 0))
-    throw InvalidArgument("udil::encode_npy: the shape has more than 32 dimensions or 2^56 elements");
+    throw InvalidArgument(
+        "udil::encode_npy: the shape has more than 32 dimensions or 2^56 elements");
   if (static_cast<std::uint64_t>(array.data.size()) != array.size() * item)
     throw InvalidArgument("udil::encode_npy: data holds " + std::to_string(array.data.size()) +
-                          " bytes but the shape and type need " + std::to_string(array.size() * item));
+                          " bytes but the shape and type need " +
+                          std::to_string(array.size() * item));
   if (array.type == NpyType::boolean &&
       std::any_of(array.data.begin(), array.data.end(), [](unsigned char b) { return b > 1; }))
     throw InvalidArgument("udil::encode_npy: a bool element is neither 0 nor 1");
@@ -382,20 +438,25 @@ inline detail::Bytes encode_npy(const NpyArray& array, ByteOrder order = ByteOrd
   std::memcpy(out.data(), magic, sizeof magic);
   out[6] = v2 ? 2 : 1;
   out[7] = 0;
-  for (std::size_t i = 0; i < preamble - 8; ++i) out[8 + i] = static_cast<unsigned char>(header.size() >> (8 * i));
+  for (std::size_t i = 0; i < preamble - 8; ++i)
+    out[8 + i] = static_cast<unsigned char>(header.size() >> (8 * i));
   std::memcpy(out.data() + preamble, header.data(), header.size());
-  if (!array.data.empty()) std::memcpy(out.data() + data_start, array.data.data(), array.data.size());
+  if (!array.data.empty())
+    std::memcpy(out.data() + data_start, array.data.data(), array.data.size());
   if ((order == ByteOrder::big) != (std::endian::native == std::endian::big))
     detail::swap_bytes(out.data() + data_start, array.data.size(), item);
   return out;
 }
 
 /// Reads the .npy file at `path`.
-inline NpyArray read_npy(const std::string& path) { return parse_npy(detail::read_file(path).view(), path); }
+inline NpyArray read_npy(const std::string& path) {
+  return parse_npy(detail::read_file(path).view(), path);
+}
 
 /// Writes `array` to the .npy file at `path` atomically (an existing file is replaced whole or
 /// left untouched).
-inline void write_npy(const std::string& path, const NpyArray& array, ByteOrder order = ByteOrder::little) {
+inline void write_npy(const std::string& path, const NpyArray& array,
+                      ByteOrder order = ByteOrder::little) {
   detail::write_file_atomically(path, encode_npy(array, order));
 }
 

@@ -26,7 +26,8 @@ namespace detail {
 inline std::string npz_key(const ZipEntry& z, const std::string& path) {
   if (!z.name.empty() && z.name.back() == '/' && z.uncompressed_size == 0) return {};
   if (z.name.size() <= 4 || z.name.compare(z.name.size() - 4, 4, ".npy") != 0)
-    throw FileError(path, "member '" + z.name + "' is not an .npy array (its name must end in .npy)");
+    throw FileError(path,
+                    "member '" + z.name + "' is not an .npy array (its name must end in .npy)");
   return z.name.substr(0, z.name.size() - 4);
 }
 
@@ -40,7 +41,8 @@ inline std::map<std::string, NpyView> parse_npz_views(ByteView bytes, const std:
     if (key.empty()) continue;
     if (views.count(key) != 0) throw FileError(path, "member '" + z.name + "' appears twice");
     inflated.emplace_back();
-    views.emplace(key, parse_npy_view(zip_member_bytes(bytes, z, path, inflated.back()), path, z.name));
+    views.emplace(key,
+                  parse_npy_view(zip_member_bytes(bytes, z, path, inflated.back()), path, z.name));
   }
   return views;
 }
@@ -76,7 +78,9 @@ inline detail::Bytes encode_npz(const NpzArchive& arrays, bool compress = true) 
 }
 
 /// Reads the .npz file at `path`.
-inline NpzArchive read_npz(const std::string& path) { return parse_npz(detail::read_file(path).view(), path); }
+inline NpzArchive read_npz(const std::string& path) {
+  return parse_npz(detail::read_file(path).view(), path);
+}
 
 /// Writes `arrays` to the .npz file at `path` atomically (an existing file is replaced whole or
 /// left untouched).

@@ -23,8 +23,8 @@
 #include <Eigen/Core>
 
 #include <chrono>
-#include <concepts>
 #include <cmath>
+#include <concepts>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -36,11 +36,13 @@ namespace udil {
 
 /// When the learner's networks are updated.
 enum class UpdateSchedule {
-  per_episode,  ///< After each episode of T steps: T discriminator updates, then T TD3 updates (DAC).
+  per_episode,  ///< After each episode of T steps: T discriminator updates, then T TD3 updates
+                ///< (DAC).
   per_step      ///< One discriminator and one TD3 update after every env step.
 };
 
-/// TD3 with DAC's settings (the `Td3Config` defaults plus the actor's learning-rate halving every 1e5 steps).
+/// TD3 with DAC's settings (the `Td3Config` defaults plus the actor's learning-rate halving every
+/// 1e5 steps).
 inline Td3Config dac_td3_config() {
   Td3Config c;
   c.actor_lr_halving_period = 100'000;
@@ -51,28 +53,36 @@ inline Td3Config dac_td3_config() {
 struct DacConfig {
   Td3Config td3 = dac_td3_config();  ///< The policy learner (DAC's TD3 settings).
   /// The discriminator (DAC: 256-256 tanh, orthogonal init, Adam 1e-3, gradient penalty 10);
-  /// `embedding_dim` is taken from the expert data, `transitions = false` is the state-only ablation.
+  /// `embedding_dim` is taken from the expert data, `transitions = false` is the state-only
+  /// ablation.
   DiscriminatorConfig discriminator{};
   RewardForm reward = RewardForm::airl;  ///< Reward from D's logit (DAC default: airl, r = D).
-  Eigen::Index discriminator_batch = 100;  ///< Expert and learner samples per D update, each (DAC: 100 + 100).
-  bool encoder_bias = false;        ///< Learn a bias in g (paper: Hopper/Walker no, HalfCheetah yes).
-  double encoder_bound = 5.0;       ///< Bound on |W_ij| and |b_i| of g (paper: 5).
-  double encoder_learning_rate = 1e-3;  ///< Adam step size of g (paper, alpha-enc: 1e-3 Hopper/HalfCheetah, 1e-4 Walker).
+  Eigen::Index discriminator_batch =
+      100;                     ///< Expert and learner samples per D update, each (DAC: 100 + 100).
+  bool encoder_bias = false;   ///< Learn a bias in g (paper: Hopper/Walker no, HalfCheetah yes).
+  double encoder_bound = 5.0;  ///< Bound on |W_ij| and |b_i| of g (paper: 5).
+  double encoder_learning_rate =
+      1e-3;  ///< Adam step size of g (paper, alpha-enc: 1e-3 Hopper/HalfCheetah, 1e-4 Walker).
   /// Discriminator updates per encoder update. The paper's table gives n-enc = 0.01 (Hopper,
   /// HalfCheetah) and 0.1 (Walker), read here as a rate: one encoder step per 100 (or 10) D steps.
   int encoder_every = 100;
-  bool train_encoder = true;        ///< false freezes g at its initialisation (ablation).
+  bool train_encoder = true;  ///< false freezes g at its initialisation (ablation).
   /// Keep every k-th expert transition from a random offset per trajectory (DAC: 20; 1 keeps all).
   int expert_subsampling = 20;
   UpdateSchedule schedule = UpdateSchedule::per_episode;  ///< Update schedule (DAC: per episode).
-  std::int64_t max_episode_steps = 100'000;  ///< Guard against environments that never end an episode.
-  std::uint64_t evaluation_interval = 10'000;  ///< Env steps between evaluations (checked at episode ends; 0 = never).
-  int evaluation_episodes = 10;     ///< Deterministic episodes per evaluation.
-  std::uint64_t evaluation_seed = 1'000'000;  ///< Evaluation episode i is reset with seed evaluation_seed + i.
-  std::string csv_path;             ///< CSV log, one row per evaluation (empty = none).
-  std::ostream* progress = nullptr;  ///< Progress line after each evaluation (e.g. &std::cerr; nullptr = quiet).
-  std::string checkpoint_path;      ///< Checkpoint file (empty = none), written atomically ...
-  std::uint64_t checkpoint_interval = 0;  ///< ... every this many env steps, at an episode end (0 = never).
+  std::int64_t max_episode_steps =
+      100'000;  ///< Guard against environments that never end an episode.
+  std::uint64_t evaluation_interval =
+      10'000;  ///< Env steps between evaluations (checked at episode ends; 0 = never).
+  int evaluation_episodes = 10;  ///< Deterministic episodes per evaluation.
+  std::uint64_t evaluation_seed =
+      1'000'000;         ///< Evaluation episode i is reset with seed evaluation_seed + i.
+  std::string csv_path;  ///< CSV log, one row per evaluation (empty = none).
+  std::ostream* progress =
+      nullptr;  ///< Progress line after each evaluation (e.g. &std::cerr; nullptr = quiet).
+  std::string checkpoint_path;  ///< Checkpoint file (empty = none), written atomically ...
+  std::uint64_t checkpoint_interval =
+      0;  ///< ... every this many env steps, at an episode end (0 = never).
 
   /// Throws `InvalidArgument` naming the first bad field.
   void validate() const {
@@ -85,7 +95,8 @@ struct DacConfig {
     if (expert_subsampling < 1) fail("expert_subsampling: must be >= 1");
     if (max_episode_steps < 1) fail("max_episode_steps: must be >= 1");
     if (evaluation_episodes < 1) fail("evaluation_episodes: must be >= 1");
-    if (checkpoint_interval > 0 && checkpoint_path.empty()) fail("checkpoint_path: needed when checkpoint_interval > 0");
+    if (checkpoint_interval > 0 && checkpoint_path.empty())
+      fail("checkpoint_path: needed when checkpoint_interval > 0");
   }
 };
 
@@ -99,17 +110,19 @@ struct EvaluationPoint {
 
 /// Means of the learner's training statistics since the last log row.
 struct DacStatistics {
-  double discriminator_loss = std::nan("");      ///< Cross-entropy + gradient penalty.
-  double discriminator_accuracy = std::nan("");  ///< Fraction of expert and learner samples classified right.
-  double gradient_penalty = std::nan("");        ///< The penalty term.
-  double critic_loss = std::nan("");             ///< TD3 critic loss.
-  double mean_reward = std::nan("");             ///< Mean imitation reward of the TD3 minibatches.
+  double discriminator_loss = std::nan("");  ///< Cross-entropy + gradient penalty.
+  double discriminator_accuracy =
+      std::nan("");  ///< Fraction of expert and learner samples classified right.
+  double gradient_penalty = std::nan("");  ///< The penalty term.
+  double critic_loss = std::nan("");       ///< TD3 critic loss.
+  double mean_reward = std::nan("");       ///< Mean imitation reward of the TD3 minibatches.
 };
 
 /// The cross-domain learner (see the file comment). `Env` is the learner's environment.
 template <class Env, class Scalar = float>
 class DacLearner {
-  static_assert(check_environment<Env>(), "udil::DacLearner<Env>: Env must be a udil::Environment.");
+  static_assert(check_environment<Env>(),
+                "udil::DacLearner<Env>: Env must be a udil::Environment.");
 
  public:
   using Encoder = AffineEncoder<Eigen::Dynamic, Scalar>;
@@ -118,22 +131,22 @@ class DacLearner {
   /// A learner for `env` imitating the expert's embedded trajectories (each T_i x d, rows = time,
   /// at least 2 rows); g is a trainable affine map from the learner state to the d-dim embedding.
   DacLearner(Env env, const std::vector<Eigen::MatrixXd>& expert_embedded, const DacConfig& config,
-             std::uint64_t seed)
-    requires std::copy_constructible<Env>
+             std::uint64_t seed) requires std::copy_constructible<Env>
       : DacLearner(env, std::move(env), expert_embedded, config, seed, std::nullopt) {}
 
   /// As above for environments that cannot be copied: `evaluation_env` (an equal, fresh instance)
   /// runs the evaluation episodes, so they never disturb the training episode.
   DacLearner(Env env, Env evaluation_env, const std::vector<Eigen::MatrixXd>& expert_embedded,
              const DacConfig& config, std::uint64_t seed)
-      : DacLearner(std::move(env), std::move(evaluation_env), expert_embedded, config, seed, std::nullopt) {}
+      : DacLearner(std::move(env), std::move(evaluation_env), expert_embedded, config, seed,
+                   std::nullopt) {}
 
   /// As above with a given encoder (e.g. `Encoder::selection(...)` when the domains share a layout,
   /// the paper's oracle baseline); a non-trainable encoder is never updated.
   DacLearner(Env env, const std::vector<Eigen::MatrixXd>& expert_embedded, const DacConfig& config,
-             std::uint64_t seed, Encoder encoder)
-    requires std::copy_constructible<Env>
-      : DacLearner(env, std::move(env), expert_embedded, config, seed, std::optional<Encoder>(std::move(encoder))) {}
+             std::uint64_t seed, Encoder encoder) requires std::copy_constructible<Env>
+      : DacLearner(env, std::move(env), expert_embedded, config, seed,
+                   std::optional<Encoder>(std::move(encoder))) {}
 
   /// Train for `steps` more env steps (whole episodes: may overrun by less than one episode).
   /// Throws `NumericalError` if a loss becomes non-finite; the last checkpoint on disk is kept.
@@ -157,8 +170,9 @@ class DacLearner {
     return typename Env::Action(td3_.act(Eigen::VectorXd(observation)));
   }
 
-  /// Write the whole learner state to `path` atomically (at an episode boundary: between `train` calls
-  /// or from the periodic checkpoints). Resuming with `load_checkpoint` continues the same run exactly.
+  /// Write the whole learner state to `path` atomically (at an episode boundary: between `train`
+  /// calls or from the periodic checkpoints). Resuming with `load_checkpoint` continues the same
+  /// run exactly.
   void save_checkpoint(const std::string& path) const {
     Checkpoint c;
     td3_.save(c, "td3/");
@@ -169,11 +183,12 @@ class DacLearner {
     save_adam(c, "encoder/adam", encoder_adam_);
     c.put("expert", expert_);
     c.put_rng("rng", rng_);
-    c.put_integers("counters", {env_steps_, discriminator_updates_, episodes_, next_evaluation_, next_checkpoint_});
+    c.put_integers("counters", {env_steps_, discriminator_updates_, episodes_, next_evaluation_,
+                                next_checkpoint_});
     Eigen::MatrixXd curve(3, static_cast<Eigen::Index>(curve_.size()));
     for (std::size_t i = 0; i < curve_.size(); ++i)
-      curve.col(static_cast<Eigen::Index>(i)) << static_cast<double>(curve_[i].env_steps), curve_[i].mean,
-          curve_[i].standard_error;
+      curve.col(static_cast<Eigen::Index>(i)) << static_cast<double>(curve_[i].env_steps),
+          curve_[i].mean, curve_[i].standard_error;
     c.put("learning_curve", curve);
     c.save(path);
   }
@@ -190,7 +205,8 @@ class DacLearner {
     c.get("expert", expert_);
     c.get_rng("rng", rng_);
     const auto counters = c.integers("counters");
-    if (counters.size() != 5) throw FileError(path, "checkpoint entry 'counters' has the wrong size");
+    if (counters.size() != 5)
+      throw FileError(path, "checkpoint entry 'counters' has the wrong size");
     env_steps_ = counters[0];
     discriminator_updates_ = counters[1];
     episodes_ = counters[2];
@@ -221,9 +237,10 @@ class DacLearner {
   /// The settings.
   const DacConfig& config() const { return config_; }
 
-  /// The imitation reward of learner transitions (observation_dim x B each) under the current g and D.
-  void rewards(const Eigen::Ref<const Matrix>& observations, const Eigen::Ref<const Matrix>& next_observations,
-               Matrix& out) {
+  /// The imitation reward of learner transitions (observation_dim x B each) under the current g and
+  /// D.
+  void rewards(const Eigen::Ref<const Matrix>& observations,
+               const Eigen::Ref<const Matrix>& next_observations, Matrix& out) {
     embed(observations, next_observations, learner_inputs_);
     discriminator_.rewards(learner_inputs_, config_.reward, out);
   }
@@ -236,24 +253,28 @@ class DacLearner {
         eval_env_(std::move(evaluation_env)),
         rng_(seed),
         expert_(expert_inputs(expert_embedded, config_, rng_)),
-        encoder_(encoder ? std::move(*encoder) : make_encoder(env_, embedding_dim(expert_embedded), config_, rng_)),
+        encoder_(encoder ? std::move(*encoder)
+                         : make_encoder(env_, embedding_dim(expert_embedded), config_, rng_)),
         encoder_adam_({.learning_rate = config_.encoder_learning_rate}, encoder_.parameter_count()),
         discriminator_(discriminator_config(embedding_dim(expert_embedded), config_), rng_),
         td3_(env_.observation_dim(), env_.action_dim(), config_.td3, rng_),
         buffer_(env_.observation_dim(), env_.action_dim(), config_.td3.buffer_capacity),
         next_evaluation_(config_.evaluation_interval),
         next_checkpoint_(config_.checkpoint_interval) {
-    if (encoder_.input_dim() != env_.observation_dim() || encoder_.output_dim() != embedding_dim(expert_embedded))
-      throw InvalidArgument("DacLearner: the encoder maps " + std::to_string(encoder_.input_dim()) + " -> " +
-                            std::to_string(encoder_.output_dim()) + " but the learner state has " +
-                            std::to_string(env_.observation_dim()) + " and the expert embedding " +
+    if (encoder_.input_dim() != env_.observation_dim() ||
+        encoder_.output_dim() != embedding_dim(expert_embedded))
+      throw InvalidArgument("DacLearner: the encoder maps " + std::to_string(encoder_.input_dim()) +
+                            " -> " + std::to_string(encoder_.output_dim()) +
+                            " but the learner state has " + std::to_string(env_.observation_dim()) +
+                            " and the expert embedding " +
                             std::to_string(embedding_dim(expert_embedded)) + " dimensions");
     if (!config_.csv_path.empty())
       csv_ = std::make_unique<CsvLog>(
           config_.csv_path,
-          std::vector<std::string>{"env_steps", "wall_seconds", "eval_mean", "eval_stderr", "discriminator_loss",
-                                   "discriminator_accuracy", "gradient_penalty", "critic_loss", "mean_reward",
-                                   "encoder_weight_norm", "encoder_bias_norm", "encoder_max_abs_weight"});
+          std::vector<std::string>{
+              "env_steps", "wall_seconds", "eval_mean", "eval_stderr", "discriminator_loss",
+              "discriminator_accuracy", "gradient_penalty", "critic_loss", "mean_reward",
+              "encoder_weight_norm", "encoder_bias_norm", "encoder_max_abs_weight"});
   }
 
   static Eigen::Index embedding_dim(const std::vector<Eigen::MatrixXd>& expert) {
@@ -262,7 +283,8 @@ class DacLearner {
   }
 
   // Subsample each trajectory's transitions (every k-th from a random offset) and stack them.
-  static Matrix expert_inputs(const std::vector<Eigen::MatrixXd>& expert, const DacConfig& config, Rng& rng) {
+  static Matrix expert_inputs(const std::vector<Eigen::MatrixXd>& expert, const DacConfig& config,
+                              Rng& rng) {
     const Eigen::Index d = embedding_dim(expert);
     if (d <= 0) throw InvalidArgument("DacLearner: the expert embedding has no dimensions");
     std::vector<std::pair<const Eigen::MatrixXd*, Eigen::Index>> kept;
@@ -271,12 +293,16 @@ class DacLearner {
       if (t.cols() != d || t.rows() < 2)
         throw InvalidArgument("DacLearner: expert trajectory " + std::to_string(i) + " is " +
                               std::to_string(t.rows()) + "x" + std::to_string(t.cols()) +
-                              ", expected at least 2 rows (time) and " + std::to_string(d) + " columns");
-      if (!t.allFinite()) throw InvalidArgument("DacLearner: expert trajectory " + std::to_string(i) + " is not finite");
+                              ", expected at least 2 rows (time) and " + std::to_string(d) +
+                              " columns");
+      if (!t.allFinite())
+        throw InvalidArgument("DacLearner: expert trajectory " + std::to_string(i) +
+                              " is not finite");
       const auto k = static_cast<std::uint64_t>(config.expert_subsampling);
       const auto transitions = static_cast<std::uint64_t>(t.rows() - 1);
       const std::uint64_t offset = rng.uniform_index(std::min(k, transitions));
-      for (std::uint64_t s = offset; s < transitions; s += k) kept.emplace_back(&t, static_cast<Eigen::Index>(s));
+      for (std::uint64_t s = offset; s < transitions; s += k)
+        kept.emplace_back(&t, static_cast<Eigen::Index>(s));
     }
     const bool transitions = config.discriminator.transitions;
     Matrix out(transitions ? 2 * d : d, static_cast<Eigen::Index>(kept.size()));
@@ -317,7 +343,8 @@ class DacLearner {
   }
 
   // D's input for learner transitions: [g(s); g(s')] or g(s).
-  void embed(const Eigen::Ref<const Matrix>& s, const Eigen::Ref<const Matrix>& s_next, Matrix& out) {
+  void embed(const Eigen::Ref<const Matrix>& s, const Eigen::Ref<const Matrix>& s_next,
+             Matrix& out) {
     encoder_.forward(s, z_);
     if (!config_.discriminator.transitions) {
       out = z_;
@@ -372,20 +399,24 @@ class DacLearner {
     buffer_.sample(b, rng_, learner_batch_);
     expert_batch_.resize(expert_.rows(), b);
     for (Eigen::Index j = 0; j < b; ++j)
-      expert_batch_.col(j) = expert_.col(static_cast<Eigen::Index>(rng_.uniform_index(static_cast<std::uint64_t>(expert_.cols()))));
+      expert_batch_.col(j) = expert_.col(static_cast<Eigen::Index>(
+          rng_.uniform_index(static_cast<std::uint64_t>(expert_.cols()))));
     embed(learner_batch_.observations, learner_batch_.next_observations, learner_inputs_);
     const DiscriminatorStats stats = discriminator_.update(expert_batch_, learner_inputs_, rng_);
     if (!std::isfinite(stats.loss))
-      throw NumericalError("DacLearner: the discriminator loss is not finite (" + std::to_string(stats.loss) +
-                           ") at env step " + std::to_string(env_steps_) + "; training stopped");
+      throw NumericalError("DacLearner: the discriminator loss is not finite (" +
+                           std::to_string(stats.loss) + ") at env step " +
+                           std::to_string(env_steps_) + "; training stopped");
     accumulate(sum_.discriminator_loss, stats.loss);
     accumulate(sum_.discriminator_accuracy, stats.accuracy);
     accumulate(sum_.gradient_penalty, stats.penalty);
     ++discriminator_count_;
     ++discriminator_updates_;
-    if (config_.train_encoder && encoder_.trainable() && discriminator_updates_ % config_.encoder_every == 0) {
+    if (config_.train_encoder && encoder_.trainable() &&
+        discriminator_updates_ % config_.encoder_every == 0) {
       encoder_.zero_gradients();
-      add_fooling_gradient(encoder_, discriminator_, learner_batch_.observations, learner_batch_.next_observations);
+      add_fooling_gradient(encoder_, discriminator_, learner_batch_.observations,
+                           learner_batch_.next_observations);
       if (!encoder_.gradients().allFinite())
         throw NumericalError("DacLearner: the encoder gradient is not finite at env step " +
                              std::to_string(env_steps_) + "; training stopped");
@@ -409,7 +440,9 @@ class DacLearner {
   void record_evaluation() {
     const Evaluation e = evaluate_policy();
     curve_.push_back({env_steps_, e.mean, e.standard_error});
-    const auto mean = [](double sum, std::uint64_t n) { return n ? sum / static_cast<double>(n) : std::nan(""); };
+    const auto mean = [](double sum, std::uint64_t n) {
+      return n ? sum / static_cast<double>(n) : std::nan("");
+    };
     statistics_.discriminator_loss = mean(sum_.discriminator_loss, discriminator_count_);
     statistics_.discriminator_accuracy = mean(sum_.discriminator_accuracy, discriminator_count_);
     statistics_.gradient_penalty = mean(sum_.gradient_penalty, discriminator_count_);
@@ -421,11 +454,12 @@ class DacLearner {
     if (csv_) {
       const auto& w = encoder_.weights();
       const auto& bias = encoder_.bias();
-      csv_->row({static_cast<double>(env_steps_), std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(), e.mean,
-                 e.standard_error, statistics_.discriminator_loss, statistics_.discriminator_accuracy,
-                 statistics_.gradient_penalty, statistics_.critic_loss, statistics_.mean_reward,
-                 static_cast<double>(w.norm()), static_cast<double>(bias.norm()),
-                 static_cast<double>(w.cwiseAbs().maxCoeff())});
+      csv_->row({static_cast<double>(env_steps_),
+                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(),
+                 e.mean, e.standard_error, statistics_.discriminator_loss,
+                 statistics_.discriminator_accuracy, statistics_.gradient_penalty,
+                 statistics_.critic_loss, statistics_.mean_reward, static_cast<double>(w.norm()),
+                 static_cast<double>(bias.norm()), static_cast<double>(w.cwiseAbs().maxCoeff())});
     }
   }
 

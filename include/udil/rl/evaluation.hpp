@@ -49,7 +49,8 @@ concept PolicyFor = Environment<Env> && requires(P& p, const typename Env::Obser
 template <Environment Env, PolicyFor<Env> Policy>
 Evaluation evaluate(Env& env, Policy&& policy, int episodes, std::uint64_t seed,
                     std::int64_t max_steps = 1'000'000) {
-  if (episodes <= 0) throw InvalidArgument("evaluate: episodes must be positive, got " + std::to_string(episodes));
+  if (episodes <= 0)
+    throw InvalidArgument("evaluate: episodes must be positive, got " + std::to_string(episodes));
   std::vector<double> values;
   values.reserve(static_cast<std::size_t>(episodes));
   for (int i = 0; i < episodes; ++i) {

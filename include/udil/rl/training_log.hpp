@@ -1,13 +1,13 @@
 #pragma once
 /// @file
-/// Training output: a one-line progress report (steps, steps/s, ETA, last evaluation) and a CSV log.
-/// The formatting is pure (testable); only `ProgressLine` reads the clock.
+/// Training output: a one-line progress report (steps, steps/s, ETA, last evaluation) and a CSV
+/// log. The formatting is pure (testable); only `ProgressLine` reads the clock.
 
 #include <udil/core/errors.hpp>
 
 #include <chrono>
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <optional>
@@ -20,7 +20,8 @@
 namespace udil {
 
 /// "steps 1200/5000 (24%) | 850 steps/s | ETA 0:04 | eval 0.82 +- 0.03", from the given figures.
-inline std::string format_progress(std::uint64_t steps, std::uint64_t total_steps, double elapsed_seconds,
+inline std::string format_progress(std::uint64_t steps, std::uint64_t total_steps,
+                                   double elapsed_seconds,
                                    std::optional<std::pair<double, double>> last_evaluation) {
   std::ostringstream s;
   s << "steps " << steps << "/" << total_steps;
@@ -30,12 +31,15 @@ inline std::string format_progress(std::uint64_t steps, std::uint64_t total_step
   std::snprintf(buffer, sizeof buffer, " | %.0f steps/s", rate);
   s << buffer;
   if (rate > 0.0 && total_steps >= steps) {
-    const auto eta = static_cast<long long>(std::llround(static_cast<double>(total_steps - steps) / rate));
-    std::snprintf(buffer, sizeof buffer, " | ETA %lld:%02lld:%02lld", eta / 3600, (eta / 60) % 60, eta % 60);
+    const auto eta =
+        static_cast<long long>(std::llround(static_cast<double>(total_steps - steps) / rate));
+    std::snprintf(buffer, sizeof buffer, " | ETA %lld:%02lld:%02lld", eta / 3600, (eta / 60) % 60,
+                  eta % 60);
     s << buffer;
   }
   if (last_evaluation) {
-    std::snprintf(buffer, sizeof buffer, " | eval %.4g +- %.2g", last_evaluation->first, last_evaluation->second);
+    std::snprintf(buffer, sizeof buffer, " | eval %.4g +- %.2g", last_evaluation->first,
+                  last_evaluation->second);
     s << buffer;
   }
   return s.str();
@@ -55,7 +59,8 @@ class ProgressLine {
 
   /// Print one line for `steps` done so far, with the last evaluation when there is one.
   void report(std::uint64_t steps, std::optional<std::pair<double, double>> last_evaluation = {}) {
-    *out_ << format_progress(steps, total_, elapsed_seconds(), last_evaluation) << "\n" << std::flush;
+    *out_ << format_progress(steps, total_, elapsed_seconds(), last_evaluation) << "\n"
+          << std::flush;
   }
 
  private:
@@ -68,7 +73,8 @@ class ProgressLine {
 class CsvLog {
  public:
   /// Create (truncate) `path` and write the header.
-  CsvLog(const std::string& path, std::vector<std::string> columns) : path_(path), columns_(std::move(columns)) {
+  CsvLog(const std::string& path, std::vector<std::string> columns)
+      : path_(path), columns_(std::move(columns)) {
     out_.open(path, std::ios::trunc);
     if (!out_) throw FileError(path, "cannot open the CSV log for writing");
     for (std::size_t i = 0; i < columns_.size(); ++i) out_ << (i ? "," : "") << columns_[i];

@@ -1,9 +1,9 @@
 #pragma once
 /// @file
 /// Environment wrappers for imitation: a fixed horizon (seals: every episode runs the full horizon,
-/// so its length leaks no reward information) and DAC's absorbing state (a terminal state becomes an
-/// extra "absorbing" state that the learner can be rewarded or penalised for). Neither ever reports
-/// `terminated`: a time-limit end is a truncation, and learners bootstrap through it.
+/// so its length leaks no reward information) and DAC's absorbing state (a terminal state becomes
+/// an extra "absorbing" state that the learner can be rewarded or penalised for). Neither ever
+/// reports `terminated`: a time-limit end is a truncation, and learners bootstrap through it.
 
 #include <udil/core/environment.hpp>
 #include <udil/core/errors.hpp>
@@ -25,7 +25,8 @@ enum class OnTermination {
 /// Runs every episode for exactly `horizon` steps; the last one is reported as truncated.
 template <class Env>
 class FixedHorizon {
-  static_assert(check_environment<Env>(), "udil::FixedHorizon<Env>: Env must be a udil::Environment.");
+  static_assert(check_environment<Env>(),
+                "udil::FixedHorizon<Env>: Env must be a udil::Environment.");
 
  public:
   using Observation = typename Env::Observation;
@@ -35,7 +36,8 @@ class FixedHorizon {
   FixedHorizon(Env env, std::int64_t horizon, OnTermination on_termination = OnTermination::hold)
       : env_(std::move(env)), horizon_(horizon), on_termination_(on_termination) {
     if (horizon <= 0)
-      throw InvalidArgument("FixedHorizon: the horizon must be positive, got " + std::to_string(horizon));
+      throw InvalidArgument("FixedHorizon: the horizon must be positive, got " +
+                            std::to_string(horizon));
   }
 
   /// Observation size (unchanged).
@@ -69,11 +71,7 @@ class FixedHorizon {
   }
 
   /// The task metric of the wrapped environment (when it has one).
-  double task_metric() const
-    requires EnvironmentWithMetric<Env>
-  {
-    return env_.task_metric();
-  }
+  double task_metric() const requires EnvironmentWithMetric<Env> { return env_.task_metric(); }
 
   /// Steps per episode.
   std::int64_t horizon() const { return horizon_; }
@@ -97,16 +95,19 @@ class FixedHorizon {
 /// So expert data recorded through the same wrapper has the same absorbing tail as the learner's.
 template <class Env>
 class AbsorbingState {
-  static_assert(check_environment<Env>(), "udil::AbsorbingState<Env>: Env must be a udil::Environment.");
+  static_assert(check_environment<Env>(),
+                "udil::AbsorbingState<Env>: Env must be a udil::Environment.");
 
  public:
   using Observation = Eigen::Matrix<double, Eigen::Dynamic, 1>;
   using Action = typename Env::Action;
 
-  /// Wrap `env`; every episode lasts `horizon` steps unless the wrapped environment truncates first.
+  /// Wrap `env`; every episode lasts `horizon` steps unless the wrapped environment truncates
+  /// first.
   AbsorbingState(Env env, std::int64_t horizon) : env_(std::move(env)), horizon_(horizon) {
     if (horizon <= 0)
-      throw InvalidArgument("AbsorbingState: the horizon must be positive, got " + std::to_string(horizon));
+      throw InvalidArgument("AbsorbingState: the horizon must be positive, got " +
+                            std::to_string(horizon));
   }
 
   /// Observation size: the wrapped one plus the indicator.
@@ -156,11 +157,7 @@ class AbsorbingState {
   }
 
   /// The task metric of the wrapped environment (when it has one).
-  double task_metric() const
-    requires EnvironmentWithMetric<Env>
-  {
-    return env_.task_metric();
-  }
+  double task_metric() const requires EnvironmentWithMetric<Env> { return env_.task_metric(); }
 
   /// The wrapped environment.
   Env& inner() { return env_; }

@@ -23,11 +23,14 @@ enum class Direction { increasing, decreasing };
 
 /// Settings of the Kneedle detector (kneed's defaults).
 struct ElbowOptions {
-  double sensitivity = 1.0;                   ///< S: how far the difference curve must drop below a maximum, in units of the mean x step (kneed: 1).
-  Curve curve = Curve::concave;               ///< The curve's shape (kneed: concave).
+  double sensitivity = 1.0;      ///< S: how far the difference curve must drop below a maximum, in
+                                 ///< units of the mean x step (kneed: 1).
+  Curve curve = Curve::concave;  ///< The curve's shape (kneed: concave).
   Direction direction = Direction::increasing;  ///< The curve's direction (kneed: increasing).
-  bool online = false;                        ///< false: return the first knee; true: keep walking and return the last (kneed's `online`).
-  int smoothing_degree = 0;                   ///< 0: no smoothing; d > 0: least-squares polynomial of degree d first (kneed's "polynomial" uses 7).
+  bool online = false;  ///< false: return the first knee; true: keep walking and return the last
+                        ///< (kneed's `online`).
+  int smoothing_degree = 0;  ///< 0: no smoothing; d > 0: least-squares polynomial of degree d first
+                             ///< (kneed's "polynomial" uses 7).
 };
 
 /// Finds the knee (concave) or elbow (convex) of a curve given by points (x_i, y_i).
@@ -49,7 +52,8 @@ class ElbowSelector {
   /// The index into `x` of the knee, or nullopt when the curve has none (flat y, fewer than two
   /// points, no drop below a threshold). `x` must be strictly increasing; both finite, same size.
   template <class DX, class DY>
-  std::optional<Eigen::Index> find(const Eigen::MatrixBase<DX>& x, const Eigen::MatrixBase<DY>& y) const {
+  std::optional<Eigen::Index> find(const Eigen::MatrixBase<DX>& x,
+                                   const Eigen::MatrixBase<DY>& y) const {
     static_assert(DX::IsVectorAtCompileTime && DY::IsVectorAtCompileTime,
                   "udil::ElbowSelector::find: x and y must be vectors");
     if (x.size() != y.size())
@@ -60,7 +64,8 @@ class ElbowSelector {
     Eigen::VectorXd yv = y.template cast<double>();
     for (Eigen::Index i = 0; i < n; ++i) {
       if (!std::isfinite(xv[i]) || !std::isfinite(yv[i]))
-        throw InvalidArgument("udil::ElbowSelector::find: point " + std::to_string(i) + " is not finite");
+        throw InvalidArgument("udil::ElbowSelector::find: point " + std::to_string(i) +
+                              " is not finite");
       if (i > 0 && !(xv[i] > xv[i - 1]))
         throw InvalidArgument("udil::ElbowSelector::find: x must be strictly increasing, but x[" +
                               std::to_string(i) + "] <= x[" + std::to_string(i - 1) + "]");
@@ -121,7 +126,8 @@ class ElbowSelector {
  private:
   // Least-squares polynomial of the given degree through (x, y), evaluated at x. x is mapped to
   // [-1, 1] first for conditioning (the fitted values are the same).
-  static Eigen::VectorXd polynomial_fit(const Eigen::VectorXd& x, const Eigen::VectorXd& y, int degree) {
+  static Eigen::VectorXd polynomial_fit(const Eigen::VectorXd& x, const Eigen::VectorXd& y,
+                                        int degree) {
     const Eigen::Index n = x.size();
     const Eigen::VectorXd t = (2.0 * (x.array() - x[0]) / (x[n - 1] - x[0]) - 1.0).matrix();
     Eigen::MatrixXd vandermonde(n, degree + 1);

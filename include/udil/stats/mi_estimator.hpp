@@ -41,7 +41,8 @@ class MIEstimator {
   explicit MIEstimator(int k = 3, int threads = 1) : k_(k), threads_(threads) {
     if (k < 1) throw InvalidArgument("udil::MIEstimator: k must be >= 1, got " + std::to_string(k));
     if (threads < 1)
-      throw InvalidArgument("udil::MIEstimator: threads must be >= 1, got " + std::to_string(threads));
+      throw InvalidArgument("udil::MIEstimator: threads must be >= 1, got " +
+                            std::to_string(threads));
   }
 
   /// The number of neighbours k.
@@ -53,7 +54,8 @@ class MIEstimator {
   /// x.cols() >= 1 dimensions; max-norm and per-column unit variance when more than one), Y =
   /// `labels`. Samples whose label occurs once are dropped.
   template <class Derived>
-  Scalar estimate(const Eigen::MatrixBase<Derived>& x, const Eigen::Ref<const Eigen::VectorXi>& labels) const {
+  Scalar estimate(const Eigen::MatrixBase<Derived>& x,
+                  const Eigen::Ref<const Eigen::VectorXi>& labels) const {
     check_x_labels(x, labels, "udil::MIEstimator::estimate");
     const detail::LabelClasses classes = detail::group_labels(labels);
     detail::SortedWorkspace<Scalar> ws;
@@ -101,7 +103,8 @@ class MIEstimator {
     std::vector<Scalar> eps(static_cast<std::size_t>(n));
     std::vector<Scalar> scratch;
     for (Eigen::Index at = 0; at < n; ++at)
-      eps[static_cast<std::size_t>(joint_tree.row_at(at))] = joint_tree.kth_neighbour_distance(at, k_, scratch);
+      eps[static_cast<std::size_t>(joint_tree.row_at(at))] =
+          joint_tree.kth_neighbour_distance(at, k_, scratch);
     const double mean_x = mean_digamma_marginal(joint.leftCols(dx), eps);
     const double mean_y = mean_digamma_marginal(joint.rightCols(dy), eps);
     const double mi = detail::digamma_int(n) + detail::digamma_int(k_) - mean_x - mean_y;
@@ -110,8 +113,8 @@ class MIEstimator {
 
  private:
   template <class Derived>
-  static void check_x_labels(const Eigen::MatrixBase<Derived>& x, const Eigen::Ref<const Eigen::VectorXi>& labels,
-                             const char* where) {
+  static void check_x_labels(const Eigen::MatrixBase<Derived>& x,
+                             const Eigen::Ref<const Eigen::VectorXi>& labels, const char* where) {
     if (x.rows() != labels.size())
       throw InvalidArgument(std::string(where) + ": x has " + std::to_string(x.rows()) +
                             " rows (samples) but labels has " + std::to_string(labels.size()));
@@ -123,9 +126,11 @@ class MIEstimator {
     Vector out(xs.cols());
     const auto work = [&](Eigen::Index worker, Eigen::Index workers) {
       detail::SortedWorkspace<Scalar> ws;  // reused across this worker's columns
-      for (Eigen::Index c = worker; c < xs.cols(); c += workers) out[c] = ross(xs.col(c), classes, ws);
+      for (Eigen::Index c = worker; c < xs.cols(); c += workers)
+        out[c] = ross(xs.col(c), classes, ws);
     };
-    const Eigen::Index workers = std::min<Eigen::Index>(threads_, std::max<Eigen::Index>(xs.cols(), 1));
+    const Eigen::Index workers =
+        std::min<Eigen::Index>(threads_, std::max<Eigen::Index>(xs.cols(), 1));
     std::vector<std::thread> pool;
     for (Eigen::Index w = 1; w < workers; ++w) pool.emplace_back(work, w, workers);
     work(0, workers);
@@ -135,7 +140,8 @@ class MIEstimator {
 
   // mean_i psi(n_i + 1), n_i = points other than i strictly closer than eps_i in this marginal.
   template <class Derived>
-  static double mean_digamma_marginal(const Eigen::MatrixBase<Derived>& m, const std::vector<Scalar>& eps) {
+  static double mean_digamma_marginal(const Eigen::MatrixBase<Derived>& m,
+                                      const std::vector<Scalar>& eps) {
     const Eigen::Index n = m.rows();
     double sum = 0.0;
     const auto add = [&](Eigen::Index within, Scalar e) {
@@ -145,7 +151,8 @@ class MIEstimator {
     if (m.cols() == 1) {
       const detail::SortedLine<Scalar> line(std::vector<Scalar>(m.col(0).begin(), m.col(0).end()));
       for (Eigen::Index i = 0; i < n; ++i)
-        add(line.count_within(m(i, 0), eps[static_cast<std::size_t>(i)]), eps[static_cast<std::size_t>(i)]);
+        add(line.count_within(m(i, 0), eps[static_cast<std::size_t>(i)]),
+            eps[static_cast<std::size_t>(i)]);
     } else {
       const Matrix points = m;
       const detail::KdTree<Scalar> tree(points);
@@ -170,7 +177,8 @@ class MIEstimator {
       sum_m = sum_digamma_m_1d(x, classes, k_of_class, ws);
     } else {
       Matrix points(n, x.cols());
-      for (Eigen::Index i = 0; i < n; ++i) points.row(i) = x.row(classes.rows[static_cast<std::size_t>(i)]);
+      for (Eigen::Index i = 0; i < n; ++i)
+        points.row(i) = x.row(classes.rows[static_cast<std::size_t>(i)]);
       detail::scale_columns(points);
       std::vector<Scalar> radius(static_cast<std::size_t>(n));
       kth_in_class_tree(points, classes, k_of_class, radius);
@@ -195,12 +203,15 @@ class MIEstimator {
   // class is found by walking outwards in that class's (sorted) values; m_i by a galloping search
   // outwards in all values, O(log m_i) and cache friendly.
   template <class Derived>
-  static double sum_digamma_m_1d(const Eigen::MatrixBase<Derived>& x, const detail::LabelClasses& classes,
-                                 const std::vector<int>& k_of_class, detail::SortedWorkspace<Scalar>& ws) {
+  static double sum_digamma_m_1d(const Eigen::MatrixBase<Derived>& x,
+                                 const detail::LabelClasses& classes,
+                                 const std::vector<int>& k_of_class,
+                                 detail::SortedWorkspace<Scalar>& ws) {
     const auto n = static_cast<Eigen::Index>(classes.rows.size());
     auto& items = ws.items;
     items.resize(static_cast<std::size_t>(n));
-    for (std::size_t i = 0; i < items.size(); ++i) items[i] = {x(classes.rows[i], 0), classes.cls[i]};
+    for (std::size_t i = 0; i < items.size(); ++i)
+      items[i] = {x(classes.rows[i], 0), classes.cls[i]};
     // Equal values may come in any order: they are indistinguishable in every distance below.
     detail::radix_sort_by_value(items, ws.scratch);
     auto& v = ws.values;
@@ -220,16 +231,19 @@ class MIEstimator {
     for (Eigen::Index g = 0; g < n; ++g) {
       const auto& cv = by_class[static_cast<std::size_t>(items[static_cast<std::size_t>(g)].cls)];
       const Scalar q = v[static_cast<std::size_t>(g)];
-      const Scalar d = kth_distance_sorted(cv, class_pos[static_cast<std::size_t>(g)], q,
-                                           k_of_class[static_cast<std::size_t>(items[static_cast<std::size_t>(g)].cls)]);
+      const Scalar d = kth_distance_sorted(
+          cv, class_pos[static_cast<std::size_t>(g)], q,
+          k_of_class[static_cast<std::size_t>(items[static_cast<std::size_t>(g)].cls)]);
       // m_i = 1 (the sample itself) + the others strictly closer than d on either side.
-      sum += detail::digamma_int(1 + count_closer_left(v, g, q, d) + count_closer_right(v, g, q, d));
+      sum +=
+          detail::digamma_int(1 + count_closer_left(v, g, q, d) + count_closer_right(v, g, q, d));
     }
     return sum;
   }
 
   // The k-th smallest |cv[j] - q| over j != p, for q = cv[p] in the sorted values cv (k < size).
-  static Scalar kth_distance_sorted(const std::vector<Scalar>& cv, Eigen::Index p, Scalar q, int k) {
+  static Scalar kth_distance_sorted(const std::vector<Scalar>& cv, Eigen::Index p, Scalar q,
+                                    int k) {
     const auto size = static_cast<Eigen::Index>(cv.size());
     Eigen::Index left = p, right = p + 1;  // next candidates: cv[left - 1] and cv[right]
     Scalar dist = 0;
@@ -250,7 +264,8 @@ class MIEstimator {
 
   // #{j < g : q - v[j] < d}: gallop left until a value fails, then bisect the last stride. The
   // predicate is on the rounded difference itself, so it agrees with the distances above.
-  static Eigen::Index count_closer_left(const std::vector<Scalar>& v, Eigen::Index g, Scalar q, Scalar d) {
+  static Eigen::Index count_closer_left(const std::vector<Scalar>& v, Eigen::Index g, Scalar q,
+                                        Scalar d) {
     Eigen::Index stride = 1;
     while (g - stride >= 0 && q - v[static_cast<std::size_t>(g - stride)] < d) stride *= 2;
     const auto lo = v.begin() + std::max<Eigen::Index>(0, g - stride);
@@ -260,7 +275,8 @@ class MIEstimator {
   }
 
   // #{j > g : v[j] - q < d}, the mirror image.
-  static Eigen::Index count_closer_right(const std::vector<Scalar>& v, Eigen::Index g, Scalar q, Scalar d) {
+  static Eigen::Index count_closer_right(const std::vector<Scalar>& v, Eigen::Index g, Scalar q,
+                                         Scalar d) {
     const auto n = static_cast<Eigen::Index>(v.size());
     Eigen::Index stride = 1;
     while (g + stride < n && v[static_cast<std::size_t>(g + stride)] - q < d) stride *= 2;
@@ -280,7 +296,8 @@ class MIEstimator {
     for (std::size_t c = 0; c < members.size(); ++c) {
       const auto& rows = members[c];
       Matrix sub(static_cast<Eigen::Index>(rows.size()), points.cols());
-      for (std::size_t r = 0; r < rows.size(); ++r) sub.row(static_cast<Eigen::Index>(r)) = points.row(rows[r]);
+      for (std::size_t r = 0; r < rows.size(); ++r)
+        sub.row(static_cast<Eigen::Index>(r)) = points.row(rows[r]);
       const detail::KdTree<Scalar> tree(sub);
       for (Eigen::Index at = 0; at < tree.size(); ++at)
         radius[static_cast<std::size_t>(rows[static_cast<std::size_t>(tree.row_at(at))])] =

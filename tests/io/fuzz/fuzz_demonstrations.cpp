@@ -8,8 +8,8 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 
 namespace {
 
@@ -21,16 +21,21 @@ void require(bool ok, const char* what) {
 }
 
 void same(const udil::Demonstrations& a, const udil::Demonstrations& b) {
-  require(a.trajectories.size() == b.trajectories.size(), "round trip changed the trajectory count");
+  require(a.trajectories.size() == b.trajectories.size(),
+          "round trip changed the trajectory count");
   for (std::size_t i = 0; i < a.trajectories.size(); ++i) {
     const auto& x = a.trajectories[i];
     const auto& y = b.trajectories[i];
     require(x.states == y.states, "round trip changed states");
     require(x.actions.rows() == y.actions.rows() && x.actions.cols() == y.actions.cols() &&
-                (x.actions.array() == y.actions.array() || (x.actions.array().isNaN() && y.actions.array().isNaN())).all(),
+                (x.actions.array() == y.actions.array() ||
+                 (x.actions.array().isNaN() && y.actions.array().isNaN()))
+                    .all(),
             "round trip changed actions");
     require(x.rewards.size() == y.rewards.size() &&
-                (x.rewards.array() == y.rewards.array() || (x.rewards.array().isNaN() && y.rewards.array().isNaN())).all(),
+                (x.rewards.array() == y.rewards.array() ||
+                 (x.rewards.array().isNaN() && y.rewards.array().isNaN()))
+                    .all(),
             "round trip changed rewards");
   }
 }
@@ -44,11 +49,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (size >= 2 && data[0] == 'P' && data[1] == 'K') {
       const udil::NpzArchive arrays = udil::parse_npz(bytes, "fuzz.npz");
       for (const bool compress : {false, true})
-        require(udil::parse_npz(udil::encode_npz(arrays, compress), "again.npz") == arrays, "npz round trip differs");
+        require(udil::parse_npz(udil::encode_npz(arrays, compress), "again.npz") == arrays,
+                "npz round trip differs");
     } else {
       const udil::NpyArray array = udil::parse_npy(bytes, "fuzz.npy");
       for (const auto order : {udil::ByteOrder::little, udil::ByteOrder::big})
-        require(udil::parse_npy(udil::encode_npy(array, order), "again.npy") == array, "npy round trip differs");
+        require(udil::parse_npy(udil::encode_npy(array, order), "again.npy") == array,
+                "npy round trip differs");
     }
   } catch (const udil::FileError&) {
   }

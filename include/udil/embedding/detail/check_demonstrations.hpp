@@ -16,7 +16,8 @@ namespace detail {
 inline void check_demonstrations(const Demonstrations& demos, const EmbeddingOptions& options) {
   const std::string where = "udil::find_task_relevant_embedding(" + demos.source + ")";
   if (options.frame_skip < 1)
-    throw InvalidArgument(where + ": frame_skip must be >= 1, got " + std::to_string(options.frame_skip));
+    throw InvalidArgument(where + ": frame_skip must be >= 1, got " +
+                          std::to_string(options.frame_skip));
   if (options.threads < 1)
     throw InvalidArgument(where + ": threads must be >= 1, got " + std::to_string(options.threads));
   if (demos.trajectories.empty()) throw InvalidArgument(where + ": there are no trajectories");
@@ -26,12 +27,14 @@ inline void check_demonstrations(const Demonstrations& demos, const EmbeddingOpt
     const Eigen::MatrixXd& s = demos.trajectories[t].states;
     if (s.cols() != dim)
       throw InvalidArgument(where + ": trajectory " + std::to_string(t) + " has states of " +
-                            std::to_string(s.cols()) + " dimensions, trajectory 0 of " + std::to_string(dim));
+                            std::to_string(s.cols()) + " dimensions, trajectory 0 of " +
+                            std::to_string(dim));
     for (Eigen::Index c = 0; c < s.cols(); ++c)
       for (Eigen::Index r = 0; r < s.rows(); ++r)
         if (!std::isfinite(s(r, c)))
-          throw InvalidArgument(where + ": trajectory " + std::to_string(t) + ", step " + std::to_string(r) +
-                                ", dimension " + std::to_string(c) + " is not finite");
+          throw InvalidArgument(where + ": trajectory " + std::to_string(t) + ", step " +
+                                std::to_string(r) + ", dimension " + std::to_string(c) +
+                                " is not finite");
   }
   if (options.size == EmbeddingSize::top_d && (options.top_d < 1 || options.top_d > dim))
     throw InvalidArgument(where + ": top_d must be in [1, " + std::to_string(dim) + "], got " +

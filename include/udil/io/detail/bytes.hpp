@@ -37,7 +37,8 @@ inline std::uint32_t load_le32(const unsigned char* p) noexcept {
 }
 /// A 64-bit little-endian field at `p`.
 inline std::uint64_t load_le64(const unsigned char* p) noexcept {
-  return static_cast<std::uint64_t>(load_le32(p)) | (static_cast<std::uint64_t>(load_le32(p + 4)) << 32);
+  return static_cast<std::uint64_t>(load_le32(p)) |
+         (static_cast<std::uint64_t>(load_le32(p + 4)) << 32);
 }
 /// Appends `v` as 16-bit little endian.
 inline void append_le16(Bytes& out, std::uint16_t v) {
@@ -61,7 +62,8 @@ inline std::string errno_text(int e) { return std::strerror(e); }
 /// overwrites them (for a large file that first pass costs as much as the read).
 class FileBuffer {
  public:
-  explicit FileBuffer(std::size_t size) : bytes_(size ? new unsigned char[size] : nullptr), size_(size) {}
+  explicit FileBuffer(std::size_t size)
+      : bytes_(size ? new unsigned char[size] : nullptr), size_(size) {}
   unsigned char* data() noexcept { return bytes_.get(); }
   std::size_t size() const noexcept { return size_; }
   /// All the bytes.
@@ -94,7 +96,8 @@ inline FileBuffer read_file(const std::string& path) {
     if (got <= 0) {
       const int e = errno;
       ::close(fd);
-      throw FileError(path, got == 0 ? "file shrank while being read" : "read failed: " + errno_text(e));
+      throw FileError(path,
+                      got == 0 ? "file shrank while being read" : "read failed: " + errno_text(e));
     }
     done += static_cast<std::size_t>(got);
   }

@@ -17,8 +17,8 @@ namespace udil::detail {
 
 /// The three fields of an .npy header.
 struct NpyHeaderFields {
-  std::string descr;               ///< e.g. "<f8".
-  bool fortran_order = false;      ///< Column-major element order.
+  std::string descr;                 ///< e.g. "<f8".
+  bool fortran_order = false;        ///< Column-major element order.
   std::vector<std::uint64_t> shape;  ///< Empty for a 0-d array.
 };
 
@@ -49,9 +49,12 @@ class NpyHeaderParser {
       } else if (key == "fortran_order") {
         if (seen_order) return fail(error, "key 'fortran_order' appears twice");
         seen_order = true;
-        if (eat_word("True")) fields.fortran_order = true;
-        else if (eat_word("False")) fields.fortran_order = false;
-        else return fail(error, "'fortran_order' must be True or False");
+        if (eat_word("True"))
+          fields.fortran_order = true;
+        else if (eat_word("False"))
+          fields.fortran_order = false;
+        else
+          return fail(error, "'fortran_order' must be True or False");
       } else if (key == "shape") {
         if (seen_shape) return fail(error, "key 'shape' appears twice");
         seen_shape = true;
@@ -94,8 +97,8 @@ class NpyHeaderParser {
     return true;
   }
   void skip_space() {
-    while (pos_ < text_.size() && (text_[pos_] == ' ' || text_[pos_] == '\n' || text_[pos_] == '\t' ||
-                                   text_[pos_] == '\r'))
+    while (pos_ < text_.size() && (text_[pos_] == ' ' || text_[pos_] == '\n' ||
+                                   text_[pos_] == '\t' || text_[pos_] == '\r'))
       ++pos_;
   }
   // A '...' or "..." literal without escapes (numpy never writes any in these fields).

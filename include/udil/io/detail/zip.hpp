@@ -23,12 +23,12 @@ namespace udil::detail {
 
 /// One member of a zip archive, as found in its central directory.
 struct ZipEntry {
-  std::string name;                 ///< The member's file name.
-  std::uint16_t method = 0;         ///< 0 stored, 8 deflate.
-  std::uint32_t crc = 0;            ///< CRC-32 of the uncompressed bytes.
+  std::string name;                     ///< The member's file name.
+  std::uint16_t method = 0;             ///< 0 stored, 8 deflate.
+  std::uint32_t crc = 0;                ///< CRC-32 of the uncompressed bytes.
   std::uint64_t compressed_size = 0;    ///< Bytes in the archive.
   std::uint64_t uncompressed_size = 0;  ///< Bytes after inflating.
-  std::uint64_t data_offset = 0;    ///< Where the member's (compressed) bytes start.
+  std::uint64_t data_offset = 0;        ///< Where the member's (compressed) bytes start.
 };
 
 inline constexpr std::uint32_t zip_local_signature = 0x04034b50;
@@ -40,12 +40,15 @@ inline constexpr std::uint64_t deflate_max_ratio = 1032;
 /// The members of the zip archive `bytes` (read from `path`, named in errors).
 inline std::vector<ZipEntry> list_zip(ByteView bytes, const std::string& path) {
   const std::uint64_t size = bytes.size();
-  if (size < 22) throw FileError(path, "truncated: " + std::to_string(size) + " bytes is too short for a zip archive");
+  if (size < 22)
+    throw FileError(path,
+                    "truncated: " + std::to_string(size) + " bytes is too short for a zip archive");
   // The end-of-central-directory record: the last signature whose comment ends inside the file.
   std::uint64_t end = size;
   const std::uint64_t lowest = size >= 22 + 65535 ? size - 22 - 65535 : 0;
   for (std::uint64_t pos = size - 22 + 1; pos-- > lowest;) {
-    if (load_le32(&bytes[pos]) == zip_end_signature && pos + 22 + load_le16(&bytes[pos + 20]) <= size) {
+    if (load_le32(&bytes[pos]) == zip_end_signature &&
+        pos + 22 + load_le16(&bytes[pos + 20]) <= size) {
       end = pos;
       break;
     }
@@ -62,7 +65,8 @@ inline std::vector<ZipEntry> list_zip(ByteView bytes, const std::string& path) {
     throw FileError(path, "split (multi-disk) zip archives are not supported");
   if (!in_range(cd_offset, cd_size, end))
     throw FileError(path, "the central directory (offset " + std::to_string(cd_offset) + ", " +
-                              std::to_string(cd_size) + " bytes) lies outside the file: truncated or corrupt");
+                              std::to_string(cd_size) +
+                              " bytes) lies outside the file: truncated or corrupt");
 
   std::vector<ZipEntry> list;
   list.reserve(entries);
@@ -87,7 +91,8 @@ inline std::vector<ZipEntry> list_zip(ByteView bytes, const std::string& path) {
     z.name.assign(reinterpret_cast<const char*>(c + 46), name_len);
     const std::string member = "member '" + z.name + "'";
     // A zip64 extra field replaces exactly the 32-bit fields that hold 0xFFFFFFFF, in this order.
-    if (z.uncompressed_size == 0xFFFFFFFF || z.compressed_size == 0xFFFFFFFF || local == 0xFFFFFFFF) {
+    if (z.uncompressed_size == 0xFFFFFFFF || z.compressed_size == 0xFFFFFFFF ||
+        local == 0xFFFFFFFF) {
       const unsigned char* x = c + 46 + name_len;
       const unsigned char* x_end = x + extra_len;
       bool found = false;
@@ -109,30 +114,36 @@ inline std::vector<ZipEntry> list_zip(ByteView bytes, const std::string& path) {
         }
         x += 4 + len;
       }
-      if (!found) throw FileError(path, member + ": sizes marked as zip64 but no valid zip64 extra field");
+      if (!found)
+        throw FileError(path, member + ": sizes marked as zip64 but no valid zip64 extra field");
     }
-    if (flags & 0x0041) throw FileError(path, member + " is encrypted; encryption is not supported");
+    if (flags & 0x0041)
+      throw FileError(path, member + " is encrypted; encryption is not supported");
     if (z.method != 0 && z.method != 8)
       throw FileError(path, member + " uses compression method " + std::to_string(z.method) +
                                 "; only stored (0) and deflate (8) are supported");
     if (!in_range(local, 30, cd_offset) || load_le32(&bytes[local]) != zip_local_signature)
-      throw FileError(path, member + ": local header (offset " + std::to_string(local) + ") is missing or corrupt");
+      throw FileError(path, member + ": local header (offset " + std::to_string(local) +
+                                ") is missing or corrupt");
     const std::uint16_t local_name_len = load_le16(&bytes[local + 26]),
                         local_extra_len = load_le16(&bytes[local + 28]);
     z.data_offset = local + 30 + local_name_len + local_extra_len;
     if (!in_range(local + 30, local_name_len, cd_offset) ||
-        std::string_view(reinterpret_cast<const char*>(&bytes[local + 30]), local_name_len) != z.name)
+        std::string_view(reinterpret_cast<const char*>(&bytes[local + 30]), local_name_len) !=
+            z.name)
       throw FileError(path, member + ": the local header names a different member");
     if (!in_range(z.data_offset, z.compressed_size, cd_offset))
-      throw FileError(path, member + ": its " + std::to_string(z.compressed_size) +
-                                " bytes of data run past the start of the central directory (truncated?)");
+      throw FileError(
+          path, member + ": its " + std::to_string(z.compressed_size) +
+                    " bytes of data run past the start of the central directory (truncated?)");
     if (z.method == 0 && z.compressed_size != z.uncompressed_size)
       throw FileError(path, member + " is stored but its sizes differ (" +
                                 std::to_string(z.compressed_size) + " vs " +
                                 std::to_string(z.uncompressed_size) + ")");
     if (z.method == 8 && z.uncompressed_size > deflate_max_ratio * z.compressed_size + 64)
-      throw FileError(path, member + " claims " + std::to_string(z.uncompressed_size) + " bytes from " +
-                                std::to_string(z.compressed_size) + " compressed: impossible for deflate");
+      throw FileError(path, member + " claims " + std::to_string(z.uncompressed_size) +
+                                " bytes from " + std::to_string(z.compressed_size) +
+                                " compressed: impossible for deflate");
     list.push_back(std::move(z));
     pos += 46 + std::uint64_t{name_len} + extra_len + comment_len;
   }
@@ -155,18 +166,21 @@ inline std::uint32_t crc32_of(ByteView data) {
 
 /// The uncompressed bytes of member `z`, CRC-checked: a view into `bytes` for a stored member
 /// (no copy), or into `storage`, which receives the inflated bytes of a deflated one.
-inline ByteView zip_member_bytes(ByteView bytes, const ZipEntry& z, const std::string& path, Bytes& storage) {
+inline ByteView zip_member_bytes(ByteView bytes, const ZipEntry& z, const std::string& path,
+                                 Bytes& storage) {
   const std::string member = "member '" + z.name + "'";
   const ByteView packed = bytes.subspan(static_cast<std::size_t>(z.data_offset),
                                         static_cast<std::size_t>(z.compressed_size));
   if (z.method == 0) {
-    if (crc32_of(packed) != z.crc) throw FileError(path, member + ": CRC-32 mismatch (corrupt data)");
+    if (crc32_of(packed) != z.crc)
+      throw FileError(path, member + ": CRC-32 mismatch (corrupt data)");
     return packed;
   }
   Bytes& out = storage;
   out.resize(static_cast<std::size_t>(z.uncompressed_size));
   z_stream s{};
-  if (inflateInit2(&s, -MAX_WBITS) != Z_OK) throw FileError(path, member + ": zlib failed to initialise");
+  if (inflateInit2(&s, -MAX_WBITS) != Z_OK)
+    throw FileError(path, member + ": zlib failed to initialise");
   std::size_t in_left = packed.size(), out_left = out.size();
   s.next_in = const_cast<Bytef*>(packed.data());
   s.next_out = out.data();
@@ -180,11 +194,13 @@ inline ByteView zip_member_bytes(ByteView bytes, const ZipEntry& z, const std::s
     rc = inflate(&s, Z_NO_FLUSH);
     in_left -= in_chunk - s.avail_in;
     out_left -= out_chunk - s.avail_out;
-    if (rc == Z_OK && s.avail_out == out_chunk && s.avail_in == in_chunk) rc = Z_BUF_ERROR;  // no progress
+    if (rc == Z_OK && s.avail_out == out_chunk && s.avail_in == in_chunk)
+      rc = Z_BUF_ERROR;  // no progress
   }
   inflateEnd(&s);
   if (rc != Z_STREAM_END) {
-    std::string why = rc == Z_DATA_ERROR ? "corrupt deflate data" : "the deflate stream ends early or runs long";
+    std::string why =
+        rc == Z_DATA_ERROR ? "corrupt deflate data" : "the deflate stream ends early or runs long";
     throw FileError(path, member + ": " + why);
   }
   if (out_left != 0)
@@ -203,7 +219,8 @@ struct ZipInput {
 /// The bytes of a zip archive holding `members`, each deflated (zlib's default level) when
 /// `compress`, else stored. Throws InvalidArgument when the archive would need zip64.
 inline Bytes encode_zip(const std::vector<ZipInput>& members, bool compress) {
-  if (members.size() >= 0xFFFF) throw InvalidArgument("udil: too many members for a zip archive without zip64");
+  if (members.size() >= 0xFFFF)
+    throw InvalidArgument("udil: too many members for a zip archive without zip64");
   Bytes out, central;
   std::size_t expected = 22;  // stored size: the usual upper bound, so `out` grows at most once
   for (const ZipInput& m : members) expected += 76 + 2 * m.name.size() + m.data.size();
@@ -216,7 +233,8 @@ inline Bytes encode_zip(const std::vector<ZipInput>& members, bool compress) {
     const ByteView raw(m.data);
     if (compress) {
       z_stream s{};
-      if (deflateInit2(&s, Z_DEFAULT_COMPRESSION, Z_DEFLATED, -MAX_WBITS, 8, Z_DEFAULT_STRATEGY) != Z_OK)
+      if (deflateInit2(&s, Z_DEFAULT_COMPRESSION, Z_DEFLATED, -MAX_WBITS, 8, Z_DEFAULT_STRATEGY) !=
+          Z_OK)
         throw InvalidArgument("udil: zlib failed to initialise deflate");
       packed.resize(deflateBound(&s, static_cast<uLong>(raw.size())));
       s.next_in = const_cast<Bytef*>(raw.data());
@@ -226,16 +244,20 @@ inline Bytes encode_zip(const std::vector<ZipInput>& members, bool compress) {
       const int rc = too_big(raw.size()) ? Z_BUF_ERROR : deflate(&s, Z_FINISH);
       packed.resize(s.total_out);
       deflateEnd(&s);
-      if (rc != Z_STREAM_END) throw InvalidArgument("udil: member '" + m.name + "' could not be deflated");
+      if (rc != Z_STREAM_END)
+        throw InvalidArgument("udil: member '" + m.name + "' could not be deflated");
     }
     const ByteView body = compress ? ByteView(packed) : raw;
     const std::uint64_t offset = out.size();
-    if (too_big(raw.size()) || too_big(body.size()) || too_big(offset + 30 + m.name.size() + body.size()))
-      throw InvalidArgument("udil: member '" + m.name + "' makes the archive larger than 4 GiB (zip64 is not written)");
+    if (too_big(raw.size()) || too_big(body.size()) ||
+        too_big(offset + 30 + m.name.size() + body.size()))
+      throw InvalidArgument("udil: member '" + m.name +
+                            "' makes the archive larger than 4 GiB (zip64 is not written)");
     const std::uint32_t crc = crc32_of(raw);
-    const bool utf8 = std::any_of(m.name.begin(), m.name.end(), [](char ch) { return static_cast<unsigned char>(ch) >= 0x80; });
-    const auto common = [&](Bytes& b) {  // the fields local and central headers share
-      append_le16(b, 20);                // version needed: deflate
+    const bool utf8 = std::any_of(m.name.begin(), m.name.end(),
+                                  [](char ch) { return static_cast<unsigned char>(ch) >= 0x80; });
+    const auto common = [&](Bytes& b) {   // the fields local and central headers share
+      append_le16(b, 20);                 // version needed: deflate
       append_le16(b, utf8 ? 0x0800 : 0);  // flags: UTF-8 names
       append_le16(b, compress ? 8 : 0);
       append_le16(b, 0);       // time 00:00:00
@@ -262,7 +284,8 @@ inline Bytes encode_zip(const std::vector<ZipInput>& members, bool compress) {
     central.insert(central.end(), m.name.begin(), m.name.end());
   }
   const std::uint64_t cd_offset = out.size();
-  if (too_big(cd_offset + central.size())) throw InvalidArgument("udil: the archive would be larger than 4 GiB");
+  if (too_big(cd_offset + central.size()))
+    throw InvalidArgument("udil: the archive would be larger than 4 GiB");
   out.insert(out.end(), central.begin(), central.end());
   append_le32(out, zip_end_signature);
   append_le16(out, 0);

@@ -19,8 +19,9 @@ template <class Scalar>
 class KdTree {
  public:
   /// Builds the tree over the rows of `points` (n x dim). O(n log n).
-  explicit KdTree(const Eigen::Ref<const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>>& points,
-                  Eigen::Index leaf_size = 12)
+  explicit KdTree(
+      const Eigen::Ref<const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>>& points,
+      Eigen::Index leaf_size = 12)
       : n_(points.rows()), dim_(points.cols()), leaf_size_(std::max<Eigen::Index>(leaf_size, 1)) {
     order_.resize(static_cast<std::size_t>(n_));
     std::iota(order_.begin(), order_.end(), Eigen::Index{0});
@@ -29,7 +30,9 @@ class KdTree {
     keys_ = {};
     data_.resize(static_cast<std::size_t>(n_ * dim_));
     for (Eigen::Index i = 0; i < n_; ++i)
-      for (Eigen::Index d = 0; d < dim_; ++d) data_[static_cast<std::size_t>(i * dim_ + d)] = points(order_[static_cast<std::size_t>(i)], d);
+      for (Eigen::Index d = 0; d < dim_; ++d)
+        data_[static_cast<std::size_t>(i * dim_ + d)] =
+            points(order_[static_cast<std::size_t>(i)], d);
   }
 
   /// The max-norm distance from the point at tree position `at` to its k-th nearest neighbour
@@ -42,9 +45,7 @@ class KdTree {
   }
 
   /// The number of points p with max-norm distance |p - q| < r (a point equal to q included).
-  Eigen::Index count_within(const Scalar* q, Scalar r) const {
-    return n_ > 0 ? count(0, q, r) : 0;
-  }
+  Eigen::Index count_within(const Scalar* q, Scalar r) const { return n_ > 0 ? count(0, q, r) : 0; }
 
   /// The coordinates of the point at tree position `at`.
   const Scalar* point(Eigen::Index at) const { return data_.data() + at * dim_; }
@@ -59,7 +60,9 @@ class KdTree {
     int left = -1, right = -1;
   };
 
-  const Scalar* lo(int node) const { return box_.data() + static_cast<std::size_t>(node) * 2 * dim_; }
+  const Scalar* lo(int node) const {
+    return box_.data() + static_cast<std::size_t>(node) * 2 * dim_;
+  }
   const Scalar* hi(int node) const { return lo(node) + dim_; }
 
   int build(const Eigen::Ref<const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>>& points,
@@ -95,7 +98,8 @@ class KdTree {
       keys_[static_cast<std::size_t>(i - begin)] = {points(row, split_dim), row};
     }
     std::nth_element(keys_.begin(), keys_.begin() + (mid - begin), keys_.end());
-    for (Eigen::Index i = begin; i < end; ++i) order_[static_cast<std::size_t>(i)] = keys_[static_cast<std::size_t>(i - begin)].second;
+    for (Eigen::Index i = begin; i < end; ++i)
+      order_[static_cast<std::size_t>(i)] = keys_[static_cast<std::size_t>(i - begin)].second;
     const int left = build(points, begin, mid);
     const int right = build(points, mid, end);
     nodes_[static_cast<std::size_t>(id)].left = left;
@@ -162,10 +166,10 @@ class KdTree {
   }
 
   Eigen::Index n_, dim_, leaf_size_;
-  std::vector<Eigen::Index> order_;     // tree order -> build row
-  std::vector<Scalar> data_;            // points in tree order, row-major
+  std::vector<Eigen::Index> order_;  // tree order -> build row
+  std::vector<Scalar> data_;         // points in tree order, row-major
   std::vector<Node> nodes_;
-  std::vector<Scalar> box_;             // per node: lo[dim], hi[dim]
+  std::vector<Scalar> box_;                            // per node: lo[dim], hi[dim]
   std::vector<std::pair<Scalar, Eigen::Index>> keys_;  // scratch of build()
 };
 

@@ -49,10 +49,10 @@ struct SortedWorkspace {
     Scalar v;
     int cls;
   };
-  std::vector<Item> items, scratch;               // (value, class), sorted by value
-  std::vector<Scalar> values;                     // the sorted values
-  std::vector<std::vector<Scalar>> by_class;      // each class's sorted values
-  std::vector<Eigen::Index> class_pos;            // position of sorted sample g in its class
+  std::vector<Item> items, scratch;           // (value, class), sorted by value
+  std::vector<Scalar> values;                 // the sorted values
+  std::vector<std::vector<Scalar>> by_class;  // each class's sorted values
+  std::vector<Eigen::Index> class_pos;        // position of sorted sample g in its class
 };
 
 template <class Derived>

@@ -32,7 +32,8 @@ void radix_sort_by_value(std::vector<Item>& items, std::vector<Item>& scratch) {
   for (auto& c : count) c.fill(0);
   for (const Item& it : items) {
     const U key = ordered_bits(it.v);
-    for (int p = 0; p < passes; ++p) ++count[static_cast<std::size_t>(p)][(key >> (p * digit_bits)) & (buckets - 1)];
+    for (int p = 0; p < passes; ++p)
+      ++count[static_cast<std::size_t>(p)][(key >> (p * digit_bits)) & (buckets - 1)];
   }
   scratch.resize(items.size());
   for (int p = 0; p < passes; ++p) {
@@ -46,7 +47,8 @@ void radix_sort_by_value(std::vector<Item>& items, std::vector<Item>& scratch) {
       c[b] = offset;
       offset += n;
     }
-    for (const Item& it : items) scratch[c[(ordered_bits(it.v) >> (p * digit_bits)) & (buckets - 1)]++] = it;
+    for (const Item& it : items)
+      scratch[c[(ordered_bits(it.v) >> (p * digit_bits)) & (buckets - 1)]++] = it;
     items.swap(scratch);
   }
 }

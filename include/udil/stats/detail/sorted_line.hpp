@@ -21,8 +21,10 @@ class SortedLine {
   /// themselves (monotone in p), so the count agrees exactly with distances computed elsewhere.
   Eigen::Index count_within(Scalar q, Scalar r) const {
     const auto mid = std::lower_bound(values_.begin(), values_.end(), q);
-    const auto left = std::partition_point(values_.begin(), mid, [&](Scalar p) { return q - p >= r; });
-    const auto right = std::partition_point(mid, values_.end(), [&](Scalar p) { return p - q < r; });
+    const auto left =
+        std::partition_point(values_.begin(), mid, [&](Scalar p) { return q - p >= r; });
+    const auto right =
+        std::partition_point(mid, values_.end(), [&](Scalar p) { return p - q < r; });
     return static_cast<Eigen::Index>(right - left);
   }
 
