@@ -4,6 +4,7 @@
 /// TensorFlow epsilon conventions, L2 or decoupled weight decay and global-norm gradient clipping.
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <string>
@@ -72,24 +73,29 @@ class Adam {
     const auto l2 = static_cast<Scalar>(config_.decoupled_weight_decay ? 0.0 : config_.weight_decay);
     if (config_.decoupled_weight_decay && config_.weight_decay > 0.0)
       parameters *= static_cast<Scalar>(1.0 - config_.learning_rate * config_.weight_decay);
-    if (l2 != Scalar(0)) {
-      m_.array() = b1 * m_.array() + (Scalar(1) - b1) * (g_scale * gradients.array() + l2 * parameters.array());
-      v_.array() = b2 * v_.array() +
-                   (Scalar(1) - b2) * (g_scale * gradients.array() + l2 * parameters.array()).square();
-    } else {
-      m_.array() = b1 * m_.array() + (Scalar(1) - b1) * g_scale * gradients.array();
-      v_.array() = b2 * v_.array() + (Scalar(1) - b2) * (g_scale * gradients.array()).square();
-    }
     const auto eps = static_cast<Scalar>(config_.epsilon);
-    if (config_.tensorflow_epsilon) {
-      const auto step_size =
-          static_cast<Scalar>(config_.learning_rate * std::sqrt(correction2) / correction1);
-      parameters.array() -= step_size * m_.array() / (v_.array().sqrt() + eps);
-    } else {
-      // PyTorch: p -= lr / c1 * m / (sqrt(v) / sqrt(c2) + eps).
-      const auto step_size = static_cast<Scalar>(config_.learning_rate / correction1);
-      const auto inv_sqrt_c2 = static_cast<Scalar>(1.0 / std::sqrt(correction2));
-      parameters.array() -= step_size * m_.array() / (v_.array().sqrt() * inv_sqrt_c2 + eps);
+    // PyTorch: p -= lr / c1 * m / (sqrt(v) / sqrt(c2) + eps); TF: p -= lr sqrt(c2) / c1 * m / (sqrt(v) + eps).
+    const auto step_size = static_cast<Scalar>(config_.tensorflow_epsilon
+                                                   ? config_.learning_rate * std::sqrt(correction2) / correction1
+                                                   : config_.learning_rate / correction1);
+    const auto v_scale = static_cast<Scalar>(config_.tensorflow_epsilon ? 1.0 : 1.0 / std::sqrt(correction2));
+    // Chunk by chunk, so each chunk's p, g, m, v stay in L1 across the three vectorised passes
+    // (one trip through memory instead of three; the same operations, so the same bits).
+    constexpr Eigen::Index chunk = 1024;
+    for (Eigen::Index start = 0; start < m_.size(); start += chunk) {
+      const Eigen::Index len = std::min(chunk, m_.size() - start);
+      auto p = parameters.segment(start, len).array();
+      const auto g = gradients.segment(start, len).array();
+      auto m = m_.segment(start, len).array();
+      auto v = v_.segment(start, len).array();
+      if (l2 != Scalar(0)) {
+        m = b1 * m + (Scalar(1) - b1) * (g_scale * g + l2 * p);
+        v = b2 * v + (Scalar(1) - b2) * (g_scale * g + l2 * p).square();
+      } else {
+        m = b1 * m + (Scalar(1) - b1) * g_scale * g;
+        v = b2 * v + (Scalar(1) - b2) * (g_scale * g).square();
+      }
+      p -= step_size * m / (v.sqrt() * v_scale + eps);
     }
   }
 
