@@ -18,6 +18,7 @@
 #include "walker/draw.hpp"
 #include "walker/environment.hpp"
 #include "walker/expert.hpp"
+#include "walker/training.hpp"
 
 namespace {
 
@@ -34,10 +35,12 @@ struct RenderOptions {
   std::uint64_t seed = 0;
 };
 
-// Mean return and distance of `policy` over `episodes` deterministic episodes (seeds base..).
+// Mean return, distance and upright fraction of `policy` over `episodes` deterministic episodes
+// (reset seeds base..). Upright is the healthy-bonus test (hopper and walker only).
 template <class Env, class Policy>
 void report_policy(Env& env, const Policy& policy, int episodes, std::uint64_t base_seed) {
   double total_return = 0.0;
+  std::uint64_t upright_steps = 0, steps = 0;
   std::vector<double> distances;
   for (int e = 0; e < episodes; ++e) {
     auto o = env.reset(base_seed + static_cast<std::uint64_t>(e));
@@ -45,14 +48,33 @@ void report_policy(Env& env, const Policy& policy, int episodes, std::uint64_t b
     while (!done) {
       const auto s = env.step(policy(o));
       total_return += s.reward;
+      upright_steps += is_upright(env.spec().healthy, s.observation(1), s.observation(2)) ? 1 : 0;
+      ++steps;
       o = s.observation;
       done = s.terminated || s.truncated;
     }
     distances.push_back(env.task_metric());
   }
   const udil::Evaluation d = udil::summarise(distances);
-  std::printf("%s evaluation over %d episodes: return %.1f, distance %.2f +- %.2f m\n",
-              env.spec().name.c_str(), episodes, total_return / episodes, d.mean, d.standard_error);
+  std::printf("%s evaluation over %d episodes (reset seeds %llu..): return %.1f, distance %.2f +- %.2f m",
+              env.spec().name.c_str(), episodes, static_cast<unsigned long long>(base_seed),
+              total_return / episodes, d.mean, d.standard_error);
+  if (env.spec().healthy_bonus > 0)
+    std::printf(", upright %.3f of steps", static_cast<double>(upright_steps) / static_cast<double>(steps));
+  std::printf("\n");
+}
+
+struct EvaluateOptions {
+  std::string body = "hopper";
+  std::string expert;
+  int episodes = 5;
+  std::uint64_t seed = 1000;
+};
+
+template <class Env>
+void evaluate(const EvaluateOptions& o) {
+  Env env;
+  report_policy(env, ExpertPolicy::load(o.expert), o.episodes, o.seed);
 }
 
 // A rollout of a simple policy, written as a PNG of the last state and/or an animation.
@@ -99,14 +121,15 @@ struct TrainOptions {
   std::uint64_t random_steps = 10000;
   std::string out;
   std::string log;
+  std::string snapshot_dir;
   std::uint64_t save_every = 10000;
   int eval_episodes = 5;
+  bool end_when_fallen = false;
 };
 
-// Trains a TD3 expert on the true reward; logs every episode; evaluates the deterministic policy.
-template <class Env>
-void train_expert(const TrainOptions& o) {
-  Env env;
+// TD3 on `env` (an Env, or one wrapped so that episodes end when fallen) with `o`'s settings.
+template <class Env, class TrainEnv>
+void train_expert_on(TrainEnv env, const TrainOptions& o) {
   udil::Td3Config config;
   config.actor_hidden = config.critic_hidden = o.hidden;
   config.batch_size = o.batch;
@@ -129,12 +152,28 @@ void train_expert(const TrainOptions& o) {
   udil::ReplayBuffer<float> buffer(env.observation_dim(), env.action_dim(),
                                    static_cast<Eigen::Index>(std::min<std::uint64_t>(o.steps, config.buffer_capacity)));
   // Snapshots of the actor, so a run stopped early (e.g. by a time budget) still leaves an expert.
-  callbacks.evaluation_interval = o.out.empty() ? 0 : o.save_every;
-  callbacks.on_evaluation = [&](std::uint64_t) { ExpertPolicy(agent.actor()).save(o.out); };
+  // With a snapshot directory every snapshot is also kept, as <dir>/<body>_<steps>.ckpt, so the
+  // best one can be chosen afterwards (TD3's final actor is not always its best).
+  callbacks.evaluation_interval = o.out.empty() && o.snapshot_dir.empty() ? 0 : o.save_every;
+  callbacks.on_evaluation = [&](std::uint64_t t) {
+    const ExpertPolicy snapshot(agent.actor());
+    if (!o.out.empty()) snapshot.save(o.out);
+    if (!o.snapshot_dir.empty())
+      snapshot.save(o.snapshot_dir + "/" + env.spec().name + "_" + std::to_string(t) + ".ckpt");
+  };
   udil::run_td3(env, agent, buffer, o.steps, rng, callbacks);
   const ExpertPolicy expert(agent.actor());
   if (!o.out.empty()) expert.save(o.out);
-  report_policy(env, expert, o.eval_episodes, 1000);
+  Env eval_env;
+  report_policy(eval_env, expert, o.eval_episodes, 1000);
+}
+
+// Trains a TD3 expert on the true reward; logs every episode; evaluates the deterministic policy
+// on the unwrapped (fixed-horizon) environment.
+template <class Env>
+void train_expert(const TrainOptions& o) {
+  if (o.end_when_fallen) train_expert_on<Env>(EndWhenFallen<Env>(), o);
+  else train_expert_on<Env>(Env(), o);
 }
 
 struct DemoOptions {
@@ -232,8 +271,18 @@ int main(int argc, char** argv) {
   train_cmd->add_option("--random-steps", train_options.random_steps, "initial uniformly random env steps");
   train_cmd->add_option("--out", train_options.out, "expert file to write (actor only)");
   train_cmd->add_option("--save-every", train_options.save_every, "env steps between snapshots of the expert file");
+  train_cmd->add_option("--snapshot-dir", train_options.snapshot_dir, "existing directory to keep every snapshot in")->check(CLI::ExistingDirectory);
   train_cmd->add_option("--log", train_options.log, "CSV of env_steps, return, distance per episode");
+  train_cmd->add_flag("--end-when-fallen", train_options.end_when_fallen,
+                      "training episodes end when the torso is not upright (Gym's termination; hopper, walker)");
   train_cmd->add_option("--eval-episodes", train_options.eval_episodes, "final evaluation episodes")->check(CLI::PositiveNumber);
+
+  EvaluateOptions evaluate_options;
+  CLI::App* evaluate_cmd = app.add_subcommand("evaluate", "Return, distance and upright fraction of an expert");
+  evaluate_cmd->add_option("--body", evaluate_options.body, "hopper, walker or cheetah")->check(CLI::IsMember({"hopper", "walker", "cheetah"}));
+  evaluate_cmd->add_option("--expert", evaluate_options.expert, "expert file from train-expert")->required();
+  evaluate_cmd->add_option("--episodes", evaluate_options.episodes, "episodes")->check(CLI::PositiveNumber);
+  evaluate_cmd->add_option("--seed", evaluate_options.seed, "reset seed of the first episode (train-expert evaluates from 1000)");
 
   DemoOptions demo_options;
   CLI::App* demos_cmd = app.add_subcommand("demos", "Record expert demonstrations (states only, .npz)");
@@ -254,6 +303,8 @@ int main(int argc, char** argv) {
       with_body(render_options.body, [&]<class Env>() { render<Env>(render_options); });
     else if (*train_cmd)
       with_body(train_options.body, [&]<class Env>() { train_expert<Env>(train_options); });
+    else if (*evaluate_cmd)
+      with_body(evaluate_options.body, [&]<class Env>() { evaluate<Env>(evaluate_options); });
     else if (*demos_cmd)
       with_body(demo_options.body, [&]<class Env>() { record_demos<Env>(demo_options); });
     else if (*embedding_cmd)

@@ -1,0 +1,51 @@
+#pragma once
+/// @file
+/// Expert training aid: Gym's "terminate when unhealthy" as a wrapper around a walker
+/// environment. The environment itself (reward, physics, fixed horizon) is unchanged; only the
+/// episodes the expert trains on end at the first step that is not upright, as in Gym's
+/// Hopper/Walker2d tasks. Without it TD3 settles on falling forward and "swimming" along the
+/// ground (docs/walker.md), which earns as much forward reward as a slow upright gait.
+
+#include <udil/core/environment.hpp>
+
+#include "walker/environment.hpp"
+
+namespace udil::walker {
+
+/// `Env` with episodes that end (terminated) when the torso leaves the upright range of the
+/// healthy bonus. Bodies without a healthy bonus (the cheetah) never end early.
+template <class Env>
+class EndWhenFallen {
+ public:
+  using Observation = typename Env::Observation;
+  using Action = typename Env::Action;
+
+  explicit EndWhenFallen(Env env = Env()) : env_(std::move(env)) {}
+
+  Eigen::Index observation_dim() const { return env_.observation_dim(); }
+  Eigen::Index action_dim() const { return env_.action_dim(); }
+  Observation reset(std::uint64_t seed) { return env_.reset(seed); }
+
+  /// The wrapped step; `terminated` is set when the body has a healthy bonus and is not upright.
+  Step<Observation> step(const Action& action) {
+    Step<Observation> s = env_.step(action);
+    const BodySpec& spec = env_.spec();
+    if (spec.healthy_bonus > 0 &&
+        !is_upright(spec.healthy, s.observation(ObservationLayout::torso_height),
+                    s.observation(ObservationLayout::torso_angle)))
+      s.terminated = true;
+    return s;
+  }
+
+  double task_metric() const { return env_.task_metric(); }
+  const BodySpec& spec() const { return env_.spec(); }
+  /// The wrapped environment.
+  const Env& inner() const { return env_; }
+
+ private:
+  Env env_;
+};
+
+static_assert(check_environment<EndWhenFallen<HopperEnvironment>>());
+
+}  // namespace udil::walker
