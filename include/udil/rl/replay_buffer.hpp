@@ -1,7 +1,7 @@
 #pragma once
 /// @file
-/// A replay buffer of raw learner transitions (s, a, r_env, s', terminated), stored column-wise in
-/// the networks' scalar type so a minibatch is a gather of columns. Rewards for imitation are never
+/// A replay buffer of raw learner transitions (s, a, r_env, s', terminated), one column per
+/// transition in the networks' scalar type, so a minibatch is a gather of contiguous columns. Rewards for imitation are never
 /// stored: learners recompute them from the current discriminator for every minibatch.
 
 #include <udil/core/errors.hpp>
@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -34,15 +35,12 @@ class ReplayBuffer {
 
   /// An empty buffer for `capacity` transitions of the given dimensions.
   ReplayBuffer(Eigen::Index observation_dim, Eigen::Index action_dim, Eigen::Index capacity)
-      : observations_(observation_dim, capacity),
-        actions_(action_dim, capacity),
-        rewards_(1, capacity),
-        next_observations_(observation_dim, capacity),
-        not_terminal_(1, capacity) {
+      : observation_dim_(observation_dim), action_dim_(action_dim) {
     if (observation_dim <= 0 || action_dim <= 0 || capacity <= 0)
       throw InvalidArgument("ReplayBuffer: observation_dim, action_dim and capacity must be positive (got " +
                             std::to_string(observation_dim) + ", " + std::to_string(action_dim) + ", " +
                             std::to_string(capacity) + ")");
+    storage_.resize(2 * observation_dim + action_dim + 2, capacity);
   }
 
   /// Append one transition. `terminated` is true only for a real terminal state, never for a
@@ -57,11 +55,11 @@ class ReplayBuffer {
                             std::to_string(action_dim()) + ", got " + std::to_string(observation.size()) +
                             ", " + std::to_string(action.size()) + ", " +
                             std::to_string(next_observation.size()));
-    observations_.col(cursor_) = observation.template cast<Scalar>();
-    actions_.col(cursor_) = action.template cast<Scalar>();
-    rewards_(0, cursor_) = static_cast<Scalar>(reward);
-    next_observations_.col(cursor_) = next_observation.template cast<Scalar>();
-    not_terminal_(0, cursor_) = terminated ? Scalar(0) : Scalar(1);
+    storage_.col(cursor_).segment(0, observation_dim_) = observation.template cast<Scalar>();
+    storage_.col(cursor_).segment(action_row(), action_dim_) = action.template cast<Scalar>();
+    storage_(reward_row(), cursor_) = static_cast<Scalar>(reward);
+    storage_.col(cursor_).segment(next_observation_row(), observation_dim_) = next_observation.template cast<Scalar>();
+    storage_(not_terminal_row(), cursor_) = terminated ? Scalar(0) : Scalar(1);
     cursor_ = (cursor_ + 1) % capacity();
     if (size_ < capacity()) ++size_;
   }
@@ -74,37 +72,41 @@ class ReplayBuffer {
     out.rewards.resize(1, batch_size);
     out.next_observations.resize(observation_dim(), batch_size);
     out.not_terminal.resize(1, batch_size);
+    // One transition is one contiguous column here (a few cache lines, where separate matrices
+    // per field would touch five scattered places).
+    const Eigen::Index o = observation_dim_, a = action_dim_;
     for (Eigen::Index j = 0; j < batch_size; ++j) {
       const auto i = static_cast<Eigen::Index>(rng.uniform_index(static_cast<std::uint64_t>(size_)));
-      out.observations.col(j) = observations_.col(i);
-      out.actions.col(j) = actions_.col(i);
-      out.rewards(0, j) = rewards_(0, i);
-      out.next_observations.col(j) = next_observations_.col(i);
-      out.not_terminal(0, j) = not_terminal_(0, i);
+      const Scalar* column = storage_.data() + i * storage_.rows();
+      std::copy_n(column, o, out.observations.data() + j * o);
+      std::copy_n(column + action_row(), a, out.actions.data() + j * a);
+      out.rewards(0, j) = column[reward_row()];
+      std::copy_n(column + next_observation_row(), o, out.next_observations.data() + j * o);
+      out.not_terminal(0, j) = column[not_terminal_row()];
     }
   }
 
   /// Number of stored transitions.
   Eigen::Index size() const { return size_; }
   /// Maximum number of stored transitions.
-  Eigen::Index capacity() const { return observations_.cols(); }
+  Eigen::Index capacity() const { return storage_.cols(); }
   /// Observation size.
-  Eigen::Index observation_dim() const { return observations_.rows(); }
+  Eigen::Index observation_dim() const { return observation_dim_; }
   /// Action size.
-  Eigen::Index action_dim() const { return actions_.rows(); }
+  Eigen::Index action_dim() const { return action_dim_; }
 
   /// All stored observations, observation_dim x size (oldest first only before wrap-around).
-  auto observations() const { return observations_.leftCols(size_); }
+  auto observations() const { return storage_.topLeftCorner(observation_dim_, size_); }
   /// All stored next observations, observation_dim x size.
-  auto next_observations() const { return next_observations_.leftCols(size_); }
+  auto next_observations() const { return storage_.block(next_observation_row(), 0, observation_dim_, size_); }
 
   /// Save the contents under `prefix` in a checkpoint.
   void save(Checkpoint& c, const std::string& prefix) const {
-    c.put(prefix + "observations", observations_.leftCols(size_));
-    c.put(prefix + "actions", actions_.leftCols(size_));
-    c.put(prefix + "rewards", rewards_.leftCols(size_));
-    c.put(prefix + "next_observations", next_observations_.leftCols(size_));
-    c.put(prefix + "not_terminal", not_terminal_.leftCols(size_));
+    c.put(prefix + "observations", observations());
+    c.put(prefix + "actions", storage_.block(action_row(), 0, action_dim_, size_));
+    c.put(prefix + "rewards", storage_.block(reward_row(), 0, 1, size_));
+    c.put(prefix + "next_observations", next_observations());
+    c.put(prefix + "not_terminal", storage_.block(not_terminal_row(), 0, 1, size_));
     c.put_integers(prefix + "cursor_size_capacity",
                    {static_cast<std::uint64_t>(cursor_), static_cast<std::uint64_t>(size_),
                     static_cast<std::uint64_t>(capacity())});
@@ -119,17 +121,24 @@ class ReplayBuffer {
                             std::to_string(meta.size() == 3 ? meta[2] : 0) +
                             ") does not fit this buffer (capacity " + std::to_string(capacity()) + ")");
     const auto n = static_cast<Eigen::Index>(meta[1]);
-    c.get(prefix + "observations", observations_.leftCols(n));
-    c.get(prefix + "actions", actions_.leftCols(n));
-    c.get(prefix + "rewards", rewards_.leftCols(n));
-    c.get(prefix + "next_observations", next_observations_.leftCols(n));
-    c.get(prefix + "not_terminal", not_terminal_.leftCols(n));
+    c.get(prefix + "observations", storage_.block(0, 0, observation_dim_, n));
+    c.get(prefix + "actions", storage_.block(action_row(), 0, action_dim_, n));
+    c.get(prefix + "rewards", storage_.block(reward_row(), 0, 1, n));
+    c.get(prefix + "next_observations", storage_.block(next_observation_row(), 0, observation_dim_, n));
+    c.get(prefix + "not_terminal", storage_.block(not_terminal_row(), 0, 1, n));
     cursor_ = static_cast<Eigen::Index>(meta[0]);
     size_ = n;
   }
 
  private:
-  Matrix observations_, actions_, rewards_, next_observations_, not_terminal_;
+  // Rows of a transition's column: s, a, r, s', not_terminal.
+  Eigen::Index action_row() const { return observation_dim_; }
+  Eigen::Index reward_row() const { return observation_dim_ + action_dim_; }
+  Eigen::Index next_observation_row() const { return observation_dim_ + action_dim_ + 1; }
+  Eigen::Index not_terminal_row() const { return 2 * observation_dim_ + action_dim_ + 1; }
+
+  Eigen::Index observation_dim_, action_dim_;
+  Matrix storage_;
   Eigen::Index cursor_ = 0;
   Eigen::Index size_ = 0;
 };
