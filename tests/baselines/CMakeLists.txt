@@ -1,3 +1,5 @@
 # Goal-distance reward (simplified UDIL, XIRL-style) and GWIL (Gromov-Wasserstein imitation).
 udil_add_test(NAME baselines_tests SOURCES goal_distance_test.cpp gromov_wasserstein_test.cpp)
 target_include_directories(baselines_tests PRIVATE ${PROJECT_SOURCE_DIR}/examples)
+udil_add_test(NAME baselines_gwil_tests SOURCES gwil_test.cpp)
+target_include_directories(baselines_gwil_tests PRIVATE ${PROJECT_SOURCE_DIR}/examples)

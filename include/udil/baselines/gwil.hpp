@@ -1,0 +1,263 @@
+#pragma once
+/// @file
+/// `udil::GwilLearner<Env>`: the GWIL baseline (Fickinger et al. 2021, "Cross-domain imitation
+/// learning via optimal transport"). After each episode the learner's trajectory is coupled with
+/// ONE expert demonstration by entropic Gromov-Wasserstein over intra-domain distances, each
+/// transition gets the pseudo-reward of its point, and the rewarded transitions go into the replay
+/// buffer of a TD3 agent that is updated after every env step. GWIL used SAC; udil uses its TD3.
+/// GW sees only distances inside each domain, so the policy is recovered at best up to an isometry
+/// of the expert's trajectory (GWIL's Remark 1): e.g. a mirrored or reversed motion scores as well.
+
+#include <udil/baselines/gromov_wasserstein.hpp>
+#include <udil/core/environment.hpp>
+#include <udil/core/errors.hpp>
+#include <udil/core/random.hpp>
+#include <udil/rl/dac_learner.hpp>
+#include <udil/rl/evaluation.hpp>
+#include <udil/rl/replay_buffer.hpp>
+#include <udil/rl/td3.hpp>
+#include <udil/rl/training_log.hpp>
+
+#include <Eigen/Core>
+
+#include <cmath>
+#include <concepts>
+#include <cstdint>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace udil {
+
+/// Which points of a learner episode GW compares with the expert's.
+enum class GwilPoints {
+  /// The T + 1 observations s_0..s_T; transition t is rewarded with the reward of s_{t+1} (the
+  /// state it reached). Use when the expert's demonstration has states only (as udil's).
+  states,
+  /// The T points [s_t; a_t]; transition t gets the reward of its own point (GWIL with actions).
+  states_and_actions
+};
+
+/// Settings of a GwilLearner. Defaults: GWIL's (entropic GW, epsilon 5e-3, normalised distances)
+/// and udil's TD3 defaults (`Td3Config`; GWIL used SAC).
+struct GwilConfig {
+  Td3Config td3{};                 ///< The policy learner (TD3 instead of GWIL's SAC).
+  GromovWassersteinConfig gw{};    ///< The coupling's solver (GWIL: entropic, epsilon 5e-3).
+  bool normalise_distances = true;  ///< Divide each distance matrix by its maximum (GWIL).
+  GwilPoints points = GwilPoints::states;  ///< The learner's points (the expert's are given).
+  /// Factor on the pseudo-rewards before they are stored (1: GWIL's formula; rewards lie in
+  /// [-1/m, 0] for m learner points, so a factor of about m gives rewards of order one).
+  double reward_scale = 1.0;
+  std::int64_t max_episode_steps = 100'000;  ///< Guard against episodes that never end.
+  std::uint64_t evaluation_interval =
+      10'000;  ///< Env steps between evaluations (checked at episode ends; 0 = never).
+  int evaluation_episodes = 10;  ///< Deterministic episodes per evaluation.
+  std::uint64_t evaluation_seed =
+      1'000'000;  ///< Evaluation episode i is reset with seed evaluation_seed + i.
+  std::ostream* progress = nullptr;  ///< Progress line after each evaluation (nullptr = quiet).
+
+  /// Throws `InvalidArgument` naming the first bad field.
+  void validate() const {
+    td3.validate();
+    gw.validate();
+    const auto fail = [](const std::string& what) { throw InvalidArgument("GwilConfig::" + what); };
+    if (!(reward_scale > 0) || !std::isfinite(reward_scale))
+      fail("reward_scale: must be finite and > 0");
+    if (max_episode_steps < 1) fail("max_episode_steps: must be >= 1");
+    if (evaluation_episodes < 1) fail("evaluation_episodes: must be >= 1");
+  }
+};
+
+/// Means of the learner's statistics since the last evaluation.
+struct GwilStatistics {
+  double gw_loss = std::nan("");             ///< GW loss of the episodes' couplings.
+  double solver_iterations = std::nan("");   ///< Outer GW iterations per episode.
+  double converged_fraction = std::nan("");  ///< Fraction of couplings that converged.
+  double critic_loss = std::nan("");         ///< TD3 critic loss.
+};
+
+/// The GWIL learner (see the file comment). `Env` is the learner's environment.
+template <class Env, class Scalar = float>
+class GwilLearner {
+  static_assert(check_environment<Env>(),
+                "udil::GwilLearner<Env>: Env must be a udil::Environment.");
+
+ public:
+  /// A learner for `env` imitating one expert trajectory (rows = time, columns = the expert's
+  /// features, e.g. its states; at least 2 rows).
+  GwilLearner(Env env, const Eigen::MatrixXd& expert_trajectory, const GwilConfig& config,
+              std::uint64_t seed) requires std::copy_constructible<Env>
+      : GwilLearner(env, std::move(env), expert_trajectory, config, seed) {}
+
+  /// As above for environments that cannot be copied: `evaluation_env` (an equal, fresh instance)
+  /// runs the evaluation episodes.
+  GwilLearner(Env env, Env evaluation_env, const Eigen::MatrixXd& expert_trajectory,
+              const GwilConfig& config, std::uint64_t seed)
+      : config_((config.validate(), config)),
+        env_(std::move(env)),
+        eval_env_(std::move(evaluation_env)),
+        rng_(seed),
+        expert_distances_(expert_matrix(expert_trajectory, config_)),
+        td3_(env_.observation_dim(), env_.action_dim(), config_.td3, rng_),
+        buffer_(env_.observation_dim(), env_.action_dim(), config_.td3.buffer_capacity),
+        next_evaluation_(config_.evaluation_interval) {}
+
+  /// Train for `steps` more env steps (whole episodes: may overrun by less than one episode).
+  void train(std::uint64_t steps) {
+    const std::uint64_t end = env_steps_ + steps;
+    if (!progress_ && config_.progress) progress_.emplace(end, *config_.progress);
+    while (env_steps_ < end) run_episode();
+  }
+
+  /// GWIL's pseudo-rewards of a learner trajectory's points (rows = points, as `GwilPoints`
+  /// describes) against the expert, scaled by `reward_scale`; also returns the solver's result.
+  Eigen::VectorXd point_rewards(const Eigen::Ref<const Eigen::MatrixXd>& learner_points,
+                                GromovWassersteinResult* result = nullptr) const {
+    const Eigen::MatrixXd c = intra_domain_distances(learner_points, config_.normalise_distances);
+    GromovWassersteinResult r = entropic_gromov_wasserstein(expert_distances_, c, config_.gw);
+    Eigen::VectorXd rewards = config_.reward_scale * gwil_rewards(expert_distances_, c, r.coupling);
+    if (result) *result = std::move(r);
+    return rewards;
+  }
+
+  /// Deterministic evaluation of the current policy (the env's task metric, or the return).
+  Evaluation evaluate_policy() {
+    const auto policy = [this](const typename Env::Observation& o) { return act(o); };
+    return evaluate(eval_env_, policy, config_.evaluation_episodes, config_.evaluation_seed,
+                    config_.max_episode_steps);
+  }
+
+  /// The deterministic action for an observation.
+  typename Env::Action act(const typename Env::Observation& observation) const {
+    return typename Env::Action(td3_.act(Eigen::VectorXd(observation)));
+  }
+
+  /// Env steps taken so far.
+  std::uint64_t env_steps() const { return env_steps_; }
+  /// Evaluations so far, in order.
+  const std::vector<EvaluationPoint>& learning_curve() const { return curve_; }
+  /// Means of the statistics since the last evaluation.
+  const GwilStatistics& statistics() const { return statistics_; }
+  /// The rewards given to the last episode's transitions, in order.
+  const Eigen::VectorXd& last_episode_rewards() const { return last_rewards_; }
+  /// The expert's (normalised) distance matrix.
+  const Eigen::MatrixXd& expert_distances() const { return expert_distances_; }
+  /// The policy learner.
+  const Td3<Scalar>& td3() const { return td3_; }
+  /// The replay buffer (transitions with their GWIL rewards).
+  const ReplayBuffer<Scalar>& buffer() const { return buffer_; }
+  /// The settings.
+  const GwilConfig& config() const { return config_; }
+
+ private:
+  static Eigen::MatrixXd expert_matrix(const Eigen::MatrixXd& expert, const GwilConfig& config) {
+    if (expert.rows() < 2 || expert.cols() < 1)
+      throw InvalidArgument("GwilLearner: the expert trajectory is " +
+                            std::to_string(expert.rows()) + "x" + std::to_string(expert.cols()) +
+                            ", expected at least 2 rows (time) and 1 column");
+    if (!expert.allFinite())
+      throw InvalidArgument("GwilLearner: the expert trajectory has a NaN or infinite entry");
+    return intra_domain_distances(expert, config.normalise_distances);
+  }
+
+  void run_episode() {
+    const Eigen::Index o = env_.observation_dim(), a = env_.action_dim();
+    observations_.clear();
+    actions_.clear();
+    terminated_.clear();
+    typename Env::Observation observation = env_.reset(rng_());
+    observations_.push_back(Eigen::VectorXd(observation));
+    bool done = false;
+    while (!done) {
+      Eigen::VectorXd action;
+      if (env_steps_ < config_.td3.random_steps) {
+        action.resize(a);
+        for (Eigen::Index i = 0; i < a; ++i) action(i) = rng_.uniform(-1.0, 1.0);
+      } else {
+        action = td3_.explore(observations_.back(), rng_);
+      }
+      auto s = env_.step(typename Env::Action(action));
+      actions_.push_back(std::move(action));
+      observations_.push_back(Eigen::VectorXd(s.observation));
+      terminated_.push_back(s.terminated);
+      ++env_steps_;
+      done = s.terminated || s.truncated ||
+             static_cast<std::int64_t>(actions_.size()) >= config_.max_episode_steps;
+      // Rewards of this episode exist only at its end: the updates draw from earlier episodes.
+      if (env_steps_ >= config_.td3.random_steps && buffer_.size() > 0) {
+        td3_.apply_learning_rate_schedule(env_steps_);
+        for (int u = 0; u < config_.td3.updates_per_step; ++u) {
+          buffer_.sample(config_.td3.batch_size, rng_, batch_);
+          accumulate(sum_.critic_loss, td3_.update(batch_, rng_).critic);
+          ++update_count_;
+        }
+      }
+    }
+    store_episode(o, a);
+    if (config_.evaluation_interval > 0 && env_steps_ >= next_evaluation_) {
+      while (next_evaluation_ <= env_steps_) next_evaluation_ += config_.evaluation_interval;
+      record_evaluation();
+    }
+  }
+
+  // Couple the episode with the expert and store its transitions with their pseudo-rewards.
+  void store_episode(Eigen::Index o, Eigen::Index a) {
+    const auto steps = static_cast<Eigen::Index>(actions_.size());
+    const bool with_actions = config_.points == GwilPoints::states_and_actions;
+    Eigen::MatrixXd points(with_actions ? steps : steps + 1, with_actions ? o + a : o);
+    for (Eigen::Index t = 0; t < points.rows(); ++t) {
+      const auto i = static_cast<std::size_t>(t);
+      points.row(t).head(o) = observations_[i].transpose();
+      if (with_actions) points.row(t).tail(a) = actions_[i].transpose();
+    }
+    GromovWassersteinResult result;
+    const Eigen::VectorXd rewards = point_rewards(points, &result);
+    last_rewards_ = with_actions ? rewards : Eigen::VectorXd(rewards.tail(steps));
+    for (Eigen::Index t = 0; t < steps; ++t) {
+      const auto i = static_cast<std::size_t>(t);
+      buffer_.add(observations_[i], actions_[i], last_rewards_(t), observations_[i + 1],
+                  terminated_[i]);
+    }
+    accumulate(sum_.gw_loss, result.loss);
+    accumulate(sum_.solver_iterations, static_cast<double>(result.iterations));
+    accumulate(sum_.converged_fraction, result.converged ? 1.0 : 0.0);
+    ++episode_count_;
+  }
+
+  static void accumulate(double& sum, double value) { sum = std::isnan(sum) ? value : sum + value; }
+
+  void record_evaluation() {
+    const Evaluation e = evaluate_policy();
+    curve_.push_back({env_steps_, e.mean, e.standard_error});
+    const auto mean = [](double sum, std::uint64_t n) {
+      return n ? sum / static_cast<double>(n) : std::nan("");
+    };
+    statistics_.gw_loss = mean(sum_.gw_loss, episode_count_);
+    statistics_.solver_iterations = mean(sum_.solver_iterations, episode_count_);
+    statistics_.converged_fraction = mean(sum_.converged_fraction, episode_count_);
+    statistics_.critic_loss = mean(sum_.critic_loss, update_count_);
+    sum_ = {};
+    episode_count_ = update_count_ = 0;
+    if (progress_) progress_->report(env_steps_, std::make_pair(e.mean, e.standard_error));
+  }
+
+  GwilConfig config_;
+  Env env_, eval_env_;
+  Rng rng_;
+  Eigen::MatrixXd expert_distances_;
+  Td3<Scalar> td3_;
+  ReplayBuffer<Scalar> buffer_;
+  std::uint64_t env_steps_ = 0, next_evaluation_ = 0;
+  std::vector<EvaluationPoint> curve_;
+  GwilStatistics statistics_, sum_;
+  std::uint64_t episode_count_ = 0, update_count_ = 0;
+  std::optional<ProgressLine> progress_;
+  Eigen::VectorXd last_rewards_;
+  // The current episode.
+  std::vector<Eigen::VectorXd> observations_, actions_;
+  std::vector<bool> terminated_;
+  TransitionBatch<Scalar> batch_;
+};
+
+}  // namespace udil
