@@ -1,6 +1,6 @@
 // udil-sweep-imitate: cross-domain imitation on the sweep arena. A learner body learns SweepToTop
-// from another body's states-only demonstrations, by UDIL, its ablations or the goal-distance
-// baselines, and reports the task score (fraction of blocks in the goal zone at the episode's end).
+// from another body's states-only demonstrations, by UDIL, its ablations, the goal-distance
+// baselines or GWIL, and reports the task score (fraction of blocks in the goal zone at the episode's end).
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
@@ -10,6 +10,7 @@
 #include <vector>
 
 #include <udil/baselines/goal_distance.hpp>
+#include <udil/baselines/gwil.hpp>
 #include <udil/embedding/task_relevant_embedding.hpp>
 #include <udil/io/demonstrations.hpp>
 #include <udil/rl/dac_learner.hpp>
@@ -117,6 +118,36 @@ int run(const Options& o) {
     callbacks.on_evaluation = evaluate;
     udil::run_td3(env, agent, buffer, o.steps, rng, callbacks);
     if (o.steps % o.eval_interval != 0) evaluate(o.steps);
+  } else if (o.method == "gwil") {
+    // GWIL (the paper's other baseline): one demonstration, the full expert state against the
+    // full learner state; nothing of part 1 is used.
+    udil::GwilConfig config;
+    config.td3 = td3_config(o);
+    config.td3.actor_lr_halving_period = 0;
+    // The pseudo-rewards of an episode's points sum to minus the GW loss; scaled by the number of
+    // learner points they are of order one per step.
+    config.reward_scale = Env::episode_steps + 1;
+    config.evaluation_interval = o.eval_interval;
+    config.evaluation_episodes = o.eval_episodes;
+    config.evaluation_seed = eval_seed;
+    udil::GwilLearner<Env> learner(Env{}, Env{}, demos.trajectories.front().states, config,
+                                   o.seed);
+    std::size_t reported = 0;
+    for (std::uint64_t done = 0; done < o.steps;) {
+      learner.train(std::min(o.eval_interval, o.steps - done));
+      done = learner.env_steps();
+      for (; reported < learner.learning_curve().size(); ++reported) {
+        const auto& p = learner.learning_curve()[reported];
+        report(p.env_steps, udil::Evaluation{{}, p.mean, p.standard_error});
+      }
+    }
+    if (learner.learning_curve().empty() ||
+        learner.learning_curve().back().env_steps != learner.env_steps())
+      report(learner.env_steps(), learner.evaluate_policy());
+    std::printf("GW loss %.4g, solver iterations %.1f, converged %.2f (means since the last "
+                "evaluation)\n",
+                learner.statistics().gw_loss, learner.statistics().solver_iterations,
+                learner.statistics().converged_fraction);
   } else {
     udil::DacConfig config;
     config.td3 = td3_config(o);
@@ -162,8 +193,9 @@ int main(int argc, char** argv) {
   app.add_option(
          "--method", o.method,
          "udil (learned g), udil-frozen-g, udil-states (D on single states), goal (simplified "
-         "UDIL: goal distance in f), goal-full (goal distance in the full shared state)")
-      ->check(CLI::IsMember({"udil", "udil-frozen-g", "udil-states", "goal", "goal-full"}))
+         "UDIL: goal distance in f), goal-full (goal distance in the full shared state), gwil "
+         "(Gromov-Wasserstein imitation from the first demonstration, full states)")
+      ->check(CLI::IsMember({"udil", "udil-frozen-g", "udil-states", "goal", "goal-full", "gwil"}))
       ->capture_default_str();
   app.add_option("--demos", o.demos,
                  "expert demonstrations (default: the shipped set of --expert)");
