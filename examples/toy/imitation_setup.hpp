@@ -32,8 +32,11 @@ inline std::vector<Eigen::MatrixXd> expert_trajectories(int n, const PointMass::
 }
 
 /// DAC settings scaled down for the toys: 64-64 networks, 600 random steps, no actor learning-rate
-/// halving, every expert transition, one encoder step per discriminator step, evaluations of 20
-/// episodes every 1500 env steps.
+/// halving, every expert transition, one encoder step per 5 discriminator steps, evaluations of 20
+/// episodes every 1500 env steps, and no gradient penalty: the penalty pulls D's input gradient
+/// toward norm 1, so on these toys, whose states span about one unit and move 0.03-0.07 per step,
+/// D's logits could differ by little more than those distances (accuracy about 0.55-0.6 with
+/// DAC's coefficient 10) and neither the policy's rewards nor g's gradient carried a usable signal.
 inline DacConfig small_dac_config() {
   DacConfig c;
   c.td3.actor_hidden = {64, 64};
@@ -41,8 +44,9 @@ inline DacConfig small_dac_config() {
   c.td3.random_steps = 600;
   c.td3.actor_lr_halving_period = 0;
   c.discriminator.hidden = {64, 64};
+  c.discriminator.gradient_penalty = 0.0;
   c.expert_subsampling = 1;
-  c.encoder_every = 1;
+  c.encoder_every = 5;
   c.evaluation_interval = 1500;
   c.evaluation_episodes = 20;
   return c;

@@ -28,10 +28,6 @@ class PointMass {
     double start_radius_min = 0.5;  ///< Episodes start uniformly in an annulus around the goal ...
     double start_radius_max = 1.0;  ///< ... with these radii.
     std::int64_t horizon = 15;      ///< Steps per episode (then truncated; never terminated).
-    /// The scripted expert moves this fraction of the remaining distance per step (at most one
-    /// unit action), so it approaches the goal without ever standing still: no expert transition
-    /// has z' = z, the degenerate point a collapsed encoder could hide in.
-    double expert_gain = 0.25;
   };
 
   /// A task with the default settings.
@@ -70,10 +66,14 @@ class PointMass {
   /// The current position.
   const Observation& position() const { return position_; }
 
-  /// The scripted expert: straight toward the goal, expert_gain of the remaining distance per step
-  /// (the action's norm is at most 1).
+  /// The scripted expert: straight toward the goal at the constant speed that arrives there at the
+  /// last step (the action's norm is at most 1). It never stands still, so no expert transition
+  /// has z' = z, and every part of the path is equally represented in its demonstrations; an expert
+  /// that slows down near the goal fills them with nearly static transitions, which a collapsed,
+  /// rank-one encoder imitates well enough to stall learning (see docs/rl.md).
   Action expert_action(const Observation& position) const {
-    Action a = -config_.expert_gain * (position - config_.goal) / config_.step_size;
+    const auto remaining = static_cast<double>(std::max<std::int64_t>(config_.horizon - t_, 1));
+    Action a = (config_.goal - position) / (config_.step_size * remaining);
     const double n = a.norm();
     if (n > 1.0) a /= n;
     return a;

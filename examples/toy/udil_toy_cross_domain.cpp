@@ -3,8 +3,8 @@
 // the final discriminator accuracy and g's weights (columns: -2y, d1, 0.5x, d2).
 //
 //   udil-toy-cross-domain [--steps 12000] [--seed 1] [--gradient-penalty 10] [--encoder-lr 1e-3]
-//                         [--encoder-every 1] [--encoder-bias] [--frozen] [--oracle] [--csv
-//                         run.csv]
+//                         [--encoder-every 1] [--reward airl|gail] [--encoder-bias] [--frozen]
+//                         [--oracle] [--csv run.csv]
 #include <toy/cross_domain_point_mass.hpp>
 #include <toy/imitation_setup.hpp>
 
@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdint>
 #include <iostream>
+#include <map>
 #include <string>
 
 namespace {
@@ -36,7 +37,6 @@ void set_oracle_map(Learner& learner) {
 int main(int argc, char** argv) {
   CLI::App app{"UDIL on the cross-domain point-mass toy (learner sees -2y, d1, 0.5x, d2)"};
   std::uint64_t steps = 12000, seed = 1;
-  std::string csv;
   bool frozen = false, oracle = false;
   udil::DacConfig config = udil::toy::small_dac_config();
   app.add_option("--steps", steps, "learner env steps")->capture_default_str();
@@ -51,6 +51,10 @@ int main(int argc, char** argv) {
   app.add_option("--encoder-every", config.encoder_every, "discriminator steps per encoder step")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  const std::map<std::string, udil::RewardForm> rewards{{"airl", udil::RewardForm::airl},
+                                                        {"gail", udil::RewardForm::gail}};
+  app.add_option("--reward", config.reward, "reward from D's logit: airl (r = D) or gail")
+      ->transform(CLI::CheckedTransformer(rewards));
   app.add_flag("--encoder-bias", config.encoder_bias, "learn a bias in g");
   app.add_flag("--frozen", frozen, "never train g (the ablation)");
   app.add_flag("--oracle", oracle, "start g at the exact map back to the expert's coordinates");

@@ -16,6 +16,7 @@ udil::DacConfig tiny_config() {
   c.td3.critic_hidden = {16, 16};
   c.td3.random_steps = 150;
   c.discriminator.hidden = {16, 16};
+  c.discriminator.gradient_penalty = 10.0;  // determinism and resume cover its random interpolates
   c.evaluation_interval = 150;
   c.evaluation_episodes = 3;
   return c;
