@@ -33,7 +33,8 @@ int main(int argc, char** argv) {
   int repeats = 3;
   app.add_option("-n", n, "expert points")->check(CLI::PositiveNumber);
   app.add_option("-m", m, "learner points")->check(CLI::PositiveNumber);
-  app.add_option("--repeats", repeats, "couplings timed (after one untimed)")->check(CLI::PositiveNumber);
+  app.add_option("--repeats", repeats, "couplings timed (after one untimed)")
+      ->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
   const Eigen::MatrixXd c1 = udil::intra_domain_distances(curve(n, 17, 0.3));
   const Eigen::MatrixXd c2 = udil::intra_domain_distances(curve(m, 12, 0.7));
@@ -41,5 +42,6 @@ int main(int argc, char** argv) {
   const double start = cpu_seconds();
   for (int i = 0; i < repeats; ++i) r = udil::entropic_gromov_wasserstein(c1, c2);
   const double seconds = (cpu_seconds() - start) / repeats;
-  std::printf("seconds_per_coupling %.6g iterations %d loss %.10g\n", seconds, r.iterations, r.loss);
+  std::printf("seconds_per_coupling %.6g iterations %d loss %.10g\n", seconds, r.iterations,
+              r.loss);
 }

@@ -1,6 +1,7 @@
 // udil-sweep-imitate: cross-domain imitation on the sweep arena. A learner body learns SweepToTop
 // from another body's states-only demonstrations, by UDIL, its ablations, the goal-distance
-// baselines or GWIL, and reports the task score (fraction of blocks in the goal zone at the episode's end).
+// baselines or GWIL, and reports the task score (fraction of blocks in the goal zone at the
+// episode's end).
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
@@ -130,8 +131,7 @@ int run(const Options& o) {
     config.evaluation_interval = o.eval_interval;
     config.evaluation_episodes = o.eval_episodes;
     config.evaluation_seed = eval_seed;
-    udil::GwilLearner<Env> learner(Env{}, Env{}, demos.trajectories.front().states, config,
-                                   o.seed);
+    udil::GwilLearner<Env> learner(Env{}, Env{}, demos.trajectories.front().states, config, o.seed);
     std::size_t reported = 0;
     for (std::uint64_t done = 0; done < o.steps;) {
       learner.train(std::min(o.eval_interval, o.steps - done));
@@ -144,10 +144,11 @@ int run(const Options& o) {
     if (learner.learning_curve().empty() ||
         learner.learning_curve().back().env_steps != learner.env_steps())
       report(learner.env_steps(), learner.evaluate_policy());
-    std::printf("GW loss %.4g, solver iterations %.1f, converged %.2f (means since the last "
-                "evaluation)\n",
-                learner.statistics().gw_loss, learner.statistics().solver_iterations,
-                learner.statistics().converged_fraction);
+    std::printf(
+        "GW loss %.4g, solver iterations %.1f, converged %.2f (means since the last "
+        "evaluation)\n",
+        learner.statistics().gw_loss, learner.statistics().solver_iterations,
+        learner.statistics().converged_fraction);
   } else {
     udil::DacConfig config;
     config.td3 = td3_config(o);

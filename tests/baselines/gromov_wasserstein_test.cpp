@@ -67,8 +67,8 @@ Eigen::MatrixXd pot_coupling_eps_5e_2() {
       0.00013658421022815371,  //
       5.6115565486298411e-08, 1.0934843132014146e-05, 0.00072891134259329049, 0.13227284425252023,
       0.033653920112855652,  //
-      3.0236965432987718e-10, 8.7927074631553696e-09, 3.1938863069307995e-07, 0.00045699714841292762,
-      0.16620934103454593;
+      3.0236965432987718e-10, 8.7927074631553696e-09, 3.1938863069307995e-07,
+      0.00045699714841292762, 0.16620934103454593;
   return t;
 }
 
@@ -97,10 +97,14 @@ TEST(GromovWasserstein, CouplingLossAndRewardsMatchPot) {
     std::vector<double> rewards;
   };
   const std::vector<Case> cases = {
-      {5e-3, pot_coupling_eps_5e_3(), 0.028183729510130106,
+      {5e-3,
+       pot_coupling_eps_5e_3(),
+       0.028183729510130106,
        {-0.0025696892883991062, -0.0052476627794589151, -0.0082304788504225374,
         -0.0069223215874447113, -0.0052135770044048346}},
-      {5e-2, pot_coupling_eps_5e_2(), 0.034300412445300119,
+      {5e-2,
+       pot_coupling_eps_5e_2(),
+       0.034300412445300119,
        {-0.0041475898739479315, -0.0072743734874729377, -0.0097735401016515403,
         -0.0075673268252325282, -0.0055375821569951878}}};
   for (const Case& c : cases) {
@@ -187,8 +191,8 @@ TEST(GromovWasserstein, IsometricCopyGivesZeroLossAndAPermutation) {
     std::swap(order[i], order[rng.uniform_index(i + 1)]);
   Eigen::MatrixXd y = Eigen::MatrixXd::Constant(n, 4, 0.3);
   for (Eigen::Index i = 0; i < n; ++i) {
-    const Eigen::Vector3d moved =
-        rotation * x.row(order[static_cast<std::size_t>(i)]).transpose() + Eigen::Vector3d(5, -2, 1);
+    const Eigen::Vector3d moved = rotation * x.row(order[static_cast<std::size_t>(i)]).transpose() +
+                                  Eigen::Vector3d(5, -2, 1);
     y(i, 2) = moved(0);
     y(i, 0) = moved(1);
     y(i, 3) = moved(2);
@@ -225,7 +229,8 @@ TEST(GromovWasserstein, SmallEpsilonDoesNotUnderflow) {
   // Costs / epsilon reach about 1e3 here: exp(-cost / epsilon) alone would underflow to 0.
   const Eigen::MatrixXd c1 = udil::intra_domain_distances(random_points(11, 40, 2));
   const Eigen::MatrixXd c2 = udil::intra_domain_distances(random_points(12, 25, 6));
-  const auto r = udil::entropic_gromov_wasserstein(c1, c2, {.epsilon = 5e-4, .max_iterations = 200});
+  const auto r =
+      udil::entropic_gromov_wasserstein(c1, c2, {.epsilon = 5e-4, .max_iterations = 200});
   EXPECT_TRUE(r.coupling.allFinite());
   EXPECT_TRUE(std::isfinite(r.loss));
   EXPECT_LT((r.coupling.rowwise().sum().array() - 1.0 / 40).abs().maxCoeff(), 1e-9);

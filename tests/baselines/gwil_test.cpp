@@ -114,8 +114,8 @@ TEST(Gwil, LearnsTheExpertsShape) {
       },
       20);
   learner.train(6000);
-  const double learned_loss =
-      mean_gw_loss(learner, [&](const PointMass::Observation& o) { return learner.act(o); }, 20);
+  const double learned_loss = mean_gw_loss(
+      learner, [&](const PointMass::Observation& o) { return learner.act(o); }, 20);
   RecordProperty("random_gw_loss", std::to_string(random_loss));
   RecordProperty("learned_gw_loss", std::to_string(learned_loss));
   EXPECT_LT(learned_loss, 0.5 * random_loss);
@@ -123,8 +123,9 @@ TEST(Gwil, LearnsTheExpertsShape) {
 
 TEST(Gwil, RejectsBadInput) {
   using udil::InvalidArgument;
-  EXPECT_THROW(udil::GwilLearner<PointMass>(PointMass{}, Eigen::MatrixXd::Zero(1, 2), small_config(), 0),
-               InvalidArgument);
+  EXPECT_THROW(
+      udil::GwilLearner<PointMass>(PointMass{}, Eigen::MatrixXd::Zero(1, 2), small_config(), 0),
+      InvalidArgument);
   Eigen::MatrixXd bad = expert();
   bad(3, 1) = std::numeric_limits<double>::quiet_NaN();
   EXPECT_THROW(udil::GwilLearner<PointMass>(PointMass{}, bad, small_config(), 0), InvalidArgument);

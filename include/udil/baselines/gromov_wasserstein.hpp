@@ -2,8 +2,8 @@
 /// @file
 /// Entropic Gromov-Wasserstein (GW) coupling between two metric spaces given by their distance
 /// matrices, as GWIL (Fickinger et al. 2021) uses it to compare an expert's and a learner's
-/// trajectories that live in different spaces: intra-domain distance matrices, the coupling with the
-/// square loss and uniform marginals (Peyre, Cuturi and Solomon 2016, the scheme of POT's
+/// trajectories that live in different spaces: intra-domain distance matrices, the coupling with
+/// the square loss and uniform marginals (Peyre, Cuturi and Solomon 2016, the scheme of POT's
 /// `ot.gromov.entropic_gromov_wasserstein`), the GW loss, and GWIL's per-step pseudo-rewards.
 /// Tensor products use the square-loss decomposition (O(n^2 m + n m^2)), never the 4-D tensor.
 
@@ -132,8 +132,7 @@ class StabilisedSinkhorn {
         continue;
       }
       if (it % 10 == 0) {
-        const double err =
-            (v_.cwiseProduct(kernel_.transpose() * u_).array() - q).matrix().norm();
+        const double err = (v_.cwiseProduct(kernel_.transpose() * u_).array() - q).matrix().norm();
         if (err < tolerance) break;
       }
     }
@@ -161,8 +160,8 @@ class StabilisedSinkhorn {
 }  // namespace detail
 
 /// The Euclidean distance matrix between the rows of `points` (one point per row, e.g. the states
-/// of one trajectory), divided by its largest entry when `normalise` (GWIL), so that trajectories of
-/// different scales are compared by shape. A matrix of zeros (all points equal) stays zero.
+/// of one trajectory), divided by its largest entry when `normalise` (GWIL), so that trajectories
+/// of different scales are compared by shape. A matrix of zeros (all points equal) stays zero.
 inline Eigen::MatrixXd intra_domain_distances(const Eigen::Ref<const Eigen::MatrixXd>& points,
                                               bool normalise = true) {
   if (points.rows() == 0 || points.cols() == 0)
@@ -175,7 +174,8 @@ inline Eigen::MatrixXd intra_domain_distances(const Eigen::Ref<const Eigen::Matr
   // Differences, not the |x|^2 + |y|^2 - 2 x.y expansion, so isometric copies give equal matrices
   // to rounding.
   for (Eigen::Index j = 0; j < n; ++j)
-    for (Eigen::Index i = j + 1; i < n; ++i) d(i, j) = d(j, i) = (points.row(i) - points.row(j)).norm();
+    for (Eigen::Index i = j + 1; i < n; ++i)
+      d(i, j) = d(j, i) = (points.row(i) - points.row(j)).norm();
   const double largest = d.maxCoeff();
   if (normalise && largest > 0) d /= largest;
   return d;

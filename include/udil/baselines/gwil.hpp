@@ -42,8 +42,8 @@ enum class GwilPoints {
 /// Settings of a GwilLearner. Defaults: GWIL's (entropic GW, epsilon 5e-3, normalised distances)
 /// and udil's TD3 defaults (`Td3Config`; GWIL used SAC).
 struct GwilConfig {
-  Td3Config td3{};                 ///< The policy learner (TD3 instead of GWIL's SAC).
-  GromovWassersteinConfig gw{};    ///< The coupling's solver (GWIL: entropic, epsilon 5e-3).
+  Td3Config td3{};                  ///< The policy learner (TD3 instead of GWIL's SAC).
+  GromovWassersteinConfig gw{};     ///< The coupling's solver (GWIL: entropic, epsilon 5e-3).
   bool normalise_distances = true;  ///< Divide each distance matrix by its maximum (GWIL).
   GwilPoints points = GwilPoints::states;  ///< The learner's points (the expert's are given).
   /// Factor on the pseudo-rewards before they are stored (1: GWIL's formula; rewards lie in
