@@ -79,6 +79,14 @@ TEST(Gwil, StoresEachEpisodeWithItsRewards) {
     EXPECT_TRUE(learner.last_episode_rewards().allFinite());
     EXPECT_LE(learner.last_episode_rewards().maxCoeff(), 0.0);
     EXPECT_LT(learner.last_episode_rewards().minCoeff(), 0.0);
+    // The buffer holds exactly these rewards.
+    udil::Rng rng(2);
+    udil::TransitionBatch<float> batch;
+    learner.buffer().sample(200, rng, batch);
+    for (Eigen::Index j = 0; j < batch.rewards.cols(); ++j)
+      EXPECT_TRUE(
+          (learner.last_episode_rewards().cast<float>().array() == batch.rewards(0, j)).any())
+          << batch.rewards(0, j);
     learner.train(15);
     EXPECT_EQ(learner.buffer().size(), 30);
   }
