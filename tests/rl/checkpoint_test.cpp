@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <udil/io/adam_state.hpp>
 #include <udil/io/checkpoint.hpp>
 
 #include <cstdio>
@@ -80,6 +81,28 @@ TEST(Checkpoint, SaveReplacesTheOldFileWhole) {
   // An unwritable destination fails with a FileError and leaves no temporary behind.
   EXPECT_THROW(b.save(temp_path("no_such_dir/x.ckpt")), udil::FileError);
   std::filesystem::remove(path);
+}
+
+TEST(AdamState, RestoredOptimiserTakesTheSameNextStepAsTheOriginal) {
+  using Vector = udil::nn::Adam<float>::VectorType;
+  udil::nn::Adam<float> adam({.learning_rate = 0.01}, 3);
+  Vector p = Vector::LinSpaced(3, -1.0f, 1.0f);
+  const Vector g = Vector::LinSpaced(3, 0.5f, -0.25f);
+  for (int i = 0; i < 4; ++i) adam.step(p, g);
+  adam.set_learning_rate(0.003);  // as a schedule would
+  udil::Checkpoint c;
+  udil::save_adam_state(c, "opt", adam);
+  udil::nn::Adam<float> restored({.learning_rate = 0.5}, 3);
+  udil::load_adam_state(c, "opt", restored);
+  EXPECT_EQ(restored.step_count(), 4);
+  EXPECT_EQ(restored.learning_rate(), adam.learning_rate());
+  Vector a = p, b = p;
+  adam.step(a, g);
+  restored.step(b, g);
+  EXPECT_EQ(a, b);  // bit for bit
+  udil::nn::Adam<float> wrong_size({}, 4);
+  EXPECT_THROW(udil::load_adam_state(c, "opt", wrong_size), udil::FileError);
+  EXPECT_THROW(udil::load_adam_state(c, "other", restored), udil::FileError);
 }
 
 }  // namespace

@@ -4,9 +4,8 @@
 /// written atomically (temporary file, flush to disk, rename) and verified by a CRC-32 on load.
 /// Format (little endian), version 1:
 ///   "UDILCKPT" | u32 version | u32 entry count |
-///   per entry: u32 name length | name bytes | u8 type (1 f32, 2 f64, 3 u64) | u64 rows | u64 cols
-///   |
-///              rows*cols values, column-major |
+///   per entry: u32 name length | name bytes | u8 type (1 f32, 2 f64, 3 u64) |
+///              u64 rows | u64 cols | rows*cols values, column-major |
 ///   u32 CRC-32 (zlib) of every preceding byte.
 
 #include <udil/core/errors.hpp>

@@ -13,6 +13,7 @@
 #include <udil/core/random.hpp>
 #include <udil/imitation/affine_encoder.hpp>
 #include <udil/imitation/discriminator.hpp>
+#include <udil/io/adam_state.hpp>
 #include <udil/io/checkpoint.hpp>
 #include <udil/nn/adam.hpp>
 #include <udil/rl/evaluation.hpp>
@@ -178,9 +179,9 @@ class DacLearner {
     td3_.save(c, "td3/");
     buffer_.save(c, "buffer/");
     c.put("discriminator/parameters", discriminator_.network().parameters());
-    save_adam(c, "discriminator/adam", discriminator_.optimizer());
+    save_adam_state(c, "discriminator/adam", discriminator_.optimizer());
     c.put("encoder/parameters", encoder_.parameters());
-    save_adam(c, "encoder/adam", encoder_adam_);
+    save_adam_state(c, "encoder/adam", encoder_adam_);
     c.put("expert", expert_);
     c.put_rng("rng", rng_);
     c.put_integers("counters", {env_steps_, discriminator_updates_, episodes_, next_evaluation_,
@@ -199,9 +200,9 @@ class DacLearner {
     td3_.load(c, "td3/");
     buffer_.load(c, "buffer/");
     c.get("discriminator/parameters", discriminator_.network().parameters());
-    load_adam(c, "discriminator/adam", discriminator_.optimizer());
+    load_adam_state(c, "discriminator/adam", discriminator_.optimizer());
     c.get("encoder/parameters", encoder_.parameters());
-    load_adam(c, "encoder/adam", encoder_adam_);
+    load_adam_state(c, "encoder/adam", encoder_adam_);
     c.get("expert", expert_);
     c.get_rng("rng", rng_);
     const auto counters = c.integers("counters");
@@ -330,17 +331,6 @@ class DacLearner {
     return c;
   }
 
-  static void save_adam(Checkpoint& c, const std::string& name, const nn::Adam<Scalar>& adam) {
-    c.put(name + ".m", adam.first_moment());
-    c.put(name + ".v", adam.second_moment());
-    c.put_integer(name + ".steps", static_cast<std::uint64_t>(adam.step_count()));
-  }
-  static void load_adam(const Checkpoint& c, const std::string& name, nn::Adam<Scalar>& adam) {
-    nn::Vector<Scalar> m(adam.parameter_count()), v(adam.parameter_count());
-    c.get(name + ".m", m);
-    c.get(name + ".v", v);
-    adam.set_state(m, v, static_cast<std::int64_t>(c.integer(name + ".steps")));
-  }
 
   // D's input for learner transitions: [g(s); g(s')] or g(s).
   void embed(const Eigen::Ref<const Matrix>& s, const Eigen::Ref<const Matrix>& s_next,

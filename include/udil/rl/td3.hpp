@@ -8,6 +8,7 @@
 #include <udil/core/environment.hpp>
 #include <udil/core/errors.hpp>
 #include <udil/core/random.hpp>
+#include <udil/io/adam_state.hpp>
 #include <udil/io/checkpoint.hpp>
 #include <udil/nn/adam.hpp>
 #include <udil/nn/mlp.hpp>
@@ -203,9 +204,9 @@ class Td3 {
     c.put(prefix + "actor_target", actor_target_.parameters());
     c.put(prefix + "critic1_target", critic1_target_.parameters());
     c.put(prefix + "critic2_target", critic2_target_.parameters());
-    save_adam(c, prefix + "actor_adam", actor_adam_);
-    save_adam(c, prefix + "critic1_adam", critic1_adam_);
-    save_adam(c, prefix + "critic2_adam", critic2_adam_);
+    save_adam_state(c, prefix + "actor_adam", actor_adam_);
+    save_adam_state(c, prefix + "critic1_adam", critic1_adam_);
+    save_adam_state(c, prefix + "critic2_adam", critic2_adam_);
     c.put_integer(prefix + "updates", updates_);
   }
 
@@ -217,9 +218,9 @@ class Td3 {
     c.get(prefix + "actor_target", actor_target_.parameters());
     c.get(prefix + "critic1_target", critic1_target_.parameters());
     c.get(prefix + "critic2_target", critic2_target_.parameters());
-    load_adam(c, prefix + "actor_adam", actor_adam_);
-    load_adam(c, prefix + "critic1_adam", critic1_adam_);
-    load_adam(c, prefix + "critic2_adam", critic2_adam_);
+    load_adam_state(c, prefix + "actor_adam", actor_adam_);
+    load_adam_state(c, prefix + "critic1_adam", critic1_adam_);
+    load_adam_state(c, prefix + "critic2_adam", critic2_adam_);
     updates_ = c.integer(prefix + "updates");
   }
 
@@ -261,19 +262,6 @@ class Td3 {
   void soft_update(nn::Mlp<Scalar>& target, const nn::Mlp<Scalar>& online) const {
     const auto tau = static_cast<Scalar>(config_.tau);
     target.parameters() = tau * online.parameters() + (Scalar(1) - tau) * target.parameters();
-  }
-  static void save_adam(Checkpoint& c, const std::string& name, const nn::Adam<Scalar>& adam) {
-    c.put(name + ".m", adam.first_moment());
-    c.put(name + ".v", adam.second_moment());
-    c.put_integer(name + ".steps", static_cast<std::uint64_t>(adam.step_count()));
-    c.put(name + ".learning_rate", Eigen::Matrix<double, 1, 1>(adam.learning_rate()));
-  }
-  static void load_adam(const Checkpoint& c, const std::string& name, nn::Adam<Scalar>& adam) {
-    Vector m(adam.parameter_count()), v(adam.parameter_count());
-    c.get(name + ".m", m);
-    c.get(name + ".v", v);
-    adam.set_state(m, v, static_cast<std::int64_t>(c.integer(name + ".steps")));
-    adam.set_learning_rate(c.matrix<double>(name + ".learning_rate")(0, 0));
   }
   void check_observation(const Eigen::Ref<const Eigen::VectorXd>& o, const char* where) const {
     if (o.size() != observation_dim_)
