@@ -98,8 +98,9 @@ inline void tensor_product(const Eigen::Ref<const Eigen::MatrixXd>& c1,
 // the stabilised form (Schmitzer 2019): the kernel K = exp((f_i + g_j - cost_ij) / eps) carries
 // dual potentials f, g, and the scalings u, v are absorbed into them before they leave
 // [1/bound, bound], so small eps never underflows a whole row. Each call starts with one
-// log-domain Sinkhorn iteration from the previous call's g (0 on the first call): a warm start
-// that cannot underflow. Leaves diag(u) K diag(v) in `plan`: rows exact, columns to tolerance.
+// log-domain Sinkhorn iteration from the previous call's g (0 on the first call), a warm start
+// that cannot underflow, and absorbs through another one. Leaves diag(u) K diag(v) in `plan`: rows
+// exact, columns to tolerance.
 class StabilisedSinkhorn {
  public:
   void solve(const Eigen::MatrixXd& cost, double eps, int max_iterations, double tolerance,
@@ -107,26 +108,17 @@ class StabilisedSinkhorn {
     const Eigen::Index n = cost.rows(), m = cost.cols();
     const double p = 1.0 / static_cast<double>(n), q = 1.0 / static_cast<double>(m);
     if (g_.size() != m) g_ = Eigen::VectorXd::Zero(m);
-    // f_i = eps log p - eps logsumexp_j (g_j - cost_ij) / eps, then the same for g.
-    kernel_ = ((-cost).rowwise() + g_.transpose()) / eps;
-    const Eigen::VectorXd row_max = kernel_.rowwise().maxCoeff();
-    f_ = eps * (std::log(p) - row_max.array() -
-                (kernel_.colwise() - row_max).array().exp().rowwise().sum().log());
-    kernel_ = ((-cost).colwise() + f_) / eps;
-    const Eigen::RowVectorXd col_max = kernel_.colwise().maxCoeff();
-    g_ = eps * (std::log(q) - col_max.array() -
-                (kernel_.rowwise() - col_max).array().exp().colwise().sum().log())
-                   .transpose();
-    absorb_into_kernel(cost, eps);
+    log_domain_iteration(cost, eps, p, q);
     u_.setOnes(n);
     v_.setOnes(m);
     for (int it = 0; it < max_iterations; ++it) {
       v_ = q * (kernel_.transpose() * u_).cwiseInverse();
       u_ = p * (kernel_ * v_).cwiseInverse();
       if (out_of_range(u_) || out_of_range(v_)) {
-        f_ += eps * u_.array().log().matrix();
-        g_ += eps * v_.array().log().matrix();
-        absorb_into_kernel(cost, eps);
+        // Keep v's progress when it is usable, then rebuild f and g in the log domain (exact,
+        // so a row or column of K that underflowed is recovered).
+        if (v_.allFinite() && v_.minCoeff() > 0) g_ += eps * v_.array().log().matrix();
+        log_domain_iteration(cost, eps, p, q);
         u_.setOnes();
         v_.setOnes();
         continue;
@@ -147,6 +139,19 @@ class StabilisedSinkhorn {
   static bool out_of_range(const Eigen::VectorXd& x) {
     // Also catches 0 and infinity (a row or column of K that underflowed).
     return !(x.maxCoeff() < bound) || !(x.minCoeff() > 1.0 / bound);
+  }
+  // f_i = eps log p - eps logsumexp_j (g_j - cost_ij) / eps, then the same for g from f; then K.
+  void log_domain_iteration(const Eigen::MatrixXd& cost, double eps, double p, double q) {
+    kernel_ = ((-cost).rowwise() + g_.transpose()) / eps;
+    const Eigen::VectorXd row_max = kernel_.rowwise().maxCoeff();
+    f_ = eps * (std::log(p) - row_max.array() -
+                (kernel_.colwise() - row_max).array().exp().rowwise().sum().log());
+    kernel_ = ((-cost).colwise() + f_) / eps;
+    const Eigen::RowVectorXd col_max = kernel_.colwise().maxCoeff();
+    g_ = eps * (std::log(q) - col_max.array() -
+                (kernel_.rowwise() - col_max).array().exp().colwise().sum().log())
+                   .transpose();
+    absorb_into_kernel(cost, eps);
   }
   void absorb_into_kernel(const Eigen::MatrixXd& cost, double eps) {
     kernel_ = ((-cost).colwise() + f_).rowwise() + g_.transpose();
