@@ -18,6 +18,11 @@ if(UDIL_BUILD_TESTS)
   add_test(NAME sweep_imitate_smoke
            COMMAND udil-sweep-imitate --expert gripper --learner longstick --method goal --steps 1500
                    --eval-interval 500 --eval-episodes 2 --hidden 32)
+  add_test(NAME sweep_imitate_gwil_smoke
+           COMMAND udil-sweep-imitate --expert gripper --learner longstick --method gwil --steps 600
+                   --eval-interval 300 --eval-episodes 2 --hidden 16)
+  set_tests_properties(sweep_imitate_gwil_smoke PROPERTIES
+    PASS_REGULAR_EXPRESSION "method gwil.*steps +600 +score")
   set_tests_properties(sweep_imitate_smoke PROPERTIES
     PASS_REGULAR_EXPRESSION "embedding of 9 dimensions: 2 3 4 5 6 7 13 14 15\n.*steps +1500 +score")
 endif()

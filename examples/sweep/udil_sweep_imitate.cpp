@@ -4,6 +4,8 @@
 // episode's end).
 #include <CLI/CLI.hpp>
 
+#include "common/allocator.hpp"
+
 #include <cstdio>
 #include <exception>
 #include <iostream>
@@ -181,6 +183,7 @@ int run(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  udil::examples::keep_freed_memory_for_reuse();
   Options o;
   CLI::App app{
       "Cross-domain imitation on the sweep arena: learn from another body's demonstrations"};

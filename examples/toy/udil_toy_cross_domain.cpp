@@ -10,6 +10,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "common/allocator.hpp"
+
 #include <cmath>
 #include <cstdint>
 #include <iostream>
@@ -35,6 +37,7 @@ void set_oracle_map(Learner& learner) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  udil::examples::keep_freed_memory_for_reuse();
   CLI::App app{"UDIL on the cross-domain point-mass toy (learner sees -2y, d1, 0.5x, d2)"};
   std::uint64_t steps = 12000, seed = 1;
   bool frozen = false, oracle = false;

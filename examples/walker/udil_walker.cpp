@@ -13,6 +13,7 @@
 #include <udil/rl/evaluation.hpp>
 #include <udil/rl/td3.hpp>
 
+#include "common/allocator.hpp"
 #include "common/animation.hpp"
 #include "common/render.hpp"
 #include "walker/draw.hpp"
@@ -246,6 +247,7 @@ void with_body(const std::string& body, F&& f) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  udil::examples::keep_freed_memory_for_reuse();
   CLI::App app{"udil-walker: the planar walker family (hopper, walker, cheetah) on Box2D"};
   app.require_subcommand(1);
 

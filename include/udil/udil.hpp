@@ -3,6 +3,8 @@
 /// The umbrella header: everything udil offers. Each module header can also be included alone.
 
 #include <udil/baselines/goal_distance.hpp>
+#include <udil/baselines/gromov_wasserstein.hpp>
+#include <udil/baselines/gwil.hpp>
 #include <udil/core/demonstrations.hpp>
 #include <udil/core/environment.hpp>
 #include <udil/core/errors.hpp>
@@ -12,6 +14,7 @@
 #include <udil/embedding/task_relevant_embedding.hpp>
 #include <udil/imitation/affine_encoder.hpp>
 #include <udil/imitation/discriminator.hpp>
+#include <udil/io/adam_state.hpp>
 #include <udil/io/checkpoint.hpp>
 #include <udil/io/demonstrations.hpp>
 #include <udil/io/npy.hpp>
