@@ -63,6 +63,24 @@ udil::Td3Config td3_config(const Options& o) {
   return c;
 }
 
+// Trains `learner` (DacLearner or GwilLearner) for o.steps in chunks of o.eval_interval and reports
+// each evaluation as it appears, plus a final one if the last chunk ended between evaluations.
+template <class Learner, class Report>
+void train_and_report(Learner& learner, const Options& o, const Report& report) {
+  std::size_t reported = 0;
+  for (std::uint64_t done = 0; done < o.steps;) {
+    learner.train(std::min(o.eval_interval, o.steps - done));
+    done = learner.env_steps();
+    for (; reported < learner.learning_curve().size(); ++reported) {
+      const auto& p = learner.learning_curve()[reported];
+      report(p.env_steps, udil::Evaluation{{}, p.mean, p.standard_error});
+    }
+  }
+  if (learner.learning_curve().empty() ||
+      learner.learning_curve().back().env_steps != learner.env_steps())
+    report(learner.env_steps(), learner.evaluate_policy());
+}
+
 template <class Env>
 int run(const Options& o) {
   const udil::Demonstrations demos = udil::load_demonstrations(o.demos);
@@ -134,18 +152,7 @@ int run(const Options& o) {
     config.evaluation_episodes = o.eval_episodes;
     config.evaluation_seed = eval_seed;
     udil::GwilLearner<Env> learner(Env{}, Env{}, demos.trajectories.front().states, config, o.seed);
-    std::size_t reported = 0;
-    for (std::uint64_t done = 0; done < o.steps;) {
-      learner.train(std::min(o.eval_interval, o.steps - done));
-      done = learner.env_steps();
-      for (; reported < learner.learning_curve().size(); ++reported) {
-        const auto& p = learner.learning_curve()[reported];
-        report(p.env_steps, udil::Evaluation{{}, p.mean, p.standard_error});
-      }
-    }
-    if (learner.learning_curve().empty() ||
-        learner.learning_curve().back().env_steps != learner.env_steps())
-      report(learner.env_steps(), learner.evaluate_policy());
+    train_and_report(learner, o, report);
     std::printf(
         "GW loss %.4g, solver iterations %.1f, converged %.2f (means since the last "
         "evaluation)\n",
@@ -160,18 +167,7 @@ int run(const Options& o) {
     if (o.method == "udil-frozen-g") config.train_encoder = false;
     if (o.method == "udil-states") config.discriminator.transitions = false;
     udil::DacLearner<Env> learner(Env{}, Env{}, expert, config, o.seed);
-    std::size_t reported = 0;
-    for (std::uint64_t done = 0; done < o.steps;) {
-      learner.train(std::min(o.eval_interval, o.steps - done));
-      done = learner.env_steps();
-      for (; reported < learner.learning_curve().size(); ++reported) {
-        const auto& p = learner.learning_curve()[reported];
-        report(p.env_steps, udil::Evaluation{{}, p.mean, p.standard_error});
-      }
-    }
-    if (learner.learning_curve().empty() ||
-        learner.learning_curve().back().env_steps != learner.env_steps())
-      report(learner.env_steps(), learner.evaluate_policy());
+    train_and_report(learner, o, report);
     std::printf("discriminator accuracy %.3f, |W| of g %.3f\n",
                 learner.statistics().discriminator_accuracy,
                 static_cast<double>(learner.encoder().weights().norm()));
