@@ -13,6 +13,7 @@
 #include <udil/core/errors.hpp>
 #include <udil/core/random.hpp>
 #include <udil/rl/dac_learner.hpp>
+#include <udil/rl/detail/running_mean.hpp>
 #include <udil/rl/evaluation.hpp>
 #include <udil/rl/replay_buffer.hpp>
 #include <udil/rl/td3.hpp>
@@ -189,8 +190,7 @@ class GwilLearner {
         td3_.apply_learning_rate_schedule(env_steps_);
         for (int u = 0; u < config_.td3.updates_per_step; ++u) {
           buffer_.sample(config_.td3.batch_size, rng_, batch_);
-          accumulate(sum_.critic_loss, td3_.update(batch_, rng_).critic);
-          ++update_count_;
+          running_.critic_loss.add(td3_.update(batch_, rng_).critic);
         }
       }
     }
@@ -219,26 +219,18 @@ class GwilLearner {
       buffer_.add(observations_[i], actions_[i], last_rewards_(t), observations_[i + 1],
                   terminated_[i]);
     }
-    accumulate(sum_.gw_loss, result.loss);
-    accumulate(sum_.solver_iterations, static_cast<double>(result.iterations));
-    accumulate(sum_.converged_fraction, result.converged ? 1.0 : 0.0);
-    ++episode_count_;
+    running_.gw_loss.add(result.loss);
+    running_.solver_iterations.add(static_cast<double>(result.iterations));
+    running_.converged_fraction.add(result.converged ? 1.0 : 0.0);
   }
-
-  static void accumulate(double& sum, double value) { sum = std::isnan(sum) ? value : sum + value; }
 
   void record_evaluation() {
     const Evaluation e = evaluate_policy();
     curve_.push_back({env_steps_, e.mean, e.standard_error});
-    const auto mean = [](double sum, std::uint64_t n) {
-      return n ? sum / static_cast<double>(n) : std::nan("");
-    };
-    statistics_.gw_loss = mean(sum_.gw_loss, episode_count_);
-    statistics_.solver_iterations = mean(sum_.solver_iterations, episode_count_);
-    statistics_.converged_fraction = mean(sum_.converged_fraction, episode_count_);
-    statistics_.critic_loss = mean(sum_.critic_loss, update_count_);
-    sum_ = {};
-    episode_count_ = update_count_ = 0;
+    statistics_.gw_loss = running_.gw_loss.take();
+    statistics_.solver_iterations = running_.solver_iterations.take();
+    statistics_.converged_fraction = running_.converged_fraction.take();
+    statistics_.critic_loss = running_.critic_loss.take();
     if (progress_) progress_->report(env_steps_, std::make_pair(e.mean, e.standard_error));
   }
 
@@ -250,8 +242,10 @@ class GwilLearner {
   ReplayBuffer<Scalar> buffer_;
   std::uint64_t env_steps_ = 0, next_evaluation_ = 0;
   std::vector<EvaluationPoint> curve_;
-  GwilStatistics statistics_, sum_;
-  std::uint64_t episode_count_ = 0, update_count_ = 0;
+  GwilStatistics statistics_;
+  struct {
+    detail::RunningMean gw_loss, solver_iterations, converged_fraction, critic_loss;
+  } running_;  // since the last evaluation
   std::optional<ProgressLine> progress_;
   Eigen::VectorXd last_rewards_;
   // The current episode.

@@ -17,6 +17,7 @@
 #include <udil/io/checkpoint.hpp>
 #include <udil/nn/adam.hpp>
 #include <udil/rl/evaluation.hpp>
+#include <udil/rl/detail/running_mean.hpp>
 #include <udil/rl/replay_buffer.hpp>
 #include <udil/rl/td3.hpp>
 #include <udil/rl/training_log.hpp>
@@ -397,10 +398,9 @@ class DacLearner {
       throw NumericalError("DacLearner: the discriminator loss is not finite (" +
                            std::to_string(stats.loss) + ") at env step " +
                            std::to_string(env_steps_) + "; training stopped");
-    accumulate(sum_.discriminator_loss, stats.loss);
-    accumulate(sum_.discriminator_accuracy, stats.accuracy);
-    accumulate(sum_.gradient_penalty, stats.penalty);
-    ++discriminator_count_;
+    running_.discriminator_loss.add(stats.loss);
+    running_.discriminator_accuracy.add(stats.accuracy);
+    running_.gradient_penalty.add(stats.penalty);
     ++discriminator_updates_;
     if (config_.train_encoder && encoder_.trainable() &&
         discriminator_updates_ % config_.encoder_every == 0) {
@@ -420,26 +420,18 @@ class DacLearner {
     policy_batch_.rewards = reward_row_;
     td3_.apply_learning_rate_schedule(env_steps_);
     const Td3Losses losses = td3_.update(policy_batch_, rng_);
-    accumulate(sum_.critic_loss, losses.critic);
-    accumulate(sum_.mean_reward, static_cast<double>(reward_row_.mean()));
-    ++policy_count_;
+    running_.critic_loss.add(losses.critic);
+    running_.mean_reward.add(static_cast<double>(reward_row_.mean()));
   }
-
-  static void accumulate(double& sum, double value) { sum = std::isnan(sum) ? value : sum + value; }
 
   void record_evaluation() {
     const Evaluation e = evaluate_policy();
     curve_.push_back({env_steps_, e.mean, e.standard_error});
-    const auto mean = [](double sum, std::uint64_t n) {
-      return n ? sum / static_cast<double>(n) : std::nan("");
-    };
-    statistics_.discriminator_loss = mean(sum_.discriminator_loss, discriminator_count_);
-    statistics_.discriminator_accuracy = mean(sum_.discriminator_accuracy, discriminator_count_);
-    statistics_.gradient_penalty = mean(sum_.gradient_penalty, discriminator_count_);
-    statistics_.critic_loss = mean(sum_.critic_loss, policy_count_);
-    statistics_.mean_reward = mean(sum_.mean_reward, policy_count_);
-    sum_ = {};
-    discriminator_count_ = policy_count_ = 0;
+    statistics_.discriminator_loss = running_.discriminator_loss.take();
+    statistics_.discriminator_accuracy = running_.discriminator_accuracy.take();
+    statistics_.gradient_penalty = running_.gradient_penalty.take();
+    statistics_.critic_loss = running_.critic_loss.take();
+    statistics_.mean_reward = running_.mean_reward.take();
     if (progress_) progress_->report(env_steps_, std::make_pair(e.mean, e.standard_error));
     if (csv_) {
       const auto& w = encoder_.weights();
@@ -465,8 +457,11 @@ class DacLearner {
   std::uint64_t env_steps_ = 0, discriminator_updates_ = 0, episodes_ = 0;
   std::uint64_t next_evaluation_ = 0, next_checkpoint_ = 0;
   std::vector<EvaluationPoint> curve_;
-  DacStatistics statistics_, sum_;
-  std::uint64_t discriminator_count_ = 0, policy_count_ = 0;
+  DacStatistics statistics_;
+  struct {
+    detail::RunningMean discriminator_loss, discriminator_accuracy, gradient_penalty, critic_loss,
+        mean_reward;
+  } running_;  // since the last evaluation
   std::optional<ProgressLine> progress_;
   std::unique_ptr<CsvLog> csv_;
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
