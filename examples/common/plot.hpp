@@ -1,8 +1,9 @@
 #pragma once
 /// @file
 /// A small line plot written to PNG with cairo: axes with ticks, one or more series (lines with
-/// optional point markers), optional vertical markers and a legend. For the example programs'
-/// curves (cumulative MI, learning curves).
+/// optional point markers and an optional shaded band, e.g. mean +- standard error), optional
+/// vertical markers and a legend. For the example programs' curves (cumulative MI, learning
+/// curves over seeds).
 
 #include <cairo.h>
 
@@ -28,6 +29,9 @@ struct PlotSeries {
   std::string label;                   ///< Legend text (empty: not in the legend).
   Color color{0.12, 0.35, 0.70, 1.0};  ///< Line and marker colour.
   bool markers = true;                 ///< Draw a dot at every point.
+  std::vector<double> lower;           ///< Band's lower edge at each x (empty: no band).
+  std::vector<double> upper;           ///< Band's upper edge at each x (empty: no band).
+  double band_opacity = 0.2;           ///< Opacity of the band's fill, in the series' colour.
 };
 
 /// A vertical line at x, e.g. a selected elbow.
@@ -71,21 +75,42 @@ inline std::string tick_text(double v) {
 
 }  // namespace detail
 
-/// Draws `plot` and writes it to the PNG file `path`. Throws InvalidArgument for a series whose x
-/// and y differ in length or hold no finite point, FileError when the file cannot be written.
+/// Draws `plot` and writes it to the PNG file `path`; bands are drawn under all lines and
+/// included in the y range. Throws InvalidArgument for a series whose y, lower or upper (when
+/// given) differ in length from x, a band opacity outside [0, 1], or nothing finite to plot;
+/// FileError when the file cannot be written.
 inline void write_line_plot_png(const std::string& path, const LinePlot& plot) {
   double x_lo = std::numeric_limits<double>::infinity(), x_hi = -x_lo, y_lo = x_lo, y_hi = -x_lo;
+  const auto has_band = [](const PlotSeries& s) { return !s.lower.empty() || !s.upper.empty(); };
   for (const PlotSeries& s : plot.series) {
-    if (s.x.size() != s.y.size())
-      throw InvalidArgument("write_line_plot_png: series '" + s.label + "' has " +
-                            std::to_string(s.x.size()) + " x values but " +
-                            std::to_string(s.y.size()) + " y values");
+    const auto check_length = [&](const std::vector<double>& v, const char* what) {
+      if (v.size() != s.x.size())
+        throw InvalidArgument("write_line_plot_png: series '" + s.label + "' has " +
+                              std::to_string(s.x.size()) + " x values but " +
+                              std::to_string(v.size()) + " " + what + " values");
+    };
+    check_length(s.y, "y");
+    if (has_band(s)) {
+      check_length(s.lower, "lower");
+      check_length(s.upper, "upper");
+      if (!(s.band_opacity >= 0.0 && s.band_opacity <= 1.0))
+        throw InvalidArgument("write_line_plot_png: series '" + s.label +
+                              "' has band opacity " + std::to_string(s.band_opacity) +
+                              ", not in [0, 1]");
+    }
+    const auto extend = [&](double x, double y) {
+      if (!std::isfinite(x) || !std::isfinite(y)) return;
+      x_lo = std::min(x_lo, x);
+      x_hi = std::max(x_hi, x);
+      y_lo = std::min(y_lo, y);
+      y_hi = std::max(y_hi, y);
+    };
     for (std::size_t i = 0; i < s.x.size(); ++i) {
-      if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
-      x_lo = std::min(x_lo, s.x[i]);
-      x_hi = std::max(x_hi, s.x[i]);
-      y_lo = std::min(y_lo, s.y[i]);
-      y_hi = std::max(y_hi, s.y[i]);
+      extend(s.x[i], s.y[i]);
+      if (has_band(s)) {
+        extend(s.x[i], s.lower[i]);
+        extend(s.x[i], s.upper[i]);
+      }
     }
   }
   if (!(x_lo <= x_hi))
@@ -163,6 +188,29 @@ inline void write_line_plot_png(const std::string& path, const LinePlot& plot) {
     cairo_set_dash(cr, nullptr, 0, 0);
     text(px(m.x) + 6, top + 16, m.label, 12, 0.0);
   }
+  // Bands first, so that no fill covers a line. A band is one polygon per run of points whose x,
+  // lower and upper are all finite: along the upper edge, then back along the lower one.
+  for (const PlotSeries& s : plot.series) {
+    if (!has_band(s)) continue;
+    color({s.color.r, s.color.g, s.color.b, s.band_opacity});
+    const auto finite = [&](std::size_t i) {
+      return std::isfinite(s.x[i]) && std::isfinite(s.lower[i]) && std::isfinite(s.upper[i]);
+    };
+    for (std::size_t begin = 0; begin < s.x.size();) {
+      if (!finite(begin)) {
+        ++begin;
+        continue;
+      }
+      std::size_t end = begin;
+      while (end < s.x.size() && finite(end)) ++end;
+      cairo_new_path(cr);  // text drawing leaves a current point behind
+      for (std::size_t i = begin; i < end; ++i) cairo_line_to(cr, px(s.x[i]), py(s.upper[i]));
+      for (std::size_t i = end; i-- > begin;) cairo_line_to(cr, px(s.x[i]), py(s.lower[i]));
+      cairo_close_path(cr);
+      cairo_fill(cr);
+      begin = end;
+    }
+  }
   for (const PlotSeries& s : plot.series) {
     color(s.color);
     cairo_set_line_width(cr, 2.0);
@@ -192,6 +240,11 @@ inline void write_line_plot_png(const std::string& path, const LinePlot& plot) {
   double legend_y = top + 36;
   for (const PlotSeries& s : plot.series) {
     if (s.label.empty()) continue;
+    if (has_band(s)) {
+      color({s.color.r, s.color.g, s.color.b, s.band_opacity});
+      cairo_rectangle(cr, left + 12, legend_y - 10, 24, 12);
+      cairo_fill(cr);
+    }
     color(s.color);
     cairo_set_line_width(cr, 2.0);
     cairo_move_to(cr, left + 12, legend_y - 4);
