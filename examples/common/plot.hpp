@@ -94,9 +94,8 @@ inline void write_line_plot_png(const std::string& path, const LinePlot& plot) {
       check_length(s.lower, "lower");
       check_length(s.upper, "upper");
       if (!(s.band_opacity >= 0.0 && s.band_opacity <= 1.0))
-        throw InvalidArgument("write_line_plot_png: series '" + s.label +
-                              "' has band opacity " + std::to_string(s.band_opacity) +
-                              ", not in [0, 1]");
+        throw InvalidArgument("write_line_plot_png: series '" + s.label + "' has band opacity " +
+                              std::to_string(s.band_opacity) + ", not in [0, 1]");
     }
     const auto extend = [&](double x, double y) {
       if (!std::isfinite(x) || !std::isfinite(y)) return;

@@ -41,10 +41,10 @@ struct RunCurve {
 
 /// One point of a curve aggregated over runs.
 struct CurvePoint {
-  std::uint64_t env_steps = 0;      ///< Env steps shared by all runs.
-  double mean = 0.0;                ///< Mean over runs of their score_mean.
-  double standard_error = 0.0;      ///< Sample sd over runs / sqrt(runs); 0 for one run.
-  std::vector<double> run_scores;   ///< Each run's score_mean at this step, in run order.
+  std::uint64_t env_steps = 0;     ///< Env steps shared by all runs.
+  double mean = 0.0;               ///< Mean over runs of their score_mean.
+  double standard_error = 0.0;     ///< Sample sd over runs / sqrt(runs); 0 for one run.
+  std::vector<double> run_scores;  ///< Each run's score_mean at this step, in run order.
 };
 
 /// A method's learning curve over seeds.
@@ -93,7 +93,8 @@ inline RunCurve parse_run_csv(std::istream& in, const std::string& source) {
     };
     if (!header_seen) {
       if (row != run_csv_header)
-        fail("the header must be '" + std::string(run_csv_header) + "', got " + detail::quoted(row));
+        fail("the header must be '" + std::string(run_csv_header) + "', got " +
+             detail::quoted(row));
       header_seen = true;
       continue;
     }
@@ -126,8 +127,7 @@ inline RunCurve parse_run_csv(std::istream& in, const std::string& source) {
         fail(where(column) + detail::quoted(f) + " is not a number");
       if (!std::isfinite(v)) fail(where(column) + detail::quoted(f) + " is not finite");
     }
-    if (p.score_standard_error < 0.0)
-      fail(where(2) + detail::quoted(fields[2]) + " is negative");
+    if (p.score_standard_error < 0.0) fail(where(2) + detail::quoted(fields[2]) + " is negative");
     if (!run.points.empty() && p.env_steps <= run.points.back().env_steps)
       fail(where(0) + std::to_string(p.env_steps) + " does not increase (previous row: " +
            std::to_string(run.points.back().env_steps) + ")");
@@ -153,7 +153,8 @@ inline RunCurve read_run_csv(const std::string& path) {
 inline AggregateCurve aggregate_runs(std::span<const RunCurve> runs) {
   if (runs.empty()) throw InvalidArgument("aggregate_runs: no runs");
   for (const RunCurve& r : runs)
-    if (r.points.empty()) throw InvalidArgument("aggregate_runs: run " + r.source + " has no points");
+    if (r.points.empty())
+      throw InvalidArgument("aggregate_runs: run " + r.source + " has no points");
   // Both sides are sorted, so the common steps are an ordered intersection.
   std::vector<std::uint64_t> common;
   for (const RunPoint& p : runs.front().points) common.push_back(p.env_steps);
@@ -167,8 +168,8 @@ inline AggregateCurve aggregate_runs(std::span<const RunCurve> runs) {
   if (common.empty()) {
     std::string ranges;
     for (const RunCurve& r : runs)
-      ranges += "\n  " + r.source + ": " + std::to_string(r.points.size()) + " evaluations, steps " +
-                std::to_string(r.points.front().env_steps) + " .. " +
+      ranges += "\n  " + r.source + ": " + std::to_string(r.points.size()) +
+                " evaluations, steps " + std::to_string(r.points.front().env_steps) + " .. " +
                 std::to_string(r.points.back().env_steps);
     throw InvalidArgument("aggregate_runs: the runs have no evaluation step in common:" + ranges);
   }
@@ -179,7 +180,8 @@ inline AggregateCurve aggregate_runs(std::span<const RunCurve> runs) {
   for (const RunCurve& r : runs) {
     std::size_t i = 0;
     for (const RunPoint& p : r.points)
-      if (i < common.size() && p.env_steps == common[i]) curve.points[i++].run_scores.push_back(p.score_mean);
+      if (i < common.size() && p.env_steps == common[i])
+        curve.points[i++].run_scores.push_back(p.score_mean);
     curve.dropped.push_back(r.points.size() - common.size());
   }
   const double n = static_cast<double>(runs.size());

@@ -14,3 +14,17 @@ if(UDIL_BUILD_EXAMPLES)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_udil_curves.cmake)
   set_tests_properties(curves_program_smoke PROPERTIES TIMEOUT 60)
 endif()
+
+# The code block of docs/curves.md, compiled and run so the documentation cannot rot.
+file(READ ${PROJECT_SOURCE_DIR}/docs/curves.md curves_doc)
+string(REGEX MATCH "```cpp\n(.*)\n```\n\n\\(This block" curves_doc_block "${curves_doc}")
+string(REGEX REPLACE "^```cpp\n" "" curves_doc_code "${curves_doc_block}")
+string(REGEX REPLACE "\n```\n\n\\(This block$" "\n" curves_doc_code "${curves_doc_code}")
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/curves_docs_example.cpp CONTENT "${curves_doc_code}" @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/docs/curves.md)
+add_executable(curves_docs_example ${CMAKE_CURRENT_BINARY_DIR}/curves_docs_example.cpp)
+target_link_libraries(curves_docs_example PRIVATE udil::udil udil_dev_options)
+target_include_directories(curves_docs_example PRIVATE ${PROJECT_SOURCE_DIR}/examples)
+add_test(NAME curves_docs_example COMMAND curves_docs_example)
+set_tests_properties(curves_docs_example PROPERTIES PASS_REGULAR_EXPRESSION
+  "10000 steps: 0\\.390 \\+- 0\\.090 over 2 runs\n.*\n\\| goal \\| 2 \\| 10000 \\| 0\\.390 \\+- 0\\.090 \\| 0\\.480 / 0\\.300 \\|\n")

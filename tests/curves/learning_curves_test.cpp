@@ -35,7 +35,8 @@ std::string parse_error(const std::string& text) {
   return {};
 }
 
-RunCurve run(const std::string& source, std::vector<std::uint64_t> steps, std::vector<double> scores) {
+RunCurve run(const std::string& source, std::vector<std::uint64_t> steps,
+             std::vector<double> scores) {
   RunCurve r{source, {}};
   for (std::size_t i = 0; i < steps.size(); ++i) r.points.push_back({steps[i], scores[i], 0.0});
   return r;
@@ -60,7 +61,8 @@ TEST(RunCsv, ReadsTheProgramsFormat) {
 
 TEST(RunCsv, ErrorsNameTheLineAndColumn) {
   const std::string header = "env_steps,score_mean,score_standard_error\n";
-  EXPECT_EQ(parse_error(""), "run.csv: empty: no header 'env_steps,score_mean,score_standard_error'");
+  EXPECT_EQ(parse_error(""),
+            "run.csv: empty: no header 'env_steps,score_mean,score_standard_error'");
   EXPECT_EQ(parse_error(header), "run.csv: no evaluation rows after the header");
   EXPECT_EQ(parse_error("500,0.1,0.0\n"),
             "run.csv: line 1, the header must be 'env_steps,score_mean,score_standard_error', got "
@@ -166,7 +168,8 @@ TEST(Aggregate, NoCommonStepIsAnError) {
 }
 
 TEST(MarkdownTable, FinalPointOfEverySeries) {
-  const std::vector<RunCurve> a{run("a0", {100, 200}, {0.0, 1.0}), run("a1", {100, 200}, {0.0, 2.0}),
+  const std::vector<RunCurve> a{run("a0", {100, 200}, {0.0, 1.0}),
+                                run("a1", {100, 200}, {0.0, 2.0}),
                                 run("a2", {100, 200}, {0.0, 6.0})};
   const std::vector<RunCurve> b{run("b0", {100, 300}, {0.25, 0.125})};
   const std::vector<NamedCurve> curves{{"UDIL", aggregate_runs(a)}, {"a|b", aggregate_runs(b)}};
