@@ -69,7 +69,13 @@ inline std::string_view trim(std::string_view s) {
   return s;
 }
 
-inline std::string quoted(std::string_view s) { return "'" + std::string(s) + "'"; }
+// Appending, not "'" + std::string(s), which trips GCC 12's false -Wrestrict positive.
+inline std::string quoted(std::string_view s) {
+  std::string q(1, '\'');
+  q.append(s);
+  q += '\'';
+  return q;
+}
 
 }  // namespace detail
 
@@ -206,7 +212,7 @@ struct NamedCurve {
 
 /// The final-performance table in markdown: series | runs | final env steps | final mean +- s.e. |
 /// per-seed finals (run order, " / "-separated). Numbers have `digits` decimals; a '|' in a name
-/// is escaped. Throws InvalidArgument for digits outside [0, 12].
+/// is escaped. Throws InvalidArgument for digits outside [0, 12] or a curve without points.
 inline std::string markdown_final_table(std::span<const NamedCurve> curves, int digits = 3) {
   if (digits < 0 || digits > 12)
     throw InvalidArgument("markdown_final_table: digits must be in [0, 12], got " +
@@ -220,6 +226,8 @@ inline std::string markdown_final_table(std::span<const NamedCurve> curves, int 
       "| series | runs | final env steps | final mean +- s.e. | per-seed finals |\n"
       "|---|---|---|---|---|\n";
   for (const NamedCurve& c : curves) {
+    if (c.curve.points.empty())
+      throw InvalidArgument("markdown_final_table: series '" + c.name + "' has no points");
     std::string name;
     for (const char ch : c.name) name += ch == '|' ? std::string("\\|") : std::string(1, ch);
     const CurvePoint& last = c.curve.final_point();

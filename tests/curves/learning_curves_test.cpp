@@ -184,6 +184,8 @@ TEST(MarkdownTable, FinalPointOfEverySeries) {
             "|---|---|---|---|---|\n"
             "| a\\|b | 1 | 300 | 0.1 +- 0.0 | 0.1 |\n");
   EXPECT_THROW(markdown_final_table(curves, -1), udil::InvalidArgument);
+  EXPECT_THROW(markdown_final_table(std::vector<NamedCurve>{{"empty", AggregateCurve{}}}),
+               udil::InvalidArgument);
 }
 
 }  // namespace
