@@ -15,6 +15,10 @@
 #include "common/plot.hpp"
 #include "curves/learning_curves.hpp"
 
+// Fontconfig (used by cairo for text) keeps its caches until exit by design; LeakSanitizer would
+// report them. Only read by sanitizer builds.
+extern "C" const char* __lsan_default_suppressions() { return "leak:libfontconfig\n"; }
+
 namespace {
 
 using udil::examples::Color;
