@@ -8,3 +8,28 @@ target_link_libraries(udil_walker INTERFACE udil::udil box2d::box2d)
 
 add_executable(udil-walker udil_walker.cpp)
 target_link_libraries(udil-walker PRIVATE udil_walker udil_examples_common)
+
+# udil-walker-imitate: one body learns from another's demonstrations (UDIL, ablations, GWIL).
+add_executable(udil-walker-imitate udil_walker_imitate.cpp)
+target_link_libraries(udil-walker-imitate PRIVATE udil_walker udil_examples_common)
+target_compile_definitions(udil-walker-imitate
+                           PRIVATE UDIL_WALKER_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+if(UDIL_BUILD_TESTS)
+  # End to end: the cheetah's embedding from its shipped demonstrations drives a short hopper run.
+  add_test(NAME walker_imitate_smoke
+           COMMAND udil-walker-imitate --expert cheetah --learner hopper --steps 1000
+                   --eval-interval 1000 --eval-episodes 1 --hidden 16)
+  set_tests_properties(walker_imitate_smoke PROPERTIES
+    PASS_REGULAR_EXPRESSION "embedding \\(elbow\\) of 3 dimensions: torso_x [^\n]*\n.*steps +1000 +distance")
+  # The embedding-size and single-trajectory ablations, and a bad choice of embedding.
+  add_test(NAME walker_imitate_ablation_smoke
+           COMMAND udil-walker-imitate --expert hopper --learner cheetah --method udil-states
+                   --embedding 2 --demo-count 1 --steps 1000 --eval-interval 1000
+                   --eval-episodes 1 --hidden 16)
+  set_tests_properties(walker_imitate_ablation_smoke PROPERTIES
+    PASS_REGULAR_EXPRESSION "1 demonstrations.*embedding \\(2\\) of 2 dimensions: torso_x .*steps +1000 +distance")
+  add_test(NAME walker_imitate_bad_embedding
+           COMMAND udil-walker-imitate --embedding 2x --steps 10)
+  set_tests_properties(walker_imitate_bad_embedding PROPERTIES
+    PASS_REGULAR_EXPRESSION "--embedding: '2x' is not elbow, all or a positive number")
+endif()

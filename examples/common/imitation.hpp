@@ -1,0 +1,157 @@
+#pragma once
+/// @file
+/// What the cross-domain imitation programs (udil-sweep-imitate, udil-walker-imitate) share: the
+/// run settings and their command-line options, the learning-curve report (stdout and CSV), and
+/// the adversarial (UDIL and its ablations) and GWIL runs on any environment.
+
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <cstdint>
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <udil/baselines/gwil.hpp>
+#include <udil/core/environment.hpp>
+#include <udil/core/errors.hpp>
+#include <udil/rl/dac_learner.hpp>
+#include <udil/rl/evaluation.hpp>
+#include <udil/rl/td3.hpp>
+
+namespace udil::examples {
+
+/// The settings every imitation run has.
+struct ImitationRun {
+  std::string method = "udil";          ///< Learner (the programs list their choices).
+  std::uint64_t steps = 20'000;         ///< Learner env steps.
+  std::uint64_t seed = 0;               ///< Seed of everything stochastic.
+  int eval_episodes = 20;               ///< Deterministic episodes per evaluation.
+  std::uint64_t eval_interval = 5'000;  ///< Env steps between evaluations.
+  std::uint64_t eval_seed = 1'000'000;  ///< Evaluation episode i is reset with eval_seed + i.
+  int hidden = 256;                     ///< Width of the two hidden layers of actor and critics.
+  std::string csv;                      ///< Learning curve as CSV (empty: none).
+};
+
+/// Adds the options of `run` (all but `method`, whose choices differ per program) to `app`.
+inline void add_run_options(CLI::App& app, ImitationRun& run) {
+  app.add_option("--steps", run.steps, "learner env steps")->capture_default_str();
+  app.add_option("--seed", run.seed, "seed of everything stochastic")->capture_default_str();
+  app.add_option("--eval-episodes", run.eval_episodes, "episodes per evaluation")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--eval-interval", run.eval_interval, "env steps between evaluations")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--hidden", run.hidden, "width of the two hidden layers of actor and critics")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--csv", run.csv,
+                 "learning curve as CSV (env_steps,score_mean,score_standard_error)");
+}
+
+/// DAC's TD3 settings with hidden layers of `run.hidden`.
+inline Td3Config imitation_td3_config(const ImitationRun& run) {
+  Td3Config c = dac_td3_config();
+  c.actor_hidden = {run.hidden, run.hidden};
+  c.critic_hidden = {run.hidden, run.hidden};
+  return c;
+}
+
+/// The learning curve as it is measured: one line on stdout per evaluation, and the same row in
+/// the CSV file if one was asked for (opened, and truncated, at construction).
+class CurveReport {
+ public:
+  /// `metric` names the score on stdout (e.g. "score", "distance").
+  CurveReport(const std::string& csv_path, std::string metric) : metric_(std::move(metric)) {
+    if (csv_path.empty()) return;
+    file_.reset(std::fopen(csv_path.c_str(), "w"));
+    if (!file_) throw FileError(csv_path, "cannot open for writing");
+    std::fprintf(file_.get(), "env_steps,score_mean,score_standard_error\n");
+  }
+
+  /// Reports the evaluation after `steps` env steps.
+  void operator()(std::uint64_t steps, const Evaluation& e) const {
+    std::printf("steps %8llu  %s %.3f +- %.3f\n", static_cast<unsigned long long>(steps),
+                metric_.c_str(), e.mean, e.standard_error);
+    std::fflush(stdout);
+    if (!file_) return;
+    std::fprintf(file_.get(), "%llu,%.6f,%.6f\n", static_cast<unsigned long long>(steps), e.mean,
+                 e.standard_error);
+    std::fflush(file_.get());  // a stopped run keeps its curve so far
+  }
+
+ private:
+  struct Close {
+    void operator()(std::FILE* f) const { std::fclose(f); }
+  };
+  std::string metric_;
+  std::unique_ptr<std::FILE, Close> file_;
+};
+
+/// Trains `learner` (DacLearner or GwilLearner) for run.steps in chunks of run.eval_interval and
+/// reports each evaluation as it appears, plus a final one if training ended between evaluations.
+template <class Learner>
+void train_and_report(Learner& learner, const ImitationRun& run, const CurveReport& report) {
+  std::size_t reported = 0;
+  for (std::uint64_t done = 0; done < run.steps;) {
+    learner.train(std::min(run.eval_interval, run.steps - done));
+    done = learner.env_steps();
+    for (; reported < learner.learning_curve().size(); ++reported) {
+      const auto& p = learner.learning_curve()[reported];
+      report(p.env_steps, Evaluation{{}, p.mean, p.standard_error});
+    }
+  }
+  if (learner.learning_curve().empty() ||
+      learner.learning_curve().back().env_steps != learner.env_steps())
+    report(learner.env_steps(), learner.evaluate_policy());
+}
+
+/// `config` with the run's TD3 and evaluation settings, and the ablation `run.method` names:
+/// "udil-frozen-g" freezes g, "udil-states" gives D single states instead of transitions.
+inline DacConfig adversarial_config(DacConfig config, const ImitationRun& run) {
+  config.td3 = imitation_td3_config(run);
+  config.evaluation_interval = run.eval_interval;
+  config.evaluation_episodes = run.eval_episodes;
+  config.evaluation_seed = run.eval_seed;
+  if (run.method == "udil-frozen-g") config.train_encoder = false;
+  if (run.method == "udil-states") config.discriminator.transitions = false;
+  return config;
+}
+
+/// UDIL (or an ablation, see adversarial_config) on `Env`: learns the policy, g and D from the
+/// expert's embedded trajectories; prints D's accuracy and the size of g at the end.
+template <Environment Env>
+void run_adversarial(const std::vector<Eigen::MatrixXd>& expert_embedded, const DacConfig& config,
+                     const ImitationRun& run, const CurveReport& report) {
+  DacLearner<Env> learner(Env{}, Env{}, expert_embedded, adversarial_config(config, run), run.seed);
+  train_and_report(learner, run, report);
+  std::printf("discriminator accuracy %.3f, |W| of g %.3f\n",
+              learner.statistics().discriminator_accuracy,
+              static_cast<double>(learner.encoder().weights().norm()));
+}
+
+/// GWIL (the paper's other baseline) on `Env` from one expert trajectory of full states; nothing
+/// of part 1 is used. Prints the solver's statistics at the end.
+template <Environment Env>
+void run_gwil(const Eigen::MatrixXd& expert_states, std::int64_t episode_steps,
+              const ImitationRun& run, const CurveReport& report) {
+  GwilConfig config;
+  config.td3 = imitation_td3_config(run);
+  config.td3.actor_lr_halving_period = 0;
+  // An episode's pseudo-rewards sum to minus the GW loss; scaled by the number of learner points
+  // they are of order one per step.
+  config.reward_scale = static_cast<double>(episode_steps + 1);
+  config.evaluation_interval = run.eval_interval;
+  config.evaluation_episodes = run.eval_episodes;
+  config.evaluation_seed = run.eval_seed;
+  GwilLearner<Env> learner(Env{}, Env{}, expert_states, config, run.seed);
+  train_and_report(learner, run, report);
+  std::printf(
+      "GW loss %.4g, solver iterations %.1f, converged %.2f (means since the last evaluation)\n",
+      learner.statistics().gw_loss, learner.statistics().solver_iterations,
+      learner.statistics().converged_fraction);
+}
+
+}  // namespace udil::examples
