@@ -6,7 +6,8 @@
 # Settings from the environment (defaults: a small grid that shows the pipeline, not the paper's
 # budget, which is STEPS=1000000 SEEDS="0 1 2 3 4 5"):
 #   STEPS (100000), SEEDS ("0 1 2"), JOBS (parallel runs, 2), HIDDEN (256), EVAL_INTERVAL (10000),
-#   EVAL_EPISODES (5), FIGURES ("pairs ablations").
+#   EVAL_EPISODES (5), FIGURES ("pairs ablations"), ONLY (an extended regex: run only the runs whose
+#   name matches, e.g. '^hopper_from_cheetah_(udil|gwil)$'; the figures still plot every CSV).
 # A run whose CSV already has its final row is skipped, so an interrupted grid resumes.
 set -euo pipefail
 out="${1:?usage: run_experiments.sh OUT [build-dir]}"
@@ -66,8 +67,9 @@ export -f run_one
 export out steps imitate
 
 grid | sort -u | while read -r name args; do
+  [[ "$name" =~ ${ONLY:-.} ]] || continue
   for seed in $seeds; do echo "$name $seed $args"; done
-done | xargs -P "$jobs" -L 1 bash -c 'run_one "$@"' _
+done | xargs -r -P "$jobs" -L 1 bash -c 'run_one "$@"' _
 
 # One figure per learner (the methods and ablations that trained it), each a PNG and a table.
 series_of() {  # prefix -> --series arguments for every run name starting with it
