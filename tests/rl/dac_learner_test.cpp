@@ -116,6 +116,31 @@ TEST(DacLearner, SameSeedSameCurveAndResumeEqualsUninterrupted) {
   }
 }
 
+std::vector<double> fields(const udil::DacStatistics& s) {
+  return {s.discriminator_loss, s.discriminator_accuracy, s.gradient_penalty, s.critic_loss,
+          s.mean_reward};
+}
+
+TEST(DacLearner, ResumeBetweenEvaluationsKeepsTheTrainingStatistics) {
+  const auto demos = udil::toy::expert_trajectories(5);
+  const auto c = tiny_config();
+  Learner a(udil::toy::PointMass{}, demos, c, 3), b(udil::toy::PointMass{}, demos, c, 3);
+  a.train(300);
+  b.train(240);  // evaluated at 150; the window up to 300 is partly filled
+  const auto path = temp_path("statistics.ckpt");
+  b.save_checkpoint(path);
+  Learner resumed(udil::toy::PointMass{}, demos, c, 99);
+  resumed.load_checkpoint(path);
+  EXPECT_EQ(fields(resumed.statistics()), fields(b.statistics()));
+  EXPECT_FALSE(std::isnan(resumed.statistics().discriminator_accuracy));
+  resumed.train(60);
+  ASSERT_EQ(a.learning_curve().size(), 2u);
+  EXPECT_EQ(a.learning_curve(), resumed.learning_curve());
+  // The means taken at 300 span the checkpoint.
+  EXPECT_EQ(fields(a.statistics()), fields(resumed.statistics()));
+  std::filesystem::remove(path);
+}
+
 // Produces NaN observations from a given step on (a diverging simulator).
 struct Poisoned : udil::toy::PointMass {
   int steps = 0;

@@ -16,14 +16,15 @@
 #include <udil/io/adam_state.hpp>
 #include <udil/io/checkpoint.hpp>
 #include <udil/nn/adam.hpp>
-#include <udil/rl/evaluation.hpp>
 #include <udil/rl/detail/running_mean.hpp>
+#include <udil/rl/evaluation.hpp>
 #include <udil/rl/replay_buffer.hpp>
 #include <udil/rl/td3.hpp>
 #include <udil/rl/training_log.hpp>
 
 #include <Eigen/Core>
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <concepts>
@@ -32,6 +33,7 @@
 #include <optional>
 #include <ostream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace udil {
@@ -192,6 +194,13 @@ class DacLearner {
       curve.col(static_cast<Eigen::Index>(i)) << static_cast<double>(curve_[i].env_steps),
           curve_[i].mean, curve_[i].standard_error;
     c.put("learning_curve", curve);
+    // The statistics, so that statistics() after a resume is the uninterrupted run's.
+    const auto fields = statistic_fields(*this);
+    Eigen::Matrix<double, 3, Eigen::Dynamic> stats(3, static_cast<Eigen::Index>(fields.size()));
+    for (std::size_t i = 0; i < fields.size(); ++i)
+      stats.col(static_cast<Eigen::Index>(i)) << fields[i].first->sum(),
+          static_cast<double>(fields[i].first->count()), *fields[i].second;
+    c.put("statistics", stats);
     c.save(path);
   }
 
@@ -218,6 +227,14 @@ class DacLearner {
     curve_.clear();
     for (Eigen::Index i = 0; i < curve.cols(); ++i)
       curve_.push_back({static_cast<std::uint64_t>(curve(0, i)), curve(1, i), curve(2, i)});
+    const auto fields = statistic_fields(*this);
+    Eigen::Matrix<double, 3, Eigen::Dynamic> stats(3, static_cast<Eigen::Index>(fields.size()));
+    c.get("statistics", stats);
+    for (std::size_t i = 0; i < fields.size(); ++i) {
+      const auto col = static_cast<Eigen::Index>(i);
+      fields[i].first->restore(stats(0, col), static_cast<std::uint64_t>(stats(1, col)));
+      *fields[i].second = stats(2, col);
+    }
   }
 
   /// Env steps taken so far.
@@ -331,7 +348,6 @@ class DacLearner {
     c.embedding_dim = d;
     return c;
   }
-
 
   // D's input for learner transitions: [g(s); g(s')] or g(s).
   void embed(const Eigen::Ref<const Matrix>& s, const Eigen::Ref<const Matrix>& s_next,
@@ -462,6 +478,17 @@ class DacLearner {
     detail::RunningMean discriminator_loss, discriminator_accuracy, gradient_penalty, critic_loss,
         mean_reward;
   } running_;  // since the last evaluation
+  // Each running mean with the statistic it is taken into (const for a const learner).
+  template <class Self>
+  static auto statistic_fields(Self& self) {
+    auto& r = self.running_;
+    auto& s = self.statistics_;
+    return std::array{std::pair{&r.discriminator_loss, &s.discriminator_loss},
+                      std::pair{&r.discriminator_accuracy, &s.discriminator_accuracy},
+                      std::pair{&r.gradient_penalty, &s.gradient_penalty},
+                      std::pair{&r.critic_loss, &s.critic_loss},
+                      std::pair{&r.mean_reward, &s.mean_reward}};
+  }
   std::optional<ProgressLine> progress_;
   std::unique_ptr<CsvLog> csv_;
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();

@@ -22,6 +22,15 @@ class RunningMean {
     count_ = 0;
     return mean;
   }
+  /// The sum so far (for checkpoints).
+  double sum() const noexcept { return sum_; }
+  /// The number of values so far (for checkpoints).
+  std::uint64_t count() const noexcept { return count_; }
+  /// Continue from a `sum` and `count` saved earlier.
+  void restore(double sum, std::uint64_t count) noexcept {
+    sum_ = sum;
+    count_ = count;
+  }
 
  private:
   double sum_ = 0.0;
