@@ -10,6 +10,7 @@
 #include <cmath>
 #include <concepts>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -35,12 +36,17 @@ struct LinkSpec {
   /// Joint position in the nominal pose, m; for the torso, the point whose x and height are
   /// observed. Each link's Box2D body origin sits at its anchor.
   Eigen::Vector2d anchor = Eigen::Vector2d::Zero();
-  double lower = 0.0;        ///< Joint lower limit, rad (relative to the nominal pose).
-  double upper = 0.0;        ///< Joint upper limit, rad.
-  double gear = 1.0;         ///< Torque at action 1, N m.
-  double damping = 0.0;      ///< Viscous joint damping, N m s / rad (MuJoCo `damping`).
-  double stiffness = 0.0;    ///< Joint spring towards the nominal angle, N m / rad (MuJoCo `stiffness`).
-  double armature = 0.0;     ///< Extra rotational inertia added to this link, kg m^2 (MuJoCo `armature`).
+  double lower = 0.0;    ///< Joint lower limit, rad (relative to the nominal pose).
+  double upper = 0.0;    ///< Joint upper limit, rad.
+  double gear = 1.0;     ///< Torque at action 1, N m.
+  double damping = 0.0;  ///< Viscous joint damping, N m s / rad (MuJoCo `damping`).
+  double stiffness =
+      0.0;  ///< Joint spring towards the nominal angle, N m / rad (MuJoCo `stiffness`).
+  double armature =
+      0.0;  ///< Extra rotational inertia added to this link, kg m^2 (MuJoCo `armature`).
+  /// Coulomb friction of this link's contacts with the ground (MuJoCo geom friction); unset: the
+  /// body's `BodySpec::friction`.
+  std::optional<double> friction;
 };
 
 /// What upright means for the healthy bonus (hopper and walker).
@@ -54,14 +60,16 @@ struct HealthyRange {
 struct BodySpec {
   std::string name;             ///< "hopper", "walker" or "cheetah".
   std::vector<LinkSpec> links;  ///< Torso first, then children after their parents.
-  double friction = 0.9;        ///< Coulomb friction of body and ground (MuJoCo geom friction).
-  double control_step = 0.008;  ///< Seconds of simulated time per env step.
-  int substeps = 4;             ///< Box2D steps per env step (each control_step / substeps long).
-  int velocity_iterations = 10; ///< Box2D velocity solver iterations per step.
-  int position_iterations = 5;  ///< Box2D position solver iterations per step.
-  double control_cost = 1e-3;   ///< Weight of |a|^2 in the expert reward (issue 6).
-  double healthy_bonus = 1.0;   ///< Reward per step while upright (0 for the cheetah).
-  HealthyRange healthy;         ///< The upright test of the healthy bonus.
+  /// Coulomb friction of the ground and of every link without its own (MuJoCo geom friction). A
+  /// contact takes the larger of the two, as MuJoCo does.
+  double friction = 0.9;
+  double control_step = 0.008;   ///< Seconds of simulated time per env step.
+  int substeps = 4;              ///< Box2D steps per env step (each control_step / substeps long).
+  int velocity_iterations = 10;  ///< Box2D velocity solver iterations per step.
+  int position_iterations = 5;   ///< Box2D position solver iterations per step.
+  double control_cost = 1e-3;    ///< Weight of |a|^2 in the expert reward (issue 6).
+  double healthy_bonus = 1.0;    ///< Reward per step while upright (0 for the cheetah).
+  HealthyRange healthy;          ///< The upright test of the healthy bonus.
   double reset_position_noise = 5e-3;  ///< Half-width of the uniform noise on initial positions.
   double reset_velocity_noise = 5e-3;  ///< Scale of the initial velocity noise.
   bool normal_velocity_noise = false;  ///< Velocity noise normal (cheetah, as Gym) or uniform.
@@ -94,6 +102,8 @@ struct BodySpec {
     if (!(control_step > 0.0) || substeps < 1) fail("control_step > 0 and substeps >= 1 required");
     if (velocity_iterations < 1 || position_iterations < 1) fail("solver iterations must be >= 1");
     if (!(friction >= 0.0) || control_cost < 0.0) fail("friction and control_cost must be >= 0");
+    for (const LinkSpec& l : links)
+      if (l.friction && !(*l.friction >= 0.0)) fail("link '" + l.name + "': friction must be >= 0");
     if (horizon < 1) fail("horizon must be >= 1");
   }
 };
@@ -151,16 +161,16 @@ inline void add_leg(BodySpec& spec, const std::string& side, double foot_back, d
   const int thigh = static_cast<int>(spec.links.size());
   spec.links.push_back(make_link("thigh" + side, torso, {{{0.0, 1.05}, {0.0, 0.6}, 0.05}},
                                  {0.0, 1.05}, 0.0, degrees(150), gear, damping, 0.0, armature));
-  spec.links.push_back(make_link("leg" + side, thigh, {{{0.0, 0.6}, {0.0, 0.1}, 0.04}},
-                                 {0.0, 0.6}, 0.0, degrees(150), gear, damping, 0.0, armature));
+  spec.links.push_back(make_link("leg" + side, thigh, {{{0.0, 0.6}, {0.0, 0.1}, 0.04}}, {0.0, 0.6},
+                                 0.0, degrees(150), gear, damping, 0.0, armature));
   spec.links.push_back(make_link("foot" + side, thigh + 1,
                                  {{{foot_back, 0.1}, {foot_front, 0.1}, 0.06}}, {0.0, 0.1},
                                  degrees(-45), degrees(45), gear, damping, 0.0, armature));
 }
 
 inline LinkSpec upright_torso() {
-  return make_link("torso", -1, {{{0.0, 1.45}, {0.0, 1.05}, 0.05}}, {0.0, 1.25}, 0.0, 0.0, 1.0,
-                   0.0, 0.0, 0.0);
+  return make_link("torso", -1, {{{0.0, 1.45}, {0.0, 1.05}, 0.05}}, {0.0, 1.25}, 0.0, 0.0, 1.0, 0.0,
+                   0.0, 0.0);
 }
 
 }  // namespace detail
@@ -175,6 +185,7 @@ struct Hopper {
     s.links.push_back(detail::upright_torso());
     detail::add_leg(s, "", -0.13, 0.26, /*gear=*/200.0, /*damping=*/1.0, /*armature=*/1.0);
     s.friction = 0.9;
+    s.links.back().friction = 2.0;  // hopper.xml's foot_geom
     s.control_step = 0.008;
     s.substeps = 4;
     s.control_cost = 1e-3;
@@ -226,16 +237,21 @@ struct Cheetah {
     const V fthigh = torso + V(0.5, 0.0), fshin = fthigh + V(-0.14, -0.24),
             ffoot = fshin + V(0.13, -0.18);
     constexpr double arm = 0.1;
-    s.links.push_back(make_link("bthigh", 0, {mujoco_capsule(bthigh, V(0.1, -0.13), -3.8, 0.145, r)},
-                                bthigh, -1.05, 0.52, 120.0, 6.0, 240.0, arm));
-    s.links.push_back(make_link("bshin", 1, {mujoco_capsule(bshin, V(-0.14, -0.07), -2.03, 0.15, r)},
-                                bshin, -0.785, 0.785, 90.0, 4.5, 180.0, arm));
-    s.links.push_back(make_link("bfoot", 2, {mujoco_capsule(bfoot, V(0.03, -0.097), -0.27, 0.094, r)},
-                                bfoot, -0.785, 0.4, 60.0, 3.0, 120.0, arm));
-    s.links.push_back(make_link("fthigh", 0, {mujoco_capsule(fthigh, V(-0.07, -0.12), 0.52, 0.133, r)},
-                                fthigh, -0.7, 1.0, 120.0, 4.5, 180.0, arm));
-    s.links.push_back(make_link("fshin", 4, {mujoco_capsule(fshin, V(0.065, -0.09), -0.6, 0.106, r)},
-                                fshin, -0.87, 1.2, 60.0, 3.0, 120.0, arm));
+    s.links.push_back(make_link("bthigh", 0,
+                                {mujoco_capsule(bthigh, V(0.1, -0.13), -3.8, 0.145, r)}, bthigh,
+                                -1.05, 0.52, 120.0, 6.0, 240.0, arm));
+    s.links.push_back(make_link("bshin", 1,
+                                {mujoco_capsule(bshin, V(-0.14, -0.07), -2.03, 0.15, r)}, bshin,
+                                -0.785, 0.785, 90.0, 4.5, 180.0, arm));
+    s.links.push_back(make_link("bfoot", 2,
+                                {mujoco_capsule(bfoot, V(0.03, -0.097), -0.27, 0.094, r)}, bfoot,
+                                -0.785, 0.4, 60.0, 3.0, 120.0, arm));
+    s.links.push_back(make_link("fthigh", 0,
+                                {mujoco_capsule(fthigh, V(-0.07, -0.12), 0.52, 0.133, r)}, fthigh,
+                                -0.7, 1.0, 120.0, 4.5, 180.0, arm));
+    s.links.push_back(make_link("fshin", 4,
+                                {mujoco_capsule(fshin, V(0.065, -0.09), -0.6, 0.106, r)}, fshin,
+                                -0.87, 1.2, 60.0, 3.0, 120.0, arm));
     s.links.push_back(make_link("ffoot", 5, {mujoco_capsule(ffoot, V(0.045, -0.07), -0.6, 0.07, r)},
                                 ffoot, -0.5, 0.5, 30.0, 1.5, 60.0, arm));
     s.friction = 0.4;

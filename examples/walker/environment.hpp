@@ -26,16 +26,38 @@
 
 namespace udil::walker {
 
+namespace detail {
+
+// MuJoCo gives a contact the larger of its two geoms' frictions (Box2D: their geometric mean), so a
+// link with its own friction (the hopper's foot, 2.0) grips with it whatever the ground's. Set once
+// when a contact begins; it holds for the contact's life. Stateless, so one instance serves every
+// world.
+class LargerFriction final : public b2ContactListener {
+ public:
+  void BeginContact(b2Contact* contact) override {
+    contact->SetFriction(
+        std::max(contact->GetFixtureA()->GetFriction(), contact->GetFixtureB()->GetFriction()));
+  }
+};
+
+inline LargerFriction& larger_friction() {
+  static LargerFriction listener;
+  return listener;
+}
+
+}  // namespace detail
+
 /// A link's placement in the world: the position of its anchor (body origin) and its angle.
 struct LinkPose {
   Eigen::Vector2d origin = Eigen::Vector2d::Zero();  ///< World position of the link's anchor, m.
-  double angle = 0.0;  ///< Rotation from the nominal pose, rad, CCW.
+  double angle = 0.0;                                ///< Rotation from the nominal pose, rad, CCW.
 };
 
 /// The world poses of all links for a torso pose (x, height, angle at the torso anchor) and joint
 /// angles `q` (relative to the nominal pose): the forward kinematics of the link tree.
 inline std::vector<LinkPose> forward_kinematics(const BodySpec& spec, double x, double height,
-                                                double angle, const Eigen::Ref<const Eigen::VectorXd>& q) {
+                                                double angle,
+                                                const Eigen::Ref<const Eigen::VectorXd>& q) {
   if (q.size() != spec.joint_count())
     throw InvalidArgument("walker::forward_kinematics: " + std::to_string(q.size()) +
                           " joint angles given for body '" + spec.name + "' with " +
@@ -46,7 +68,8 @@ inline std::vector<LinkPose> forward_kinematics(const BodySpec& spec, double x, 
     const LinkSpec& l = spec.links[i];
     const LinkPose& p = poses[static_cast<std::size_t>(l.parent)];
     const Eigen::Vector2d offset = l.anchor - spec.links[static_cast<std::size_t>(l.parent)].anchor;
-    poses[i] = {p.origin + Eigen::Rotation2Dd(p.angle) * offset, p.angle + q(static_cast<Eigen::Index>(i) - 1)};
+    poses[i] = {p.origin + Eigen::Rotation2Dd(p.angle) * offset,
+                p.angle + q(static_cast<Eigen::Index>(i) - 1)};
   }
   return poses;
 }
@@ -155,7 +178,8 @@ class PlanarEnvironment {
 
   /// The current observation. Throws InvalidArgument before `reset`.
   Observation observation() const {
-    if (!world_) throw InvalidArgument("walker::PlanarEnvironment::observation: call reset() first");
+    if (!world_)
+      throw InvalidArgument("walker::PlanarEnvironment::observation: call reset() first");
     Observation o;
     const ObservationLayout lay = layout();
     const b2Body* t = torso();
@@ -178,7 +202,8 @@ class PlanarEnvironment {
   std::vector<LinkPose> link_poses() const {
     if (!world_) throw InvalidArgument("walker::PlanarEnvironment::link_poses: call reset() first");
     std::vector<LinkPose> poses;
-    for (const b2Body* b : bodies_) poses.push_back({{b->GetPosition().x, b->GetPosition().y}, b->GetAngle()});
+    for (const b2Body* b : bodies_)
+      poses.push_back({{b->GetPosition().x, b->GetPosition().y}, b->GetAngle()});
     return poses;
   }
 
@@ -194,6 +219,23 @@ class PlanarEnvironment {
     return low;
   }
 
+  /// The link index and friction of every contact touching the ground now (for tests and gait
+  /// analysis). Throws InvalidArgument before `reset`.
+  std::vector<std::pair<int, double>> ground_contacts() const {
+    if (!world_)
+      throw InvalidArgument("walker::PlanarEnvironment::ground_contacts: call reset() first");
+    std::vector<std::pair<int, double>> out;
+    for (const b2Contact* c = world_->GetContactList(); c; c = c->GetNext()) {
+      if (!c->IsTouching()) continue;
+      for (const b2Fixture* f : {c->GetFixtureA(), c->GetFixtureB()}) {
+        const auto it = std::find(bodies_.begin(), bodies_.end(), f->GetBody());
+        if (it != bodies_.end())
+          out.emplace_back(static_cast<int>(it - bodies_.begin()), c->GetFriction());
+      }
+    }
+    return out;
+  }
+
   /// Ground extent, m: flat from ground_begin to ground_end (far beyond what 1000 steps reach).
   static constexpr double ground_begin = -200.0;
   /// See ground_begin.
@@ -206,6 +248,7 @@ class PlanarEnvironment {
                    const Eigen::Matrix<double, 3 + joint_count, 1>& dv) {
     world_ = std::make_unique<b2World>(b2Vec2(0.0f, -9.81f));
     world_->SetAllowSleeping(false);
+    world_->SetContactListener(&detail::larger_friction());
     bodies_.clear();
     joints_.clear();
 
@@ -229,7 +272,8 @@ class PlanarEnvironment {
     const Eigen::Vector2d torso_anchor = spec_.links[0].anchor;
     const std::vector<LinkPose> poses =
         forward_kinematics(spec_, torso_anchor.x() + dq(0), torso_anchor.y() + dq(1), dq(2), q);
-    for (std::size_t i = 0; i < spec_.links.size(); ++i) bodies_.push_back(make_link(spec_.links[i], poses[i]));
+    for (std::size_t i = 0; i < spec_.links.size(); ++i)
+      bodies_.push_back(make_link(spec_.links[i], poses[i]));
 
     // Initial velocities: torso anchor velocity and rate, then each joint rate on top of its
     // parent's motion (rigid-body velocity of the anchor point).
@@ -241,15 +285,19 @@ class PlanarEnvironment {
     for (std::size_t i = 1; i < spec_.links.size(); ++i) {
       b2Body* parent = bodies_[static_cast<std::size_t>(spec_.links[i].parent)];
       b2Body* child = bodies_[i];
-      const float w = parent->GetAngularVelocity() + static_cast<float>(dv(static_cast<Eigen::Index>(i) + 2));
+      const float w =
+          parent->GetAngularVelocity() + static_cast<float>(dv(static_cast<Eigen::Index>(i) + 2));
       const b2Vec2 v_anchor = parent->GetLinearVelocityFromWorldPoint(child->GetPosition());
       child->SetAngularVelocity(w);
-      child->SetLinearVelocity(v_anchor + b2Cross(w, child->GetWorldCenter() - child->GetPosition()));
+      child->SetLinearVelocity(v_anchor +
+                               b2Cross(w, child->GetWorldCenter() - child->GetPosition()));
 
       b2RevoluteJointDef jd;
       jd.bodyA = parent;
       jd.bodyB = child;
-      const Eigen::Vector2d local = spec_.links[i].anchor - spec_.links[static_cast<std::size_t>(spec_.links[i].parent)].anchor;
+      const Eigen::Vector2d local =
+          spec_.links[i].anchor -
+          spec_.links[static_cast<std::size_t>(spec_.links[i].parent)].anchor;
       jd.localAnchorA.Set(static_cast<float>(local.x()), static_cast<float>(local.y()));
       jd.localAnchorB.SetZero();
       jd.referenceAngle = 0.0f;
@@ -271,14 +319,15 @@ class PlanarEnvironment {
     b2Body* body = world_->CreateBody(&def);
     b2FixtureDef fd;
     fd.density = 1.0f;
-    fd.friction = static_cast<float>(spec_.friction);
+    fd.friction = static_cast<float>(link.friction.value_or(spec_.friction));
     fd.filter.groupIndex = -1;  // body parts never collide with each other, only with the ground
     for (const Capsule& c : link.capsules) {
       const Eigen::Vector2d a = c.a - link.anchor, b = c.b - link.anchor;
       const Eigen::Vector2d mid = 0.5 * (a + b), d = b - a;
       const auto r = static_cast<float>(c.radius);
       b2PolygonShape box;
-      box.SetAsBox(static_cast<float>(0.5 * d.norm()), r, b2Vec2(static_cast<float>(mid.x()), static_cast<float>(mid.y())),
+      box.SetAsBox(static_cast<float>(0.5 * d.norm()), r,
+                   b2Vec2(static_cast<float>(mid.x()), static_cast<float>(mid.y())),
                    static_cast<float>(std::atan2(d.y(), d.x())));
       fd.shape = &box;
       body->CreateFixture(&fd);
@@ -301,7 +350,7 @@ class PlanarEnvironment {
 
   BodySpec spec_;
   std::unique_ptr<b2World> world_;
-  std::vector<b2Body*> bodies_;  // owned by world_; index = link index
+  std::vector<b2Body*> bodies_;           // owned by world_; index = link index
   std::vector<b2RevoluteJoint*> joints_;  // owned by world_; joint j moves link j + 1
   int steps_ = 0;
   double start_x_ = 0.0;
@@ -318,7 +367,8 @@ using CheetahEnvironment = PlanarEnvironment<Cheetah>;
 static_assert(check_environment<HopperEnvironment>());
 static_assert(check_environment<Walker2dEnvironment>());
 static_assert(check_environment<CheetahEnvironment>());
-static_assert(EnvironmentWithMetric<HopperEnvironment> && EnvironmentWithMetric<Walker2dEnvironment> &&
+static_assert(EnvironmentWithMetric<HopperEnvironment> &&
+              EnvironmentWithMetric<Walker2dEnvironment> &&
               EnvironmentWithMetric<CheetahEnvironment>);
 
 }  // namespace udil::walker

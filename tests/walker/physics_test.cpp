@@ -30,14 +30,43 @@ TYPED_TEST(WalkerPhysics, ZeroActionComesToRest) {
     ASSERT_TRUE(s.observation.allFinite()) << "step " << t;
     max_abs = std::max(max_abs, s.observation.cwiseAbs().maxCoeff());
     if (t >= 900)
-      max_speed_late = std::max(max_speed_late,
-                                s.observation.tail(lay.position_dim()).cwiseAbs().maxCoeff());
+      max_speed_late =
+          std::max(max_speed_late, s.observation.tail(lay.position_dim()).cwiseAbs().maxCoeff());
   }
   // At rest: every velocity (m/s, rad/s) tiny over the last 100 steps; nothing flew away.
   EXPECT_LT(max_speed_late, 1e-2);
   EXPECT_LT(max_abs, 50.0);
   EXPECT_LT(std::abs(env.task_metric()), 1.5);  // at most it falls over, about one body length
-  EXPECT_GT(env.lowest_point(), -0.02);        // resting on the ground, not sunk into it
+  EXPECT_GT(env.lowest_point(), -0.02);         // resting on the ground, not sunk into it
+}
+
+TYPED_TEST(WalkerPhysics, ContactsGripWithTheLargerFrictionAsInMuJoCo) {
+  TypeParam env;
+  env.reset(5);
+  udil::Rng rng(5);
+  int contacts = 0;
+  for (int t = 0; t < 300; ++t) {
+    env.step(random_action<TypeParam>(rng));
+    for (const auto& [link, friction] : env.ground_contacts()) {
+      const LinkSpec& l = env.spec().links[static_cast<std::size_t>(link)];
+      const double expected = std::max(env.spec().friction, l.friction.value_or(0.0));
+      EXPECT_FLOAT_EQ(friction, expected) << l.name << " at step " << t;
+      ++contacts;
+    }
+  }
+  EXPECT_GT(contacts, 0);
+}
+
+TEST(WalkerPhysics, HopperFootHasHopperXmlFriction) {
+  HopperEnvironment env;
+  env.reset(0);
+  for (int t = 0; t < 50; ++t) env.step(HopperEnvironment::Action::Zero());
+  const auto contacts = env.ground_contacts();
+  const int foot = static_cast<int>(env.spec().links.size()) - 1;
+  ASSERT_TRUE(std::any_of(contacts.begin(), contacts.end(),
+                          [&](const auto& c) { return c.first == foot; }));
+  for (const auto& [link, friction] : contacts)
+    EXPECT_FLOAT_EQ(friction, link == foot ? 2.0 : 0.9) << "link " << link;
 }
 
 TYPED_TEST(WalkerPhysics, RandomActionsStayFiniteBoundedAndWithinLimits) {
@@ -82,7 +111,8 @@ TYPED_TEST(WalkerPhysics, RewardEqualsItsFormulaOnRecordedSteps) {
     const double h = s.observation(1), angle = s.observation(2);
     const bool upright = h > spec.healthy.min_height && h < spec.healthy.max_height &&
                          std::abs(angle) < spec.healthy.max_angle;
-    const double expected = forward - spec.control_cost * a.cwiseMax(-1.0).cwiseMin(1.0).squaredNorm() +
+    const double expected = forward -
+                            spec.control_cost * a.cwiseMax(-1.0).cwiseMin(1.0).squaredNorm() +
                             (upright ? spec.healthy_bonus : 0.0);
     EXPECT_NEAR(s.reward, expected, 1e-9 * (1.0 + std::abs(expected))) << "step " << t;
     upright_steps += upright;
@@ -124,7 +154,8 @@ TEST(WalkerPhysics, HorizonIsFixedAtOneThousandSteps) {
   int steps = 0;
   bool truncated = false;
   while (!truncated) {
-    const auto s = env.step(HopperEnvironment::Action::Constant(-1.0));  // falls: still no early end
+    const auto s =
+        env.step(HopperEnvironment::Action::Constant(-1.0));  // falls: still no early end
     EXPECT_FALSE(s.terminated);
     truncated = s.truncated;
     ++steps;
