@@ -2,24 +2,30 @@
 # Regenerates the shipped walker experts, their demonstrations and the embedding report:
 #   examples/walker/make_experts.sh [build-dir]     (default: build)
 # Seeded (TD3 seed 0, demonstration reset seeds 0-19): rerunning with the same binary gives the
-# same files. Each training run is bounded by `timeout` (an actor snapshot is saved every 10000
-# steps, so a run cut short still leaves an expert); the three bodies train in parallel.
+# same files. The shipped files came from a Release build with -DUDIL_NATIVE_ARCH=ON on the
+# development machine; another build or CPU gives slightly different floats, hence other files.
+# The three bodies train in parallel; the walker's 256-wide networks take the longest (about an
+# hour alone on a core; hopper and cheetah a few minutes).
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 build="${1:-build}"
 walker="$build/examples/walker/udil-walker"
 data="$here/data"
 mkdir -p "$data"
-budget="${UDIL_WALKER_TRAIN_SECONDS:-3600}"
 
-train() {  # body steps random_steps
-  timeout "$budget" "$walker" train-expert --body "$1" --steps "$2" --random-steps "$3" \
-    --hidden 64 64 --batch 100 --seed 0 --save-every 10000 \
-    --out "$data/$1_expert.ckpt" --log "$data/$1_training.csv" > "$data/$1_training.out" || true
+train() {  # body steps random_steps width batch [more train-expert options]
+  local body="$1" steps="$2" random="$3" width="$4" batch="$5"
+  shift 5
+  "$walker" train-expert --body "$body" --steps "$steps" --random-steps "$random" \
+    --hidden "$width" "$width" --batch "$batch" --seed 0 "$@" \
+    --out "$data/${body}_expert.ckpt" --log "$data/${body}_training.csv" \
+    > "$data/${body}_training.out"
 }
-train hopper 200000 5000 &
-train walker 200000 5000 &
-train cheetah 150000 10000 &
+train hopper 200000 5000 64 100 &
+# Episodes end at the first fall while training (docs/walker.md): without that the walker
+# learns to fall forward and paddle.
+train walker 500000 10000 256 256 --end-when-fallen &
+train cheetah 150000 10000 64 100 &
 wait
 
 for body in hopper walker cheetah; do
