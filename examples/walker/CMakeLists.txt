@@ -20,7 +20,7 @@ if(UDIL_BUILD_TESTS)
            COMMAND udil-walker-imitate --expert cheetah --learner hopper --steps 1000
                    --eval-interval 1000 --eval-episodes 1 --hidden 16)
   set_tests_properties(walker_imitate_smoke PROPERTIES
-    PASS_REGULAR_EXPRESSION "embedding \\(elbow\\) of 2 dimensions: torso_x ffoot_angle\n.*steps +1000 +distance")
+    PASS_REGULAR_EXPRESSION "embedding \\(elbow\\) of 2 dimensions: torso_x fthigh_angle\n.*steps +1000 +distance")
   # The embedding-size and single-trajectory ablations, and a bad choice of embedding.
   add_test(NAME walker_imitate_ablation_smoke
            COMMAND udil-walker-imitate --expert hopper --learner cheetah --method udil-states

@@ -4,8 +4,8 @@
 # Seeded (TD3 seed 0, demonstration reset seeds 0-19): rerunning with the same binary gives the
 # same files. The shipped files came from a Release build with -DUDIL_NATIVE_ARCH=ON on the
 # development machine; another build or CPU gives slightly different floats, hence other files.
-# The three bodies train in parallel; the walker's 256-wide networks take the longest (about an
-# hour alone on a core; hopper and cheetah a few minutes).
+# The three bodies train in parallel; the walker's 256-wide networks take the longest (48 min
+# while sharing two cores with another run; hopper 41 s, cheetah 37 s alone).
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 build="${1:-build}"
