@@ -27,7 +27,7 @@ mkdir -p "$out/runs"
 grid() {
   for figure in $figures; do
     case "$figure" in
-      pairs)  # figure 4: every body from every other body's demonstrations, UDIL and GWIL
+      pairs)  # the paper's results figure: every body from every other body's demonstrations, UDIL and GWIL
         for expert in hopper walker cheetah; do
           for learner in hopper walker cheetah; do
             [[ "$expert" == "$learner" ]] && continue
@@ -36,7 +36,7 @@ grid() {
             done
           done
         done ;;
-      ablations)  # figure 5: hopper <-> cheetah with other embeddings, no time invariance, one demo
+      ablations)  # the paper's ablation figure: hopper <-> cheetah with other embeddings, no time invariance, one demo
         for pair in "cheetah hopper" "hopper cheetah"; do
           set -- $pair
           echo "${2}_from_${1}_udil --expert $1 --learner $2 --method udil"

@@ -40,12 +40,12 @@ struct Options {
 
 // The paper's g settings per learner body: Adam step 1e-3 (walker 1e-4), one g step per 100 D
 // steps (walker 10), a bias for the cheetah only.
-udil::DacConfig paper_config(const std::string& learner, const Options& o) {
+udil::DacConfig paper_config(const Options& o) {
   udil::DacConfig c;
-  const bool walker = learner == "walker";
+  const bool walker = o.learner == "walker";
   c.encoder_learning_rate = o.encoder_lr.value_or(walker ? 1e-4 : 1e-3);
   c.encoder_every = o.encoder_every.value_or(walker ? 10 : 100);
-  c.encoder_bias = o.encoder_bias.value_or(learner == "cheetah");
+  c.encoder_bias = o.encoder_bias.value_or(o.learner == "cheetah");
   c.discriminator.gradient_penalty = o.gradient_penalty;
   return c;
 }
@@ -115,7 +115,7 @@ void run(const Options& o) {
   std::vector<Eigen::MatrixXd> expert;
   for (const udil::Trajectory& t : demos.trajectories)
     expert.push_back(embedding.encoder.encode(t.states));
-  udil::examples::run_adversarial<LearnerEnv>(expert, paper_config(o.learner, o), run, report);
+  udil::examples::run_adversarial<LearnerEnv>(expert, paper_config(o), run, report);
 }
 
 }  // namespace

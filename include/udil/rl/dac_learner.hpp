@@ -443,11 +443,7 @@ class DacLearner {
   void record_evaluation() {
     const Evaluation e = evaluate_policy();
     curve_.push_back({env_steps_, e.mean, e.standard_error});
-    statistics_.discriminator_loss = running_.discriminator_loss.take();
-    statistics_.discriminator_accuracy = running_.discriminator_accuracy.take();
-    statistics_.gradient_penalty = running_.gradient_penalty.take();
-    statistics_.critic_loss = running_.critic_loss.take();
-    statistics_.mean_reward = running_.mean_reward.take();
+    for (const auto& [running, statistic] : statistic_fields(*this)) *statistic = running->take();
     if (progress_) progress_->report(env_steps_, std::make_pair(e.mean, e.standard_error));
     if (csv_) {
       const auto& w = encoder_.weights();
