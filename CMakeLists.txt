@@ -62,10 +62,21 @@ endif()
 # The linear-algebra backend of examples and benchmarks (never of the library target).
 add_library(udil_blas INTERFACE)
 if(UDIL_USE_OPENBLAS)
-  find_library(UDIL_OPENBLAS_LIBRARY NAMES openblas REQUIRED)
+  # The single-threaded build (Debian's libopenblas-serial-dev), found before the system default:
+  # RL-sized products gain nothing from a second thread, and on a busy machine the pthread build's
+  # spinning workers made a 3,000-step sweep run 60x slower (docs/benchmarks-rl.md). Parallelism
+  # comes from running seeds side by side. CMake puts the library's folder in the build RPATH, so
+  # the programs load this variant whatever the system's alternative points to.
+  find_library(UDIL_OPENBLAS_LIBRARY NAMES openblas
+               HINTS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/openblas-serial REQUIRED)
   target_compile_definitions(udil_blas INTERFACE EIGEN_USE_BLAS)
   target_link_libraries(udil_blas INTERFACE ${UDIL_OPENBLAS_LIBRARY})
-  message(STATUS "udil: matrix products in examples and benchmarks use OpenBLAS (${UDIL_OPENBLAS_LIBRARY})")
+  if(UDIL_OPENBLAS_LIBRARY MATCHES "openblas-serial")
+    message(STATUS "udil: matrix products in examples and benchmarks use single-threaded OpenBLAS (${UDIL_OPENBLAS_LIBRARY})")
+  else()
+    message(WARNING "udil: no single-threaded OpenBLAS found, using ${UDIL_OPENBLAS_LIBRARY}; "
+                    "run the programs with OPENBLAS_NUM_THREADS=1, or install libopenblas-serial-dev")
+  endif()
 else()
   message(STATUS "udil: matrix products in examples and benchmarks use Eigen's own kernels")
 endif()

@@ -8,7 +8,7 @@ sudo_if_needed() { if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi; }
 
 packages=(build-essential cmake ninja-build pkg-config git
           libeigen3-dev zlib1g-dev libgtest-dev libbenchmark-dev
-          libbox2d-dev libcli11-dev libcairo2-dev libgif-dev libopenblas-dev
+          libbox2d-dev libcli11-dev libcairo2-dev libgif-dev libopenblas-serial-dev
           python3-numpy clang libclang-rt-14-dev)
 missing=()
 for p in "${packages[@]}"; do dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p"); done

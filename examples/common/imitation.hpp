@@ -10,7 +10,9 @@
 #include <cstdint>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <udil/baselines/gwil.hpp>
@@ -59,26 +61,45 @@ inline Td3Config imitation_td3_config(const ImitationRun& run) {
   return c;
 }
 
+/// Named values reported beside an evaluation (training statistics, g's weights).
+using Columns = std::vector<std::pair<std::string, double>>;
+
 /// The learning curve as it is measured: one line on stdout per evaluation, and the same row in
-/// the CSV file if one was asked for (opened, and truncated, at construction).
+/// the CSV file if one was asked for (opened, and truncated, at construction). The CSV's columns
+/// are env_steps, score_mean, score_standard_error, then the names of the first row's extra
+/// columns; udil-curves plots any of them.
 class CurveReport {
  public:
   /// `metric` names the score on stdout (e.g. "score", "distance").
-  CurveReport(const std::string& csv_path, std::string metric) : metric_(std::move(metric)) {
+  CurveReport(const std::string& csv_path, std::string metric)
+      : path_(csv_path), metric_(std::move(metric)) {
     if (csv_path.empty()) return;
     file_.reset(std::fopen(csv_path.c_str(), "w"));
     if (!file_) throw FileError(csv_path, "cannot open for writing");
-    std::fprintf(file_.get(), "env_steps,score_mean,score_standard_error\n");
   }
 
-  /// Reports the evaluation after `steps` env steps.
-  void operator()(std::uint64_t steps, const Evaluation& e) const {
+  /// Reports the evaluation after `steps` env steps, with `extra` columns (the same names, in the
+  /// same order, in every row).
+  void operator()(std::uint64_t steps, const Evaluation& e, const Columns& extra = {}) {
     std::printf("steps %8llu  %s %.3f +- %.3f\n", static_cast<unsigned long long>(steps),
                 metric_.c_str(), e.mean, e.standard_error);
     std::fflush(stdout);
     if (!file_) return;
-    std::fprintf(file_.get(), "%llu,%.6f,%.6f\n", static_cast<unsigned long long>(steps), e.mean,
+    std::vector<std::string> names;
+    for (const auto& [name, value] : extra) names.push_back(name);
+    if (!header_written_) {
+      std::fprintf(file_.get(), "env_steps,score_mean,score_standard_error");
+      for (const std::string& name : names) std::fprintf(file_.get(), ",%s", name.c_str());
+      std::fprintf(file_.get(), "\n");
+      names_ = names;
+      header_written_ = true;
+    } else if (names != names_) {
+      throw InvalidArgument(path_ + ": a row's columns differ from the header's");
+    }
+    std::fprintf(file_.get(), "%llu,%.6f,%.6f", static_cast<unsigned long long>(steps), e.mean,
                  e.standard_error);
+    for (const auto& [name, value] : extra) std::fprintf(file_.get(), ",%.6g", value);
+    std::fprintf(file_.get(), "\n");
     std::fflush(file_.get());  // a stopped run keeps its curve so far
   }
 
@@ -86,30 +107,66 @@ class CurveReport {
   struct Close {
     void operator()(std::FILE* f) const { std::fclose(f); }
   };
-  std::string metric_;
+  std::string path_, metric_;
   std::unique_ptr<std::FILE, Close> file_;
+  std::vector<std::string> names_;
+  bool header_written_ = false;
 };
 
 /// Trains `learner` (DacLearner or GwilLearner) for run.steps in chunks of run.eval_interval and
-/// reports each evaluation as it appears, plus a final one if training ended between evaluations.
-template <class Learner>
-void train_and_report(Learner& learner, const ImitationRun& run, const CurveReport& report) {
+/// reports each evaluation as it appears, with `columns(learner)` beside it, plus a final one if
+/// training ended between evaluations.
+template <class Learner, class ColumnsOf>
+void train_and_report(Learner& learner, const ImitationRun& run, CurveReport& report,
+                      const ColumnsOf& columns) {
   std::size_t reported = 0;
-  for (std::uint64_t done = 0; done < run.steps;) {
+  for (std::uint64_t done = learner.env_steps(); done < run.steps;) {
     learner.train(std::min(run.eval_interval, run.steps - done));
     done = learner.env_steps();
     for (; reported < learner.learning_curve().size(); ++reported) {
       const auto& p = learner.learning_curve()[reported];
-      report(p.env_steps, Evaluation{{}, p.mean, p.standard_error});
+      report(p.env_steps, Evaluation{{}, p.mean, p.standard_error}, columns(learner));
     }
   }
   if (learner.learning_curve().empty() ||
       learner.learning_curve().back().env_steps != learner.env_steps())
-    report(learner.env_steps(), learner.evaluate_policy());
+    report(learner.env_steps(), learner.evaluate_policy(), columns(learner));
+}
+
+/// What a UDIL run reports beside each evaluation: D's and TD3's statistics since the previous
+/// evaluation and every weight of g, named "g.<embedding entry>.<learner state entry>" (and
+/// "g.<embedding entry>.bias"). Unnamed entries are numbered.
+template <class Learner>
+Columns adversarial_columns(Learner& learner, const std::vector<std::string>& state_names,
+                            const std::vector<std::string>& embedding_names) {
+  const DacStatistics& s = learner.statistics();
+  Columns c{{"discriminator_loss", s.discriminator_loss},
+            {"discriminator_accuracy", s.discriminator_accuracy},
+            {"expert_accuracy", s.expert_accuracy},
+            {"learner_accuracy", s.learner_accuracy},
+            {"gradient_penalty", s.gradient_penalty},
+            {"critic_loss", s.critic_loss},
+            {"mean_reward", s.mean_reward},
+            {"reward_spread", s.reward_spread}};
+  const auto name = [](const std::vector<std::string>& names, Eigen::Index i) {
+    return static_cast<std::size_t>(i) < names.size() ? names[static_cast<std::size_t>(i)]
+                                                       : std::to_string(i);
+  };
+  const auto w = learner.encoder().weights();
+  const auto b = learner.encoder().bias();
+  for (Eigen::Index i = 0; i < w.rows(); ++i) {
+    for (Eigen::Index j = 0; j < w.cols(); ++j)
+      c.emplace_back("g." + name(embedding_names, i) + "." + name(state_names, j),
+                     static_cast<double>(w(i, j)));
+    if (learner.config().encoder_bias)
+      c.emplace_back("g." + name(embedding_names, i) + ".bias", static_cast<double>(b(i)));
+  }
+  return c;
 }
 
 /// `config` with the run's TD3 and evaluation settings, and the ablation `run.method` names:
-/// "udil-frozen-g" freezes g, "udil-states" gives D single states instead of transitions.
+/// "udil-frozen-g" freezes g, "udil-states" gives D single states instead of transitions (the
+/// oracle, "udil-oracle", is a given encoder: see run_adversarial).
 inline DacConfig adversarial_config(DacConfig config, const ImitationRun& run) {
   config.td3 = imitation_td3_config(run);
   config.evaluation_interval = run.eval_interval;
@@ -120,13 +177,28 @@ inline DacConfig adversarial_config(DacConfig config, const ImitationRun& run) {
   return config;
 }
 
+/// Names of the learner's state entries and of the expert's embedding entries, for the columns of
+/// g's weights (either may be empty: numbered then).
+struct EntryNames {
+  std::vector<std::string> state;      ///< One per learner observation entry.
+  std::vector<std::string> embedding;  ///< One per embedding entry.
+};
+
 /// UDIL (or an ablation, see adversarial_config) on `Env`: learns the policy, g and D from the
-/// expert's embedded trajectories; prints D's accuracy and the size of g at the end.
+/// expert's embedded trajectories, or the policy and D with g fixed to `encoder` if one is given
+/// (the oracle); reports the training statistics and g beside each evaluation and prints D's
+/// accuracy and the size of g at the end.
 template <Environment Env>
 void run_adversarial(const std::vector<Eigen::MatrixXd>& expert_embedded, const DacConfig& config,
-                     const ImitationRun& run, const CurveReport& report) {
-  DacLearner<Env> learner(Env{}, Env{}, expert_embedded, adversarial_config(config, run), run.seed);
-  train_and_report(learner, run, report);
+                     const ImitationRun& run, CurveReport& report, const EntryNames& names = {},
+                     std::optional<AffineEncoder<Eigen::Dynamic, float>> encoder = std::nullopt) {
+  const DacConfig c = adversarial_config(config, run);
+  DacLearner<Env> learner =
+      encoder ? DacLearner<Env>(Env{}, Env{}, expert_embedded, c, run.seed, std::move(*encoder))
+              : DacLearner<Env>(Env{}, Env{}, expert_embedded, c, run.seed);
+  train_and_report(learner, run, report, [&](DacLearner<Env>& l) {
+    return adversarial_columns(l, names.state, names.embedding);
+  });
   std::printf("discriminator accuracy %.3f, |W| of g %.3f\n",
               learner.statistics().discriminator_accuracy,
               static_cast<double>(learner.encoder().weights().norm()));
@@ -136,7 +208,7 @@ void run_adversarial(const std::vector<Eigen::MatrixXd>& expert_embedded, const 
 /// of part 1 is used. Prints the solver's statistics at the end.
 template <Environment Env>
 void run_gwil(const Eigen::MatrixXd& expert_states, std::int64_t episode_steps,
-              const ImitationRun& run, const CurveReport& report) {
+              const ImitationRun& run, CurveReport& report) {
   GwilConfig config;
   config.td3 = imitation_td3_config(run);
   config.td3.actor_lr_halving_period = 0;
@@ -147,7 +219,12 @@ void run_gwil(const Eigen::MatrixXd& expert_states, std::int64_t episode_steps,
   config.evaluation_episodes = run.eval_episodes;
   config.evaluation_seed = run.eval_seed;
   GwilLearner<Env> learner(Env{}, Env{}, expert_states, config, run.seed);
-  train_and_report(learner, run, report);
+  train_and_report(learner, run, report, [](const GwilLearner<Env>& l) {
+    const auto& s = l.statistics();
+    return Columns{{"gw_loss", s.gw_loss},
+                   {"solver_iterations", s.solver_iterations},
+                   {"converged_fraction", s.converged_fraction}};
+  });
   std::printf(
       "GW loss %.4g, solver iterations %.1f, converged %.2f (means since the last evaluation)\n",
       learner.statistics().gw_loss, learner.statistics().solver_iterations,

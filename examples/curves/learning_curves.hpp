@@ -26,11 +26,11 @@
 
 namespace udil::examples {
 
-/// One evaluation of one run: a row of a run CSV.
+/// One evaluation of one run: a row of a run CSV, the column that is read.
 struct RunPoint {
-  std::uint64_t env_steps = 0;        ///< Learner env steps at the evaluation.
-  double score_mean = 0.0;            ///< Mean task metric over the evaluation episodes.
-  double score_standard_error = 0.0;  ///< Standard error of that mean over the episodes.
+  std::uint64_t env_steps = 0;  ///< Learner env steps at the evaluation.
+  double value = 0.0;           ///< The column's value (score_mean: mean task metric).
+  double standard_error = 0.0;  ///< score_standard_error for score_mean; 0 for other columns.
 };
 
 /// The learning curve of one run (one seed), as read from its CSV file.
@@ -42,9 +42,9 @@ struct RunCurve {
 /// One point of a curve aggregated over runs.
 struct CurvePoint {
   std::uint64_t env_steps = 0;     ///< Env steps shared by all runs.
-  double mean = 0.0;               ///< Mean over runs of their score_mean.
+  double mean = 0.0;               ///< Mean over runs of their value.
   double standard_error = 0.0;     ///< Sample sd over runs / sqrt(runs); 0 for one run.
-  std::vector<double> run_scores;  ///< Each run's score_mean at this step, in run order.
+  std::vector<double> run_scores;  ///< Each run's value at this step, in run order.
 };
 
 /// A method's learning curve over seeds.
@@ -57,7 +57,8 @@ struct AggregateCurve {
   const CurvePoint& final_point() const { return points.back(); }
 };
 
-/// The header every run CSV starts with (written by udil-sweep-imitate --csv).
+/// The columns every run CSV starts with (written by the imitation programs' --csv); the training
+/// statistics and g's weights follow, each under its own name.
 inline constexpr std::string_view run_csv_header = "env_steps,score_mean,score_standard_error";
 
 namespace detail {
@@ -77,19 +78,35 @@ inline std::string quoted(std::string_view s) {
   return q;
 }
 
+inline std::vector<std::string_view> split_fields(std::string_view row) {
+  std::vector<std::string_view> fields;
+  for (std::size_t start = 0;;) {
+    const std::size_t comma = row.find(',', start);
+    fields.push_back(trim(row.substr(start, comma - start)));
+    if (comma == std::string_view::npos) return fields;
+    start = comma + 1;
+  }
+}
+
 }  // namespace detail
 
-/// Parses a run CSV from `in`; `source` names it in messages. Blank lines are skipped. Throws
-/// FileError ("source: line L, column C (name): problem") for a missing or different header, a row
-/// without exactly three fields, a field that is not a number (env_steps: a non-negative integer),
-/// a non-finite or negative score_standard_error, a NaN or infinite score_mean, env_steps that do
-/// not strictly increase, and a file with no rows.
-inline RunCurve parse_run_csv(std::istream& in, const std::string& source) {
-  static constexpr const char* names[] = {"env_steps", "score_mean", "score_standard_error"};
+/// Parses a run CSV from `in` and reads its column `column` (by name); `source` names it in
+/// messages. The header names the columns and must have env_steps and `column`; for score_mean
+/// the score_standard_error column is read too, if there is one. Blank lines are skipped. In
+/// another column than score_mean, a NaN (a statistic not measured yet) leaves the row out.
+/// Throws FileError ("source: line L, column C (name): problem") for a header without those
+/// names or with a name twice, a row with another number of fields than the header, a field read
+/// that is not a number (env_steps: a non-negative integer), a NaN or infinite score_mean, a
+/// non-finite or negative score_standard_error, env_steps that do not strictly increase, and a file
+/// with no rows.
+inline RunCurve parse_run_csv(std::istream& in, const std::string& source,
+                              const std::string& column = "score_mean") {
   RunCurve run{source, {}};
+  std::vector<std::string> names;
+  std::size_t steps_at = 0, value_at = 0, error_at = 0;
+  bool has_error = false;
   std::string line;
   std::size_t line_number = 0;
-  bool header_seen = false;
   while (std::getline(in, line)) {
     ++line_number;
     const std::string_view row = detail::trim(line);
@@ -97,63 +114,73 @@ inline RunCurve parse_run_csv(std::istream& in, const std::string& source) {
     const auto fail = [&](const std::string& problem) -> void {
       throw FileError(source, "line " + std::to_string(line_number) + ", " + problem);
     };
-    if (!header_seen) {
-      if (row != run_csv_header)
-        fail("the header must be '" + std::string(run_csv_header) + "', got " +
+    const std::vector<std::string_view> fields = detail::split_fields(row);
+    if (names.empty()) {
+      for (const std::string_view f : fields) {
+        if (std::find(names.begin(), names.end(), f) != names.end())
+          fail("the header names column " + detail::quoted(f) + " twice");
+        names.emplace_back(f);
+      }
+      const auto find = [&](const std::string& name, std::size_t& at) {
+        at = static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin());
+        return at < names.size();
+      };
+      if (!find("env_steps", steps_at) || !find(column, value_at))
+        fail("the header must name the columns env_steps and " + column + ", got " +
              detail::quoted(row));
-      header_seen = true;
+      has_error = column == "score_mean" && find("score_standard_error", error_at);
       continue;
     }
-    std::vector<std::string_view> fields;
-    for (std::size_t start = 0;;) {
-      const std::size_t comma = row.find(',', start);
-      fields.push_back(detail::trim(row.substr(start, comma - start)));
-      if (comma == std::string_view::npos) break;
-      start = comma + 1;
-    }
-    if (fields.size() != 3)
-      fail("expected 3 comma-separated fields (" + std::string(run_csv_header) + "), got " +
-           std::to_string(fields.size()));
-    const auto where = [&](std::size_t column) {
-      return "column " + std::to_string(column + 1) + " (" + names[column] + "): ";
+    if (fields.size() != names.size())
+      fail("expected " + std::to_string(names.size()) +
+           " comma-separated fields as in the header, got " + std::to_string(fields.size()));
+    const auto where = [&](std::size_t at) {
+      return "column " + std::to_string(at + 1) + " (" + names[at] + "): ";
+    };
+    const auto number = [&](std::size_t at) {
+      double v = 0.0;
+      const std::string_view f = fields[at];
+      const auto [end, ec] = std::from_chars(f.data(), f.data() + f.size(), v);
+      if (f.empty() || ec != std::errc{} || end != f.data() + f.size())
+        fail(where(at) + detail::quoted(f) + " is not a number");
+      return v;
     };
     RunPoint p;
     {
-      const std::string_view f = fields[0];
+      const std::string_view f = fields[steps_at];
       const auto [end, ec] = std::from_chars(f.data(), f.data() + f.size(), p.env_steps);
       if (f.empty() || ec != std::errc{} || end != f.data() + f.size())
-        fail(where(0) + detail::quoted(f) + " is not a non-negative integer");
+        fail(where(steps_at) + detail::quoted(f) + " is not a non-negative integer");
     }
-    double* const values[] = {&p.score_mean, &p.score_standard_error};
-    for (std::size_t column = 1; column < 3; ++column) {
-      const std::string_view f = fields[column];
-      double& v = *values[column - 1];
-      const auto [end, ec] = std::from_chars(f.data(), f.data() + f.size(), v);
-      if (f.empty() || ec != std::errc{} || end != f.data() + f.size())
-        fail(where(column) + detail::quoted(f) + " is not a number");
-      if (!std::isfinite(v)) fail(where(column) + detail::quoted(f) + " is not finite");
-    }
-    if (p.score_standard_error < 0.0) fail(where(2) + detail::quoted(fields[2]) + " is negative");
     if (!run.points.empty() && p.env_steps <= run.points.back().env_steps)
-      fail(where(0) + std::to_string(p.env_steps) + " does not increase (previous row: " +
+      fail(where(steps_at) + std::to_string(p.env_steps) + " does not increase (previous row: " +
            std::to_string(run.points.back().env_steps) + ")");
+    p.value = number(value_at);
+    if (column != "score_mean" && std::isnan(p.value)) continue;
+    if (!std::isfinite(p.value)) fail(where(value_at) + detail::quoted(fields[value_at]) + " is not finite");
+    if (has_error) {
+      p.standard_error = number(error_at);
+      if (!std::isfinite(p.standard_error))
+        fail(where(error_at) + detail::quoted(fields[error_at]) + " is not finite");
+      if (p.standard_error < 0.0) fail(where(error_at) + detail::quoted(fields[error_at]) + " is negative");
+    }
     run.points.push_back(p);
   }
-  if (!header_seen)
-    throw FileError(source, "empty: no header '" + std::string(run_csv_header) + "'");
+  if (names.empty()) throw FileError(source, "empty: no header");
   if (run.points.empty()) throw FileError(source, "no evaluation rows after the header");
   return run;
 }
 
-/// Reads the run CSV file `path` (see parse_run_csv). Throws FileError if it cannot be opened.
-inline RunCurve read_run_csv(const std::string& path) {
+/// Reads column `column` of the run CSV file `path` (see parse_run_csv). Throws FileError if it
+/// cannot be opened.
+inline RunCurve read_run_csv(const std::string& path, const std::string& column = "score_mean") {
   std::ifstream in(path);
   if (!in) throw FileError(path, "cannot open for reading");
-  return parse_run_csv(in, path);
+  return parse_run_csv(in, path, column);
 }
 
 /// Aggregates the runs of one method (seeds) at the env steps present in every run: mean of their
-/// score_mean and its standard error across runs (sample standard deviation / sqrt(runs), 0 for a
+/// values and its standard error across runs (sample standard deviation / sqrt(runs), 0 for a
 /// single run). Throws InvalidArgument for no runs, a run without points, or runs that share no
 /// step.
 inline AggregateCurve aggregate_runs(std::span<const RunCurve> runs) {
@@ -187,7 +214,7 @@ inline AggregateCurve aggregate_runs(std::span<const RunCurve> runs) {
     std::size_t i = 0;
     for (const RunPoint& p : r.points)
       if (i < common.size() && p.env_steps == common[i])
-        curve.points[i++].run_scores.push_back(p.score_mean);
+        curve.points[i++].run_scores.push_back(p.value);
     curve.dropped.push_back(r.points.size() - common.size());
   }
   const double n = static_cast<double>(runs.size());

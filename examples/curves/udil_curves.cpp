@@ -28,6 +28,7 @@ struct Options {
   std::string title;
   std::string x_label = "env steps";
   std::string y_label = "score";
+  std::string column = "score_mean";
   std::string png;
   std::string markdown;
   int digits = 3;
@@ -78,7 +79,7 @@ int run(const Options& o) {
   for (const std::string& spec : o.series) {
     const SeriesFiles s = parse_series(spec);
     std::vector<udil::examples::RunCurve> runs;
-    for (const std::string& file : s.files) runs.push_back(udil::examples::read_run_csv(file));
+    for (const std::string& file : s.files) runs.push_back(udil::examples::read_run_csv(file, o.column));
     udil::examples::AggregateCurve curve = udil::examples::aggregate_runs(runs);
     std::string dropped;
     for (std::size_t r = 0; r < runs.size(); ++r)
@@ -128,11 +129,16 @@ int run(const Options& o) {
 int main(int argc, char** argv) {
   Options o;
   CLI::App app{
-      "Learning curves over seeds: mean +- standard error of run CSV files (env_steps,score_mean,"
-      "score_standard_error), as a PNG figure and a markdown table of the final points"};
+      "Learning curves over seeds: mean +- standard error over runs of one column of their CSV "
+      "files (env_steps, then named columns), as a PNG figure and a markdown table of the final "
+      "points"};
   app.add_option("--series", o.series,
                  "one method: NAME=run1.csv,run2.csv,... (one CSV per seed); repeat per method")
       ->required();
+  app.add_option("--column", o.column,
+                 "the column to plot (score_mean, or a training statistic such as "
+                 "discriminator_accuracy)")
+      ->capture_default_str();
   app.add_option("--title", o.title, "figure title");
   app.add_option("--x-label", o.x_label, "x axis label")->capture_default_str();
   app.add_option("--y-label", o.y_label, "y axis label")->capture_default_str();

@@ -69,7 +69,7 @@ int run(const Options& o) {
   std::printf("\nlearner %s, method %s, %llu env steps, seed %llu\n", o.learner.c_str(),
               run.method.c_str(), static_cast<unsigned long long>(run.steps),
               static_cast<unsigned long long>(run.seed));
-  const udil::examples::CurveReport report(run.csv, "score");
+  udil::examples::CurveReport report(run.csv, "score");
 
   if (run.method == "goal" || run.method == "goal-full") {
     // Simplified UDIL (goal distance in f) or the XIRL-style baseline on the shared full state.

@@ -6,8 +6,11 @@
 # Settings from the environment (defaults: a small grid that shows the pipeline, not the paper's
 # budget, which is STEPS=1000000 SEEDS="0 1 2 3 4 5"):
 #   STEPS (100000), SEEDS ("0 1 2"), JOBS (parallel runs, 2), HIDDEN (256), EVAL_INTERVAL (10000),
-#   EVAL_EPISODES (5), FIGURES ("pairs ablations"), ONLY (an extended regex: run only the runs whose
-#   name matches, e.g. '^hopper_from_cheetah_(udil|gwil)$'; the figures still plot every CSV).
+#   EVAL_EPISODES (5), FIGURES ("pairs ablations"; "ladder" adds the diagnostic ladder's oracle
+#   runs, each body from its own demonstrations with g fixed to the embedding's entries), ONLY (an
+#   extended regex: run only the runs whose name matches, e.g. '^hopper_from_cheetah_(udil|gwil)$';
+#   the figures still plot every CSV), ARGS (more udil-walker-imitate options for every run, e.g.
+#   "--discriminator-input standardized-difference"; give each setting its own OUT).
 # A run whose CSV already has its final row is skipped, so an interrupted grid resumes.
 set -euo pipefail
 out="${1:?usage: run_experiments.sh OUT [build-dir]}"
@@ -48,7 +51,11 @@ grid() {
           echo "${2}_from_${1}_one-demo --expert $1 --learner $2 --demo-count 1"
           echo "${2}_from_${1}_gwil --expert $1 --learner $2 --method gwil"
         done ;;
-      *) echo "run_experiments.sh: unknown figure '$figure' (pairs, ablations)" >&2; exit 1 ;;
+      ladder)  # rung 1: DAC on each body's own demonstrations, g fixed to the embedding's entries
+        for body in hopper walker cheetah; do
+          echo "${body}_from_${body}_oracle --expert $body --learner $body --method udil-oracle"
+        done ;;
+      *) echo "run_experiments.sh: unknown figure '$figure' (pairs, ablations, ladder)" >&2; exit 1 ;;
     esac
   done
 }
@@ -57,7 +64,8 @@ run_one() {  # name seed args...
   local name="$1" seed="$2"; shift 2
   local csv="$out/runs/${name}_s${seed}.csv"
   if [[ -f "$csv" ]] && tail -n 1 "$csv" | grep -q "^${steps},"; then return 0; fi
-  "$imitate" "$@" --seed "$seed" --steps "$steps" --hidden "${HIDDEN:-256}" \
+  # shellcheck disable=SC2086  # ARGS is a list of options
+  "$imitate" "$@" ${ARGS:-} --seed "$seed" --steps "$steps" --hidden "${HIDDEN:-256}" \
     --eval-interval "${EVAL_INTERVAL:-10000}" --eval-episodes "${EVAL_EPISODES:-5}" \
     --csv "$csv" > "$out/runs/${name}_s${seed}.log" 2>&1 ||
     { echo "run_experiments.sh: $name seed $seed failed, see $out/runs/${name}_s${seed}.log" >&2; return 1; }

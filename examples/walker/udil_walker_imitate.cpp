@@ -7,8 +7,10 @@
 #include "common/allocator.hpp"
 #include "common/imitation.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <exception>
+#include <map>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -24,6 +26,9 @@ namespace {
 
 using namespace udil::walker;
 
+// How D sees a transition (see udil::DiscriminatorConfig).
+enum class DiscriminatorInput { stacked, difference, standardized, standardized_difference };
+
 struct Options {
   std::string expert = "cheetah";
   std::string learner = "hopper";
@@ -36,12 +41,21 @@ struct Options {
   std::optional<int> encoder_every;
   std::optional<bool> encoder_bias;
   double gradient_penalty = 10.0;
+  DiscriminatorInput discriminator_input = DiscriminatorInput::stacked;
+  int expert_subsampling = 20;
 };
 
 // The paper's g settings per learner body: Adam step 1e-3 (walker 1e-4), one g step per 100 D
-// steps (walker 10), a bias for the cheetah only.
+// steps (walker 10), a bias for the cheetah only; D and the expert data as chosen.
 udil::DacConfig paper_config(const Options& o) {
   udil::DacConfig c;
+  c.expert_subsampling = o.expert_subsampling;
+  c.discriminator.transition_difference =
+      o.discriminator_input == DiscriminatorInput::difference ||
+      o.discriminator_input == DiscriminatorInput::standardized_difference;
+  c.discriminator.standardize_inputs =
+      o.discriminator_input == DiscriminatorInput::standardized ||
+      o.discriminator_input == DiscriminatorInput::standardized_difference;
   const bool walker = o.learner == "walker";
   c.encoder_learning_rate = o.encoder_lr.value_or(walker ? 1e-4 : 1e-3);
   c.encoder_every = o.encoder_every.value_or(walker ? 10 : 100);
@@ -76,6 +90,22 @@ BodySpec body_spec(const std::string& body) {
   return Cheetah::spec();
 }
 
+// The paper's oracle g: the learner's own entries with the names of the embedding's (the walkers
+// share torso_x, torso_height and torso_angle; joints only where the bodies have the same link).
+udil::AffineEncoder<Eigen::Dynamic, float> oracle_encoder(
+    const std::vector<std::string>& learner_names, const std::vector<std::string>& embedded) {
+  std::vector<Eigen::Index> dims;
+  for (const std::string& name : embedded) {
+    const auto at = std::find(learner_names.begin(), learner_names.end(), name);
+    if (at == learner_names.end())
+      throw udil::InvalidArgument("--method udil-oracle: the learner has no entry '" + name +
+                                  "' of the embedding (choose a smaller --embedding)");
+    dims.push_back(at - learner_names.begin());
+  }
+  return udil::AffineEncoder<Eigen::Dynamic, float>::selection(
+      static_cast<Eigen::Index>(learner_names.size()), dims);
+}
+
 template <class LearnerEnv>
 void run(const Options& o) {
   const udil::examples::ImitationRun& run = o.run;
@@ -97,7 +127,7 @@ void run(const Options& o) {
               o.expert.c_str(), demos.trajectories.size(), o.learner.c_str(), run.method.c_str(),
               static_cast<unsigned long long>(run.steps),
               static_cast<unsigned long long>(run.seed));
-  const udil::examples::CurveReport report(run.csv, "distance");
+  udil::examples::CurveReport report(run.csv, "distance");
 
   if (run.method == "gwil") {
     udil::examples::run_gwil<LearnerEnv>(demos.trajectories.front().states,
@@ -107,15 +137,21 @@ void run(const Options& o) {
   // Part 1: what matters, from the expert's demonstrations alone.
   const udil::TaskRelevantEmbedding embedding =
       udil::find_task_relevant_embedding(demos, embedding_options(o.embedding, run.seed));
+  udil::examples::EntryNames entries{observation_names(learner_env.spec()), {}};
   std::printf("embedding (%s) of %td dimensions:", o.embedding.c_str(),
               embedding.encoder.output_dim());
-  for (const Eigen::Index d : embedding.selected)
-    std::printf(" %s", names[static_cast<std::size_t>(d)].c_str());
+  for (const Eigen::Index d : embedding.selected) {
+    entries.embedding.push_back(names[static_cast<std::size_t>(d)]);
+    std::printf(" %s", entries.embedding.back().c_str());
+  }
   std::printf("\n");
   std::vector<Eigen::MatrixXd> expert;
   for (const udil::Trajectory& t : demos.trajectories)
     expert.push_back(embedding.encoder.encode(t.states));
-  udil::examples::run_adversarial<LearnerEnv>(expert, paper_config(o), run, report);
+  std::optional<udil::AffineEncoder<Eigen::Dynamic, float>> oracle;
+  if (run.method == "udil-oracle") oracle = oracle_encoder(entries.state, entries.embedding);
+  udil::examples::run_adversarial<LearnerEnv>(expert, paper_config(o), run, report, entries,
+                                              std::move(oracle));
 }
 
 }  // namespace
@@ -138,9 +174,10 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--method", o.run.method,
                  "udil (learned g), udil-frozen-g, udil-states (D on single states, no "
-                 "time-invariance constraint), gwil (Gromov-Wasserstein imitation from the first "
+                 "time-invariance constraint), udil-oracle (g fixed to the learner's entries "
+                 "named as the embedding's), gwil (Gromov-Wasserstein imitation from the first "
                  "demonstration, full states)")
-      ->check(CLI::IsMember({"udil", "udil-frozen-g", "udil-states", "gwil"}))
+      ->check(CLI::IsMember({"udil", "udil-frozen-g", "udil-states", "udil-oracle", "gwil"}))
       ->capture_default_str();
   app.add_option("--embedding", o.embedding,
                  "expert dimensions UDIL keeps: elbow (the paper), a number d (the d of highest "
@@ -163,6 +200,20 @@ int main(int argc, char** argv) {
                  "learn a bias in g (default: true for a cheetah learner only)");
   app.add_option("--gradient-penalty", o.gradient_penalty, "WGAN-GP coefficient of D (DAC: 10)")
       ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  const std::map<std::string, DiscriminatorInput> inputs{
+      {"stacked", DiscriminatorInput::stacked},
+      {"difference", DiscriminatorInput::difference},
+      {"standardized", DiscriminatorInput::standardized},
+      {"standardized-difference", DiscriminatorInput::standardized_difference}};
+  app.add_option("--discriminator-input", o.discriminator_input,
+                 "what D sees of a transition: stacked [z; z'] (DAC, the paper), difference "
+                 "[z; z' - z], either standardised by the expert's mean and sd")
+      ->transform(CLI::CheckedTransformer(inputs, CLI::ignore_case))
+      ->default_str("stacked");
+  app.add_option("--expert-subsampling", o.expert_subsampling,
+                 "keep every k-th expert transition (DAC: 20; 1 keeps all)")
+      ->check(CLI::PositiveNumber)
       ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   if (o.demos.empty()) o.demos = std::string(UDIL_WALKER_DATA_DIR) + "/" + o.expert + "_demos.npz";

@@ -52,27 +52,26 @@ TEST(RunCsv, ReadsTheProgramsFormat) {
   ASSERT_EQ(r.points.size(), 2u);
   EXPECT_EQ(r.source, "run.csv");
   EXPECT_EQ(r.points[0].env_steps, 500u);
-  EXPECT_DOUBLE_EQ(r.points[0].score_mean, 0.25);
-  EXPECT_DOUBLE_EQ(r.points[0].score_standard_error, 0.05);
+  EXPECT_DOUBLE_EQ(r.points[0].value, 0.25);
+  EXPECT_DOUBLE_EQ(r.points[0].standard_error, 0.05);
   EXPECT_EQ(r.points[1].env_steps, 1000u);
-  EXPECT_DOUBLE_EQ(r.points[1].score_mean, 0.1);
-  EXPECT_DOUBLE_EQ(r.points[1].score_standard_error, 0.0);
+  EXPECT_DOUBLE_EQ(r.points[1].value, 0.1);
+  EXPECT_DOUBLE_EQ(r.points[1].standard_error, 0.0);
 }
 
 TEST(RunCsv, ErrorsNameTheLineAndColumn) {
   const std::string header = "env_steps,score_mean,score_standard_error\n";
-  EXPECT_EQ(parse_error(""),
-            "run.csv: empty: no header 'env_steps,score_mean,score_standard_error'");
+  EXPECT_EQ(parse_error(""), "run.csv: empty: no header");
   EXPECT_EQ(parse_error(header), "run.csv: no evaluation rows after the header");
   EXPECT_EQ(parse_error("500,0.1,0.0\n"),
-            "run.csv: line 1, the header must be 'env_steps,score_mean,score_standard_error', got "
+            "run.csv: line 1, the header must name the columns env_steps and score_mean, got "
             "'500,0.1,0.0'");
+  EXPECT_EQ(parse_error("env_steps,score_mean,env_steps\n"),
+            "run.csv: line 1, the header names column 'env_steps' twice");
   EXPECT_EQ(parse_error(header + "500,0.1\n"),
-            "run.csv: line 2, expected 3 comma-separated fields "
-            "(env_steps,score_mean,score_standard_error), got 2");
+            "run.csv: line 2, expected 3 comma-separated fields as in the header, got 2");
   EXPECT_EQ(parse_error(header + "500,0.1,0,7\n"),
-            "run.csv: line 2, expected 3 comma-separated fields "
-            "(env_steps,score_mean,score_standard_error), got 4");
+            "run.csv: line 2, expected 3 comma-separated fields as in the header, got 4");
   EXPECT_EQ(parse_error(header + "500,0.1,0\n1000,abc,0\n"),
             "run.csv: line 3, column 2 (score_mean): 'abc' is not a number");
   EXPECT_EQ(parse_error(header + "500,0.1,0\n\n1000,0.2x,0\n"),
@@ -93,6 +92,32 @@ TEST(RunCsv, ErrorsNameTheLineAndColumn) {
             "run.csv: line 3, column 1 (env_steps): 500 does not increase (previous row: 1000)");
   EXPECT_EQ(parse_error(header + "500,0.1,0\n500,0.2,0\n"),
             "run.csv: line 3, column 1 (env_steps): 500 does not increase (previous row: 500)");
+}
+
+TEST(RunCsv, ReadsAnyColumnByName) {
+  // The imitation programs' layout: the score, then training statistics under their names.
+  const std::string csv =
+      "env_steps,score_mean,score_standard_error,discriminator_accuracy\n"
+      "500,0.25,0.05,nan\n"
+      "1000,0.5,0.01,0.75\n";
+  std::istringstream in(csv);
+  const RunCurve accuracy = parse_run_csv(in, "run.csv", "discriminator_accuracy");
+  ASSERT_EQ(accuracy.points.size(), 1u);  // the NaN row (not measured yet) is left out
+  EXPECT_EQ(accuracy.points[0].env_steps, 1000u);
+  EXPECT_DOUBLE_EQ(accuracy.points[0].value, 0.75);
+  EXPECT_DOUBLE_EQ(accuracy.points[0].standard_error, 0.0);
+  const RunCurve score = parse(csv);
+  ASSERT_EQ(score.points.size(), 2u);
+  EXPECT_DOUBLE_EQ(score.points[1].standard_error, 0.01);
+  std::istringstream missing(csv);
+  try {
+    parse_run_csv(missing, "run.csv", "critic_loss");
+    FAIL() << "no exception";
+  } catch (const udil::FileError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "run.csv: line 1, the header must name the columns env_steps and critic_loss, got "
+              "'env_steps,score_mean,score_standard_error,discriminator_accuracy'");
+  }
 }
 
 TEST(RunCsv, MissingFileIsAFileError) {

@@ -26,7 +26,19 @@ struct PenaltyCase {
   Activation activation;
   double penalty;
   bool weighted;
+  bool difference = false;   // D sees [z; z' - z]
+  bool standardize = false;  // standardised by the statistics of a batch of its own
 };
+
+// Sets the standardisation from a batch with a spread and offsets unlike the data's.
+template <class D>
+void standardize_from_other_data(D& d, udil::Rng& rng) {
+  Matrix<double> reference(d.input_dim(), 9);
+  for (Eigen::Index j = 0; j < reference.cols(); ++j)
+    for (Eigen::Index i = 0; i < reference.rows(); ++i)
+      reference(i, j) = 0.3 * static_cast<double>(i) + (0.2 + static_cast<double>(i)) * rng.normal();
+  d.standardize(reference);
+}
 
 class DiscriminatorGradient : public ::testing::TestWithParam<PenaltyCase> {};
 
@@ -40,8 +52,11 @@ TEST_P(DiscriminatorGradient, ParameterGradientMatchesFiniteDifferences) {
                            .hidden = {6, 5},
                            .activation = c.activation,
                            .gain = 1.3,
-                           .gradient_penalty = c.penalty},
+                           .gradient_penalty = c.penalty,
+                           .transition_difference = c.difference,
+                           .standardize_inputs = c.standardize},
                           rng);
+  if (c.standardize) standardize_from_other_data(d, rng);
   // Bias the network so tanh/sigmoid units are away from their symmetric point.
   for (Eigen::Index i = 0; i < d.network().parameter_count(); ++i)
     d.network().parameters()(i) += 0.2 * rng.normal();
@@ -73,12 +88,25 @@ INSTANTIATE_TEST_SUITE_P(Cases, DiscriminatorGradient,
                                            PenaltyCase{Activation::tanh, 10.0, false},
                                            PenaltyCase{Activation::tanh, 10.0, true},
                                            PenaltyCase{Activation::sigmoid, 3.0, true},
-                                           PenaltyCase{Activation::relu, 10.0, false}));
+                                           PenaltyCase{Activation::relu, 10.0, false},
+                                           PenaltyCase{Activation::tanh, 10.0, false, true, false},
+                                           PenaltyCase{Activation::tanh, 10.0, true, false, true},
+                                           PenaltyCase{Activation::tanh, 10.0, true, true, true}));
 
-// The learner-input gradient of the cross-entropy, and its use to train the encoder.
-TEST(Discriminator, PolicyInputGradientMatchesFiniteDifferences) {
+// The learner-input gradient of the cross-entropy, and its use to train the encoder; with and
+// without the feature map in front of the network.
+class PolicyInputGradient : public ::testing::TestWithParam<std::pair<bool, bool>> {};
+
+TEST_P(PolicyInputGradient, MatchesFiniteDifferences) {
   udil::Rng rng(8);
-  Discriminator<double> d({.embedding_dim = 2, .hidden = {7, 7}, .gradient_penalty = 0.0}, rng);
+  const auto [difference, standardize] = GetParam();
+  Discriminator<double> d({.embedding_dim = 2,
+                           .hidden = {7, 7},
+                           .gradient_penalty = 0.0,
+                           .transition_difference = difference,
+                           .standardize_inputs = standardize},
+                          rng);
+  if (standardize) standardize_from_other_data(d, rng);
   const Matrix<double> expert = random_matrix(4, 6, rng), policy = random_matrix(4, 6, rng);
   Vector<double> wp = Vector<double>::LinSpaced(6, 0.5, 1.5);
   d.compute_gradients(expert, policy, Vector<double>(), Vector<double>(), wp);
@@ -97,6 +125,37 @@ TEST(Discriminator, PolicyInputGradientMatchesFiniteDifferences) {
   const Matrix<double> alone = d.policy_input_gradient(policy, wp);
   EXPECT_LT((alone - analytic).norm(), 1e-12 * analytic.norm());
   EXPECT_EQ(d.network().gradients().norm(), 0.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(FeatureMaps, PolicyInputGradient,
+                         ::testing::Values(std::pair{false, false}, std::pair{true, false},
+                                           std::pair{false, true}, std::pair{true, true}));
+
+// The feature map: [z; z' - z], standardised by the reference batch's mean and (population) sd,
+// which the network then sees; a constant feature is only centred.
+TEST(Discriminator, StandardizesTheDifferenceFeatures) {
+  udil::Rng rng(3);
+  Discriminator<double> d(
+      {.embedding_dim = 1, .hidden = {3}, .transition_difference = true, .standardize_inputs = true},
+      rng);
+  Matrix<double> reference(2, 4);
+  reference << 1, 2, 3, 4,   // z
+      2, 3, 4, 5;            // z' = z + 1: the difference has no spread
+  d.standardize(reference);
+  EXPECT_NEAR(d.input_shift()(0), 2.5, 1e-12);
+  EXPECT_NEAR(d.input_inverse_scale()(0), 1.0 / std::sqrt(1.25), 1e-12);
+  EXPECT_NEAR(d.input_shift()(1), 1.0, 1e-12);
+  EXPECT_EQ(d.input_inverse_scale()(1), 1.0);
+  // The logits are the network's on the features.
+  Matrix<double> x(2, 1), features(2, 1), via_map, direct;
+  x << 4.0, 7.0;
+  features << (4.0 - 2.5) / std::sqrt(1.25), 3.0 - 1.0;
+  d.logits(x, via_map);
+  d.network().predict(features, direct);
+  EXPECT_NEAR(via_map(0, 0), direct(0, 0), 1e-12);
+  Discriminator<double> off({.embedding_dim = 1, .hidden = {3}}, rng);
+  EXPECT_THROW(off.standardize(reference), udil::InvalidArgument);
+  EXPECT_THROW(d.standardize(reference.leftCols(1)), udil::InvalidArgument);
 }
 
 TEST(Discriminator, FoolingGradientTrainsEncoderAgainstTheLoss) {

@@ -34,6 +34,14 @@ struct DiscriminatorConfig {
   double gain = 1.0;                            ///< orthogonal gain (DAC: 1)
   nn::AdamConfig optimizer{};                   ///< Adam settings (DAC: lr 1e-3)
   double gradient_penalty = 10.0;               ///< WGAN-GP coefficient lambda (DAC: 10); 0 disables it
+  /// On transitions, give the network [z; z' - z] instead of [z; z'] (DAC and the paper: false).
+  /// Both carry the same information, but a step much smaller than the spread of z (a walker's
+  /// torso moves 0.02-0.25 m per step over a range of 5-250 m) is then an input of its own.
+  bool transition_difference = false;
+  /// Standardise each network input by the mean and standard deviation set by `standardize`
+  /// (usually the expert's), so that the penalty's unit gradient norm is measured in units of the
+  /// inputs' spread rather than in the units of the states (DAC and the paper: false).
+  bool standardize_inputs = false;
 };
 
 /// The result of one discriminator loss evaluation (values before the optimiser step).
@@ -61,7 +69,10 @@ void stack_transitions(const Eigen::MatrixBase<A>& z, const Eigen::MatrixBase<B>
 
 /// The discriminator. Inputs are (input_dim x batch) matrices, input_dim = 2 * embedding_dim on
 /// transitions (use stack_transitions), embedding_dim otherwise. Dim fixes the embedding size at
-/// compile time (checked against an AffineEncoder<Dim>), or is Eigen::Dynamic.
+/// compile time (checked against an AffineEncoder<Dim>), or is Eigen::Dynamic. The network sees
+/// the inputs through a fixed affine feature map (identity by default; see
+/// `DiscriminatorConfig::transition_difference` and `standardize_inputs`); the penalty is taken
+/// in feature space and every input gradient is returned with respect to the inputs.
 template <class Scalar = float, int Dim = Eigen::Dynamic>
 class Discriminator {
   static_assert(std::is_floating_point_v<Scalar>, "udil::Discriminator: Scalar must be float or double");
@@ -89,12 +100,43 @@ class Discriminator {
   /// Rows of an input batch: 2 * embedding_dim on transitions, embedding_dim otherwise.
   Eigen::Index input_dim() const noexcept { return network_.input_dim(); }
 
+  /// Sets the standardisation of the network inputs to the mean and standard deviation of the
+  /// features of `inputs` (input_dim x n, n >= 2; usually all expert inputs). Needs
+  /// `standardize_inputs`; a feature without spread is only centred.
+  void standardize(const Eigen::Ref<const Matrix>& inputs) {
+    if (!config_.standardize_inputs)
+      throw InvalidArgument("udil::Discriminator::standardize: DiscriminatorConfig::standardize_inputs is off");
+    if (inputs.rows() != input_dim() || inputs.cols() < 2)
+      throw InvalidArgument("udil::Discriminator::standardize: inputs are " + std::to_string(inputs.rows()) + " x " +
+                            std::to_string(inputs.cols()) + ", expected " + std::to_string(input_dim()) +
+                            " rows and at least 2 columns");
+    if (!inputs.allFinite()) throw InvalidArgument("udil::Discriminator::standardize: inputs are not finite");
+    Matrix f;
+    shift_.setZero(input_dim());
+    inverse_scale_.setOnes(input_dim());
+    to_features(inputs, f);
+    const Eigen::ArrayXd mean = f.template cast<double>().rowwise().mean().array();
+    const Eigen::ArrayXd sd =
+        ((f.template cast<double>().colwise() - mean.matrix()).array().square().rowwise().mean()).sqrt();
+    shift_ = mean.cast<Scalar>().matrix();
+    inverse_scale_ = (sd > 1e-12).select(1.0 / sd, 1.0).cast<Scalar>().matrix();
+  }
+  /// The standardisation's shift (feature means; zero until `standardize`).
+  const Vector& input_shift() const noexcept { return shift_; }
+  /// The standardisation's inverse scale (1 / feature sd; one until `standardize`).
+  const Vector& input_inverse_scale() const noexcept { return inverse_scale_; }
+
   /// Logits D(x) (1 x batch).
-  void logits(const Eigen::Ref<const Matrix>& inputs, Matrix& out) const { network_.predict(inputs, out); }
+  void logits(const Eigen::Ref<const Matrix>& inputs, Matrix& out) const {
+    if (!transforms_inputs()) return network_.predict(inputs, out);
+    Matrix f;
+    to_features(inputs, f);
+    network_.predict(f, out);
+  }
 
   /// Rewards from the logits (1 x batch) in the given form; recompute them for every minibatch.
   void rewards(const Eigen::Ref<const Matrix>& inputs, RewardForm form, Matrix& out) const {
-    network_.predict(inputs, out);
+    logits(inputs, out);
     if (form == RewardForm::gail)
       out = -(Scalar(1) - out.array().logistic() + Scalar(1e-8)).log().matrix();
   }
@@ -119,12 +161,17 @@ class Discriminator {
 
     // One forward pass over [expert | policy | x_hat]: the cross-entropy samples and the penalty's
     // interpolates share every product (and the network's buffers keep one size, so no reallocation).
+    // Interpolating features is interpolating inputs: the feature map is affine.
     batch_.resize(input_dim(), n);
     batch_.leftCols(ne) = expert;
     batch_.middleCols(ne, np) = policy;
+    if (transforms_inputs()) {
+      to_features(batch_.leftCols(nc), features_);
+      batch_.leftCols(nc) = features_;
+    }
     for (Eigen::Index i = 0; penalty && i < ne; ++i) {
       const Scalar a = interpolation(i);
-      batch_.col(nc + i) = a * policy.col(i) + (Scalar(1) - a) * expert.col(i);
+      batch_.col(nc + i) = a * batch_.col(ne + i) + (Scalar(1) - a) * batch_.col(i);
     }
     const Matrix& d = network_.forward(batch_);
     grad_logits_.resize(1, nc);
@@ -184,7 +231,8 @@ class Discriminator {
                             ", expected " + std::to_string(input_dim()) + " rows and at least one column");
     check_weights(policy_weights, policy.cols(), "policy_weights");
     const Eigen::Index np = policy.cols();
-    const Matrix& d = network_.forward(policy);
+    if (transforms_inputs()) to_features(policy, features_);
+    const Matrix& d = transforms_inputs() ? network_.forward(features_) : network_.forward(policy);
     grad_logits_.resize(1, np);
     for (Eigen::Index i = 0; i < np; ++i) {
       const double w = policy_weights.size() ? static_cast<double>(policy_weights(i)) : 1.0;
@@ -192,6 +240,7 @@ class Discriminator {
           static_cast<Scalar>(w / static_cast<double>(np) / (1.0 + std::exp(-static_cast<double>(d(0, i)))));
     }
     policy_input_gradient_ = network_.backward(grad_logits_);
+    to_input_gradient(policy_input_gradient_);
     network_.zero_gradients();
     return policy_input_gradient_;
   }
@@ -329,6 +378,31 @@ class Discriminator {
     }
     policy_input_gradient_.resize(input_dim(), np);
     policy_input_gradient_.noalias() = network_.layer_weights(0).transpose() * delta_[0].middleCols(ne, np);
+    to_input_gradient(policy_input_gradient_);
+  }
+
+  bool transforms_inputs() const noexcept {
+    return (config_.transitions && config_.transition_difference) || config_.standardize_inputs;
+  }
+
+  // The network's input for `inputs`: [z; z' - z] or [z; z'], then standardised.
+  void to_features(const Eigen::Ref<const Matrix>& inputs, Matrix& out) const {
+    out = inputs;
+    if (config_.transitions && config_.transition_difference) {
+      const Eigen::Index e = config_.embedding_dim;
+      out.bottomRows(e) -= inputs.topRows(e);
+    }
+    if (config_.standardize_inputs)
+      out = ((out.colwise() - shift_).array().colwise() * inverse_scale_.array()).matrix();
+  }
+
+  // A gradient with respect to the features, in place, into one with respect to the inputs.
+  void to_input_gradient(Matrix& gradient) const {
+    if (config_.standardize_inputs) gradient.array().colwise() *= inverse_scale_.array();
+    if (config_.transitions && config_.transition_difference) {
+      const Eigen::Index e = config_.embedding_dim;
+      gradient.topRows(e) -= gradient.bottomRows(e);
+    }
   }
 
   DiscriminatorConfig config_;
@@ -336,6 +410,8 @@ class Discriminator {
   nn::Adam<Scalar> optimizer_;
   Matrix batch_, grad_logits_, policy_input_gradient_, input_gradient_, g_bar_, v_bar_;
   Vector interpolation_;
+  Vector shift_ = Vector::Zero(input_dim()), inverse_scale_ = Vector::Ones(input_dim());
+  Matrix features_;
   std::vector<Matrix> derivative_, second_derivative_, u_, v_, u_bar_, a_bar_, delta_;
 };
 

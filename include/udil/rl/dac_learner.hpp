@@ -117,9 +117,13 @@ struct DacStatistics {
   double discriminator_loss = std::nan("");  ///< Cross-entropy + gradient penalty.
   double discriminator_accuracy =
       std::nan("");  ///< Fraction of expert and learner samples classified right.
+  double expert_accuracy = std::nan("");   ///< Fraction of expert samples D calls expert.
+  double learner_accuracy = std::nan("");  ///< Fraction of learner samples D calls learner.
   double gradient_penalty = std::nan("");  ///< The penalty term.
   double critic_loss = std::nan("");       ///< TD3 critic loss.
   double mean_reward = std::nan("");       ///< Mean imitation reward of the TD3 minibatches.
+  double reward_spread =
+      std::nan("");  ///< Mean over TD3 minibatches of the rewards' standard deviation in each.
 };
 
 /// The cross-domain learner (see the file comment). `Env` is the learner's environment.
@@ -150,6 +154,12 @@ class DacLearner {
   DacLearner(Env env, const std::vector<Eigen::MatrixXd>& expert_embedded, const DacConfig& config,
              std::uint64_t seed, Encoder encoder) requires std::copy_constructible<Env>
       : DacLearner(env, std::move(env), expert_embedded, config, seed,
+                   std::optional<Encoder>(std::move(encoder))) {}
+
+  /// A given encoder, for environments that cannot be copied (`evaluation_env` as above).
+  DacLearner(Env env, Env evaluation_env, const std::vector<Eigen::MatrixXd>& expert_embedded,
+             const DacConfig& config, std::uint64_t seed, Encoder encoder)
+      : DacLearner(std::move(env), std::move(evaluation_env), expert_embedded, config, seed,
                    std::optional<Encoder>(std::move(encoder))) {}
 
   /// Train for `steps` more env steps (whole episodes: may overrun by less than one episode).
@@ -287,6 +297,7 @@ class DacLearner {
                             " but the learner state has " + std::to_string(env_.observation_dim()) +
                             " and the expert embedding " +
                             std::to_string(embedding_dim(expert_embedded)) + " dimensions");
+    if (config_.discriminator.standardize_inputs) discriminator_.standardize(expert_);
     if (!config_.csv_path.empty())
       csv_ = std::make_unique<CsvLog>(
           config_.csv_path,
@@ -416,6 +427,8 @@ class DacLearner {
                            std::to_string(env_steps_) + "; training stopped");
     running_.discriminator_loss.add(stats.loss);
     running_.discriminator_accuracy.add(stats.accuracy);
+    running_.expert_accuracy.add(stats.expert_accuracy);
+    running_.learner_accuracy.add(stats.policy_accuracy);
     running_.gradient_penalty.add(stats.penalty);
     ++discriminator_updates_;
     if (config_.train_encoder && encoder_.trainable() &&
@@ -437,7 +450,10 @@ class DacLearner {
     td3_.apply_learning_rate_schedule(env_steps_);
     const Td3Losses losses = td3_.update(policy_batch_, rng_);
     running_.critic_loss.add(losses.critic);
-    running_.mean_reward.add(static_cast<double>(reward_row_.mean()));
+    const double mean = static_cast<double>(reward_row_.mean());
+    running_.mean_reward.add(mean);
+    running_.reward_spread.add(std::sqrt(
+        (reward_row_.array().template cast<double>() - mean).square().mean()));
   }
 
   void record_evaluation() {
@@ -471,8 +487,8 @@ class DacLearner {
   std::vector<EvaluationPoint> curve_;
   DacStatistics statistics_;
   struct {
-    detail::RunningMean discriminator_loss, discriminator_accuracy, gradient_penalty, critic_loss,
-        mean_reward;
+    detail::RunningMean discriminator_loss, discriminator_accuracy, expert_accuracy,
+        learner_accuracy, gradient_penalty, critic_loss, mean_reward, reward_spread;
   } running_;  // since the last evaluation
   // Each running mean with the statistic it is taken into (const for a const learner).
   template <class Self>
@@ -481,9 +497,12 @@ class DacLearner {
     auto& s = self.statistics_;
     return std::array{std::pair{&r.discriminator_loss, &s.discriminator_loss},
                       std::pair{&r.discriminator_accuracy, &s.discriminator_accuracy},
+                      std::pair{&r.expert_accuracy, &s.expert_accuracy},
+                      std::pair{&r.learner_accuracy, &s.learner_accuracy},
                       std::pair{&r.gradient_penalty, &s.gradient_penalty},
                       std::pair{&r.critic_loss, &s.critic_loss},
-                      std::pair{&r.mean_reward, &s.mean_reward}};
+                      std::pair{&r.mean_reward, &s.mean_reward},
+                      std::pair{&r.reward_spread, &s.reward_spread}};
   }
   std::optional<ProgressLine> progress_;
   std::unique_ptr<CsvLog> csv_;
