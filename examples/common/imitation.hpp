@@ -7,8 +7,12 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <charconv>
 #include <cstdint>
+#include <filesystem>
+#include <fstream>
 #include <cstdio>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -34,6 +38,8 @@ struct ImitationRun {
   std::uint64_t eval_seed = 1'000'000;  ///< Evaluation episode i is reset with eval_seed + i.
   int hidden = 256;                     ///< Width of the two hidden layers of actor and critics.
   std::string csv;                      ///< Learning curve as CSV (empty: none).
+  std::string checkpoint;  ///< Checkpoint file of the adversarial learners (empty: none).
+  std::uint64_t checkpoint_interval = 50'000;  ///< Env steps between checkpoints.
 };
 
 /// Adds the options of `run` (all but `method`, whose choices differ per program) to `app`.
@@ -50,7 +56,46 @@ inline void add_run_options(CLI::App& app, ImitationRun& run) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   app.add_option("--csv", run.csv,
-                 "learning curve as CSV (env_steps,score_mean,score_standard_error)");
+                 "learning curve as CSV (env_steps,score_mean,score_standard_error, then the "
+                 "training statistics)");
+  app.add_option("--checkpoint", run.checkpoint,
+                 "UDIL methods: save the whole run here every --checkpoint-interval env steps, "
+                 "and continue from it if it exists (the CSV keeps its rows up to it)");
+  app.add_option("--checkpoint-interval", run.checkpoint_interval,
+                 "env steps between checkpoints")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+}
+
+/// Adds --discriminator-input, which sets how D sees a transition in `d`: stacked [z; z'] (DAC,
+/// the paper), difference [z; z' - z], standardized or standardized-difference (every feature
+/// standardised by the expert's mean and sd).
+inline CLI::Option* add_discriminator_input_option(CLI::App& app, DiscriminatorConfig& d) {
+  return app
+      .add_option_function<std::string>(
+          "--discriminator-input",
+          [&d](const std::string& choice) {
+            d.transition_difference = choice.find("difference") != std::string::npos;
+            d.standardize_inputs = choice.rfind("standardized", 0) == 0;
+          },
+          "what D sees of a transition: stacked [z; z'] (DAC, the paper), difference [z; z' - z], "
+          "standardized or standardized-difference (each feature standardised by the expert's "
+          "mean and sd)")
+      ->check(CLI::IsMember({"stacked", "difference", "standardized", "standardized-difference"}))
+      ->default_str("stacked");
+}
+
+/// Adds --encoder-loss: what g minimises to fool D (minimax, the paper, or non-saturating).
+inline CLI::Option* add_encoder_loss_option(CLI::App& app, EncoderLoss& loss) {
+  const std::map<std::string, EncoderLoss> losses{{"minimax", EncoderLoss::minimax},
+                                                  {"non-saturating", EncoderLoss::non_saturating}};
+  return app
+      .add_option("--encoder-loss", loss,
+                  "what g minimises: minimax (minus D's loss, the paper) or non-saturating "
+                  "(softplus(-D) of the learner's samples; its gradient does not vanish where D "
+                  "is sure)")
+      ->transform(CLI::CheckedTransformer(losses))
+      ->default_str("minimax");
 }
 
 /// DAC's TD3 settings with hidden layers of `run.hidden`.
@@ -70,12 +115,42 @@ using Columns = std::vector<std::pair<std::string, double>>;
 /// columns; udil-curves plots any of them.
 class CurveReport {
  public:
-  /// `metric` names the score on stdout (e.g. "score", "distance").
-  CurveReport(const std::string& csv_path, std::string metric)
+  /// `metric` names the score on stdout (e.g. "score", "distance"). With `resumed_steps` (a run
+  /// continued from its checkpoint), an existing CSV keeps its header and its rows of at most that
+  /// many env steps: all the run had reported when the checkpoint was written.
+  CurveReport(const std::string& csv_path, std::string metric,
+              std::optional<std::uint64_t> resumed_steps = std::nullopt)
       : path_(csv_path), metric_(std::move(metric)) {
     if (csv_path.empty()) return;
+    std::vector<std::string> kept;
+    if (resumed_steps) {
+      std::ifstream in(csv_path);
+      std::size_t number = 0;
+      for (std::string line; std::getline(in, line);) {
+        ++number;
+        if (kept.empty()) {
+          kept.push_back(line);  // the header
+          continue;
+        }
+        std::uint64_t steps = 0;
+        const auto [end, ec] = std::from_chars(line.data(), line.data() + line.size(), steps);
+        if (ec != std::errc{} || end == line.data() + line.size() || *end != ',')
+          throw FileError(csv_path, "line " + std::to_string(number) +
+                                        ": no env steps to resume at (not a run CSV?)");
+        if (steps <= *resumed_steps) kept.push_back(line);
+      }
+    }
     file_.reset(std::fopen(csv_path.c_str(), "w"));
     if (!file_) throw FileError(csv_path, "cannot open for writing");
+    for (const std::string& line : kept) std::fprintf(file_.get(), "%s\n", line.c_str());
+    std::fflush(file_.get());
+    if (kept.empty()) return;
+    header_written_ = true;
+    for (std::size_t start = 0, comma = 0; comma != std::string::npos; start = comma + 1) {
+      comma = kept.front().find(',', start);
+      names_.push_back(kept.front().substr(start, comma - start));
+    }
+    names_.erase(names_.begin(), names_.begin() + std::min<std::ptrdiff_t>(3, names_.size()));
   }
 
   /// Reports the evaluation after `steps` env steps, with `extra` columns (the same names, in the
@@ -119,7 +194,7 @@ class CurveReport {
 template <class Learner, class ColumnsOf>
 void train_and_report(Learner& learner, const ImitationRun& run, CurveReport& report,
                       const ColumnsOf& columns) {
-  std::size_t reported = 0;
+  std::size_t reported = learner.learning_curve().size();  // a resumed run reported those
   for (std::uint64_t done = learner.env_steps(); done < run.steps;) {
     learner.train(std::min(run.eval_interval, run.steps - done));
     done = learner.env_steps();
@@ -190,12 +265,25 @@ struct EntryNames {
 /// accuracy and the size of g at the end.
 template <Environment Env>
 void run_adversarial(const std::vector<Eigen::MatrixXd>& expert_embedded, const DacConfig& config,
-                     const ImitationRun& run, CurveReport& report, const EntryNames& names = {},
+                     const ImitationRun& run, const std::string& metric,
+                     const EntryNames& names = {},
                      std::optional<AffineEncoder<Eigen::Dynamic, float>> encoder = std::nullopt) {
-  const DacConfig c = adversarial_config(config, run);
+  DacConfig c = adversarial_config(config, run);
+  if (!run.checkpoint.empty()) {
+    c.checkpoint_path = run.checkpoint;
+    c.checkpoint_interval = run.checkpoint_interval;
+  }
   DacLearner<Env> learner =
       encoder ? DacLearner<Env>(Env{}, Env{}, expert_embedded, c, run.seed, std::move(*encoder))
               : DacLearner<Env>(Env{}, Env{}, expert_embedded, c, run.seed);
+  std::optional<std::uint64_t> resumed;
+  if (!run.checkpoint.empty() && std::filesystem::exists(run.checkpoint)) {
+    learner.load_checkpoint(run.checkpoint);
+    resumed = learner.env_steps();
+    std::printf("resumed from %s at %llu env steps\n", run.checkpoint.c_str(),
+                static_cast<unsigned long long>(*resumed));
+  }
+  CurveReport report(run.csv, metric, resumed);
   train_and_report(learner, run, report, [&](DacLearner<Env>& l) {
     return adversarial_columns(l, names.state, names.embedding);
   });
@@ -218,6 +306,8 @@ void run_gwil(const Eigen::MatrixXd& expert_states, std::int64_t episode_steps,
   config.evaluation_interval = run.eval_interval;
   config.evaluation_episodes = run.eval_episodes;
   config.evaluation_seed = run.eval_seed;
+  if (!run.checkpoint.empty())
+    throw InvalidArgument("--checkpoint: GWIL runs cannot be checkpointed yet");
   GwilLearner<Env> learner(Env{}, Env{}, expert_states, config, run.seed);
   train_and_report(learner, run, report, [](const GwilLearner<Env>& l) {
     const auto& s = l.statistics();

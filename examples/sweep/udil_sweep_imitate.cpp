@@ -69,9 +69,10 @@ int run(const Options& o) {
   std::printf("\nlearner %s, method %s, %llu env steps, seed %llu\n", o.learner.c_str(),
               run.method.c_str(), static_cast<unsigned long long>(run.steps),
               static_cast<unsigned long long>(run.seed));
-  udil::examples::CurveReport report(run.csv, "score");
-
   if (run.method == "goal" || run.method == "goal-full") {
+    if (!run.checkpoint.empty())
+      throw udil::InvalidArgument("--checkpoint: goal-distance runs cannot be checkpointed yet");
+    udil::examples::CurveReport report(run.csv, "score");
     // Simplified UDIL (goal distance in f) or the XIRL-style baseline on the shared full state.
     const udil::ExpertEncoder f_learner = shared_layout_encoder(learner_dim, f);
     udil::GoalDistanceEnvironment env(
@@ -97,10 +98,11 @@ int run(const Options& o) {
     udil::run_td3(env, agent, buffer, run.steps, rng, callbacks);
     if (run.steps % run.eval_interval != 0) evaluate(run.steps);
   } else if (run.method == "gwil") {
+    udil::examples::CurveReport report(run.csv, "score");
     udil::examples::run_gwil<Env>(demos.trajectories.front().states, Env::episode_steps, run,
                                   report);
   } else {
-    udil::examples::run_adversarial<Env>(expert, udil::DacConfig{}, run, report);
+    udil::examples::run_adversarial<Env>(expert, udil::DacConfig{}, run, "score");
   }
   return 0;
 }

@@ -1,8 +1,10 @@
 #pragma once
 /// @file
 /// The cross-domain toy: the same point-mass task, but the learner observes the expert's state
-/// permuted, negated and scaled, interleaved with distractor dimensions that it cannot influence:
-/// observation = (-2 y, d1, 0.5 x, d2), where d1, d2 follow independent AR(1) processes. An
+/// through a linear view V, interleaved with distractor dimensions that it cannot influence:
+/// observation = ((V p)_1, d1, (V p)_2, d2), where d1, d2 follow independent AR(1) processes, and
+/// its actions reach the task through a linear map A. By default V permutes, negates and scales,
+/// (-2 y, 0.5 x), and A is the identity; `rotated_view()` mixes the coordinates instead. An
 /// imitation learner must find the map back to the expert's (x, y) to use its demonstrations.
 
 #include "point_mass.hpp"
@@ -14,6 +16,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <numbers>
 
 namespace udil::toy {
 
@@ -37,7 +40,24 @@ class CrossDomainPointMass {
     PointMass::Config task = off_origin_point_mass();
     double persistence = 0.8;  ///< AR(1) coefficient of the distractors.
     double noise = 0.4;        ///< AR(1) innovation standard deviation of the distractors.
+    /// The learner's view V of the expert-domain position (invertible).
+    Eigen::Matrix2d view = (Eigen::Matrix2d() << 0.0, -2.0, 0.5, 0.0).finished();
+    /// The map A from the learner's action to the task's (the task clips the result to [-1, 1]).
+    Eigen::Matrix2d action_map = Eigen::Matrix2d::Identity();
   };
+
+  /// A view that mixes the coordinates: V = R(50 deg) diag(1.5, 0.75), and actions through
+  /// R(-30 deg). No entry of V is zero, so no permutation or scaling of the axes undoes it.
+  static Config rotated_view() {
+    const auto rotation = [](double degrees) {
+      const double r = degrees * std::numbers::pi / 180.0;
+      return (Eigen::Matrix2d() << std::cos(r), -std::sin(r), std::sin(r), std::cos(r)).finished();
+    };
+    Config c;
+    c.view = rotation(50.0) * Eigen::Vector2d(1.5, 0.75).asDiagonal();
+    c.action_map = rotation(-30.0);
+    return c;
+  }
 
   /// A task with the default settings.
   CrossDomainPointMass() = default;
@@ -61,7 +81,7 @@ class CrossDomainPointMass {
 
   /// Step the underlying task and the distractors.
   Step<Observation> step(const Action& action) {
-    const auto s = env_.step(action);
+    const auto s = env_.step(config_.action_map * action);
     d_ = config_.persistence * d_ + config_.noise * Eigen::Vector2d(rng_.normal(), rng_.normal());
     return {observe(s.observation), s.reward, s.terminated, s.truncated};
   }
@@ -70,8 +90,9 @@ class CrossDomainPointMass {
   double task_metric() const { return env_.task_metric(); }
 
   /// The learner's view of an expert state (x, y) with given distractors.
-  static Observation observe(const Eigen::Vector2d& p, const Eigen::Vector2d& d) {
-    return Observation(-2.0 * p.y(), d.x(), 0.5 * p.x(), d.y());
+  Observation observe(const Eigen::Vector2d& p, const Eigen::Vector2d& d) const {
+    const Eigen::Vector2d v = config_.view * p;
+    return Observation(v.x(), d.x(), v.y(), d.y());
   }
 
   /// The underlying task (its position is the expert-domain state).

@@ -1,16 +1,19 @@
 // udil-toy-cross-domain: UDIL's learner on the cross-domain point-mass toy, with the knobs that
 // decide whether the learned map g recovers the expert's coordinates. Prints the learning curve,
-// the final discriminator accuracy and g's weights (columns: -2y, d1, 0.5x, d2).
+// the final discriminator accuracy and g's weights (columns: the two views of the position
+// interleaved with the two distractors).
 //
 //   udil-toy-cross-domain [--steps 12000] [--seed 1] [--gradient-penalty 10] [--encoder-lr 1e-3]
 //                         [--encoder-every 1] [--reward airl|gail] [--encoder-bias] [--frozen]
-//                         [--oracle] [--csv run.csv]
+//                         [--oracle] [--rotated] [--csv run.csv]
 #include <toy/cross_domain_point_mass.hpp>
 #include <toy/imitation_setup.hpp>
 
 #include <CLI/CLI.hpp>
+#include <Eigen/LU>
 
 #include "common/allocator.hpp"
+#include "common/imitation.hpp"
 
 #include <cmath>
 #include <cstdint>
@@ -20,12 +23,14 @@
 
 namespace {
 
-// Sets g to the map back to the expert's (x, y): x = 2 * (0.5x), y = -0.5 * (-2y).
+// Sets g to the map back to the expert's (x, y): the inverse of the view, on the view's entries.
 template <class Learner>
-void set_oracle_map(Learner& learner) {
+void set_oracle_map(Learner& learner, const Eigen::Matrix2d& view) {
   auto& encoder = learner.encoder();
-  Eigen::Matrix<float, 2, 4> w;
-  w << 0, 0, 2, 0, -0.5f, 0, 0, 0;
+  const Eigen::Matrix2f inverse = view.inverse().cast<float>();
+  Eigen::Matrix<float, 2, 4> w = Eigen::Matrix<float, 2, 4>::Zero();
+  w.col(0) = inverse.col(0);
+  w.col(2) = inverse.col(1);
   const auto bound = static_cast<float>(learner.config().encoder_bound);
   auto theta = encoder.parameters();
   // Raw parameters are column-major, and W = M tanh(theta / 2).
@@ -40,7 +45,7 @@ int main(int argc, char** argv) {
   udil::examples::keep_freed_memory_for_reuse();
   CLI::App app{"UDIL on the cross-domain point-mass toy (learner sees -2y, d1, 0.5x, d2)"};
   std::uint64_t steps = 12000, seed = 1;
-  bool frozen = false, oracle = false;
+  bool frozen = false, oracle = false, rotated = false;
   udil::DacConfig config = udil::toy::small_dac_config();
   app.add_option("--steps", steps, "learner env steps")->capture_default_str();
   app.add_option("--seed", seed, "seed of everything stochastic")->capture_default_str();
@@ -61,15 +66,22 @@ int main(int argc, char** argv) {
   app.add_flag("--encoder-bias", config.encoder_bias, "learn a bias in g");
   app.add_flag("--frozen", frozen, "never train g (the ablation)");
   app.add_flag("--oracle", oracle, "start g at the exact map back to the expert's coordinates");
+  app.add_flag("--rotated", rotated,
+               "the view that mixes coordinates (R(50 deg) diag(1.5, 0.75); actions through "
+               "R(-30 deg)) instead of (-2y, 0.5x)");
+  udil::examples::add_discriminator_input_option(app, config.discriminator);
+  udil::examples::add_encoder_loss_option(app, config.encoder_loss);
   app.add_option("--csv", config.csv_path, "learning curve and training statistics as CSV");
   CLI11_PARSE(app, argc, argv);
   config.train_encoder = !frozen;
 
   try {
     const auto expert = udil::toy::expert_trajectories(20, udil::toy::off_origin_point_mass());
-    udil::DacLearner<udil::toy::CrossDomainPointMass> learner(udil::toy::CrossDomainPointMass{},
-                                                              expert, config, seed);
-    if (oracle) set_oracle_map(learner);
+    const auto task = rotated ? udil::toy::CrossDomainPointMass::rotated_view()
+                              : udil::toy::CrossDomainPointMass::Config{};
+    udil::DacLearner<udil::toy::CrossDomainPointMass> learner(
+        udil::toy::CrossDomainPointMass(task), expert, config, seed);
+    if (oracle) set_oracle_map(learner, task.view);
     learner.train(steps);
     std::cout << "learning curve (env steps: task metric):";
     for (const auto& p : learner.learning_curve()) std::cout << ' ' << p.env_steps << ':' << p.mean;

@@ -28,6 +28,12 @@ if(UDIL_BUILD_TESTS)
                    --eval-episodes 1 --hidden 16)
   set_tests_properties(walker_imitate_ablation_smoke PROPERTIES
     PASS_REGULAR_EXPRESSION "1 demonstrations.*embedding \\(2\\) of 2 dimensions: torso_x .*steps +1000 +distance")
+  # Stopped at a checkpoint and continued = uninterrupted, with the non-default D input and g loss.
+  add_test(NAME walker_imitate_resume
+           COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:udil-walker-imitate>
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/resume_test
+                   "-DARGS=--expert;hopper;--learner;hopper;--hidden;16;--eval-interval;1000;--eval-episodes;1;--discriminator-input;standardized-difference;--encoder-loss;non-saturating;--encoder-every;5"
+                   -P ${PROJECT_SOURCE_DIR}/tests/walker/run_resume.cmake)
   add_test(NAME walker_imitate_bad_embedding
            COMMAND udil-walker-imitate --embedding 2x --steps 10)
   set_tests_properties(walker_imitate_bad_embedding PROPERTIES

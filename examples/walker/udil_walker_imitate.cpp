@@ -10,7 +10,6 @@
 #include <algorithm>
 #include <cstdio>
 #include <exception>
-#include <map>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -26,9 +25,6 @@ namespace {
 
 using namespace udil::walker;
 
-// How D sees a transition (see udil::DiscriminatorConfig).
-enum class DiscriminatorInput { stacked, difference, standardized, standardized_difference };
-
 struct Options {
   std::string expert = "cheetah";
   std::string learner = "hopper";
@@ -41,7 +37,8 @@ struct Options {
   std::optional<int> encoder_every;
   std::optional<bool> encoder_bias;
   double gradient_penalty = 10.0;
-  DiscriminatorInput discriminator_input = DiscriminatorInput::stacked;
+  udil::DiscriminatorConfig discriminator;  // the input options
+  udil::EncoderLoss encoder_loss = udil::EncoderLoss::minimax;
   int expert_subsampling = 20;
 };
 
@@ -50,12 +47,9 @@ struct Options {
 udil::DacConfig paper_config(const Options& o) {
   udil::DacConfig c;
   c.expert_subsampling = o.expert_subsampling;
-  c.discriminator.transition_difference =
-      o.discriminator_input == DiscriminatorInput::difference ||
-      o.discriminator_input == DiscriminatorInput::standardized_difference;
-  c.discriminator.standardize_inputs =
-      o.discriminator_input == DiscriminatorInput::standardized ||
-      o.discriminator_input == DiscriminatorInput::standardized_difference;
+  c.encoder_loss = o.encoder_loss;
+  c.discriminator.transition_difference = o.discriminator.transition_difference;
+  c.discriminator.standardize_inputs = o.discriminator.standardize_inputs;
   const bool walker = o.learner == "walker";
   c.encoder_learning_rate = o.encoder_lr.value_or(walker ? 1e-4 : 1e-3);
   c.encoder_every = o.encoder_every.value_or(walker ? 10 : 100);
@@ -127,9 +121,8 @@ void run(const Options& o) {
               o.expert.c_str(), demos.trajectories.size(), o.learner.c_str(), run.method.c_str(),
               static_cast<unsigned long long>(run.steps),
               static_cast<unsigned long long>(run.seed));
-  udil::examples::CurveReport report(run.csv, "distance");
-
   if (run.method == "gwil") {
+    udil::examples::CurveReport report(run.csv, "distance");
     udil::examples::run_gwil<LearnerEnv>(demos.trajectories.front().states,
                                          learner_env.spec().horizon, run, report);
     return;
@@ -150,7 +143,7 @@ void run(const Options& o) {
     expert.push_back(embedding.encoder.encode(t.states));
   std::optional<udil::AffineEncoder<Eigen::Dynamic, float>> oracle;
   if (run.method == "udil-oracle") oracle = oracle_encoder(entries.state, entries.embedding);
-  udil::examples::run_adversarial<LearnerEnv>(expert, paper_config(o), run, report, entries,
+  udil::examples::run_adversarial<LearnerEnv>(expert, paper_config(o), run, "distance", entries,
                                               std::move(oracle));
 }
 
@@ -201,16 +194,8 @@ int main(int argc, char** argv) {
   app.add_option("--gradient-penalty", o.gradient_penalty, "WGAN-GP coefficient of D (DAC: 10)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  const std::map<std::string, DiscriminatorInput> inputs{
-      {"stacked", DiscriminatorInput::stacked},
-      {"difference", DiscriminatorInput::difference},
-      {"standardized", DiscriminatorInput::standardized},
-      {"standardized-difference", DiscriminatorInput::standardized_difference}};
-  app.add_option("--discriminator-input", o.discriminator_input,
-                 "what D sees of a transition: stacked [z; z'] (DAC, the paper), difference "
-                 "[z; z' - z], either standardised by the expert's mean and sd")
-      ->transform(CLI::CheckedTransformer(inputs, CLI::ignore_case))
-      ->default_str("stacked");
+  udil::examples::add_discriminator_input_option(app, o.discriminator);
+  udil::examples::add_encoder_loss_option(app, o.encoder_loss);
   app.add_option("--expert-subsampling", o.expert_subsampling,
                  "keep every k-th expert transition (DAC: 20; 1 keeps all)")
       ->check(CLI::PositiveNumber)

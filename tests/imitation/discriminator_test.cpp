@@ -127,6 +127,34 @@ TEST_P(PolicyInputGradient, MatchesFiniteDifferences) {
   EXPECT_EQ(d.network().gradients().norm(), 0.0);
 }
 
+// The non-saturating fooling loss mean softplus(-D(x)) against central differences in x.
+TEST_P(PolicyInputGradient, NonSaturatingMatchesFiniteDifferences) {
+  udil::Rng rng(9);
+  const auto [difference, standardize] = GetParam();
+  Discriminator<double> d({.embedding_dim = 2,
+                           .hidden = {7, 7},
+                           .transition_difference = difference,
+                           .standardize_inputs = standardize},
+                          rng);
+  if (standardize) standardize_from_other_data(d, rng);
+  const Matrix<double> policy = random_matrix(4, 6, rng);
+  const Matrix<double> analytic = d.non_saturating_input_gradient(policy);
+  auto loss = [&](const Eigen::VectorXd& flat) {
+    const Matrix<double> p = Eigen::Map<const Matrix<double>>(flat.data(), 4, 6);
+    Matrix<double> logits;
+    d.logits(p, logits);
+    double sum = 0.0;
+    for (Eigen::Index i = 0; i < logits.cols(); ++i) sum += std::log1p(std::exp(-logits(0, i)));
+    return sum / static_cast<double>(logits.cols());
+  };
+  const Eigen::VectorXd numeric = udil::test::numerical_gradient(
+      loss, Eigen::Map<const Eigen::VectorXd>(policy.data(), policy.size()));
+  EXPECT_LT(udil::test::relative_error(
+                Eigen::Map<const Eigen::VectorXd>(analytic.data(), analytic.size()), numeric),
+            1e-6);
+  EXPECT_EQ(d.network().gradients().norm(), 0.0);
+}
+
 INSTANTIATE_TEST_SUITE_P(FeatureMaps, PolicyInputGradient,
                          ::testing::Values(std::pair{false, false}, std::pair{true, false},
                                            std::pair{false, true}, std::pair{true, true}));

@@ -70,7 +70,7 @@ TEST(DacLearning, CrossDomainReachesSeventyPercentOnlyWithTheLearnedEncoder) {
   const double signal = std::max(w.col(0).cwiseAbs().maxCoeff(), w.col(2).cwiseAbs().maxCoeff());
   EXPECT_LT(distractors, 0.1 * signal);
   // g of the learner's view of the goal, against the expert's goal.
-  const Eigen::Vector4d goal_seen = udil::toy::CrossDomainPointMass::observe(task.goal, Eigen::Vector2d::Zero());
+  const Eigen::Vector4d goal_seen = udil::toy::CrossDomainPointMass{}.observe(task.goal, Eigen::Vector2d::Zero());
   EXPECT_LT((w * goal_seen - task.goal).norm(), 0.25);
 }
 

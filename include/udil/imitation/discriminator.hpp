@@ -245,6 +245,29 @@ class Discriminator {
     return policy_input_gradient_;
   }
 
+  /// d/d(learner inputs) of the non-saturating fooling loss mean_i softplus(-D(x_i)) (the learner's
+  /// samples labelled expert, Goodfellow et al. 2014), with D as it is now: the gradient an encoder
+  /// descends to fool D. Unlike minus the cross-entropy's gradient (policy_input_gradient), whose
+  /// weight sigmoid(D) vanishes where D is sure a sample is the learner's, its weight
+  /// 1 - sigmoid(D) is largest there. Leaves network().gradients() zero.
+  const Matrix& non_saturating_input_gradient(const Eigen::Ref<const Matrix>& policy) {
+    if (policy.rows() != input_dim() || policy.cols() == 0)
+      throw InvalidArgument("udil::Discriminator::non_saturating_input_gradient: learner batch is " +
+                            std::to_string(policy.rows()) + " x " + std::to_string(policy.cols()) +
+                            ", expected " + std::to_string(input_dim()) + " rows and at least one column");
+    const Eigen::Index np = policy.cols();
+    if (transforms_inputs()) to_features(policy, features_);
+    const Matrix& d = transforms_inputs() ? network_.forward(features_) : network_.forward(policy);
+    grad_logits_.resize(1, np);
+    for (Eigen::Index i = 0; i < np; ++i)
+      grad_logits_(0, i) = static_cast<Scalar>(
+          -1.0 / static_cast<double>(np) / (1.0 + std::exp(static_cast<double>(d(0, i)))));
+    policy_input_gradient_ = network_.backward(grad_logits_);
+    to_input_gradient(policy_input_gradient_);
+    network_.zero_gradients();
+    return policy_input_gradient_;
+  }
+
   /// The network (1 logit output, identity output activation).
   nn::Mlp<Scalar>& network() noexcept { return network_; }
   /// Read-only network.

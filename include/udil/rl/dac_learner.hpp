@@ -45,6 +45,13 @@ enum class UpdateSchedule {
   per_step      ///< One discriminator and one TD3 update after every env step.
 };
 
+/// What the encoder g minimises to fool D.
+enum class EncoderLoss {
+  minimax,        ///< Minus D's cross-entropy on the learner batch (the paper: "trained to fool D").
+  non_saturating  ///< mean softplus(-D(g)): the learner's samples labelled expert; its gradient does
+                  ///< not vanish where D is sure (see Discriminator::non_saturating_input_gradient).
+};
+
 /// TD3 with DAC's settings (the `Td3Config` defaults plus the actor's learning-rate halving every
 /// 1e5 steps).
 inline Td3Config dac_td3_config() {
@@ -71,6 +78,7 @@ struct DacConfig {
   /// HalfCheetah) and 0.1 (Walker), read here as a rate: one encoder step per 100 (or 10) D steps.
   int encoder_every = 100;
   bool train_encoder = true;  ///< false freezes g at its initialisation (ablation).
+  EncoderLoss encoder_loss = EncoderLoss::minimax;  ///< g's objective (paper: minimax).
   /// Keep every k-th expert transition from a random offset per trajectory (DAC: 20; 1 keeps all).
   int expert_subsampling = 20;
   UpdateSchedule schedule = UpdateSchedule::per_episode;  ///< Update schedule (DAC: per episode).
@@ -434,8 +442,17 @@ class DacLearner {
     if (config_.train_encoder && encoder_.trainable() &&
         discriminator_updates_ % config_.encoder_every == 0) {
       encoder_.zero_gradients();
-      add_fooling_gradient(encoder_, discriminator_, learner_batch_.observations,
-                           learner_batch_.next_observations);
+      if (config_.encoder_loss == EncoderLoss::minimax) {
+        add_fooling_gradient(encoder_, discriminator_, learner_batch_.observations,
+                             learner_batch_.next_observations);
+      } else {
+        // On D after its step: the loss differs from D's, so its gradient needs a pass of its own.
+        const Matrix& dz = discriminator_.non_saturating_input_gradient(learner_inputs_);
+        const Eigen::Index d = encoder_.output_dim();
+        encoder_.backward(learner_batch_.observations, dz.topRows(d));
+        if (config_.discriminator.transitions)
+          encoder_.backward(learner_batch_.next_observations, dz.bottomRows(d));
+      }
       if (!encoder_.gradients().allFinite())
         throw NumericalError("DacLearner: the encoder gradient is not finite at env step " +
                              std::to_string(env_steps_) + "; training stopped");

@@ -1,0 +1,30 @@
+# A udil-walker-imitate run stopped at its checkpoint and continued gives the uninterrupted run's
+# CSV byte for byte (scores, training statistics, g's weights). Run by CTest with
+# -DPROGRAM=<udil-walker-imitate> -DWORK=<scratch folder> -DARGS=<run options, ;-separated>.
+file(REMOVE_RECURSE "${WORK}")
+file(MAKE_DIRECTORY "${WORK}")
+function(run steps name)
+  execute_process(COMMAND "${PROGRAM}" ${ARGS} --steps ${steps} --csv "${WORK}/${name}.csv"
+                          --checkpoint "${WORK}/${name}.ckpt" --checkpoint-interval 1000
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${PROGRAM} --steps ${steps} (${name}) failed (${rc}):\n${out}\n${err}")
+  endif()
+  set(last_output "${out}" PARENT_SCOPE)
+endfunction()
+run(2000 whole)
+run(1000 parts)
+run(2000 parts)
+if(NOT last_output MATCHES "resumed from .*parts.ckpt at 1000 env steps")
+  message(FATAL_ERROR "the second part did not resume:\n${last_output}")
+endif()
+file(READ "${WORK}/whole.csv" whole)
+file(READ "${WORK}/parts.csv" parts)
+if(NOT whole STREQUAL parts)
+  message(FATAL_ERROR "the resumed run's CSV differs from the uninterrupted run's:\n${whole}\n---\n${parts}")
+endif()
+string(REGEX MATCHALL "\n[0-9]+," rows "${whole}")
+list(LENGTH rows count)
+if(NOT count EQUAL 2)
+  message(FATAL_ERROR "expected 2 evaluation rows, got ${count}:\n${whole}")
+endif()
