@@ -18,4 +18,7 @@ target_include_directories(rl_dac_learns PRIVATE ${PROJECT_SOURCE_DIR}/examples)
 set_tests_properties(rl_dac_learns PROPERTIES ENVIRONMENT GTEST_FILTER=DacLearning.SameDomain*)
 add_test(NAME rl_dac_cross_domain COMMAND rl_dac_learns WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(rl_dac_cross_domain PROPERTIES LABELS long TIMEOUT 200
-                     ENVIRONMENT GTEST_FILTER=DacLearning.CrossDomain*)
+                     ENVIRONMENT GTEST_FILTER=DacLearning.CrossDomainReaches*)
+add_test(NAME rl_dac_mixing_map COMMAND rl_dac_learns WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(rl_dac_mixing_map PROPERTIES LABELS long TIMEOUT 300
+                     ENVIRONMENT GTEST_FILTER=DacLearning.CrossDomainLearns*)

@@ -75,3 +75,31 @@ TEST(DacLearning, CrossDomainReachesSeventyPercentOnlyWithTheLearnedEncoder) {
 }
 
 }  // namespace
+
+namespace {
+
+// Cross domain through a view that mixes the coordinates (R(50 deg) diag(1.5, 0.75), actions
+// through R(-30 deg)): no permutation or axis scaling undoes it, so g must learn a rotation. The
+// learner reaches >= 70% of the expert, and g composed with the view is the identity or the
+// mirror x <-> y (equally valid: the goal (1, 1) lies on the mirror's axis), within 0.3.
+// (One seed; the program's results over seeds: docs/notes/2026-12-15-ladder-and-discriminator-input.md.)
+TEST(DacLearning, CrossDomainLearnsAMixingMap) {
+  const auto task = udil::toy::CrossDomainPointMass::rotated_view();
+  const auto demos = expert_trajectories(20, task.task);
+  udil::DacLearner<udil::toy::CrossDomainPointMass> learner(
+      udil::toy::CrossDomainPointMass(task), demos, small_dac_config(), 100);
+  learner.train(30000);
+  print_curve("rotated view, learned g", learner.learning_curve());
+  const Eigen::MatrixXd w = learner.encoder().weights().cast<double>();
+  Eigen::Matrix2d on_view;
+  on_view << w.col(0), w.col(2);
+  const Eigen::Matrix2d composed = on_view * task.view;
+  std::cout << "g composed with the view:\n" << composed << "\n";
+  EXPECT_GE(settled(learner.learning_curve()), 0.7 * expert_score(task.task));
+  Eigen::Matrix2d mirror;
+  mirror << 0, 1, 1, 0;
+  EXPECT_LT(std::min((composed - Eigen::Matrix2d::Identity()).norm(), (composed - mirror).norm()),
+            0.3);
+}
+
+}  // namespace
