@@ -10,8 +10,11 @@
 #   runs, each body from its own demonstrations with g fixed to the embedding's entries), ONLY (an
 #   extended regex: run only the runs whose name matches, e.g. '^hopper_from_cheetah_(udil|gwil)$';
 #   the figures still plot every CSV), ARGS (more udil-walker-imitate options for every run, e.g.
-#   "--discriminator-input standardized-difference"; give each setting its own OUT).
-# A run whose CSV already has its final row is skipped, so an interrupted grid resumes.
+#   "--discriminator-input standardized-difference"; give each setting its own OUT), CHECKPOINTS
+#   (a folder for the runs' checkpoints, every CHECKPOINT_INTERVAL env steps (50000); they hold
+#   replay buffers, so keep them out of the repository; GWIL runs have none).
+# A run whose CSV already has its final row is skipped, and with CHECKPOINTS an interrupted run
+# continues from its last checkpoint, so an interrupted grid resumes.
 set -euo pipefail
 out="${1:?usage: run_experiments.sh OUT [build-dir]}"
 build="${2:-build}"
@@ -64,10 +67,16 @@ run_one() {  # name seed args...
   local name="$1" seed="$2"; shift 2
   local csv="$out/runs/${name}_s${seed}.csv"
   if [[ -f "$csv" ]] && tail -n 1 "$csv" | grep -q "^${steps},"; then return 0; fi
+  local resume=()
+  if [[ -n "${CHECKPOINTS:-}" && " $* " != *" gwil "* ]]; then
+    mkdir -p "$CHECKPOINTS"
+    resume=(--checkpoint "$CHECKPOINTS/${name}_s${seed}.ckpt"
+            --checkpoint-interval "${CHECKPOINT_INTERVAL:-50000}")
+  fi
   # shellcheck disable=SC2086  # ARGS is a list of options
-  "$imitate" "$@" ${ARGS:-} --seed "$seed" --steps "$steps" --hidden "${HIDDEN:-256}" \
+  "$imitate" "$@" ${ARGS:-} "${resume[@]}" --seed "$seed" --steps "$steps" --hidden "${HIDDEN:-256}" \
     --eval-interval "${EVAL_INTERVAL:-10000}" --eval-episodes "${EVAL_EPISODES:-5}" \
-    --csv "$csv" > "$out/runs/${name}_s${seed}.log" 2>&1 ||
+    --csv "$csv" >> "$out/runs/${name}_s${seed}.log" 2>&1 ||
     { echo "run_experiments.sh: $name seed $seed failed, see $out/runs/${name}_s${seed}.log" >&2; return 1; }
   echo "done: $name seed $seed ($(tail -n 1 "$csv"))"
 }
