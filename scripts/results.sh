@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Regenerates the figures and final-point tables of docs/results.md from the committed run CSVs
+# (docs/runs/) with udil-curves: one PNG in docs/figures/ and one markdown table in docs/tables/
+# per experiment. Usage: scripts/results.sh [build-dir]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+curves="${1:-build}/examples/curves/udil-curves"
+[[ -x "$curves" ]] || { echo "results.sh: $curves not built" >&2; exit 1; }
+mkdir -p docs/figures docs/tables
+
+# figure NAME TITLE Y-LABEL SERIES... (each SERIES is LABEL=glob of CSVs, one per seed)
+figure() {
+  local name="$1" title="$2" ylabel="$3"; shift 3
+  local args=() spec label files
+  for spec in "$@"; do
+    label="${spec%%=*}"
+    files=$(ls ${spec#*=} | paste -sd, -)
+    args+=(--series "$label=$files")
+  done
+  "$curves" "${args[@]}" --title "$title" --x-label "learner env steps" --y-label "$ylabel" \
+    --png "docs/figures/$name.png" --markdown "docs/tables/$name.md" > /dev/null
+  echo "docs/figures/$name.png, docs/tables/$name.md"
+}
+
+distance="distance travelled in +x, m"
+figure walker_hopper_from_cheetah_150k "hopper from cheetah's demonstrations" "$distance" \
+  "udil=docs/runs/walker_150k/hopper_from_cheetah_udil_s*.csv" \
+  "frozen=docs/runs/walker_150k/hopper_from_cheetah_frozen_s*.csv"
+figure walker_cheetah_from_hopper_150k "cheetah from hopper's demonstrations" "$distance" \
+  "udil=docs/runs/walker_150k/cheetah_from_hopper_udil_s*.csv" \
+  "frozen=docs/runs/walker_150k/cheetah_from_hopper_frozen_s*.csv"
+for body in hopper walker cheetah; do
+  ls docs/runs/ladder_rung1/${body}_from_${body}_oracle_s[0-9]*.csv > /dev/null 2>&1 || continue
+  series=("oracle g, standardized-difference D=docs/runs/ladder_rung1/${body}_from_${body}_oracle_s[0-9]*.csv")
+  ls docs/runs/ladder_rung1/${body}_from_${body}_oracle_stacked_s[0-9]*.csv > /dev/null 2>&1 &&
+    series+=("oracle g, stacked D (DAC)=docs/runs/ladder_rung1/${body}_from_${body}_oracle_stacked_s[0-9]*.csv")
+  figure "ladder_rung1_$body" "rung 1: $body from its own demonstrations" "$distance" "${series[@]}"
+done
