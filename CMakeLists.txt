@@ -81,7 +81,8 @@ else()
   message(STATUS "udil: matrix products in examples and benchmarks use Eigen's own kernels")
 endif()
 if(UDIL_NATIVE_ARCH)
-  target_compile_options(udil_blas INTERFACE -march=native)
+  # GCC 12's AVX-512 intrinsics headers trip its own -Wmaybe-uninitialized (`__m512 __Y = __Y;`).
+  target_compile_options(udil_blas INTERFACE -march=native -Wno-maybe-uninitialized)
   message(STATUS "udil: examples and benchmarks are compiled for this CPU (-march=native)")
 endif()
 

@@ -6,4 +6,5 @@ target_link_libraries(td3_update PRIVATE udil::udil udil_dev_options udil_blas C
 # kernels at compile time, while OpenBLAS and PyTorch pick theirs at run time.
 add_executable(td3_update_native td3_update.cpp)
 target_link_libraries(td3_update_native PRIVATE udil::udil udil_dev_options udil_blas CLI11::CLI11)
-target_compile_options(td3_update_native PRIVATE -march=native)
+# GCC 12 warns about its own AVX-512 intrinsics headers under -Wextra; silence that noise only.
+target_compile_options(td3_update_native PRIVATE -march=native -Wno-maybe-uninitialized)
