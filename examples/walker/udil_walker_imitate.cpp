@@ -36,6 +36,7 @@ struct Options {
   std::optional<double> encoder_lr;
   std::optional<int> encoder_every;
   std::optional<bool> encoder_bias;
+  double encoder_bound = 5.0;
   double gradient_penalty = 10.0;
   udil::DiscriminatorConfig discriminator;  // the input options
   udil::EncoderLoss encoder_loss = udil::EncoderLoss::minimax;
@@ -48,6 +49,7 @@ udil::DacConfig paper_config(const Options& o) {
   udil::DacConfig c;
   c.expert_subsampling = o.expert_subsampling;
   c.encoder_loss = o.encoder_loss;
+  c.encoder_bound = o.encoder_bound;
   c.discriminator.transition_difference = o.discriminator.transition_difference;
   c.discriminator.standardize_inputs = o.discriminator.standardize_inputs;
   const bool walker = o.learner == "walker";
@@ -191,6 +193,10 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   app.add_option("--encoder-bias", o.encoder_bias,
                  "learn a bias in g (default: true for a cheetah learner only)");
+  app.add_option("--encoder-bound", o.encoder_bound,
+                 "bound on |W_ij| and |b_i| of g (the paper: 5)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   app.add_option("--gradient-penalty", o.gradient_penalty, "WGAN-GP coefficient of D (DAC: 10)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
