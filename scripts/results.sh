@@ -36,3 +36,6 @@ for body in hopper walker cheetah; do
     series+=("oracle g, stacked D (DAC)=docs/runs/ladder_rung1/${body}_from_${body}_oracle_stacked_s[0-9]*.csv")
   figure "ladder_rung1_$body" "rung 1: $body from its own demonstrations" "$distance" "${series[@]}"
 done
+figure rung3_hopper_from_cheetah_150k "rung 3: hopper from cheetah, learned g" "$distance" \
+  "standardized-difference D=docs/runs/rung3_150k/hopper_from_cheetah_udil_stddiff_s[0-9]*.csv" \
+  "same, non-saturating g=docs/runs/rung3_150k/hopper_from_cheetah_udil_stddiff_ns_s[0-9]*.csv"
