@@ -39,3 +39,6 @@ done
 figure rung3_hopper_from_cheetah_150k "rung 3: hopper from cheetah, learned g" "$distance" \
   "standardized-difference D=docs/runs/rung3_150k/hopper_from_cheetah_udil_stddiff_s[0-9]*.csv" \
   "same, non-saturating g=docs/runs/rung3_150k/hopper_from_cheetah_udil_stddiff_ns_s[0-9]*.csv"
+figure rung3_hopper_from_cheetah_150k_bound "rung 3: hopper from cheetah, g's bound and D's input" "$distance" \
+  "stacked D (the paper), bound 5=docs/runs/rung3_150k/hopper_from_cheetah_udil_paper_s[0-9]*.csv" \
+  "standardized-difference D, bound 50=docs/runs/rung3_150k/hopper_from_cheetah_udil_stddiff_bound50_s[0-9]*.csv"
