@@ -144,13 +144,7 @@ class CurveReport {
     if (!file_) throw FileError(csv_path, "cannot open for writing");
     for (const std::string& line : kept) std::fprintf(file_.get(), "%s\n", line.c_str());
     std::fflush(file_.get());
-    if (kept.empty()) return;
-    header_written_ = true;
-    for (std::size_t start = 0, comma = 0; comma != std::string::npos; start = comma + 1) {
-      comma = kept.front().find(',', start);
-      names_.push_back(kept.front().substr(start, comma - start));
-    }
-    names_.erase(names_.begin(), names_.begin() + std::min<std::ptrdiff_t>(3, names_.size()));
+    if (!kept.empty()) header_ = kept.front();
   }
 
   /// Reports the evaluation after `steps` env steps, with `extra` columns (the same names, in the
@@ -160,15 +154,12 @@ class CurveReport {
                 metric_.c_str(), e.mean, e.standard_error);
     std::fflush(stdout);
     if (!file_) return;
-    std::vector<std::string> names;
-    for (const auto& [name, value] : extra) names.push_back(name);
-    if (!header_written_) {
-      std::fprintf(file_.get(), "env_steps,score_mean,score_standard_error");
-      for (const std::string& name : names) std::fprintf(file_.get(), ",%s", name.c_str());
-      std::fprintf(file_.get(), "\n");
-      names_ = names;
-      header_written_ = true;
-    } else if (names != names_) {
+    std::string header = "env_steps,score_mean,score_standard_error";
+    for (const auto& [name, value] : extra) header += "," + name;
+    if (header_.empty()) {
+      std::fprintf(file_.get(), "%s\n", header.c_str());
+      header_ = header;
+    } else if (header != header_) {
       throw InvalidArgument(path_ + ": a row's columns differ from the header's");
     }
     std::fprintf(file_.get(), "%llu,%.6f,%.6f", static_cast<unsigned long long>(steps), e.mean,
@@ -184,8 +175,7 @@ class CurveReport {
   };
   std::string path_, metric_;
   std::unique_ptr<std::FILE, Close> file_;
-  std::vector<std::string> names_;
-  bool header_written_ = false;
+  std::string header_;  // as written (empty: not yet)
 };
 
 /// Trains `learner` (DacLearner or GwilLearner) for run.steps in chunks of run.eval_interval and

@@ -57,10 +57,6 @@ struct AggregateCurve {
   const CurvePoint& final_point() const { return points.back(); }
 };
 
-/// The columns every run CSV starts with (written by the imitation programs' --csv); the training
-/// statistics and g's weights follow, each under its own name.
-inline constexpr std::string_view run_csv_header = "env_steps,score_mean,score_standard_error";
-
 namespace detail {
 
 inline std::string_view trim(std::string_view s) {

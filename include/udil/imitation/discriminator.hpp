@@ -129,9 +129,8 @@ class Discriminator {
   /// Logits D(x) (1 x batch).
   void logits(const Eigen::Ref<const Matrix>& inputs, Matrix& out) const {
     if (!transforms_inputs()) return network_.predict(inputs, out);
-    Matrix f;
-    to_features(inputs, f);
-    network_.predict(f, out);
+    to_features(inputs, features_);
+    network_.predict(features_, out);
   }
 
   /// Rewards from the logits (1 x batch) in the given form; recompute them for every minibatch.
@@ -225,24 +224,14 @@ class Discriminator {
   /// (the expert term does not depend on the learner inputs). Leaves network().gradients() zero.
   const Matrix& policy_input_gradient(const Eigen::Ref<const Matrix>& policy,
                                       const Eigen::Ref<const Vector>& policy_weights = Vector()) {
-    if (policy.rows() != input_dim() || policy.cols() == 0)
-      throw InvalidArgument("udil::Discriminator::policy_input_gradient: learner batch is " +
-                            std::to_string(policy.rows()) + " x " + std::to_string(policy.cols()) +
-                            ", expected " + std::to_string(input_dim()) + " rows and at least one column");
+    check_learner_batch(policy, "policy_input_gradient");
     check_weights(policy_weights, policy.cols(), "policy_weights");
-    const Eigen::Index np = policy.cols();
-    if (transforms_inputs()) to_features(policy, features_);
-    const Matrix& d = transforms_inputs() ? network_.forward(features_) : network_.forward(policy);
-    grad_logits_.resize(1, np);
-    for (Eigen::Index i = 0; i < np; ++i) {
+    const double n = static_cast<double>(policy.cols());
+    // d softplus(D) / dD = sigmoid(D).
+    return learner_input_gradient(policy, [&](Eigen::Index i, double logit) {
       const double w = policy_weights.size() ? static_cast<double>(policy_weights(i)) : 1.0;
-      grad_logits_(0, i) =
-          static_cast<Scalar>(w / static_cast<double>(np) / (1.0 + std::exp(-static_cast<double>(d(0, i)))));
-    }
-    policy_input_gradient_ = network_.backward(grad_logits_);
-    to_input_gradient(policy_input_gradient_);
-    network_.zero_gradients();
-    return policy_input_gradient_;
+      return w / n / (1.0 + std::exp(-logit));
+    });
   }
 
   /// d/d(learner inputs) of the non-saturating fooling loss mean_i softplus(-D(x_i)) (the learner's
@@ -251,21 +240,11 @@ class Discriminator {
   /// weight sigmoid(D) vanishes where D is sure a sample is the learner's, its weight
   /// 1 - sigmoid(D) is largest there. Leaves network().gradients() zero.
   const Matrix& non_saturating_input_gradient(const Eigen::Ref<const Matrix>& policy) {
-    if (policy.rows() != input_dim() || policy.cols() == 0)
-      throw InvalidArgument("udil::Discriminator::non_saturating_input_gradient: learner batch is " +
-                            std::to_string(policy.rows()) + " x " + std::to_string(policy.cols()) +
-                            ", expected " + std::to_string(input_dim()) + " rows and at least one column");
-    const Eigen::Index np = policy.cols();
-    if (transforms_inputs()) to_features(policy, features_);
-    const Matrix& d = transforms_inputs() ? network_.forward(features_) : network_.forward(policy);
-    grad_logits_.resize(1, np);
-    for (Eigen::Index i = 0; i < np; ++i)
-      grad_logits_(0, i) = static_cast<Scalar>(
-          -1.0 / static_cast<double>(np) / (1.0 + std::exp(static_cast<double>(d(0, i)))));
-    policy_input_gradient_ = network_.backward(grad_logits_);
-    to_input_gradient(policy_input_gradient_);
-    network_.zero_gradients();
-    return policy_input_gradient_;
+    check_learner_batch(policy, "non_saturating_input_gradient");
+    const double n = static_cast<double>(policy.cols());
+    // d softplus(-D) / dD = -(1 - sigmoid(D)).
+    return learner_input_gradient(policy,
+                                  [&](Eigen::Index, double logit) { return -1.0 / n / (1.0 + std::exp(logit)); });
   }
 
   /// The network (1 logit output, identity output activation).
@@ -404,6 +383,29 @@ class Discriminator {
     to_input_gradient(policy_input_gradient_);
   }
 
+  void check_learner_batch(const Eigen::Ref<const Matrix>& policy, const char* function) const {
+    if (policy.rows() != input_dim() || policy.cols() == 0)
+      throw InvalidArgument(std::string("udil::Discriminator::") + function + ": learner batch is " +
+                            std::to_string(policy.rows()) + " x " + std::to_string(policy.cols()) +
+                            ", expected " + std::to_string(input_dim()) + " rows and at least one column");
+  }
+
+  // The input gradient of a loss sum_i l(i, D(x_i)) over a learner batch alone, given
+  // dl/dD = logit_gradient(i, D(x_i)); leaves network().gradients() zero.
+  template <class LogitGradient>
+  const Matrix& learner_input_gradient(const Eigen::Ref<const Matrix>& policy,
+                                       const LogitGradient& logit_gradient) {
+    if (transforms_inputs()) to_features(policy, features_);
+    const Matrix& d = transforms_inputs() ? network_.forward(features_) : network_.forward(policy);
+    grad_logits_.resize(1, policy.cols());
+    for (Eigen::Index i = 0; i < policy.cols(); ++i)
+      grad_logits_(0, i) = static_cast<Scalar>(logit_gradient(i, static_cast<double>(d(0, i))));
+    policy_input_gradient_ = network_.backward(grad_logits_);
+    to_input_gradient(policy_input_gradient_);
+    network_.zero_gradients();
+    return policy_input_gradient_;
+  }
+
   bool transforms_inputs() const noexcept {
     return (config_.transitions && config_.transition_difference) || config_.standardize_inputs;
   }
@@ -434,7 +436,7 @@ class Discriminator {
   Matrix batch_, grad_logits_, policy_input_gradient_, input_gradient_, g_bar_, v_bar_;
   Vector interpolation_;
   Vector shift_ = Vector::Zero(input_dim()), inverse_scale_ = Vector::Ones(input_dim());
-  Matrix features_;
+  mutable Matrix features_;  // the feature map's output: workspace, also of the const logits()
   std::vector<Matrix> derivative_, second_derivative_, u_, v_, u_bar_, a_bar_, delta_;
 };
 
