@@ -98,6 +98,19 @@ inline CLI::Option* add_encoder_loss_option(CLI::App& app, EncoderLoss& loss) {
       ->default_str("minimax");
 }
 
+/// `--encoder-range symmetric|nonnegative`: the interval of g's entries.
+inline CLI::Option* add_encoder_range_option(CLI::App& app, WeightRange& range) {
+  const std::map<std::string, WeightRange> ranges{{"symmetric", WeightRange::symmetric},
+                                                  {"nonnegative", WeightRange::nonnegative}};
+  return app
+      .add_option("--encoder-range", range,
+                  "interval of g's entries: symmetric (-bound, bound) or nonnegative (0, bound), "
+                  "which fixes every weight's sign (both fit the paper's 'sigmoid that scales "
+                  "the weights')")
+      ->transform(CLI::CheckedTransformer(ranges))
+      ->default_str("symmetric");
+}
+
 /// DAC's TD3 settings with hidden layers of `run.hidden`.
 inline Td3Config imitation_td3_config(const ImitationRun& run) {
   Td3Config c = dac_td3_config();

@@ -37,6 +37,7 @@ struct Options {
   std::optional<int> encoder_every;
   std::optional<bool> encoder_bias;
   double encoder_bound = 5.0;
+  udil::WeightRange encoder_range = udil::WeightRange::symmetric;
   double gradient_penalty = 10.0;
   udil::DiscriminatorConfig discriminator;  // the input options
   udil::EncoderLoss encoder_loss = udil::EncoderLoss::minimax;
@@ -50,6 +51,7 @@ udil::DacConfig paper_config(const Options& o) {
   c.expert_subsampling = o.expert_subsampling;
   c.encoder_loss = o.encoder_loss;
   c.encoder_bound = o.encoder_bound;
+  c.encoder_range = o.encoder_range;
   c.discriminator.transition_difference = o.discriminator.transition_difference;
   c.discriminator.standardize_inputs = o.discriminator.standardize_inputs;
   const bool walker = o.learner == "walker";
@@ -202,6 +204,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   udil::examples::add_discriminator_input_option(app, o.discriminator);
   udil::examples::add_encoder_loss_option(app, o.encoder_loss);
+  udil::examples::add_encoder_range_option(app, o.encoder_range);
   app.add_option("--expert-subsampling", o.expert_subsampling,
                  "keep every k-th expert transition (DAC: 20; 1 keeps all)")
       ->check(CLI::PositiveNumber)

@@ -42,6 +42,12 @@ TEST(AffineEncoder, GradientsMatchFiniteDifferences) {
   check_gradient(AffineEncoder<Eigen::Dynamic, double>(
                      {.input_dim = 4, .output_dim = 2, .use_bias = true}, rng),
                  rng);
+  check_gradient(AffineEncoder<3, double>({.input_dim = 5,
+                                           .use_bias = true,
+                                           .range = udil::WeightRange::nonnegative,
+                                           .init_scale = 3.0},
+                                          rng),
+                 rng);
 }
 
 TEST(AffineEncoder, ForwardIsAffineWithBoundedEntries) {
@@ -61,6 +67,25 @@ TEST(AffineEncoder, ForwardIsAffineWithBoundedEntries) {
   EXPECT_NEAR(z(0, 2), 2.5 * s(0, 2), 1e-12);
   EXPECT_NEAR(z(1, 3), 0.0, 1e-15);
   EXPECT_EQ(g.parameter_count(), 2 * 3 + 2);
+}
+
+TEST(AffineEncoder, NonnegativeRangeKeepsEveryEntryInZeroToBound) {
+  udil::Rng rng(6);
+  AffineEncoder<2, double> g(
+      {.input_dim = 3, .use_bias = true, .range = udil::WeightRange::nonnegative}, rng);
+  for (Eigen::Index i = 0; i < g.parameter_count(); ++i) g.parameters()(i) = (i % 2 ? 40.0 : -40.0);
+  EXPECT_GE(g.weights().minCoeff(), 0.0);
+  EXPECT_LT(g.weights().minCoeff(), 1e-6);
+  EXPECT_LE(g.weights().maxCoeff(), 5.0);
+  EXPECT_GT(g.weights().maxCoeff(), 4.99);
+  EXPECT_GE(g.bias().minCoeff(), 0.0);
+  // M sigmoid(0) = M / 2; M sigmoid(log 3) = 3 M / 4.
+  g.parameters().setZero();
+  g.parameters()(0) = std::log(3.0);
+  const Matrix<double> s = random_matrix(3, 4, rng);
+  Matrix<double> z;
+  g.forward(s, z);
+  EXPECT_NEAR(z(0, 2), 3.75 * s(0, 2) + 2.5 * (s(1, 2) + s(2, 2)) + 2.5, 1e-12);
 }
 
 TEST(AffineEncoder, SelectionFormCopiesDimensions) {

@@ -15,6 +15,13 @@
 
 namespace udil {
 
+/// The interval every entry of W and b lies in.
+enum class WeightRange {
+  symmetric,   ///< (-M, M): M (2 sigmoid(theta) - 1)
+  nonnegative  ///< (0, M): M sigmoid(theta), the paper's "sigmoid that scales the weights" read
+               ///< literally; fixes the sign of every weight, so g cannot mirror an axis
+};
+
 /// Settings of an AffineEncoder.
 struct AffineEncoderConfig {
   Eigen::Index input_dim = 0;                ///< learner state size (> 0)
@@ -22,13 +29,14 @@ struct AffineEncoderConfig {
                                              ///< Eigen::Dynamic, else Dim or left unset
   bool use_bias = false;       ///< learn b too (paper: HalfCheetah yes, Hopper and Walker no)
   double max_magnitude = 5.0;  ///< bound M on |W_ij| and |b_i| (paper: 5)
+  WeightRange range = WeightRange::symmetric;  ///< (-M, M) or (0, M)
   /// Raw parameters start ~ U(-a, a) with a = init_scale / sqrt(input_dim), i.e. PyTorch's
   /// nn.Linear default for init_scale = 1; W then starts near M/2 times that.
   double init_scale = 1.0;
 };
 
 /// z = W s + b per column, W = M (2 sigmoid(theta_W) - 1), b = M (2 sigmoid(theta_b) - 1), so
-/// |W_ij|, |b_i| < M. Dim is the embedding size (fixed, or Eigen::Dynamic). The selection form
+/// |W_ij|, |b_i| < M (WeightRange::nonnegative: W = M sigmoid(theta_W), b likewise). Dim is the embedding size (fixed, or Eigen::Dynamic). The selection form
 /// (selection()) copies chosen state entries and has no trainable parameters.
 template <int Dim, class Scalar = float>
 class AffineEncoder {
@@ -122,7 +130,6 @@ class AffineEncoder {
     const Eigen::Index out = output_dim(), in = input_dim();
     Eigen::Map<const nn::Matrix<Scalar>> theta_w(parameters_.data(), out, in);
     Eigen::Map<nn::Matrix<Scalar>> grad_w(gradients_.data(), out, in);
-    // dW/dtheta = 2 M sigmoid(theta) (1 - sigmoid(theta)).
     weight_gradient_.resize(out, in);
     weight_gradient_.noalias() = grad_z * states.transpose();
     grad_w.array() += weight_gradient_.array() * squash_derivative(theta_w.array());
@@ -197,16 +204,24 @@ class AffineEncoder {
                             std::to_string(input_dim()));
   }
 
-  // M (2 sigmoid(t) - 1) = M tanh(t / 2).
+  // Both ranges are c0 + c1 tanh(t / 2): M (2 sigmoid(t) - 1) = M tanh(t / 2), and
+  // M sigmoid(t) = M / 2 + M / 2 tanh(t / 2).
+  Scalar squash_offset() const {
+    return config_.range == WeightRange::nonnegative ? static_cast<Scalar>(config_.max_magnitude / 2)
+                                                     : Scalar(0);
+  }
+  Scalar squash_scale() const {
+    return static_cast<Scalar>(config_.range == WeightRange::nonnegative
+                                   ? config_.max_magnitude / 2
+                                   : config_.max_magnitude);
+  }
   template <class Array>
   auto squash(const Array& theta) const {
-    const auto m = static_cast<Scalar>(config_.max_magnitude);
-    return m * (Scalar(0.5) * theta).tanh();
+    return squash_offset() + squash_scale() * (Scalar(0.5) * theta).tanh();
   }
   template <class Array>
   auto squash_derivative(const Array& theta) const {
-    const auto m = static_cast<Scalar>(config_.max_magnitude);
-    return Scalar(0.5) * m * (Scalar(1) - (Scalar(0.5) * theta).tanh().square());
+    return Scalar(0.5) * squash_scale() * (Scalar(1) - (Scalar(0.5) * theta).tanh().square());
   }
 
   void update_effective() {

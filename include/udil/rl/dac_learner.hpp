@@ -72,6 +72,8 @@ struct DacConfig {
       100;                     ///< Expert and learner samples per D update, each (DAC: 100 + 100).
   bool encoder_bias = false;   ///< Learn a bias in g (paper: Hopper/Walker no, HalfCheetah yes).
   double encoder_bound = 5.0;  ///< Bound on |W_ij| and |b_i| of g (paper: 5).
+  /// g's entries in (-bound, bound) or (0, bound); the paper's text fits both.
+  WeightRange encoder_range = WeightRange::symmetric;
   double encoder_learning_rate =
       1e-3;  ///< Adam step size of g (paper, alpha-enc: 1e-3 Hopper/HalfCheetah, 1e-4 Walker).
   /// Discriminator updates per encoder update. The paper's table gives n-enc = 0.01 (Hopper,
@@ -359,6 +361,7 @@ class DacLearner {
     c.output_dim = d;
     c.use_bias = config.encoder_bias;
     c.max_magnitude = config.encoder_bound;
+    c.range = config.encoder_range;
     return Encoder(c, rng);
   }
 
