@@ -21,6 +21,11 @@ if(UDIL_BUILD_TESTS)
   add_test(NAME sweep_imitate_gwil_smoke
            COMMAND udil-sweep-imitate --expert gripper --learner longstick --method gwil --steps 600
                    --eval-interval 300 --eval-episodes 2 --hidden 16)
+  add_test(NAME sweep_imitate_reward_smoke
+           COMMAND udil-sweep-imitate --learner gripper --method reward-dense --steps 600
+                   --eval-interval 300 --eval-episodes 2 --hidden 16)
+  set_tests_properties(sweep_imitate_reward_smoke PROPERTIES
+    PASS_REGULAR_EXPRESSION "method reward-dense.*steps +600 +score")
   set_tests_properties(sweep_imitate_gwil_smoke PROPERTIES
     PASS_REGULAR_EXPRESSION "method gwil.*steps +600 +score")
   set_tests_properties(sweep_imitate_smoke PROPERTIES

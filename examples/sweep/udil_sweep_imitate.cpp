@@ -48,6 +48,33 @@ udil::ExpertEncoder first_dims(Eigen::Index input_dim, Eigen::Index count) {
   return udil::ExpertEncoder(input_dim, dims);
 }
 
+// TD3 on `env`'s reward, evaluated on the task score of a fresh arena of the learner's body.
+template <class Env, class TrainEnv>
+void train_td3(TrainEnv env, const udil::examples::ImitationRun& run) {
+  if (!run.checkpoint.empty())
+    throw udil::InvalidArgument("--checkpoint: " + run.method + " runs cannot be checkpointed yet");
+  udil::examples::CurveReport report(run.csv, "score");
+  udil::Rng rng(run.seed);
+  udil::Td3<float> agent(env.observation_dim(), env.action_dim(),
+                         udil::examples::imitation_td3_config(run), rng);
+  udil::ReplayBuffer<float> buffer(env.observation_dim(), env.action_dim(),
+                                   static_cast<Eigen::Index>(run.steps) + 1);
+  Env eval_env;
+  const auto evaluate = [&](std::uint64_t steps) {
+    report(steps, udil::evaluate(
+                      eval_env,
+                      [&](const typename Env::Observation& s) {
+                        return typename Env::Action(agent.act(s));
+                      },
+                      run.eval_episodes, run.eval_seed));
+  };
+  udil::Td3Callbacks callbacks;
+  callbacks.evaluation_interval = run.eval_interval;
+  callbacks.on_evaluation = evaluate;
+  udil::run_td3(env, agent, buffer, run.steps, rng, callbacks);
+  if (run.steps % run.eval_interval != 0) evaluate(run.steps);
+}
+
 template <class Env>
 int run(const Options& o) {
   const udil::examples::ImitationRun& run = o.run;
@@ -70,33 +97,16 @@ int run(const Options& o) {
               run.method.c_str(), static_cast<unsigned long long>(run.steps),
               static_cast<unsigned long long>(run.seed));
   if (run.method == "goal" || run.method == "goal-full") {
-    if (!run.checkpoint.empty())
-      throw udil::InvalidArgument("--checkpoint: goal-distance runs cannot be checkpointed yet");
-    udil::examples::CurveReport report(run.csv, "score");
     // Simplified UDIL (goal distance in f) or the XIRL-style baseline on the shared full state.
     const udil::ExpertEncoder f_learner = shared_layout_encoder(learner_dim, f);
-    udil::GoalDistanceEnvironment env(
-        Env{}, udil::GoalDistanceReward(expert),
-        [f_learner](const typename Env::Observation& s) { return f_learner(s); });
-    udil::Rng rng(run.seed);
-    udil::Td3<float> agent(env.observation_dim(), env.action_dim(),
-                           udil::examples::imitation_td3_config(run), rng);
-    udil::ReplayBuffer<float> buffer(env.observation_dim(), env.action_dim(),
-                                     static_cast<Eigen::Index>(run.steps) + 1);
-    Env eval_env;
-    const auto evaluate = [&](std::uint64_t steps) {
-      report(steps, udil::evaluate(
-                        eval_env,
-                        [&](const typename Env::Observation& s) {
-                          return typename Env::Action(agent.act(s));
-                        },
-                        run.eval_episodes, run.eval_seed));
-    };
-    udil::Td3Callbacks callbacks;
-    callbacks.evaluation_interval = run.eval_interval;
-    callbacks.on_evaluation = evaluate;
-    udil::run_td3(env, agent, buffer, run.steps, rng, callbacks);
-    if (run.steps % run.eval_interval != 0) evaluate(run.steps);
+    train_td3<Env>(udil::GoalDistanceEnvironment(
+                       Env{}, udil::GoalDistanceReward(expert),
+                       [f_learner](const typename Env::Observation& s) { return f_learner(s); }),
+                   run);
+  } else if (run.method == "reward" || run.method == "reward-dense") {
+    // The ceiling: the same policy learner on the arena's own reward.
+    train_td3<Env>(Env({.reward = run.method == "reward" ? RewardKind::sparse : RewardKind::dense}),
+                   run);
   } else if (run.method == "gwil") {
     udil::examples::CurveReport report(run.csv, "score");
     udil::examples::run_gwil<Env>(demos.trajectories.front().states, Env::episode_steps, run,
@@ -125,8 +135,11 @@ int main(int argc, char** argv) {
          "--method", o.run.method,
          "udil (learned g), udil-frozen-g, udil-states (D on single states), goal (simplified "
          "UDIL: goal distance in f), goal-full (goal distance in the full shared state), gwil "
-         "(Gromov-Wasserstein imitation from the first demonstration, full states)")
-      ->check(CLI::IsMember({"udil", "udil-frozen-g", "udil-states", "goal", "goal-full", "gwil"}))
+         "(Gromov-Wasserstein imitation from the first demonstration, full states); reward and "
+         "reward-dense train on the arena's own sparse or dense reward (no imitation: the "
+         "ceiling)")
+      ->check(CLI::IsMember({"udil", "udil-frozen-g", "udil-states", "goal", "goal-full", "gwil",
+                             "reward", "reward-dense"}))
       ->capture_default_str();
   app.add_option("--demos", o.demos,
                  "expert demonstrations (default: the shipped set of --expert)");
