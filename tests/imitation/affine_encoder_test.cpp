@@ -88,6 +88,29 @@ TEST(AffineEncoder, NonnegativeRangeKeepsEveryEntryInZeroToBound) {
   EXPECT_NEAR(z(0, 2), 3.75 * s(0, 2) + 2.5 * (s(1, 2) + s(2, 2)) + 2.5, 1e-12);
 }
 
+TEST(AffineEncoder, StandardizedInputsActInUnitsOfTheirSpread) {
+  udil::Rng rng(7);
+  AffineEncoder<2, double> g({.input_dim = 3, .use_bias = true, .init_scale = 3.0}, rng);
+  // Entry 0 spread 10 around 5, entry 1 spread 0.1 around -1, entry 2 constant 4.
+  Matrix<double> warmup(3, 2);
+  warmup << -5, 15, -1.1, -0.9, 4, 4;
+  g.standardize_inputs(warmup);
+  ASSERT_TRUE(g.standardizes_inputs());
+  EXPECT_NEAR(g.input_shift()(0), 5.0, 1e-12);
+  EXPECT_NEAR(g.input_inverse_scale()(1), 10.0, 1e-9);
+  EXPECT_EQ(g.input_inverse_scale()(2), 1.0);  // no spread: only centred
+  Matrix<double> s(3, 1), z;
+  s << 25, -0.8, 6;  // (2, 2, 2) in standardised units
+  g.forward(s, z);
+  const Eigen::Vector2d expected = g.weights() * Eigen::Vector3d(2, 2, 2) + g.bias();
+  EXPECT_NEAR((z - expected).norm(), 0.0, 1e-9);
+  check_gradient(g, rng);
+  EXPECT_THROW(g.standardize_inputs(Matrix<double>::Zero(3, 1)), udil::InvalidArgument);
+  EXPECT_THROW(g.standardize_inputs(Matrix<double>::Zero(2, 4)), udil::InvalidArgument);
+  auto fixed = AffineEncoder<2, double>::selection(3, {0, 1});
+  EXPECT_THROW(fixed.standardize_inputs(warmup), udil::InvalidArgument);
+}
+
 TEST(AffineEncoder, SelectionFormCopiesDimensions) {
   auto g = AffineEncoder<2, float>::selection(4, {3, 1});
   EXPECT_FALSE(g.trainable());

@@ -36,7 +36,9 @@ struct AffineEncoderConfig {
 };
 
 /// z = W s + b per column, W = M (2 sigmoid(theta_W) - 1), b = M (2 sigmoid(theta_b) - 1), so
-/// |W_ij|, |b_i| < M (WeightRange::nonnegative: W = M sigmoid(theta_W), b likewise). Dim is the embedding size (fixed, or Eigen::Dynamic). The selection form
+/// |W_ij|, |b_i| < M (WeightRange::nonnegative: W = M sigmoid(theta_W), b likewise). After
+/// `standardize_inputs`, s is replaced by (s - mean) / sd of the learner states given there, so W
+/// is in units of each entry's spread. Dim is the embedding size (fixed, or Eigen::Dynamic). The selection form
 /// (selection()) copies chosen state entries and has no trainable parameters.
 template <int Dim, class Scalar = float>
 class AffineEncoder {
@@ -105,6 +107,42 @@ class AffineEncoder {
   /// Whether this encoder learns (false for the selection form).
   bool trainable() const noexcept { return !selection_; }
 
+  /// From now on W acts on (s - mean) / sd, mean and sd of the columns of `states` (input_dim x n,
+  /// n >= 2; e.g. the learner's warm-up states): a joint velocity with a spread of 10 and a
+  /// position with a spread of 0.1 then weigh alike. An entry without spread is only centred.
+  void standardize_inputs(const Eigen::Ref<const nn::Matrix<Scalar>>& states) {
+    if (selection_)
+      throw InvalidArgument("udil::AffineEncoder::standardize_inputs: the selection form is fixed");
+    check_states(states, "standardize_inputs");
+    if (states.cols() < 2 || !states.allFinite())
+      throw InvalidArgument(
+          "udil::AffineEncoder::standardize_inputs: needs at least 2 finite states, got " +
+          std::to_string(states.cols()) + (states.allFinite() ? "" : " with non-finite entries"));
+    const Eigen::MatrixXd x = states.template cast<double>();
+    const Eigen::VectorXd mean = x.rowwise().mean();
+    const Eigen::ArrayXd sd = (x.colwise() - mean).array().square().rowwise().mean().sqrt();
+    set_input_standardization(mean.cast<Scalar>(),
+                              (sd > 1e-12).select(1.0 / sd, 1.0).cast<Scalar>().matrix());
+  }
+  /// Sets the standardisation directly (e.g. from a checkpoint): inputs become
+  /// (s - shift) .* inverse_scale.
+  void set_input_standardization(const nn::Vector<Scalar>& shift,
+                                 const nn::Vector<Scalar>& inverse_scale) {
+    if (shift.size() != input_dim() || inverse_scale.size() != input_dim())
+      throw InvalidArgument("udil::AffineEncoder::set_input_standardization: sizes " +
+                            std::to_string(shift.size()) + " and " +
+                            std::to_string(inverse_scale.size()) + ", expected " +
+                            std::to_string(input_dim()));
+    input_shift_ = shift;
+    input_inverse_scale_ = inverse_scale;
+  }
+  /// Whether inputs are standardised (standardize_inputs or set_input_standardization was called).
+  bool standardizes_inputs() const noexcept { return input_shift_.size() != 0; }
+  /// The standardisation's mean (empty when inputs are not standardised).
+  const nn::Vector<Scalar>& input_shift() const noexcept { return input_shift_; }
+  /// The standardisation's 1 / sd (empty when inputs are not standardised).
+  const nn::Vector<Scalar>& input_inverse_scale() const noexcept { return input_inverse_scale_; }
+
   /// z = W s + b for a batch of states (input_dim x batch); z becomes (output_dim x batch).
   template <class OutDerived>
   void forward(const Eigen::Ref<const nn::Matrix<Scalar>>& states,
@@ -112,7 +150,7 @@ class AffineEncoder {
     check_states(states, "forward");
     update_effective();
     z.resize(output_dim(), states.cols());
-    z.noalias() = weights_ * states;
+    z.noalias() = weights_ * standardized(states);
     if (config_.use_bias && !selection_) z.colwise() += bias_;
   }
 
@@ -131,7 +169,7 @@ class AffineEncoder {
     Eigen::Map<const nn::Matrix<Scalar>> theta_w(parameters_.data(), out, in);
     Eigen::Map<nn::Matrix<Scalar>> grad_w(gradients_.data(), out, in);
     weight_gradient_.resize(out, in);
-    weight_gradient_.noalias() = grad_z * states.transpose();
+    weight_gradient_.noalias() = grad_z * standardized(states).transpose();
     grad_w.array() += weight_gradient_.array() * squash_derivative(theta_w.array());
     if (config_.use_bias) {
       Eigen::Map<const nn::Vector<Scalar>> theta_b(parameters_.data() + out * in, out);
@@ -224,6 +262,16 @@ class AffineEncoder {
     return Scalar(0.5) * squash_scale() * (Scalar(1) - (Scalar(0.5) * theta).tanh().square());
   }
 
+  // The states W acts on: as given, or standardised into a workspace.
+  const Eigen::Ref<const nn::Matrix<Scalar>> standardized(
+      const Eigen::Ref<const nn::Matrix<Scalar>>& states) {
+    if (!standardizes_inputs()) return states;
+    standardized_ =
+        ((states.colwise() - input_shift_).array().colwise() * input_inverse_scale_.array())
+            .matrix();
+    return standardized_;
+  }
+
   void update_effective() {
     if (selection_) return;
     const Eigen::Index out = output_dim(), in = input_dim();
@@ -239,7 +287,8 @@ class AffineEncoder {
   nn::Vector<Scalar> parameters_, gradients_;
   WeightMatrix weights_;
   BiasVector bias_;
-  nn::Matrix<Scalar> weight_gradient_;
+  nn::Matrix<Scalar> weight_gradient_, standardized_;
+  nn::Vector<Scalar> input_shift_, input_inverse_scale_;  // empty: inputs used as given
   bool selection_ = false;
 };
 

@@ -74,6 +74,10 @@ struct DacConfig {
   double encoder_bound = 5.0;  ///< Bound on |W_ij| and |b_i| of g (paper: 5).
   /// g's entries in (-bound, bound) or (0, bound); the paper's text fits both.
   WeightRange encoder_range = WeightRange::symmetric;
+  /// g acts on the learner's states standardised by the mean and sd of the warm-up's states (the
+  /// first `td3.random_steps` env steps), so that no entry dominates z by its units alone (the
+  /// paper: raw states).
+  bool standardize_encoder_inputs = false;
   double encoder_learning_rate =
       1e-3;  ///< Adam step size of g (paper, alpha-enc: 1e-3 Hopper/HalfCheetah, 1e-4 Walker).
   /// Discriminator updates per encoder update. The paper's table gives n-enc = 0.01 (Hopper,
@@ -204,6 +208,10 @@ class DacLearner {
     c.put("discriminator/parameters", discriminator_.network().parameters());
     save_adam_state(c, "discriminator/adam", discriminator_.optimizer());
     c.put("encoder/parameters", encoder_.parameters());
+    if (encoder_.standardizes_inputs()) {
+      c.put("encoder/input_shift", encoder_.input_shift());
+      c.put("encoder/input_inverse_scale", encoder_.input_inverse_scale());
+    }
     save_adam_state(c, "encoder/adam", encoder_adam_);
     c.put("expert", expert_);
     c.put_rng("rng", rng_);
@@ -232,6 +240,12 @@ class DacLearner {
     c.get("discriminator/parameters", discriminator_.network().parameters());
     load_adam_state(c, "discriminator/adam", discriminator_.optimizer());
     c.get("encoder/parameters", encoder_.parameters());
+    if (c.contains("encoder/input_shift")) {
+      nn::Vector<Scalar> shift(encoder_.input_dim()), inverse_scale(encoder_.input_dim());
+      c.get("encoder/input_shift", shift);
+      c.get("encoder/input_inverse_scale", inverse_scale);
+      encoder_.set_input_standardization(shift, inverse_scale);
+    }
     load_adam_state(c, "encoder/adam", encoder_adam_);
     c.get("expert", expert_);
     c.get_rng("rng", rng_);
@@ -424,6 +438,10 @@ class DacLearner {
   bool warm() const { return env_steps_ >= config_.td3.random_steps; }
 
   void discriminator_step() {
+    // Once, before the first update: the buffer then holds the warm-up's states.
+    if (config_.standardize_encoder_inputs && encoder_.trainable() &&
+        !encoder_.standardizes_inputs())
+      encoder_.standardize_inputs(buffer_.observations().template cast<Scalar>());
     const Eigen::Index b = config_.discriminator_batch;
     buffer_.sample(b, rng_, learner_batch_);
     expert_batch_.resize(expert_.rows(), b);
