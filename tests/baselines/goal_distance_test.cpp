@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <toy/point_mass.hpp>
 #include <udil/baselines/goal_distance.hpp>
 
@@ -20,6 +22,26 @@ TEST(GoalDistance, GoalIsMeanFinalEmbeddingAndScaleIsInverseMeanStartDistance) {
   EXPECT_DOUBLE_EQ(r(Eigen::Vector2d(3.5, 0)), -1.0);
   EXPECT_DOUBLE_EQ(r(Eigen::Vector2d(0, -7)), -2.0);
   EXPECT_THROW(r(Eigen::Vector3d::Zero()), udil::InvalidArgument);
+}
+
+TEST(GoalDistance, FinalSpreadWeightingDividesEachEntryByTheFinalStatesSpread) {
+  // Final states (0, 1) and (4, 1): goal (2, 1), sd (2, 0) -> the second entry's sd is floored at
+  // 1e-3 * 2, so it weighs 500 and the first 0.5.
+  Eigen::MatrixXd a(2, 2), b(2, 2);
+  a << 0, 0,  //
+      0, 1;
+  b << 4, 2,  //
+      4, 1;
+  const udil::GoalDistanceReward r({a, b}, udil::GoalWeighting::final_spread);
+  EXPECT_EQ(r.goal(), Eigen::Vector2d(2, 1));
+  EXPECT_NEAR(r.weights()(0), 0.5, 1e-12);
+  EXPECT_NEAR(r.weights()(1), 500.0, 1e-9);
+  // Start distances: |(-2, -1) .* w| = sqrt(1 + 250000), |(2, 1) .* w| the same.
+  const double start = std::sqrt(1.0 + 250000.0);
+  EXPECT_NEAR(r.scale(), 1.0 / start, 1e-12);
+  EXPECT_NEAR(r(Eigen::Vector2d(4, 1)), -1.0 / start, 1e-12);
+  EXPECT_THROW(udil::GoalDistanceReward({a, a}, udil::GoalWeighting::final_spread),
+               udil::InvalidArgument);
 }
 
 TEST(GoalDistance, RejectsUnusableDemonstrations) {

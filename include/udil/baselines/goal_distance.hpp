@@ -3,7 +3,9 @@
 /// The goal-distance reward ("simplified UDIL", XIRL-style): r = -scale * ||f_L(s') - goal||, with
 /// goal = mean embedding of the demonstrations' final states and
 /// scale = 1 / mean_i ||embedding of demonstration i's first state - goal||, so a learner that
-/// stays at a typical start earns about -1 per step and one at the goal earns 0.
+/// stays at a typical start earns about -1 per step and one at the goal earns 0. Optionally each
+/// entry of the difference is divided by the spread of the demonstrations' final states in it
+/// (GoalWeighting::final_spread), so entries on which the demonstrations end alike count most.
 
 #include <udil/core/environment.hpp>
 #include <udil/core/errors.hpp>
@@ -19,11 +21,19 @@
 
 namespace udil {
 
+/// How the entries of z - goal are weighted in the distance.
+enum class GoalWeighting {
+  none,         ///< ||z - goal|| (XIRL)
+  final_spread  ///< ||(z - goal) ./ sd||, sd of the final states per entry (floored at 1e-3 of
+                ///< the largest): where demonstrations end far apart, the goal says little
+};
+
 /// The goal embedding and distance scale computed from embedded demonstrations.
 class GoalDistanceReward {
  public:
   /// From the expert's embedded trajectories (each T_i x d, rows = time, at least one row each).
-  explicit GoalDistanceReward(const std::vector<Eigen::MatrixXd>& embedded_trajectories) {
+  explicit GoalDistanceReward(const std::vector<Eigen::MatrixXd>& embedded_trajectories,
+                              GoalWeighting weighting = GoalWeighting::none) {
     if (embedded_trajectories.empty())
       throw InvalidArgument("GoalDistanceReward: no embedded trajectories");
     const Eigen::Index d = embedded_trajectories.front().cols();
@@ -37,10 +47,23 @@ class GoalDistanceReward {
                               std::to_string(d) + " columns");
       goal_ += t.row(t.rows() - 1).transpose();
     }
-    goal_ /= static_cast<double>(embedded_trajectories.size());
+    const auto n = static_cast<double>(embedded_trajectories.size());
+    goal_ /= n;
+    weights_ = Eigen::VectorXd::Ones(d);
+    if (weighting == GoalWeighting::final_spread) {
+      Eigen::ArrayXd variance = Eigen::ArrayXd::Zero(d);
+      for (const auto& t : embedded_trajectories)
+        variance += (t.row(t.rows() - 1).transpose() - goal_).array().square();
+      const Eigen::ArrayXd sd = (variance / n).sqrt();
+      if (!(sd.maxCoeff() > 0.0))
+        throw InvalidArgument(
+            "GoalDistanceReward: GoalWeighting::final_spread needs demonstrations whose final "
+            "states differ");
+      weights_ = 1.0 / sd.max(1e-3 * sd.maxCoeff());
+    }
     double mean_start_distance = 0.0;
     for (const auto& t : embedded_trajectories)
-      mean_start_distance += (t.row(0).transpose() - goal_).norm();
+      mean_start_distance += distance(t.row(0).transpose());
     mean_start_distance /= static_cast<double>(embedded_trajectories.size());
     if (!(mean_start_distance > 0.0) || !std::isfinite(mean_start_distance))
       throw InvalidArgument(
@@ -55,16 +78,22 @@ class GoalDistanceReward {
       throw InvalidArgument("GoalDistanceReward: embedding of size " +
                             std::to_string(z_next.size()) + ", expected " +
                             std::to_string(goal_.size()));
-    return -scale_ * (z_next - goal_).norm();
+    return -scale_ * distance(z_next);
   }
 
   /// The goal embedding.
   const Eigen::VectorXd& goal() const { return goal_; }
   /// The distance scale (1 / mean start distance).
   double scale() const { return scale_; }
+  /// Per-entry weights of z - goal (ones unless GoalWeighting::final_spread).
+  const Eigen::VectorXd& weights() const { return weights_; }
 
  private:
-  Eigen::VectorXd goal_;
+  double distance(const Eigen::Ref<const Eigen::VectorXd>& z) const {
+    return (z - goal_).cwiseProduct(weights_).norm();
+  }
+
+  Eigen::VectorXd goal_, weights_;
   double scale_ = 1.0;
 };
 
