@@ -42,3 +42,13 @@ figure rung3_hopper_from_cheetah_150k "rung 3: hopper from cheetah, learned g" "
 figure rung3_hopper_from_cheetah_150k_bound "rung 3: hopper from cheetah, g's bound and D's input" "$distance" \
   "stacked D (the paper), bound 5=docs/runs/rung3_150k/hopper_from_cheetah_udil_paper_s[0-9]*.csv" \
   "standardized-difference D, bound 50=docs/runs/rung3_150k/hopper_from_cheetah_udil_stddiff_bound50_s[0-9]*.csv"
+figure rung3_hopper_from_cheetah_150k_g "rung 3: hopper from cheetah, g's range, steps and inputs" "$distance" \
+  "symmetric g=docs/runs/rung3_150k/hopper_from_cheetah_udil_stddiff_s[0-9]*.csv" \
+  "nonnegative g=docs/runs/rung3_150k/hopper_from_cheetah_udil_stddiff_nonneg_s[0-9]*.csv" \
+  "nonnegative g, every 10=docs/runs/rung3_150k/hopper_from_cheetah_udil_stddiff_nonneg_every10_s[0-9]*.csv" \
+  "same, standardised g inputs=docs/runs/rung3_150k/hopper_from_cheetah_udil_stddiff_nonneg_every10_stdg_s[0-9]*.csv"
+figure sweep_ceiling_longstick "Longstick from Gripper: the true-reward ceiling and the goal rewards" "score (fraction of blocks in the zone)" \
+  "sparse reward=docs/runs/sweep_ceiling/longstick_from_gripper_reward_s[0-9]*.csv" \
+  "dense reward=docs/runs/sweep_ceiling/longstick_from_gripper_reward-dense_s[0-9]*.csv" \
+  "goal distance in f=docs/runs/sweep_ceiling/longstick_from_gripper_goal_s[0-9]*.csv" \
+  "goal distance, full state=docs/runs/sweep_ceiling/longstick_from_gripper_goal-full_s[0-9]*.csv"
