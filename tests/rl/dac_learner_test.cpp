@@ -116,6 +116,30 @@ TEST(DacLearner, SameSeedSameCurveAndResumeEqualsUninterrupted) {
   }
 }
 
+TEST(DacLearner, StandardizedEncoderInputsComeFromTheWarmUpAndSurviveAResume) {
+  const auto demos = udil::toy::expert_trajectories(5);
+  auto c = tiny_config();
+  c.standardize_encoder_inputs = true;
+  Learner a(udil::toy::PointMass{}, demos, c, 7), b(udil::toy::PointMass{}, demos, c, 7);
+  EXPECT_FALSE(a.encoder().standardizes_inputs());
+  a.train(600);
+  ASSERT_TRUE(a.encoder().standardizes_inputs());
+  // Set once from the warm-up's states: later states do not move it.
+  b.train(300);
+  EXPECT_EQ(Eigen::VectorXf(a.encoder().input_shift()), Eigen::VectorXf(b.encoder().input_shift()));
+  const auto path = temp_path("standardized.ckpt");
+  b.save_checkpoint(path);
+  Learner resumed(udil::toy::PointMass{}, demos, c, 123);
+  resumed.load_checkpoint(path);
+  EXPECT_EQ(Eigen::VectorXf(resumed.encoder().input_inverse_scale()),
+            Eigen::VectorXf(a.encoder().input_inverse_scale()));
+  resumed.train(300);
+  EXPECT_EQ(a.learning_curve(), resumed.learning_curve());
+  EXPECT_EQ(Eigen::VectorXf(a.encoder().parameters()),
+            Eigen::VectorXf(resumed.encoder().parameters()));
+  std::filesystem::remove(path);
+}
+
 std::vector<double> fields(const udil::DacStatistics& s) {
   return {s.discriminator_loss, s.discriminator_accuracy, s.gradient_penalty, s.critic_loss,
           s.mean_reward};
