@@ -52,3 +52,9 @@ figure sweep_ceiling_longstick "Longstick from Gripper: the true-reward ceiling 
   "dense reward=docs/runs/sweep_ceiling/longstick_from_gripper_reward-dense_s[0-9]*.csv" \
   "goal distance in f=docs/runs/sweep_ceiling/longstick_from_gripper_goal_s[0-9]*.csv" \
   "goal distance, full state=docs/runs/sweep_ceiling/longstick_from_gripper_goal-full_s[0-9]*.csv"
+figure rung3_150k_embedding_and_reverse "rung 3 with g on standardised states: 1-d embedding, and the reverse pair" "$distance" \
+  "hopper from cheetah, (torso_x, fthigh_angle)=docs/runs/rung3_150k/hopper_from_cheetah_udil_stddiff_nonneg_every10_stdg_s[0-9]*.csv" \
+  "hopper from cheetah, torso_x only=docs/runs/rung3_150k/hopper_from_cheetah_udil_stddiff_nonneg_every10_stdg_e1_s[0-9]*.csv" \
+  "cheetah from hopper=docs/runs/rung3_150k/cheetah_from_hopper_udil_stddiff_nonneg_every10_stdg_s[0-9]*.csv"
+figure rung3_hopper_from_cheetah_long "rung 3: hopper from cheetah, g on standardised states, seed 100" "$distance" \
+  "nonnegative g, every 10, standardised g inputs=docs/runs/rung3_long/hopper_from_cheetah_udil_stddiff_nonneg_every10_stdg_s[0-9]*.csv"
