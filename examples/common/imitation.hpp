@@ -262,6 +262,23 @@ struct EntryNames {
   std::vector<std::string> embedding;  ///< One per embedding entry.
 };
 
+/// The learner of run_adversarial, untrained: on fresh `Env`s (training and evaluation), with
+/// `config` completed by adversarial_config and the run's checkpoint settings; g is learned, or
+/// fixed to `encoder` if one is given (the oracle).
+template <Environment Env>
+DacLearner<Env> make_adversarial_learner(
+    const std::vector<Eigen::MatrixXd>& expert_embedded, const DacConfig& config,
+    const ImitationRun& run,
+    std::optional<AffineEncoder<Eigen::Dynamic, float>> encoder = std::nullopt) {
+  DacConfig c = adversarial_config(config, run);
+  if (!run.checkpoint.empty()) {
+    c.checkpoint_path = run.checkpoint;
+    c.checkpoint_interval = run.checkpoint_interval;
+  }
+  return encoder ? DacLearner<Env>(Env{}, Env{}, expert_embedded, c, run.seed, std::move(*encoder))
+                 : DacLearner<Env>(Env{}, Env{}, expert_embedded, c, run.seed);
+}
+
 /// UDIL (or an ablation, see adversarial_config) on `Env`: learns the policy, g and D from the
 /// expert's embedded trajectories, or the policy and D with g fixed to `encoder` if one is given
 /// (the oracle); reports the training statistics and g beside each evaluation and prints D's
@@ -271,14 +288,8 @@ void run_adversarial(const std::vector<Eigen::MatrixXd>& expert_embedded, const 
                      const ImitationRun& run, const std::string& metric,
                      const EntryNames& names = {},
                      std::optional<AffineEncoder<Eigen::Dynamic, float>> encoder = std::nullopt) {
-  DacConfig c = adversarial_config(config, run);
-  if (!run.checkpoint.empty()) {
-    c.checkpoint_path = run.checkpoint;
-    c.checkpoint_interval = run.checkpoint_interval;
-  }
   DacLearner<Env> learner =
-      encoder ? DacLearner<Env>(Env{}, Env{}, expert_embedded, c, run.seed, std::move(*encoder))
-              : DacLearner<Env>(Env{}, Env{}, expert_embedded, c, run.seed);
+      make_adversarial_learner<Env>(expert_embedded, config, run, std::move(encoder));
   std::optional<std::uint64_t> resumed;
   if (!run.checkpoint.empty() && std::filesystem::exists(run.checkpoint)) {
     learner.load_checkpoint(run.checkpoint);

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <exception>
 #include <iostream>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,7 @@
 #include <udil/rl/td3.hpp>
 
 #include "sweep/environment.hpp"
+#include "sweep/imitation.hpp"
 
 namespace {
 
@@ -29,24 +31,8 @@ struct Options {
   std::string learner = "longstick";
   std::string demos;  // default: the shipped set of the expert body
   udil::examples::ImitationRun run;
+  udil::GoalWeighting goal_weighting = udil::GoalWeighting::none;
 };
-
-// The block dimensions have the same indices in every body's observation (robot x, y first; the
-// Gripper's finger opening is last), so the expert's f selects the same entries of a learner state.
-udil::ExpertEncoder shared_layout_encoder(Eigen::Index learner_dim, const udil::ExpertEncoder& f) {
-  for (const Eigen::Index d : f.dims())
-    if (d >= learner_dim)
-      throw udil::InvalidArgument("expert dimension " + std::to_string(d) +
-                                  " has no counterpart in the learner's " +
-                                  std::to_string(learner_dim) + "-dimensional observation");
-  return udil::ExpertEncoder(learner_dim, f.dims());
-}
-
-udil::ExpertEncoder first_dims(Eigen::Index input_dim, Eigen::Index count) {
-  std::vector<Eigen::Index> dims(static_cast<std::size_t>(count));
-  for (Eigen::Index i = 0; i < count; ++i) dims[static_cast<std::size_t>(i)] = i;
-  return udil::ExpertEncoder(input_dim, dims);
-}
 
 // TD3 on `env`'s reward, evaluated on the task score of a fresh arena of the learner's body.
 template <class Env, class TrainEnv>
@@ -83,13 +69,8 @@ int run(const Options& o) {
   const Eigen::Index learner_dim = probe.observation_dim();
 
   // Part 1: what matters, from the expert's demonstrations alone.
-  const udil::TaskRelevantEmbedding embedding =
-      udil::find_task_relevant_embedding(demos, {.seed = run.seed});
-  udil::ExpertEncoder f = embedding.encoder;
-  if (run.method == "goal-full")
-    f = first_dims(demos.state_dim(), std::min(demos.state_dim(), learner_dim));
-  std::vector<Eigen::MatrixXd> expert;
-  for (const udil::Trajectory& t : demos.trajectories) expert.push_back(f.encode(t.states));
+  const ExpertEmbedding expert = embed_expert(demos, run.method, learner_dim, run.seed);
+  const udil::ExpertEncoder& f = expert.f;
   std::printf("expert %s: %zu demonstrations, embedding of %td dimensions:", o.expert.c_str(),
               demos.trajectories.size(), f.output_dim());
   for (const Eigen::Index d : f.dims()) std::printf(" %td", d);
@@ -98,11 +79,7 @@ int run(const Options& o) {
               static_cast<unsigned long long>(run.seed));
   if (run.method == "goal" || run.method == "goal-full") {
     // Simplified UDIL (goal distance in f) or the XIRL-style baseline on the shared full state.
-    const udil::ExpertEncoder f_learner = shared_layout_encoder(learner_dim, f);
-    train_td3<Env>(udil::GoalDistanceEnvironment(
-                       Env{}, udil::GoalDistanceReward(expert),
-                       [f_learner](const typename Env::Observation& s) { return f_learner(s); }),
-                   run);
+    train_td3<Env>(goal_distance_environment(Env{}, expert, o.goal_weighting), run);
   } else if (run.method == "reward" || run.method == "reward-dense") {
     // The ceiling: the same policy learner on the arena's own reward.
     train_td3<Env>(Env({.reward = run.method == "reward" ? RewardKind::sparse : RewardKind::dense}),
@@ -112,7 +89,7 @@ int run(const Options& o) {
     udil::examples::run_gwil<Env>(demos.trajectories.front().states, Env::episode_steps, run,
                                   report);
   } else {
-    udil::examples::run_adversarial<Env>(expert, udil::DacConfig{}, run, "score");
+    udil::examples::run_adversarial<Env>(expert.embedded, udil::DacConfig{}, run, "score");
   }
   return 0;
 }
@@ -144,6 +121,12 @@ int main(int argc, char** argv) {
   app.add_option("--demos", o.demos,
                  "expert demonstrations (default: the shipped set of --expert)");
   udil::examples::add_run_options(app, o.run);
+  app.add_option("--goal-weighting", o.goal_weighting,
+                 "goal methods: none (XIRL's distance) or final-spread (each entry of z - goal "
+                 "divided by the demonstrations' final-state spread)")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, udil::GoalWeighting>{
+          {"none", udil::GoalWeighting::none}, {"final-spread", udil::GoalWeighting::final_spread}}))
+      ->default_str("none");
   CLI11_PARSE(app, argc, argv);
   if (o.demos.empty()) o.demos = std::string(UDIL_SWEEP_DATA_DIR) + "/" + o.expert + ".npz";
   try {

@@ -1,16 +1,33 @@
 #pragma once
 /// @file
-/// Expert training aid: Gym's "terminate when unhealthy" as a wrapper around a walker
-/// environment. The environment itself (reward, physics, fixed horizon) is unchanged; only the
-/// episodes the expert trains on end at the first step that is not upright, as in Gym's
-/// Hopper/Walker2d tasks. Without it TD3 settles on falling forward and "swimming" along the
-/// ground (docs/walker.md), which earns as much forward reward as a slow upright gait.
+/// Expert training: the TD3 settings of `udil-walker train-expert`, and Gym's "terminate when
+/// unhealthy" as a wrapper around a walker environment. With the wrapper the environment itself
+/// (reward, physics, fixed horizon) is unchanged; only the episodes the expert trains on end at
+/// the first step that is not upright, as in Gym's Hopper/Walker2d tasks. Without it TD3 settles
+/// on falling forward and "swimming" along the ground (docs/walker.md), which earns as much
+/// forward reward as a slow upright gait.
 
 #include <udil/core/environment.hpp>
+#include <udil/rl/td3.hpp>
+
+#include <cstdint>
+#include <vector>
 
 #include "walker/environment.hpp"
 
 namespace udil::walker {
+
+/// The TD3 settings experts train with (`udil-walker train-expert`, walker/make_experts.sh): the
+/// library's defaults with these hidden widths (actor and critics), minibatch size and initial
+/// uniformly random env steps.
+inline Td3Config expert_td3_config(const std::vector<Eigen::Index>& hidden, Eigen::Index batch,
+                                   std::uint64_t random_steps) {
+  Td3Config config;
+  config.actor_hidden = config.critic_hidden = hidden;
+  config.batch_size = batch;
+  config.random_steps = random_steps;
+  return config;
+}
 
 /// `Env` with episodes that end (terminated) when the torso leaves the upright range of the
 /// healthy bonus. Bodies without a healthy bonus (the cheetah) never end early.

@@ -131,10 +131,7 @@ struct TrainOptions {
 // TD3 on `env` (an Env, or one wrapped so that episodes end when fallen) with `o`'s settings.
 template <class Env, class TrainEnv>
 void train_expert_on(TrainEnv env, const TrainOptions& o) {
-  udil::Td3Config config;
-  config.actor_hidden = config.critic_hidden = o.hidden;
-  config.batch_size = o.batch;
-  config.random_steps = o.random_steps;
+  const udil::Td3Config config = expert_td3_config(o.hidden, o.batch, o.random_steps);
   std::ofstream log;
   if (!o.log.empty()) {
     log.open(o.log);
