@@ -74,9 +74,9 @@ struct DacConfig {
   double encoder_bound = 5.0;  ///< Bound on |W_ij| and |b_i| of g (paper: 5).
   /// g's entries in (-bound, bound) or (0, bound); the paper's text fits both.
   WeightRange encoder_range = WeightRange::symmetric;
-  /// g acts on the learner's states standardised by the mean and sd of the warm-up's states (the
-  /// first `td3.random_steps` env steps), so that no entry dominates z by its units alone (the
-  /// paper: raw states).
+  /// g acts on the learner's states standardised by the mean and sd of the replay buffer's states
+  /// at the first update (the warm-up: `td3.random_steps` env steps, to the end of that episode
+  /// with per-episode updates), so that no entry dominates z by its units alone (paper: raw).
   bool standardize_encoder_inputs = false;
   double encoder_learning_rate =
       1e-3;  ///< Adam step size of g (paper, alpha-enc: 1e-3 Hopper/HalfCheetah, 1e-4 Walker).
@@ -441,7 +441,7 @@ class DacLearner {
     // Once, before the first update: the buffer then holds the warm-up's states.
     if (config_.standardize_encoder_inputs && encoder_.trainable() &&
         !encoder_.standardizes_inputs())
-      encoder_.standardize_inputs(buffer_.observations().template cast<Scalar>());
+      encoder_.standardize_inputs(buffer_.observations());
     const Eigen::Index b = config_.discriminator_batch;
     buffer_.sample(b, rng_, learner_batch_);
     expert_batch_.resize(expert_.rows(), b);
