@@ -68,20 +68,28 @@ inline void add_run_options(CLI::App& app, ImitationRun& run) {
 }
 
 /// Adds --discriminator-input, which sets how D sees a transition in `d`: stacked [z; z'] (DAC,
-/// the paper), difference [z; z' - z], standardized or standardized-difference (every feature
-/// standardised by the expert's mean and sd).
+/// the paper), difference [z; z' - z], change z' - z alone, each optionally standardized- (every
+/// feature standardised by the expert's mean and sd).
 inline CLI::Option* add_discriminator_input_option(CLI::App& app, DiscriminatorConfig& d) {
   return app
       .add_option_function<std::string>(
           "--discriminator-input",
           [&d](const std::string& choice) {
-            d.transition_difference = choice.find("difference") != std::string::npos;
+            const std::string prefix = "standardized-";
             d.standardize_inputs = choice.rfind("standardized", 0) == 0;
+            const std::string form =
+                choice == "standardized" ? "stacked"
+                : d.standardize_inputs   ? choice.substr(prefix.size())
+                                         : choice;
+            d.features = form == "difference" ? TransitionFeatures::difference
+                         : form == "change"   ? TransitionFeatures::change
+                                              : TransitionFeatures::stacked;
           },
-          "what D sees of a transition: stacked [z; z'] (DAC, the paper), difference [z; z' - z], "
-          "standardized or standardized-difference (each feature standardised by the expert's "
-          "mean and sd)")
-      ->check(CLI::IsMember({"stacked", "difference", "standardized", "standardized-difference"}))
+          "what D sees of a transition: stacked [z; z'] (DAC, the paper), difference [z; z' - z] "
+          "or change z' - z alone (blind to where z is); standardized, standardized-difference "
+          "and standardized-change standardise each feature by the expert's mean and sd")
+      ->check(CLI::IsMember({"stacked", "difference", "change", "standardized",
+                             "standardized-difference", "standardized-change"}))
       ->default_str("stacked");
 }
 

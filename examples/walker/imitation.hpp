@@ -56,7 +56,7 @@ inline DacConfig paper_config(const ImitationOptions& o) {
   c.encoder_bound = o.encoder_bound;
   c.encoder_range = o.encoder_range;
   c.standardize_encoder_inputs = o.standardize_encoder_inputs;
-  c.discriminator.transition_difference = o.discriminator.transition_difference;
+  c.discriminator.features = o.discriminator.features;
   c.discriminator.standardize_inputs = o.discriminator.standardize_inputs;
   const bool walker = o.learner == "walker";
   c.encoder_learning_rate = o.encoder_lr.value_or(walker ? 1e-4 : 1e-3);

@@ -10,6 +10,7 @@ namespace {
 
 using udil::Discriminator;
 using udil::DiscriminatorConfig;
+using udil::TransitionFeatures;
 using udil::nn::Activation;
 using udil::nn::Matrix;
 using udil::nn::Vector;
@@ -26,7 +27,7 @@ struct PenaltyCase {
   Activation activation;
   double penalty;
   bool weighted;
-  bool difference = false;   // D sees [z; z' - z]
+  TransitionFeatures features = TransitionFeatures::stacked;
   bool standardize = false;  // standardised by the statistics of a batch of its own
 };
 
@@ -53,7 +54,7 @@ TEST_P(DiscriminatorGradient, ParameterGradientMatchesFiniteDifferences) {
                            .activation = c.activation,
                            .gain = 1.3,
                            .gradient_penalty = c.penalty,
-                           .transition_difference = c.difference,
+                           .features = c.features,
                            .standardize_inputs = c.standardize},
                           rng);
   if (c.standardize) standardize_from_other_data(d, rng);
@@ -89,21 +90,23 @@ INSTANTIATE_TEST_SUITE_P(Cases, DiscriminatorGradient,
                                            PenaltyCase{Activation::tanh, 10.0, true},
                                            PenaltyCase{Activation::sigmoid, 3.0, true},
                                            PenaltyCase{Activation::relu, 10.0, false},
-                                           PenaltyCase{Activation::tanh, 10.0, false, true, false},
-                                           PenaltyCase{Activation::tanh, 10.0, true, false, true},
-                                           PenaltyCase{Activation::tanh, 10.0, true, true, true}));
+                                           PenaltyCase{Activation::tanh, 10.0, false, TransitionFeatures::difference},
+                                           PenaltyCase{Activation::tanh, 10.0, true, TransitionFeatures::stacked, true},
+                                           PenaltyCase{Activation::tanh, 10.0, true, TransitionFeatures::difference, true},
+                                           PenaltyCase{Activation::tanh, 10.0, false, TransitionFeatures::change},
+                                           PenaltyCase{Activation::tanh, 10.0, true, TransitionFeatures::change, true}));
 
 // The learner-input gradient of the cross-entropy, and its use to train the encoder; with and
 // without the feature map in front of the network.
-class PolicyInputGradient : public ::testing::TestWithParam<std::pair<bool, bool>> {};
+class PolicyInputGradient : public ::testing::TestWithParam<std::pair<TransitionFeatures, bool>> {};
 
 TEST_P(PolicyInputGradient, MatchesFiniteDifferences) {
   udil::Rng rng(8);
-  const auto [difference, standardize] = GetParam();
+  const auto [features, standardize] = GetParam();
   Discriminator<double> d({.embedding_dim = 2,
                            .hidden = {7, 7},
                            .gradient_penalty = 0.0,
-                           .transition_difference = difference,
+                           .features = features,
                            .standardize_inputs = standardize},
                           rng);
   if (standardize) standardize_from_other_data(d, rng);
@@ -130,10 +133,10 @@ TEST_P(PolicyInputGradient, MatchesFiniteDifferences) {
 // The non-saturating fooling loss mean softplus(-D(x)) against central differences in x.
 TEST_P(PolicyInputGradient, NonSaturatingMatchesFiniteDifferences) {
   udil::Rng rng(9);
-  const auto [difference, standardize] = GetParam();
+  const auto [features, standardize] = GetParam();
   Discriminator<double> d({.embedding_dim = 2,
                            .hidden = {7, 7},
-                           .transition_difference = difference,
+                           .features = features,
                            .standardize_inputs = standardize},
                           rng);
   if (standardize) standardize_from_other_data(d, rng);
@@ -156,15 +159,19 @@ TEST_P(PolicyInputGradient, NonSaturatingMatchesFiniteDifferences) {
 }
 
 INSTANTIATE_TEST_SUITE_P(FeatureMaps, PolicyInputGradient,
-                         ::testing::Values(std::pair{false, false}, std::pair{true, false},
-                                           std::pair{false, true}, std::pair{true, true}));
+                         ::testing::Values(std::pair{TransitionFeatures::stacked, false},
+                                           std::pair{TransitionFeatures::difference, false},
+                                           std::pair{TransitionFeatures::change, false},
+                                           std::pair{TransitionFeatures::stacked, true},
+                                           std::pair{TransitionFeatures::difference, true},
+                                           std::pair{TransitionFeatures::change, true}));
 
 // The feature map: [z; z' - z], standardised by the reference batch's mean and (population) sd,
 // which the network then sees; a constant feature is only centred.
 TEST(Discriminator, StandardizesTheDifferenceFeatures) {
   udil::Rng rng(3);
   Discriminator<double> d(
-      {.embedding_dim = 1, .hidden = {3}, .transition_difference = true, .standardize_inputs = true},
+      {.embedding_dim = 1, .hidden = {3}, .features = TransitionFeatures::difference, .standardize_inputs = true},
       rng);
   Matrix<double> reference(2, 4);
   reference << 1, 2, 3, 4,   // z
@@ -184,6 +191,41 @@ TEST(Discriminator, StandardizesTheDifferenceFeatures) {
   Discriminator<double> off({.embedding_dim = 1, .hidden = {3}}, rng);
   EXPECT_THROW(off.standardize(reference), udil::InvalidArgument);
   EXPECT_THROW(d.standardize(reference.leftCols(1)), udil::InvalidArgument);
+}
+
+// The change features z' - z: the network has embedding_dim inputs, the standardisation is the
+// steps', and D cannot tell a transition from the same step taken elsewhere in z.
+TEST(Discriminator, ChangeFeaturesIgnoreWhereTheStepIs) {
+  udil::Rng rng(4);
+  Discriminator<double> d(
+      {.embedding_dim = 2, .hidden = {5}, .features = TransitionFeatures::change, .standardize_inputs = true},
+      rng);
+  EXPECT_EQ(d.input_dim(), 4);
+  EXPECT_EQ(d.feature_dim(), 2);
+  Matrix<double> reference(4, 3);
+  reference << 0, 10, 20,  // z_1
+      5, 5, 5,             // z_2
+      1, 12, 23,           // z'_1: steps 1, 2, 3
+      5, 5, 5;             // z'_2: no step
+  d.standardize(reference);
+  ASSERT_EQ(d.input_shift().size(), 2);
+  EXPECT_NEAR(d.input_shift()(0), 2.0, 1e-12);
+  EXPECT_NEAR(d.input_inverse_scale()(0), 1.0 / std::sqrt(2.0 / 3.0), 1e-12);
+  EXPECT_EQ(d.input_shift()(1), 0.0);
+  const Matrix<double> x = random_matrix(4, 6, rng);
+  Matrix<double> moved = x;
+  moved.row(0).array() += 7.0;
+  moved.row(2).array() += 7.0;
+  moved.row(1).array() -= 3.0;
+  moved.row(3).array() -= 3.0;
+  Matrix<double> a, b;
+  d.logits(x, a);
+  d.logits(moved, b);
+  EXPECT_LT((a - b).norm(), 1e-12 * a.norm());
+  // Its input gradient is a step's: equal and opposite in z and z'.
+  const Matrix<double>& grad = d.non_saturating_input_gradient(x);
+  EXPECT_LT((grad.topRows(2) + grad.bottomRows(2)).norm(), 1e-15);
+  EXPECT_GT(grad.norm(), 0.0);
 }
 
 TEST(Discriminator, FoolingGradientTrainsEncoderAgainstTheLoss) {

@@ -24,6 +24,18 @@ enum class RewardForm {
   gail   ///< r = -log(1 - sigmoid(D) + 1e-8)
 };
 
+/// What D's network sees of a transition (z, z').
+enum class TransitionFeatures {
+  stacked,     ///< [z; z'] (DAC, the paper)
+  /// [z; z' - z]: the same information, but a step much smaller than the spread of z (a walker's
+  /// torso moves 0.02-0.25 m per step over a range of 5-250 m) is then an input of its own.
+  difference,
+  /// z' - z alone: D, and so the reward, cannot depend on where in z a transition lies, only on
+  /// its step (a walker's progress, wherever its torso is; a body that cannot reach the expert's
+  /// positions is then not told apart by them).
+  change
+};
+
 /// Settings of a Discriminator (defaults: DAC).
 struct DiscriminatorConfig {
   Eigen::Index embedding_dim = Eigen::Dynamic;  ///< size of z; required when Dim is Eigen::Dynamic
@@ -34,10 +46,8 @@ struct DiscriminatorConfig {
   double gain = 1.0;                            ///< orthogonal gain (DAC: 1)
   nn::AdamConfig optimizer{};                   ///< Adam settings (DAC: lr 1e-3)
   double gradient_penalty = 10.0;               ///< WGAN-GP coefficient lambda (DAC: 10); 0 disables it
-  /// On transitions, give the network [z; z' - z] instead of [z; z'] (DAC and the paper: false).
-  /// Both carry the same information, but a step much smaller than the spread of z (a walker's
-  /// torso moves 0.02-0.25 m per step over a range of 5-250 m) is then an input of its own.
-  bool transition_difference = false;
+  /// What the network sees of a transition (DAC and the paper: stacked); unused on single states.
+  TransitionFeatures features = TransitionFeatures::stacked;
   /// Standardise each network input by the mean and standard deviation set by `standardize`
   /// (usually the expert's), so that the penalty's unit gradient norm is measured in units of the
   /// inputs' spread rather than in the units of the states (DAC and the paper: false).
@@ -71,8 +81,8 @@ void stack_transitions(const Eigen::MatrixBase<A>& z, const Eigen::MatrixBase<B>
 /// transitions (use stack_transitions), embedding_dim otherwise. Dim fixes the embedding size at
 /// compile time (checked against an AffineEncoder<Dim>), or is Eigen::Dynamic. The network sees
 /// the inputs through a fixed affine feature map (identity by default; see
-/// `DiscriminatorConfig::transition_difference` and `standardize_inputs`); the penalty is taken
-/// in feature space and every input gradient is returned with respect to the inputs.
+/// `DiscriminatorConfig::features` and `standardize_inputs`); the penalty is taken in feature
+/// space and every input gradient is returned with respect to the inputs.
 template <class Scalar = float, int Dim = Eigen::Dynamic>
 class Discriminator {
   static_assert(std::is_floating_point_v<Scalar>, "udil::Discriminator: Scalar must be float or double");
@@ -98,11 +108,17 @@ class Discriminator {
   /// Size of z.
   Eigen::Index embedding_dim() const noexcept { return config_.embedding_dim; }
   /// Rows of an input batch: 2 * embedding_dim on transitions, embedding_dim otherwise.
-  Eigen::Index input_dim() const noexcept { return network_.input_dim(); }
+  Eigen::Index input_dim() const noexcept {
+    return config_.transitions ? 2 * config_.embedding_dim : config_.embedding_dim;
+  }
+  /// Rows of the feature map's output, the network's input: input_dim(), or embedding_dim for
+  /// TransitionFeatures::change.
+  Eigen::Index feature_dim() const noexcept { return network_.input_dim(); }
 
   /// Sets the standardisation of the network inputs to the mean and standard deviation of the
   /// features of `inputs` (input_dim x n, n >= 2; usually all expert inputs). Needs
-  /// `standardize_inputs`; a feature without spread is only centred.
+  /// `standardize_inputs`; a feature without spread is only centred. Shift and scale have
+  /// feature_dim() entries.
   void standardize(const Eigen::Ref<const Matrix>& inputs) {
     if (!config_.standardize_inputs)
       throw InvalidArgument("udil::Discriminator::standardize: DiscriminatorConfig::standardize_inputs is off");
@@ -112,8 +128,8 @@ class Discriminator {
                             " rows and at least 2 columns");
     if (!inputs.allFinite()) throw InvalidArgument("udil::Discriminator::standardize: inputs are not finite");
     Matrix f;
-    shift_.setZero(input_dim());
-    inverse_scale_.setOnes(input_dim());
+    shift_.setZero(feature_dim());
+    inverse_scale_.setOnes(feature_dim());
     to_features(inputs, f);
     const Eigen::ArrayXd mean = f.template cast<double>().rowwise().mean().array();
     const Eigen::ArrayXd sd =
@@ -161,12 +177,15 @@ class Discriminator {
     // One forward pass over [expert | policy | x_hat]: the cross-entropy samples and the penalty's
     // interpolates share every product (and the network's buffers keep one size, so no reallocation).
     // Interpolating features is interpolating inputs: the feature map is affine.
-    batch_.resize(input_dim(), n);
-    batch_.leftCols(ne) = expert;
-    batch_.middleCols(ne, np) = policy;
+    batch_.resize(feature_dim(), n);
     if (transforms_inputs()) {
-      to_features(batch_.leftCols(nc), features_);
-      batch_.leftCols(nc) = features_;
+      to_features(expert, features_);
+      batch_.leftCols(ne) = features_;
+      to_features(policy, features_);
+      batch_.middleCols(ne, np) = features_;
+    } else {
+      batch_.leftCols(ne) = expert;
+      batch_.middleCols(ne, np) = policy;
     }
     for (Eigen::Index i = 0; penalty && i < ne; ++i) {
       const Scalar a = interpolation(i);
@@ -273,7 +292,8 @@ class Discriminator {
   }
 
   static nn::MlpConfig network_config(const DiscriminatorConfig& config) {
-    std::vector<Eigen::Index> sizes{config.transitions ? 2 * config.embedding_dim : config.embedding_dim};
+    const bool stacked_pair = config.transitions && config.features != TransitionFeatures::change;
+    std::vector<Eigen::Index> sizes{stacked_pair ? 2 * config.embedding_dim : config.embedding_dim};
     sizes.insert(sizes.end(), config.hidden.begin(), config.hidden.end());
     sizes.push_back(1);
     return {.sizes = sizes, .hidden = config.activation, .output = nn::Activation::identity,
@@ -378,9 +398,9 @@ class Discriminator {
       nn::detail::multiply_by_derivative(next, below, network_.layer_activation(l - 1));
       if (penalty) next.rightCols(ne) += a_bar_[l - 1];
     }
-    policy_input_gradient_.resize(input_dim(), np);
-    policy_input_gradient_.noalias() = network_.layer_weights(0).transpose() * delta_[0].middleCols(ne, np);
-    to_input_gradient(policy_input_gradient_);
+    feature_gradient_.resize(feature_dim(), np);
+    feature_gradient_.noalias() = network_.layer_weights(0).transpose() * delta_[0].middleCols(ne, np);
+    to_input_gradient(feature_gradient_, policy_input_gradient_);
   }
 
   void check_learner_batch(const Eigen::Ref<const Matrix>& policy, const char* function) const {
@@ -400,42 +420,60 @@ class Discriminator {
     grad_logits_.resize(1, policy.cols());
     for (Eigen::Index i = 0; i < policy.cols(); ++i)
       grad_logits_(0, i) = static_cast<Scalar>(logit_gradient(i, static_cast<double>(d(0, i))));
-    policy_input_gradient_ = network_.backward(grad_logits_);
-    to_input_gradient(policy_input_gradient_);
+    feature_gradient_ = network_.backward(grad_logits_);
+    to_input_gradient(feature_gradient_, policy_input_gradient_);
     network_.zero_gradients();
     return policy_input_gradient_;
   }
 
-  bool transforms_inputs() const noexcept {
-    return (config_.transitions && config_.transition_difference) || config_.standardize_inputs;
+  TransitionFeatures transition_features() const noexcept {
+    return config_.transitions ? config_.features : TransitionFeatures::stacked;
   }
 
-  // The network's input for `inputs`: [z; z' - z] or [z; z'], then standardised.
+  bool transforms_inputs() const noexcept {
+    return transition_features() != TransitionFeatures::stacked || config_.standardize_inputs;
+  }
+
+  // The network's input for `inputs`: [z; z'], [z; z' - z] or z' - z, then standardised.
   void to_features(const Eigen::Ref<const Matrix>& inputs, Matrix& out) const {
-    out = inputs;
-    if (config_.transitions && config_.transition_difference) {
-      const Eigen::Index e = config_.embedding_dim;
-      out.bottomRows(e) -= inputs.topRows(e);
+    const Eigen::Index e = config_.embedding_dim;
+    switch (transition_features()) {
+      case TransitionFeatures::stacked: out = inputs; break;
+      case TransitionFeatures::difference:
+        out = inputs;
+        out.bottomRows(e) -= inputs.topRows(e);
+        break;
+      case TransitionFeatures::change: out = inputs.bottomRows(e) - inputs.topRows(e); break;
     }
     if (config_.standardize_inputs)
       out = ((out.colwise() - shift_).array().colwise() * inverse_scale_.array()).matrix();
   }
 
-  // A gradient with respect to the features, in place, into one with respect to the inputs.
-  void to_input_gradient(Matrix& gradient) const {
-    if (config_.standardize_inputs) gradient.array().colwise() *= inverse_scale_.array();
-    if (config_.transitions && config_.transition_difference) {
-      const Eigen::Index e = config_.embedding_dim;
-      gradient.topRows(e) -= gradient.bottomRows(e);
+  // A gradient with respect to the features (`features`, overwritten) into one with respect to
+  // the inputs (`out`): the feature map's transpose.
+  void to_input_gradient(Matrix& features, Matrix& out) const {
+    if (config_.standardize_inputs) features.array().colwise() *= inverse_scale_.array();
+    const Eigen::Index e = config_.embedding_dim;
+    switch (transition_features()) {
+      case TransitionFeatures::stacked: out = features; break;
+      case TransitionFeatures::difference:
+        out = features;
+        out.topRows(e) -= features.bottomRows(e);
+        break;
+      case TransitionFeatures::change:
+        out.resize(2 * e, features.cols());
+        out.topRows(e) = -features;
+        out.bottomRows(e) = features;
+        break;
     }
   }
 
   DiscriminatorConfig config_;
   nn::Mlp<Scalar> network_;
   nn::Adam<Scalar> optimizer_;
-  Matrix batch_, grad_logits_, policy_input_gradient_, input_gradient_, g_bar_, v_bar_;
+  Matrix batch_, grad_logits_, feature_gradient_, policy_input_gradient_, input_gradient_, g_bar_, v_bar_;
   Vector interpolation_;
-  Vector shift_ = Vector::Zero(input_dim()), inverse_scale_ = Vector::Ones(input_dim());
+  Vector shift_ = Vector::Zero(feature_dim()), inverse_scale_ = Vector::Ones(feature_dim());
   mutable Matrix features_;  // the feature map's output: workspace, also of the const logits()
   std::vector<Matrix> derivative_, second_derivative_, u_, v_, u_bar_, a_bar_, delta_;
 };
