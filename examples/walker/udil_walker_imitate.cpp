@@ -104,6 +104,9 @@ int main(int argc, char** argv) {
   udil::examples::add_discriminator_input_option(app, o.discriminator);
   udil::examples::add_encoder_loss_option(app, o.encoder_loss);
   udil::examples::add_encoder_range_option(app, o.encoder_range);
+  app.add_option("--encoder-initial-weight", o.encoder_initial_weight,
+                 "where g's weights start, strictly inside --encoder-range (default: its centre, "
+                 "0 or bound / 2)");
   app.add_flag("--standardize-encoder-inputs", o.standardize_encoder_inputs,
                "g acts on the learner's states standardised by the warm-up's mean and sd (the "
                "paper: raw states)");

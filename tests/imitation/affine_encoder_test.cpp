@@ -88,6 +88,36 @@ TEST(AffineEncoder, NonnegativeRangeKeepsEveryEntryInZeroToBound) {
   EXPECT_NEAR(z(0, 2), 3.75 * s(0, 2) + 2.5 * (s(1, 2) + s(2, 2)) + 2.5, 1e-12);
 }
 
+// initial_weight moves where W starts, in either range; b stays at the range's centre.
+TEST(AffineEncoder, InitialWeightSetsWhereTheWeightsStart) {
+  udil::Rng rng(12);
+  AffineEncoder<3, double> g({.input_dim = 16, .use_bias = true, .range = udil::WeightRange::nonnegative,
+                              .init_scale = 0.0, .initial_weight = 0.25},
+                             rng);
+  EXPECT_NEAR(g.weights().minCoeff(), 0.25, 1e-12);
+  EXPECT_NEAR(g.weights().maxCoeff(), 0.25, 1e-12);
+  EXPECT_NEAR(g.bias().maxCoeff(), 2.5, 1e-12);
+  // With spread, the raw weights lie within +-1/4 of the preimage: W in 5 sigmoid(logit(0.05) +- 0.25).
+  AffineEncoder<3, double> spread(
+      {.input_dim = 16, .range = udil::WeightRange::nonnegative, .initial_weight = 0.25}, rng);
+  const auto w = [](double t) { return 5.0 / (1.0 + std::exp(-t)); };
+  const double centre = std::log(0.05 / 0.95);
+  EXPECT_GE(spread.weights().minCoeff(), w(centre - 0.25));
+  EXPECT_LE(spread.weights().maxCoeff(), w(centre + 0.25));
+  EXPECT_LT(spread.weights().minCoeff(), 0.22);
+  EXPECT_GT(spread.weights().maxCoeff(), 0.28);
+  AffineEncoder<2, double> symmetric({.input_dim = 4, .init_scale = 0.0, .initial_weight = -1.5}, rng);
+  EXPECT_NEAR(symmetric.weights().maxCoeff(), -1.5, 1e-12);
+  // Outside the open range: a clear error.
+  using Config = udil::AffineEncoderConfig;
+  EXPECT_THROW(AffineEncoder<2>(Config{.input_dim = 4, .range = udil::WeightRange::nonnegative,
+                                       .initial_weight = 0.0},
+                                rng),
+               udil::InvalidArgument);
+  EXPECT_THROW(AffineEncoder<2>(Config{.input_dim = 4, .initial_weight = 5.0}, rng), udil::InvalidArgument);
+  EXPECT_THROW(AffineEncoder<2>(Config{.input_dim = 4, .initial_weight = -5.5}, rng), udil::InvalidArgument);
+}
+
 TEST(AffineEncoder, StandardizedInputsActInUnitsOfTheirSpread) {
   udil::Rng rng(7);
   AffineEncoder<2, double> g({.input_dim = 3, .use_bias = true, .init_scale = 3.0}, rng);

@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <cmath>
+#include <optional>
 #include <string>
 #include <type_traits>
 #include <udil/core/errors.hpp>
@@ -33,6 +34,11 @@ struct AffineEncoderConfig {
   /// Raw parameters start ~ U(-a, a) with a = init_scale / sqrt(input_dim), i.e. PyTorch's
   /// nn.Linear default for init_scale = 1; W then starts near M/2 times that.
   double init_scale = 1.0;
+  /// Where W's entries start: the raw weights spread by init_scale around this value's preimage
+  /// (strictly inside the range). Unset: the range's centre, 0 (symmetric) or M / 2 (nonnegative),
+  /// where a nonnegative g starts by mixing every state entry into every embedding entry at about
+  /// M / 2. b always starts near the centre.
+  std::optional<double> initial_weight;
 };
 
 /// z = W s + b per column, W = M (2 sigmoid(theta_W) - 1), b = M (2 sigmoid(theta_b) - 1), so
@@ -65,8 +71,14 @@ class AffineEncoder {
     const Eigen::Index out = config_.output_dim, in = config_.input_dim;
     parameters_.resize(out * in + (config_.use_bias ? out : 0));
     const double bound = config_.init_scale / std::sqrt(static_cast<double>(in));
+    // The preimage of initial_weight under squash (c0 + c1 tanh(t / 2)).
+    const double centre =
+        config_.initial_weight
+            ? 2.0 * std::atanh((*config_.initial_weight - static_cast<double>(squash_offset())) /
+                               static_cast<double>(squash_scale()))
+            : 0.0;
     for (Eigen::Index i = 0; i < parameters_.size(); ++i)
-      parameters_(i) = static_cast<Scalar>(rng.uniform(-bound, bound));
+      parameters_(i) = static_cast<Scalar>((i < out * in ? centre : 0.0) + rng.uniform(-bound, bound));
     gradients_.setZero(parameters_.size());
     weights_.setZero(out, in);
     bias_.setZero(out);
@@ -232,6 +244,14 @@ class AffineEncoder {
     if (!(config_.init_scale >= 0.0))
       throw InvalidArgument("udil::AffineEncoderConfig::init_scale: must be >= 0, got " +
                             std::to_string(config_.init_scale));
+    if (config_.initial_weight) {
+      const double w = *config_.initial_weight, m = config_.max_magnitude;
+      const double low = config_.range == WeightRange::nonnegative ? 0.0 : -m;
+      if (!(w > low && w < m))
+        throw InvalidArgument("udil::AffineEncoderConfig::initial_weight: must lie strictly inside (" +
+                              std::to_string(low) + ", " + std::to_string(m) + "), got " +
+                              std::to_string(w));
+    }
   }
 
   template <class Check>

@@ -74,6 +74,8 @@ struct DacConfig {
   double encoder_bound = 5.0;  ///< Bound on |W_ij| and |b_i| of g (paper: 5).
   /// g's entries in (-bound, bound) or (0, bound); the paper's text fits both.
   WeightRange encoder_range = WeightRange::symmetric;
+  /// Where g's weights start (AffineEncoderConfig::initial_weight; unset: the range's centre).
+  std::optional<double> encoder_initial_weight;
   /// g acts on the learner's states standardised by the mean and sd of the replay buffer's states
   /// at the first update (the warm-up: `td3.random_steps` env steps, to the end of that episode
   /// with per-episode updates), so that no entry dominates z by its units alone (paper: raw).
@@ -376,6 +378,7 @@ class DacLearner {
     c.use_bias = config.encoder_bias;
     c.max_magnitude = config.encoder_bound;
     c.range = config.encoder_range;
+    c.initial_weight = config.encoder_initial_weight;
     return Encoder(c, rng);
   }
 
