@@ -57,13 +57,13 @@ inline ExpertEmbedding embed_expert(const Demonstrations& demos, const std::stri
 }
 
 /// `env` rewarded by the goal distance in f of the learner's states (the simplified UDIL, or the
-/// XIRL-style baseline with "goal-full"'s f), its entries weighted as `weighting` says.
+/// XIRL-style baseline with "goal-full"'s f), its goal and weights as `options` say.
 template <Environment Env>
 auto goal_distance_environment(Env env, const ExpertEmbedding& expert,
-                               GoalWeighting weighting = GoalWeighting::none) {
+                               const GoalDistanceOptions& options = {}) {
   const ExpertEncoder f_learner = shared_layout_encoder(env.observation_dim(), expert.f);
   return GoalDistanceEnvironment(
-      std::move(env), GoalDistanceReward(expert.embedded, weighting),
+      std::move(env), GoalDistanceReward(expert.embedded, options),
       [f_learner](const typename Env::Observation& s) { return f_learner(s); });
 }
 

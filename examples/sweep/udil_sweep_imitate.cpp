@@ -31,7 +31,7 @@ struct Options {
   std::string learner = "longstick";
   std::string demos;  // default: the shipped set of the expert body
   udil::examples::ImitationRun run;
-  udil::GoalWeighting goal_weighting = udil::GoalWeighting::none;
+  udil::GoalDistanceOptions goal;
 };
 
 // TD3 on `env`'s reward, evaluated on the task score of a fresh arena of the learner's body.
@@ -79,7 +79,7 @@ int run(const Options& o) {
               static_cast<unsigned long long>(run.seed));
   if (run.method == "goal" || run.method == "goal-full") {
     // Simplified UDIL (goal distance in f) or the XIRL-style baseline on the shared full state.
-    train_td3<Env>(goal_distance_environment(Env{}, expert, o.goal_weighting), run);
+    train_td3<Env>(goal_distance_environment(Env{}, expert, o.goal), run);
   } else if (run.method == "reward" || run.method == "reward-dense") {
     // The ceiling: the same policy learner on the arena's own reward.
     train_td3<Env>(Env({.reward = run.method == "reward" ? RewardKind::sparse : RewardKind::dense}),
@@ -121,7 +121,13 @@ int main(int argc, char** argv) {
   app.add_option("--demos", o.demos,
                  "expert demonstrations (default: the shipped set of --expert)");
   udil::examples::add_run_options(app, o.run);
-  app.add_option("--goal-weighting", o.goal_weighting,
+  app.add_option("--goal", o.goal.goal,
+                 "goal methods: the goal among the demonstrations' final embedded states, their "
+                 "mean (XIRL) or their median (robust to demonstrations that end short)")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, udil::GoalStatistic>{
+          {"mean", udil::GoalStatistic::mean}, {"median", udil::GoalStatistic::median}}))
+      ->default_str("mean");
+  app.add_option("--goal-weighting", o.goal.weighting,
                  "goal methods: none (XIRL's distance) or final-spread (each entry of z - goal "
                  "divided by the demonstrations' final-state spread)")
       ->transform(CLI::CheckedTransformer(std::map<std::string, udil::GoalWeighting>{

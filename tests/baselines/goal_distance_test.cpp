@@ -32,7 +32,7 @@ TEST(GoalDistance, FinalSpreadWeightingDividesEachEntryByTheFinalStatesSpread) {
       0, 1;
   b << 4, 2,  //
       4, 1;
-  const udil::GoalDistanceReward r({a, b}, udil::GoalWeighting::final_spread);
+  const udil::GoalDistanceReward r({a, b}, {.weighting = udil::GoalWeighting::final_spread});
   EXPECT_EQ(r.goal(), Eigen::Vector2d(2, 1));
   EXPECT_NEAR(r.weights()(0), 0.5, 1e-12);
   EXPECT_NEAR(r.weights()(1), 500.0, 1e-9);
@@ -40,8 +40,37 @@ TEST(GoalDistance, FinalSpreadWeightingDividesEachEntryByTheFinalStatesSpread) {
   const double start = std::sqrt(1.0 + 250000.0);
   EXPECT_NEAR(r.scale(), 1.0 / start, 1e-12);
   EXPECT_NEAR(r(Eigen::Vector2d(4, 1)), -1.0 / start, 1e-12);
-  EXPECT_THROW(udil::GoalDistanceReward({a, a}, udil::GoalWeighting::final_spread),
+  EXPECT_THROW(udil::GoalDistanceReward({a, a}, {.weighting = udil::GoalWeighting::final_spread}),
                udil::InvalidArgument);
+}
+
+TEST(GoalDistance, MedianGoalIgnoresADemonstrationThatEndsShort) {
+  // Final states (1, 5), (1.2, 5), (-3, 0): the mean (-0.27, 3.33) lies where no demonstration
+  // ends, the median (1, 5) where two do. With four final states the median of a row is the mean
+  // of its two middle values.
+  auto ending_at = [](double x, double y) {
+    Eigen::MatrixXd t(2, 2);
+    t << 0, 0,  //
+        x, y;
+    return t;
+  };
+  const std::vector<Eigen::MatrixXd> three{ending_at(1, 5), ending_at(1.2, 5), ending_at(-3, 0)};
+  const udil::GoalDistanceReward mean(three);
+  EXPECT_NEAR(mean.goal()(1), 10.0 / 3.0, 1e-12);
+  const udil::GoalDistanceReward median(three, {.goal = udil::GoalStatistic::median});
+  EXPECT_EQ(median.goal(), Eigen::Vector2d(1, 5));
+  EXPECT_DOUBLE_EQ(median(Eigen::Vector2d(1, 5)), 0.0);
+  // Start distances |(1, 5)| each: scale 1 / sqrt(26).
+  EXPECT_NEAR(median.scale(), 1.0 / std::sqrt(26.0), 1e-12);
+  auto four = three;
+  four.push_back(ending_at(2, 6));
+  EXPECT_EQ(udil::GoalDistanceReward(four, {.goal = udil::GoalStatistic::median}).goal(),
+            Eigen::Vector2d(1.1, 5));
+  // final_spread then measures the spread about the median: rms of (0, 0.2, -4) and (0, 0, -5).
+  const udil::GoalDistanceReward weighted(
+      three, {.goal = udil::GoalStatistic::median, .weighting = udil::GoalWeighting::final_spread});
+  EXPECT_NEAR(weighted.weights()(0), 1.0 / std::sqrt((0.04 + 16.0) / 3.0), 1e-12);
+  EXPECT_NEAR(weighted.weights()(1), 1.0 / std::sqrt(25.0 / 3.0), 1e-12);
 }
 
 TEST(GoalDistance, RejectsUnusableDemonstrations) {

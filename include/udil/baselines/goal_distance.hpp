@@ -1,17 +1,19 @@
 #pragma once
 /// @file
 /// The goal-distance reward ("simplified UDIL", XIRL-style): r = -scale * ||f_L(s') - goal||, with
-/// goal = mean embedding of the demonstrations' final states and
-/// scale = 1 / mean_i ||embedding of demonstration i's first state - goal||, so a learner that
-/// stays at a typical start earns about -1 per step and one at the goal earns 0. Optionally each
-/// entry of the difference is divided by the spread of the demonstrations' final states in it
-/// (GoalWeighting::final_spread), so entries on which the demonstrations end alike count most.
+/// goal = mean embedding of the demonstrations' final states (optionally their median,
+/// GoalStatistic::median) and scale = 1 / mean_i ||embedding of demonstration i's first state -
+/// goal||, so a learner that stays at a typical start earns about -1 per step and one at the goal
+/// earns 0. Optionally each entry of the difference is divided by the spread of the
+/// demonstrations' final states in it (GoalWeighting::final_spread), so entries on which the
+/// demonstrations end alike count most.
 
 #include <udil/core/environment.hpp>
 #include <udil/core/errors.hpp>
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <string>
@@ -28,16 +30,29 @@ enum class GoalWeighting {
                 ///< the largest): where demonstrations end far apart, the goal says little
 };
 
+/// Which statistic of the demonstrations' final embedded states is the goal.
+enum class GoalStatistic {
+  mean,   ///< their mean (XIRL)
+  median  ///< their median, entry by entry: a few demonstrations that end short of the task (a
+          ///< block left behind) do not pull the goal out of where the others end
+};
+
+/// How a GoalDistanceReward forms its goal and distance (defaults: XIRL).
+struct GoalDistanceOptions {
+  GoalStatistic goal = GoalStatistic::mean;       ///< the goal among the final states
+  GoalWeighting weighting = GoalWeighting::none;  ///< the weights of z - goal's entries
+};
+
 /// The goal embedding and distance scale computed from embedded demonstrations.
 class GoalDistanceReward {
  public:
   /// From the expert's embedded trajectories (each T_i x d, rows = time, at least one row each).
   explicit GoalDistanceReward(const std::vector<Eigen::MatrixXd>& embedded_trajectories,
-                              GoalWeighting weighting = GoalWeighting::none) {
+                              const GoalDistanceOptions& options = {}) {
     if (embedded_trajectories.empty())
       throw InvalidArgument("GoalDistanceReward: no embedded trajectories");
     const Eigen::Index d = embedded_trajectories.front().cols();
-    goal_ = Eigen::VectorXd::Zero(d);
+    Eigen::MatrixXd finals(d, static_cast<Eigen::Index>(embedded_trajectories.size()));
     for (std::size_t i = 0; i < embedded_trajectories.size(); ++i) {
       const auto& t = embedded_trajectories[i];
       if (t.rows() == 0 || t.cols() != d)
@@ -45,16 +60,15 @@ class GoalDistanceReward {
                               " has shape " + std::to_string(t.rows()) + "x" +
                               std::to_string(t.cols()) + ", expected at least one row and " +
                               std::to_string(d) + " columns");
-      goal_ += t.row(t.rows() - 1).transpose();
+      finals.col(static_cast<Eigen::Index>(i)) = t.row(t.rows() - 1).transpose();
     }
     const auto n = static_cast<double>(embedded_trajectories.size());
-    goal_ /= n;
+    goal_ = options.goal == GoalStatistic::median ? median(finals) : finals.rowwise().mean();
     weights_ = Eigen::VectorXd::Ones(d);
-    if (weighting == GoalWeighting::final_spread) {
-      Eigen::ArrayXd variance = Eigen::ArrayXd::Zero(d);
-      for (const auto& t : embedded_trajectories)
-        variance += (t.row(t.rows() - 1).transpose() - goal_).array().square();
-      const Eigen::ArrayXd sd = (variance / n).sqrt();
+    if (options.weighting == GoalWeighting::final_spread) {
+      // The root-mean-square deviation from the goal: the sd for the mean goal.
+      const Eigen::ArrayXd sd =
+          ((finals.colwise() - goal_).array().square().rowwise().sum() / n).sqrt();
       if (!(sd.maxCoeff() > 0.0))
         throw InvalidArgument(
             "GoalDistanceReward: GoalWeighting::final_spread needs demonstrations whose final "
@@ -89,6 +103,19 @@ class GoalDistanceReward {
   const Eigen::VectorXd& weights() const { return weights_; }
 
  private:
+  // Per row; the mean of the two middle values for an even count.
+  static Eigen::VectorXd median(const Eigen::MatrixXd& columns) {
+    Eigen::VectorXd out(columns.rows());
+    std::vector<double> row(static_cast<std::size_t>(columns.cols()));
+    for (Eigen::Index r = 0; r < columns.rows(); ++r) {
+      for (Eigen::Index c = 0; c < columns.cols(); ++c) row[static_cast<std::size_t>(c)] = columns(r, c);
+      std::sort(row.begin(), row.end());
+      const std::size_t m = row.size() / 2;
+      out(r) = row.size() % 2 ? row[m] : 0.5 * (row[m - 1] + row[m]);
+    }
+    return out;
+  }
+
   double distance(const Eigen::Ref<const Eigen::VectorXd>& z) const {
     return (z - goal_).cwiseProduct(weights_).norm();
   }
