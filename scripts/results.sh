@@ -62,3 +62,9 @@ figure sweep_goal_weighting_longstick "Longstick from Gripper: goal distance in 
   "goal distance in f (XIRL's)=docs/runs/sweep_ceiling/longstick_from_gripper_goal_s[0-9]*.csv" \
   "goal distance in f, final-spread weighting=docs/runs/sweep_spread/longstick_from_gripper_goal_spread_s[0-9]*.csv" \
   "sparse reward (ceiling)=docs/runs/sweep_ceiling/longstick_from_gripper_reward_s[0-9]*.csv"
+figure sweep_goal_median_longstick "Longstick from Gripper: the goal at the median of the final states" "score (fraction of blocks in the zone)" \
+  "mean goal (XIRL's)=docs/runs/sweep_ceiling/longstick_from_gripper_goal_s[0-9]*.csv" \
+  "median goal=docs/runs/sweep_median/longstick_from_gripper_goal_median_s[0-9]*.csv" \
+  "mean goal, final-spread weighting=docs/runs/sweep_spread/longstick_from_gripper_goal_spread_s[0-9]*.csv" \
+  "median goal, final-spread weighting=docs/runs/sweep_median/longstick_from_gripper_goal_median_spread_s[0-9]*.csv" \
+  "sparse reward (ceiling)=docs/runs/sweep_ceiling/longstick_from_gripper_reward_s[0-9]*.csv"
