@@ -67,4 +67,9 @@ figure sweep_goal_median_longstick "Longstick from Gripper: the goal at the medi
   "median goal=docs/runs/sweep_median/longstick_from_gripper_goal_median_s[0-9]*.csv" \
   "mean goal, final-spread weighting=docs/runs/sweep_spread/longstick_from_gripper_goal_spread_s[0-9]*.csv" \
   "median goal, final-spread weighting=docs/runs/sweep_median/longstick_from_gripper_goal_median_spread_s[0-9]*.csv" \
+  "full state, median goal, final-spread weighting=docs/runs/sweep_median/longstick_from_gripper_goal-full_median_spread_s[0-9]*.csv" \
   "sparse reward (ceiling)=docs/runs/sweep_ceiling/longstick_from_gripper_reward_s[0-9]*.csv"
+figure rung3_hopper_from_cheetah_150k_init "rung 3: hopper from cheetah, D on the step alone, g starting small" "$distance" \
+  "nonnegative g, every 10, standardised g inputs=docs/runs/rung3_150k/hopper_from_cheetah_udil_stddiff_nonneg_every10_stdg_s[0-9]*.csv" \
+  "same, D on the step alone=docs/runs/rung3_150k/hopper_from_cheetah_udil_stdchange_nonneg_every10_stdg_s[0-9]*.csv" \
+  "same D as first, g's weights start at 0.25=docs/runs/rung3_150k/hopper_from_cheetah_udil_stddiff_nonneg_every10_stdg_init025_s[0-9]*.csv"
