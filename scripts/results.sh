@@ -34,6 +34,8 @@ for body in hopper walker cheetah; do
   series=("oracle g, standardized-difference D=docs/runs/ladder_rung1/${body}_from_${body}_oracle_s[0-9]*.csv")
   ls docs/runs/ladder_rung1/${body}_from_${body}_oracle_stacked_s[0-9]*.csv > /dev/null 2>&1 &&
     series+=("oracle g, stacked D (DAC)=docs/runs/ladder_rung1/${body}_from_${body}_oracle_stacked_s[0-9]*.csv")
+  ls docs/runs/ladder_rung1/${body}_from_${body}_oracle_256_s[0-9]*.csv > /dev/null 2>&1 &&
+    series+=("oracle g, standardized-difference D, 256 wide=docs/runs/ladder_rung1/${body}_from_${body}_oracle_256_s[0-9]*.csv")
   figure "ladder_rung1_$body" "rung 1: $body from its own demonstrations" "$distance" "${series[@]}"
 done
 figure rung3_hopper_from_cheetah_150k "rung 3: hopper from cheetah, learned g" "$distance" \
@@ -73,3 +75,7 @@ figure rung3_hopper_from_cheetah_150k_init "rung 3: hopper from cheetah, D on th
   "nonnegative g, every 10, standardised g inputs=docs/runs/rung3_150k/hopper_from_cheetah_udil_stddiff_nonneg_every10_stdg_s[0-9]*.csv" \
   "same, D on the step alone=docs/runs/rung3_150k/hopper_from_cheetah_udil_stdchange_nonneg_every10_stdg_s[0-9]*.csv" \
   "same D as first, g's weights start at 0.25=docs/runs/rung3_150k/hopper_from_cheetah_udil_stddiff_nonneg_every10_stdg_init025_s[0-9]*.csv"
+figure sweep_final_longstick_from_gripper "Longstick from Gripper, seeds 0-5" "score (fraction of blocks in the zone)" \
+  "simplified UDIL (median goal, final-spread weighting)=docs/runs/sweep_final/longstick_from_gripper_goal_median_spread_s[0-9]*.csv" \
+  "XIRL-style full-state baseline=docs/runs/sweep_final/longstick_from_gripper_goal-full_s[0-9]*.csv" \
+  "sparse reward (ceiling)=docs/runs/sweep_final/longstick_from_gripper_reward_s[0-9]*.csv"
