@@ -5,7 +5,11 @@
 #include <udil/baselines/gwil.hpp>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <limits>
+#include <string>
+#include <vector>
 
 namespace {
 
@@ -107,6 +111,98 @@ TEST(Gwil, SameSeedSameRun) {
   EXPECT_EQ(a.last_episode_rewards(), b.last_episode_rewards());
   EXPECT_EQ(a.td3().actor().parameters(), b.td3().actor().parameters());
   EXPECT_NE(a.td3().actor().parameters(), other.td3().actor().parameters());
+}
+
+std::string temp_path(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / ("udil_baselines_gwil_" + name)).string();
+}
+
+std::vector<double> fields(const udil::GwilStatistics& s) {
+  return {s.gw_loss, s.solver_iterations, s.converged_fraction, s.critic_loss};
+}
+
+// A small, fast learner for the resume tests.
+udil::GwilConfig resume_config() {
+  udil::GwilConfig c = small_config();
+  c.td3.actor_hidden = {16, 16};
+  c.td3.critic_hidden = {16, 16};
+  c.td3.random_steps = 150;
+  c.evaluation_interval = 300;
+  c.evaluation_episodes = 3;
+  return c;
+}
+
+// Stopped between evaluations, saved, restored into a learner of another seed and continued: the
+// uninterrupted run's curve, statistics (their means span the checkpoint), rewards and networks.
+TEST(Gwil, ResumeEqualsUninterrupted) {
+  const udil::GwilConfig c = resume_config();
+  udil::GwilLearner<PointMass> a(PointMass{}, expert(), c, 5), b(PointMass{}, expert(), c, 5);
+  a.train(900);
+  b.train(450);  // evaluated at 300; 450 is an episode end between evaluations
+  const std::string path = temp_path("resume.ckpt");
+  b.save_checkpoint(path);
+  udil::GwilLearner<PointMass> resumed(PointMass{}, expert(), c, 123);
+  resumed.load_checkpoint(path);
+  EXPECT_EQ(resumed.env_steps(), 450u);
+  EXPECT_EQ(resumed.learning_curve(), b.learning_curve());
+  EXPECT_EQ(fields(resumed.statistics()), fields(b.statistics()));
+  EXPECT_EQ(resumed.last_episode_rewards(), b.last_episode_rewards());
+  resumed.train(450);
+  ASSERT_EQ(a.learning_curve().size(), 3u);
+  EXPECT_EQ(resumed.learning_curve(), a.learning_curve());
+  EXPECT_EQ(fields(resumed.statistics()), fields(a.statistics()));
+  EXPECT_EQ(resumed.last_episode_rewards(), a.last_episode_rewards());
+  EXPECT_EQ(Eigen::VectorXf(resumed.td3().actor().parameters()),
+            Eigen::VectorXf(a.td3().actor().parameters()));
+  EXPECT_EQ(Eigen::VectorXf(resumed.td3().critic2().parameters()),
+            Eigen::VectorXf(a.td3().critic2().parameters()));
+  std::filesystem::remove(path);
+}
+
+// The periodic checkpoints land at the first episode end after each interval, and a run
+// continued from the last one ends where the uninterrupted run does.
+TEST(Gwil, PeriodicCheckpointsResumeTheRun) {
+  udil::GwilConfig c = resume_config();
+  c.checkpoint_path = temp_path("periodic.ckpt");
+  c.checkpoint_interval = 200;
+  udil::GwilLearner<PointMass> whole(PointMass{}, expert(), c, 8), part(PointMass{}, expert(), c, 8);
+  whole.train(600);
+  std::filesystem::remove(c.checkpoint_path);
+  part.train(500);  // checkpoints after 210 and 405 (15-step episodes)
+  udil::GwilLearner<PointMass> resumed(PointMass{}, expert(), c, 8);
+  resumed.load_checkpoint(c.checkpoint_path);
+  EXPECT_EQ(resumed.env_steps(), 405u);
+  resumed.train(600 - 405);
+  EXPECT_EQ(resumed.env_steps(), whole.env_steps());
+  EXPECT_EQ(resumed.learning_curve(), whole.learning_curve());
+  EXPECT_EQ(Eigen::VectorXf(resumed.td3().actor().parameters()),
+            Eigen::VectorXf(whole.td3().actor().parameters()));
+  std::filesystem::remove(c.checkpoint_path);
+}
+
+TEST(Gwil, BadCheckpointsAndSettingsAreRejected) {
+  udil::GwilConfig c = small_config();
+  c.checkpoint_interval = 100;  // and no path
+  EXPECT_THROW(udil::GwilLearner<PointMass>(PointMass{}, expert(), c, 0), udil::InvalidArgument);
+  udil::GwilLearner<PointMass> learner(PointMass{}, expert(), small_config(), 0);
+  EXPECT_THROW(learner.load_checkpoint(temp_path("missing.ckpt")), udil::FileError);
+  const std::string path = temp_path("damaged.ckpt");
+  learner.save_checkpoint(path);
+  {
+    std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekg(40);
+    const char byte = static_cast<char>(f.get());
+    f.seekp(40);
+    f.put(static_cast<char>(byte ^ 0x5a));
+  }
+  EXPECT_THROW(learner.load_checkpoint(path), udil::FileError);
+  // Another architecture: the networks' shapes do not match.
+  udil::GwilConfig wider = small_config();
+  wider.td3.actor_hidden = {32, 64};
+  udil::GwilLearner<PointMass>(PointMass{}, expert(), small_config(), 0).save_checkpoint(path);
+  udil::GwilLearner<PointMass> other(PointMass{}, expert(), wider, 0);
+  EXPECT_THROW(other.load_checkpoint(path), udil::FileError);
+  std::filesystem::remove(path);
 }
 
 // End to end: GWIL makes the learner's trajectories match the expert's shape (GW loss well below

@@ -1,8 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <toy/point_mass.hpp>
 #include <udil/rl/td3.hpp>
 
+#include <filesystem>
 #include <limits>
+#include <vector>
 
 namespace {
 
@@ -138,6 +141,66 @@ TEST(Td3, SameSeedSameAgentAndCheckpointResumesExactly) {
   EXPECT_EQ(Eigen::VectorXf(a.critic2().parameters()),
             Eigen::VectorXf(resumed.critic2().parameters()));
   EXPECT_EQ(a.update_count(), resumed.update_count());
+}
+
+// A run_td3 run interrupted after a checkpoint and continued from it takes the uninterrupted run's
+// steps: the same episode returns after the checkpoint, the same final networks.
+TEST(Td3, RunContinuedFromACheckpointEqualsTheUninterruptedRun) {
+  udil::Td3Config config = small_config();
+  config.random_steps = 100;
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "udil_rl_td3_run.ckpt").string();
+  struct Run {
+    udil::Rng rng;
+    udil::Td3<float> agent;
+    udil::ReplayBuffer<float> buffer{2, 2, 1000};
+    std::vector<std::pair<std::uint64_t, double>> episodes;
+    std::vector<std::uint64_t> checkpoints;
+    udil::Td3Callbacks callbacks;
+    Run(const udil::Td3Config& c, const std::string& path, std::uint64_t seed)
+        : rng(seed), agent(2, 2, c, rng) {
+      callbacks.on_episode = [this](std::uint64_t t, double r) { episodes.emplace_back(t, r); };
+      callbacks.checkpoint_interval = 200;
+      callbacks.on_checkpoint = [this, path](std::uint64_t t) {
+        checkpoints.push_back(t);
+        udil::save_td3_checkpoint(path, agent, buffer, rng, t);
+      };
+    }
+  };
+  udil::toy::PointMass env_a, env_b;
+  Run whole(config, path, 11);
+  udil::run_td3(env_a, whole.agent, whole.buffer, 600, whole.rng, whole.callbacks);
+  // Point-mass episodes are 15 steps: the first episode ends after 200, 400 (not at 600, the end).
+  EXPECT_EQ(whole.checkpoints, (std::vector<std::uint64_t>{210, 405}));
+
+  Run first(config, path, 11);
+  udil::run_td3(env_b, first.agent, first.buffer, 300, first.rng, first.callbacks);
+  EXPECT_EQ(first.checkpoints, (std::vector<std::uint64_t>{210}));
+  Run resumed(config, path, 99);  // another initialisation: everything must come from the file
+  const std::uint64_t done = udil::load_td3_checkpoint(path, resumed.agent, resumed.buffer, resumed.rng);
+  EXPECT_EQ(done, 210u);
+  EXPECT_EQ(resumed.buffer.size(), 210);
+  EXPECT_EQ(udil::run_td3(env_b, resumed.agent, resumed.buffer, 600 - done, resumed.rng,
+                          resumed.callbacks, done),
+            600u);
+  EXPECT_EQ(resumed.checkpoints, (std::vector<std::uint64_t>{405}));
+  const std::vector<std::pair<std::uint64_t, double>> after(whole.episodes.begin() + 14,
+                                                            whole.episodes.end());
+  ASSERT_EQ(whole.episodes[13].first, 210u);
+  EXPECT_EQ(resumed.episodes, after);
+  EXPECT_EQ(Eigen::VectorXf(resumed.agent.actor().parameters()),
+            Eigen::VectorXf(whole.agent.actor().parameters()));
+  EXPECT_EQ(Eigen::VectorXf(resumed.agent.critic1().parameters()),
+            Eigen::VectorXf(whole.agent.critic1().parameters()));
+  EXPECT_EQ(resumed.agent.update_count(), whole.agent.update_count());
+
+  // Another architecture or buffer does not load silently.
+  udil::Td3Config wider = small_config();
+  wider.actor_hidden = {32, 16};
+  Run mismatched(wider, path, 11);
+  EXPECT_THROW(udil::load_td3_checkpoint(path, mismatched.agent, mismatched.buffer, mismatched.rng),
+               udil::FileError);
+  std::filesystem::remove(path);
 }
 
 }  // namespace

@@ -7,12 +7,15 @@
 /// buffer of a TD3 agent that is updated after every env step. GWIL used SAC; udil uses its TD3.
 /// GW sees only distances inside each domain, so the policy is recovered at best up to an isometry
 /// of the expert's trajectory (GWIL's Remark 1): e.g. a mirrored or reversed motion scores as well.
+/// Like DacLearner it checkpoints at episode ends and resumes bit for bit.
 
 #include <udil/baselines/gromov_wasserstein.hpp>
 #include <udil/core/environment.hpp>
 #include <udil/core/errors.hpp>
 #include <udil/core/random.hpp>
+#include <udil/io/checkpoint.hpp>
 #include <udil/rl/dac_learner.hpp>
+#include <udil/rl/detail/learner_checkpoint.hpp>
 #include <udil/rl/detail/running_mean.hpp>
 #include <udil/rl/evaluation.hpp>
 #include <udil/rl/replay_buffer.hpp>
@@ -21,12 +24,14 @@
 
 #include <Eigen/Core>
 
+#include <array>
 #include <cmath>
 #include <concepts>
 #include <cstdint>
 #include <optional>
 #include <ostream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace udil {
@@ -57,6 +62,9 @@ struct GwilConfig {
   std::uint64_t evaluation_seed =
       1'000'000;  ///< Evaluation episode i is reset with seed evaluation_seed + i.
   std::ostream* progress = nullptr;  ///< Progress line after each evaluation (nullptr = quiet).
+  std::string checkpoint_path;  ///< Checkpoint file (empty = none), written atomically ...
+  std::uint64_t checkpoint_interval =
+      0;  ///< ... at the first episode end after every this many env steps (0 = never).
 
   /// Throws `InvalidArgument` naming the first bad field.
   void validate() const {
@@ -67,6 +75,8 @@ struct GwilConfig {
       fail("reward_scale: must be finite and > 0");
     if (max_episode_steps < 1) fail("max_episode_steps: must be >= 1");
     if (evaluation_episodes < 1) fail("evaluation_episodes: must be >= 1");
+    if (checkpoint_interval > 0 && checkpoint_path.empty())
+      fail("checkpoint_path: needed when checkpoint_interval > 0");
   }
 };
 
@@ -102,7 +112,8 @@ class GwilLearner {
         expert_distances_(expert_matrix(expert_trajectory, config_)),
         td3_(env_.observation_dim(), env_.action_dim(), config_.td3, rng_),
         buffer_(env_.observation_dim(), env_.action_dim(), config_.td3.buffer_capacity),
-        next_evaluation_(config_.evaluation_interval) {}
+        next_evaluation_(config_.evaluation_interval),
+        next_checkpoint_(config_.checkpoint_interval) {}
 
   /// Train for `steps` more env steps (whole episodes: may overrun by less than one episode).
   void train(std::uint64_t steps) {
@@ -132,6 +143,41 @@ class GwilLearner {
   /// The deterministic action for an observation.
   typename Env::Action act(const typename Env::Observation& observation) const {
     return typename Env::Action(td3_.act(Eigen::VectorXd(observation)));
+  }
+
+  /// Write the whole learner state to `path` atomically (between `train` calls or from the
+  /// periodic checkpoints: always at an episode end, where no episode is half stored). Resuming
+  /// with `load_checkpoint` continues the same run exactly.
+  void save_checkpoint(const std::string& path) const {
+    Checkpoint c;
+    td3_.save(c, "td3/");
+    buffer_.save(c, "buffer/");
+    c.put_rng("rng", rng_);
+    c.put_integers("counters", {env_steps_, next_evaluation_, next_checkpoint_});
+    detail::put_learning_curve(c, "learning_curve", curve_);
+    detail::put_statistics(c, "statistics", statistic_fields(*this));
+    c.put("last_episode_rewards", last_rewards_);
+    c.save(path);
+  }
+
+  /// Restore a state written by `save_checkpoint` into a learner built with the same settings,
+  /// environment and expert trajectory (the expert's distances are not stored: they follow from
+  /// those).
+  void load_checkpoint(const std::string& path) {
+    const Checkpoint c = Checkpoint::load(path);
+    td3_.load(c, "td3/");
+    buffer_.load(c, "buffer/");
+    c.get_rng("rng", rng_);
+    const auto counters = c.integers("counters");
+    if (counters.size() != 3)
+      throw FileError(path, "checkpoint entry 'counters' has " + std::to_string(counters.size()) +
+                                " values, expected 3 (not a GwilLearner checkpoint?)");
+    env_steps_ = counters[0];
+    next_evaluation_ = counters[1];
+    next_checkpoint_ = counters[2];
+    curve_ = detail::get_learning_curve<EvaluationPoint>(c, "learning_curve");
+    detail::get_statistics(c, "statistics", statistic_fields(*this));
+    last_rewards_ = c.matrix<double>("last_episode_rewards");
   }
 
   /// Env steps taken so far.
@@ -199,6 +245,10 @@ class GwilLearner {
       while (next_evaluation_ <= env_steps_) next_evaluation_ += config_.evaluation_interval;
       record_evaluation();
     }
+    if (config_.checkpoint_interval > 0 && env_steps_ >= next_checkpoint_) {
+      while (next_checkpoint_ <= env_steps_) next_checkpoint_ += config_.checkpoint_interval;
+      save_checkpoint(config_.checkpoint_path);
+    }
   }
 
   // Couple the episode with the expert and store its transitions with their pseudo-rewards.
@@ -227,11 +277,19 @@ class GwilLearner {
   void record_evaluation() {
     const Evaluation e = evaluate_policy();
     curve_.push_back({env_steps_, e.mean, e.standard_error});
-    statistics_.gw_loss = running_.gw_loss.take();
-    statistics_.solver_iterations = running_.solver_iterations.take();
-    statistics_.converged_fraction = running_.converged_fraction.take();
-    statistics_.critic_loss = running_.critic_loss.take();
+    for (const auto& [running, statistic] : statistic_fields(*this)) *statistic = running->take();
     if (progress_) progress_->report(env_steps_, std::make_pair(e.mean, e.standard_error));
+  }
+
+  // Each running mean with the statistic it is taken into (const for a const learner).
+  template <class Self>
+  static auto statistic_fields(Self& self) {
+    auto& r = self.running_;
+    auto& s = self.statistics_;
+    return std::array{std::pair{&r.gw_loss, &s.gw_loss},
+                      std::pair{&r.solver_iterations, &s.solver_iterations},
+                      std::pair{&r.converged_fraction, &s.converged_fraction},
+                      std::pair{&r.critic_loss, &s.critic_loss}};
   }
 
   GwilConfig config_;
@@ -240,7 +298,7 @@ class GwilLearner {
   Eigen::MatrixXd expert_distances_;
   Td3<Scalar> td3_;
   ReplayBuffer<Scalar> buffer_;
-  std::uint64_t env_steps_ = 0, next_evaluation_ = 0;
+  std::uint64_t env_steps_ = 0, next_evaluation_ = 0, next_checkpoint_ = 0;
   std::vector<EvaluationPoint> curve_;
   GwilStatistics statistics_;
   struct {

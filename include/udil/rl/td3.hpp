@@ -3,7 +3,8 @@
 /// TD3 (Fujimoto et al. 2018): a deterministic tanh actor, twin critics on [s; a], target networks
 /// with soft updates, target-policy smoothing and delayed actor updates. `Td3<Scalar>` is the agent
 /// (one `update` per minibatch, rewards supplied by the caller so imitation learners can recompute
-/// them); `train_td3` trains one on an environment's own reward (e.g. experts).
+/// them); `run_td3` and `train_td3` train one on an environment's own reward (e.g. experts), and
+/// `save_td3_checkpoint` / `load_td3_checkpoint` let a `run_td3` run stop and continue bit for bit.
 
 #include <udil/core/environment.hpp>
 #include <udil/core/errors.hpp>
@@ -286,13 +287,20 @@ struct Td3Callbacks {
   /// Every `evaluation_interval` env steps (0 = never), with the env steps so far.
   std::function<void(std::uint64_t env_steps)> on_evaluation;
   std::uint64_t evaluation_interval = 0;  ///< Env steps between `on_evaluation` calls.
+  /// At the first episode end after every `checkpoint_interval` env steps (0 = never), after
+  /// `on_episode`, but not at the run's last step: where `save_td3_checkpoint` can save the run.
+  std::function<void(std::uint64_t env_steps)> on_checkpoint;
+  std::uint64_t checkpoint_interval = 0;  ///< Env steps between `on_checkpoint` calls.
 };
 
 /// Run `agent` on `env` for `steps` env steps, storing transitions in `buffer` and updating after
 /// every step (`updates_per_step` updates once `random_steps` have passed). Episodes end on
 /// termination (stored as terminal) or truncation (bootstrapped); each reset takes a seed drawn
 /// from `rng`. `steps_done` is the number of env steps already taken with this agent (for the
-/// random phase and the learning-rate schedule); the new total is returned.
+/// random phase, the learning-rate schedule and the checkpoint times); the new total is returned.
+/// A run continued from a checkpoint (see `load_td3_checkpoint`) with the same `env`, callbacks
+/// and end takes exactly the steps the uninterrupted run took, provided `env.reset(seed)` makes
+/// the episode depend on its seed alone.
 template <Environment Env, class Scalar>
 std::uint64_t run_td3(Env& env, Td3<Scalar>& agent, ReplayBuffer<Scalar>& buffer, std::uint64_t steps, Rng& rng,
                       const Td3Callbacks& callbacks = {}, std::uint64_t steps_done = 0) {
@@ -304,6 +312,10 @@ std::uint64_t run_td3(Env& env, Td3<Scalar>& agent, ReplayBuffer<Scalar>& buffer
   TransitionBatch<Scalar> batch;
   const std::uint64_t end = steps_done + steps;
   std::uint64_t t = steps_done;
+  const std::uint64_t every = callbacks.on_checkpoint ? callbacks.checkpoint_interval : 0;
+  // The first multiple of `every` after `steps_done`: a resumed run checkpoints where the
+  // uninterrupted one did.
+  std::uint64_t next_checkpoint = every > 0 ? (steps_done / every + 1) * every : 0;
   while (t < end) {
     Eigen::VectorXd observation = env.reset(rng());
     double episode_return = 0.0;
@@ -333,8 +345,40 @@ std::uint64_t run_td3(Env& env, Td3<Scalar>& agent, ReplayBuffer<Scalar>& buffer
         callbacks.on_evaluation(t);
     }
     if (done && callbacks.on_episode) callbacks.on_episode(t, episode_return);
+    // Not at the end: a checkpoint there would continue a finished run into the same end again.
+    if (done && every > 0 && t >= next_checkpoint && t < end) {
+      next_checkpoint = (t / every + 1) * every;
+      callbacks.on_checkpoint(t);
+    }
   }
   return t;
+}
+
+/// Save what a `run_td3` run needs to continue exactly (the agent, its replay buffer, the run's
+/// generator and its env steps so far) to `path`, atomically; call it from
+/// `Td3Callbacks::on_checkpoint`, i.e. at an episode end.
+template <class Scalar>
+void save_td3_checkpoint(const std::string& path, const Td3<Scalar>& agent,
+                         const ReplayBuffer<Scalar>& buffer, const Rng& rng,
+                         std::uint64_t env_steps) {
+  Checkpoint c;
+  agent.save(c, "td3/");
+  buffer.save(c, "buffer/");
+  c.put_rng("rng", rng);
+  c.put_integer("env_steps", env_steps);
+  c.save(path);
+}
+
+/// Restore a run saved by `save_td3_checkpoint` into an agent and buffer built with the same
+/// settings; returns its env steps, the `steps_done` with which `run_td3` continues it.
+template <class Scalar>
+std::uint64_t load_td3_checkpoint(const std::string& path, Td3<Scalar>& agent,
+                                  ReplayBuffer<Scalar>& buffer, Rng& rng) {
+  const Checkpoint c = Checkpoint::load(path);
+  agent.load(c, "td3/");
+  buffer.load(c, "buffer/");
+  c.get_rng("rng", rng);
+  return c.integer("env_steps");
 }
 
 /// Train a new TD3 agent on `env`'s own reward for `steps` env steps; the simple entry point for

@@ -1,0 +1,60 @@
+#pragma once
+/// @file
+/// Checkpoint entries the learners share: the learning curve so far and the training statistics
+/// (each running mean's sum and count with the value last taken from it), so that a resumed
+/// learner reports what the uninterrupted one would have.
+
+#include <udil/io/checkpoint.hpp>
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace udil::detail {
+
+/// Store `curve` (points with env_steps, mean, standard_error) under `name`, one column each.
+template <class Point>
+void put_learning_curve(Checkpoint& c, const std::string& name, const std::vector<Point>& curve) {
+  Eigen::MatrixXd m(3, static_cast<Eigen::Index>(curve.size()));
+  for (std::size_t i = 0; i < curve.size(); ++i)
+    m.col(static_cast<Eigen::Index>(i)) << static_cast<double>(curve[i].env_steps), curve[i].mean,
+        curve[i].standard_error;
+  c.put(name, m);
+}
+
+/// The curve stored by `put_learning_curve`.
+template <class Point>
+std::vector<Point> get_learning_curve(const Checkpoint& c, const std::string& name) {
+  const Eigen::MatrixXd m = c.matrix<double>(name);
+  std::vector<Point> curve;
+  for (Eigen::Index i = 0; i < m.cols(); ++i)
+    curve.push_back({static_cast<std::uint64_t>(m(0, i)), m(1, i), m(2, i)});
+  return curve;
+}
+
+/// Store the statistics `fields` (pairs of a `RunningMean*` and the `double*` last taken from it)
+/// under `name`, one column of sum, count, value each.
+template <class Fields>
+void put_statistics(Checkpoint& c, const std::string& name, const Fields& fields) {
+  Eigen::MatrixXd m(3, static_cast<Eigen::Index>(fields.size()));
+  Eigen::Index col = 0;
+  for (const auto& [running, value] : fields)
+    m.col(col++) << running->sum(), static_cast<double>(running->count()), *value;
+  c.put(name, m);
+}
+
+/// Restore the statistics stored by `put_statistics` into `fields` (the same fields, in order).
+template <class Fields>
+void get_statistics(const Checkpoint& c, const std::string& name, const Fields& fields) {
+  Eigen::MatrixXd m(3, static_cast<Eigen::Index>(fields.size()));
+  c.get(name, m);
+  Eigen::Index col = 0;
+  for (const auto& [running, value] : fields) {
+    running->restore(m(0, col), static_cast<std::uint64_t>(m(1, col)));
+    *value = m(2, col++);
+  }
+}
+
+}  // namespace udil::detail
