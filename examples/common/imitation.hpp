@@ -7,10 +7,7 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
-#include <charconv>
 #include <cstdint>
-#include <filesystem>
-#include <fstream>
 #include <cstdio>
 #include <map>
 #include <memory>
@@ -26,6 +23,8 @@
 #include <udil/rl/evaluation.hpp>
 #include <udil/rl/td3.hpp>
 
+#include "common/resume.hpp"
+
 namespace udil::examples {
 
 /// The settings every imitation run has.
@@ -38,7 +37,7 @@ struct ImitationRun {
   std::uint64_t eval_seed = 1'000'000;  ///< Evaluation episode i is reset with eval_seed + i.
   int hidden = 256;                     ///< Width of the two hidden layers of actor and critics.
   std::string csv;                      ///< Learning curve as CSV (empty: none).
-  std::string checkpoint;  ///< Checkpoint file of the adversarial learners (empty: none).
+  std::string checkpoint;  ///< Checkpoint file (empty: none).
   std::uint64_t checkpoint_interval = 50'000;  ///< Env steps between checkpoints.
 };
 
@@ -59,8 +58,8 @@ inline void add_run_options(CLI::App& app, ImitationRun& run) {
                  "learning curve as CSV (env_steps,score_mean,score_standard_error, then the "
                  "training statistics)");
   app.add_option("--checkpoint", run.checkpoint,
-                 "UDIL methods: save the whole run here every --checkpoint-interval env steps, "
-                 "and continue from it if it exists (the CSV keeps its rows up to it)");
+                 "save the whole run here every --checkpoint-interval env steps, and continue "
+                 "from it if it exists (the CSV keeps its rows up to it)");
   app.add_option("--checkpoint-interval", run.checkpoint_interval,
                  "env steps between checkpoints")
       ->check(CLI::PositiveNumber)
@@ -143,30 +142,18 @@ class CurveReport {
               std::optional<std::uint64_t> resumed_steps = std::nullopt)
       : path_(csv_path), metric_(std::move(metric)) {
     if (csv_path.empty()) return;
-    std::vector<std::string> kept;
-    if (resumed_steps) {
-      std::ifstream in(csv_path);
-      std::size_t number = 0;
-      for (std::string line; std::getline(in, line);) {
-        ++number;
-        if (kept.empty()) {
-          kept.push_back(line);  // the header
-          continue;
-        }
-        std::uint64_t steps = 0;
-        const auto [end, ec] = std::from_chars(line.data(), line.data() + line.size(), steps);
-        if (ec != std::errc{} || end == line.data() + line.size() || *end != ',')
-          throw FileError(csv_path, "line " + std::to_string(number) +
-                                        ": no env steps to resume at (not a run CSV?)");
-        if (steps <= *resumed_steps) kept.push_back(line);
-      }
-    }
+    const std::vector<std::string> kept =
+        resumed_steps ? csv_lines_up_to(csv_path, *resumed_steps) : std::vector<std::string>{};
     file_.reset(std::fopen(csv_path.c_str(), "w"));
     if (!file_) throw FileError(csv_path, "cannot open for writing");
     for (const std::string& line : kept) std::fprintf(file_.get(), "%s\n", line.c_str());
     std::fflush(file_.get());
     if (!kept.empty()) header_ = kept.front();
+    if (kept.size() > 1) last_steps_ = std::stoull(kept.back().substr(0, kept.back().find(',')));
   }
+
+  /// The env steps of the CSV's last row (nothing without a CSV or before its first row).
+  std::optional<std::uint64_t> last_steps() const { return last_steps_; }
 
   /// Reports the evaluation after `steps` env steps, with `extra` columns (the same names, in the
   /// same order, in every row).
@@ -188,6 +175,7 @@ class CurveReport {
     for (const auto& [name, value] : extra) std::fprintf(file_.get(), ",%.6g", value);
     std::fprintf(file_.get(), "\n");
     std::fflush(file_.get());  // a stopped run keeps its curve so far
+    last_steps_ = steps;
   }
 
  private:
@@ -197,6 +185,7 @@ class CurveReport {
   std::string path_, metric_;
   std::unique_ptr<std::FILE, Close> file_;
   std::string header_;  // as written (empty: not yet)
+  std::optional<std::uint64_t> last_steps_;
 };
 
 /// Trains `learner` (DacLearner or GwilLearner) for run.steps in chunks of run.eval_interval and
@@ -205,17 +194,25 @@ class CurveReport {
 template <class Learner, class ColumnsOf>
 void train_and_report(Learner& learner, const ImitationRun& run, CurveReport& report,
                       const ColumnsOf& columns) {
-  std::size_t reported = learner.learning_curve().size();  // a resumed run reported those
+  const auto& curve = learner.learning_curve();
+  // A resumed run reported its evaluations so far, unless it was stopped between writing its
+  // checkpoint and the CSV row of the evaluation at the same episode end: that row comes first.
+  std::size_t reported = curve.size();
+  while (reported > 0 && report.last_steps() && curve[reported - 1].env_steps > *report.last_steps())
+    --reported;
+  const auto report_new = [&] {
+    for (; reported < curve.size(); ++reported)
+      report(curve[reported].env_steps,
+             Evaluation{{}, curve[reported].mean, curve[reported].standard_error}, columns(learner));
+  };
+  report_new();
   for (std::uint64_t done = learner.env_steps(); done < run.steps;) {
     learner.train(std::min(run.eval_interval, run.steps - done));
     done = learner.env_steps();
-    for (; reported < learner.learning_curve().size(); ++reported) {
-      const auto& p = learner.learning_curve()[reported];
-      report(p.env_steps, Evaluation{{}, p.mean, p.standard_error}, columns(learner));
-    }
+    report_new();
   }
-  if (learner.learning_curve().empty() ||
-      learner.learning_curve().back().env_steps != learner.env_steps())
+  const bool final_reported = report.last_steps() && *report.last_steps() >= learner.env_steps();
+  if (!final_reported && (curve.empty() || curve.back().env_steps != learner.env_steps()))
     report(learner.env_steps(), learner.evaluate_policy(), columns(learner));
 }
 
@@ -298,14 +295,7 @@ void run_adversarial(const std::vector<Eigen::MatrixXd>& expert_embedded, const 
                      std::optional<AffineEncoder<Eigen::Dynamic, float>> encoder = std::nullopt) {
   DacLearner<Env> learner =
       make_adversarial_learner<Env>(expert_embedded, config, run, std::move(encoder));
-  std::optional<std::uint64_t> resumed;
-  if (!run.checkpoint.empty() && std::filesystem::exists(run.checkpoint)) {
-    learner.load_checkpoint(run.checkpoint);
-    resumed = learner.env_steps();
-    std::printf("resumed from %s at %llu env steps\n", run.checkpoint.c_str(),
-                static_cast<unsigned long long>(*resumed));
-  }
-  CurveReport report(run.csv, metric, resumed);
+  CurveReport report(run.csv, metric, resume_from_checkpoint(learner, run.checkpoint));
   train_and_report(learner, run, report, [&](DacLearner<Env>& l) {
     return adversarial_columns(l, names.state, names.embedding);
   });
@@ -315,10 +305,11 @@ void run_adversarial(const std::vector<Eigen::MatrixXd>& expert_embedded, const 
 }
 
 /// GWIL (the paper's other baseline) on `Env` from one expert trajectory of full states; nothing
-/// of part 1 is used. Prints the solver's statistics at the end.
+/// of part 1 is used. Reports as run_adversarial does and prints the solver's statistics at the
+/// end.
 template <Environment Env>
 void run_gwil(const Eigen::MatrixXd& expert_states, std::int64_t episode_steps,
-              const ImitationRun& run, CurveReport& report) {
+              const ImitationRun& run, const std::string& metric) {
   GwilConfig config;
   config.td3 = imitation_td3_config(run);
   config.td3.actor_lr_halving_period = 0;
@@ -328,9 +319,12 @@ void run_gwil(const Eigen::MatrixXd& expert_states, std::int64_t episode_steps,
   config.evaluation_interval = run.eval_interval;
   config.evaluation_episodes = run.eval_episodes;
   config.evaluation_seed = run.eval_seed;
-  if (!run.checkpoint.empty())
-    throw InvalidArgument("--checkpoint: GWIL runs cannot be checkpointed yet");
+  if (!run.checkpoint.empty()) {
+    config.checkpoint_path = run.checkpoint;
+    config.checkpoint_interval = run.checkpoint_interval;
+  }
   GwilLearner<Env> learner(Env{}, Env{}, expert_states, config, run.seed);
+  CurveReport report(run.csv, metric, resume_from_checkpoint(learner, run.checkpoint));
   train_and_report(learner, run, report, [](const GwilLearner<Env>& l) {
     const auto& s = l.statistics();
     return Columns{{"gw_loss", s.gw_loss},

@@ -24,6 +24,14 @@ if(UDIL_BUILD_TESTS)
   add_test(NAME sweep_imitate_reward_smoke
            COMMAND udil-sweep-imitate --learner gripper --method reward-dense --steps 600
                    --eval-interval 300 --eval-episodes 2 --hidden 16)
+  # TD3 on the arena's reward (as the goal methods) stopped and continued from its checkpoint
+  # writes the uninterrupted run's CSV; the first part stops at 1500, after its checkpoint at 1000.
+  add_test(NAME sweep_imitate_reward_resume
+           COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:udil-sweep-imitate>
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/resume_reward_test
+                   "-DARGS=--learner;longstick;--method;reward;--hidden;16;--eval-interval;1000;--eval-episodes;2"
+                   -DPART_STEPS=1500
+                   -P ${PROJECT_SOURCE_DIR}/tests/run_resume.cmake)
   set_tests_properties(sweep_imitate_reward_smoke PROPERTIES
     PASS_REGULAR_EXPRESSION "method reward-dense.*steps +600 +score")
   set_tests_properties(sweep_imitate_gwil_smoke PROPERTIES

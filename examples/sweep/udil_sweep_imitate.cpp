@@ -6,11 +6,13 @@
 
 #include "common/allocator.hpp"
 #include "common/imitation.hpp"
+#include "common/resume.hpp"
 
 #include <cstdio>
 #include <exception>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,30 +36,36 @@ struct Options {
   udil::GoalDistanceOptions goal;
 };
 
-// TD3 on `env`'s reward, evaluated on the task score of a fresh arena of the learner's body.
+// TD3 on `env`'s reward, evaluated on the task score of a fresh arena of the learner's body;
+// checkpointed and continued from its checkpoint like the other learners.
 template <class Env, class TrainEnv>
 void train_td3(TrainEnv env, const udil::examples::ImitationRun& run) {
-  if (!run.checkpoint.empty())
-    throw udil::InvalidArgument("--checkpoint: " + run.method + " runs cannot be checkpointed yet");
-  udil::examples::CurveReport report(run.csv, "score");
   udil::Rng rng(run.seed);
-  udil::Td3<float> agent(env.observation_dim(), env.action_dim(),
-                         udil::examples::imitation_td3_config(run), rng);
-  udil::ReplayBuffer<float> buffer(env.observation_dim(), env.action_dim(),
-                                   static_cast<Eigen::Index>(run.steps) + 1);
+  const udil::Td3Config config = udil::examples::imitation_td3_config(run);
+  udil::Td3<float> agent(env.observation_dim(), env.action_dim(), config, rng);
+  // Its capacity does not depend on --steps, so a checkpoint also continues into a longer run.
+  udil::ReplayBuffer<float> buffer(env.observation_dim(), env.action_dim(), config.buffer_capacity);
+  udil::Td3Callbacks callbacks;
+  const std::optional<std::uint64_t> resumed = udil::examples::checkpoint_td3_run(
+      run.checkpoint, run.checkpoint_interval, run.steps, agent, buffer, rng, callbacks);
+  const std::uint64_t done = resumed.value_or(0);
+  udil::examples::CurveReport report(run.csv, "score", resumed);
   Env eval_env;
   const auto evaluate = [&](std::uint64_t steps) {
-    report(steps, udil::evaluate(
-                      eval_env,
-                      [&](const typename Env::Observation& s) {
-                        return typename Env::Action(agent.act(s));
-                      },
-                      run.eval_episodes, run.eval_seed));
+    report(steps,
+           udil::evaluate(
+               eval_env,
+               [&](const typename Env::Observation& s) {
+                 return typename Env::Action(agent.act(s));
+               },
+               run.eval_episodes, run.eval_seed),
+           // The networks' size: it moves with every update, so two runs that train alike agree.
+           {{"actor_weight_norm", static_cast<double>(agent.actor().parameters().norm())},
+            {"critic_weight_norm", static_cast<double>(agent.critic1().parameters().norm())}});
   };
-  udil::Td3Callbacks callbacks;
   callbacks.evaluation_interval = run.eval_interval;
   callbacks.on_evaluation = evaluate;
-  udil::run_td3(env, agent, buffer, run.steps, rng, callbacks);
+  udil::run_td3(env, agent, buffer, run.steps - done, rng, callbacks, done);
   if (run.steps % run.eval_interval != 0) evaluate(run.steps);
 }
 
@@ -85,9 +93,8 @@ int run(const Options& o) {
     train_td3<Env>(Env({.reward = run.method == "reward" ? RewardKind::sparse : RewardKind::dense}),
                    run);
   } else if (run.method == "gwil") {
-    udil::examples::CurveReport report(run.csv, "score");
     udil::examples::run_gwil<Env>(demos.trajectories.front().states, Env::episode_steps, run,
-                                  report);
+                                  "score");
   } else {
     udil::examples::run_adversarial<Env>(expert.embedded, udil::DacConfig{}, run, "score");
   }

@@ -33,7 +33,23 @@ if(UDIL_BUILD_TESTS)
            COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:udil-walker-imitate>
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/resume_test
                    "-DARGS=--expert;hopper;--learner;hopper;--hidden;16;--eval-interval;1000;--eval-episodes;1;--discriminator-input;standardized-difference;--encoder-loss;non-saturating;--encoder-every;5"
-                   -P ${PROJECT_SOURCE_DIR}/tests/walker/run_resume.cmake)
+                   -P ${PROJECT_SOURCE_DIR}/tests/run_resume.cmake)
+  # The same for GWIL (checkpoints at episode ends, as DAC's).
+  add_test(NAME walker_imitate_gwil_resume
+           COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:udil-walker-imitate>
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/resume_gwil_test
+                   "-DARGS=--expert;cheetah;--learner;hopper;--method;gwil;--hidden;16;--eval-interval;1000;--eval-episodes;1"
+                   -P ${PROJECT_SOURCE_DIR}/tests/run_resume.cmake)
+  # A 1001 x 1001 coupling per episode: long under the sanitizers.
+  set_tests_properties(walker_imitate_gwil_resume PROPERTIES LABELS long)
+  # And for train-expert's TD3 (its per-episode log): the first part stops at 1500 env steps, after
+  # its checkpoint at the episode end at 1000 (the run's last step is no checkpoint).
+  add_test(NAME walker_train_expert_resume
+           COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:udil-walker>
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/resume_expert_test
+                   "-DARGS=train-expert;--body;hopper;--hidden;16;16;--batch;32;--random-steps;500;--eval-episodes;1"
+                   -DCSV_OPTION=--log -DPART_STEPS=1500 -DINTERVAL=500
+                   -P ${PROJECT_SOURCE_DIR}/tests/run_resume.cmake)
   add_test(NAME walker_imitate_bad_embedding
            COMMAND udil-walker-imitate --embedding 2x --steps 10)
   set_tests_properties(walker_imitate_bad_embedding PROPERTIES

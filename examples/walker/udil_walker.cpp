@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <exception>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -16,6 +17,7 @@
 #include "common/allocator.hpp"
 #include "common/animation.hpp"
 #include "common/render.hpp"
+#include "common/resume.hpp"
 #include "walker/draw.hpp"
 #include "walker/environment.hpp"
 #include "walker/expert.hpp"
@@ -126,29 +128,40 @@ struct TrainOptions {
   std::uint64_t save_every = 10000;
   int eval_episodes = 5;
   bool end_when_fallen = false;
+  std::string checkpoint;
+  std::uint64_t checkpoint_interval = 50000;
 };
 
 // TD3 on `env` (an Env, or one wrapped so that episodes end when fallen) with `o`'s settings.
 template <class Env, class TrainEnv>
 void train_expert_on(TrainEnv env, const TrainOptions& o) {
   const udil::Td3Config config = expert_td3_config(o.hidden, o.batch, o.random_steps);
+  udil::Rng rng(o.seed);
+  udil::Td3<float> agent(env.observation_dim(), env.action_dim(), config, rng);
+  // Sampling depends on the stored count only: the capacity need not follow --steps, and a
+  // checkpoint also continues into a longer run.
+  udil::ReplayBuffer<float> buffer(env.observation_dim(), env.action_dim(), config.buffer_capacity);
+  udil::Td3Callbacks callbacks;
+  const std::optional<std::uint64_t> resumed = udil::examples::checkpoint_td3_run(
+      o.checkpoint, o.checkpoint_interval, o.steps, agent, buffer, rng, callbacks);
+  const std::uint64_t done = resumed.value_or(0);
   std::ofstream log;
   if (!o.log.empty()) {
-    log.open(o.log);
+    // A continued run keeps the episodes logged by its checkpoint.
+    const std::vector<std::string> kept =
+        resumed ? udil::examples::csv_lines_up_to(o.log, done) : std::vector<std::string>{};
+    log.open(o.log, std::ios::trunc);
     if (!log) throw udil::FileError(o.log, "cannot open for writing");
-    log << "env_steps,return,distance\n";
+    if (kept.empty()) log << "env_steps,return,distance\n";
+    for (const std::string& line : kept) log << line << '\n';
+    log << std::flush;
   }
-  udil::Td3Callbacks callbacks;
   callbacks.on_episode = [&](std::uint64_t t, double episode_return) {
     std::printf("%s step %llu return %.1f distance %.2f\n", env.spec().name.c_str(),
                 static_cast<unsigned long long>(t), episode_return, env.task_metric());
     std::fflush(stdout);
     if (log) log << t << ',' << episode_return << ',' << env.task_metric() << '\n' << std::flush;
   };
-  udil::Rng rng(o.seed);
-  udil::Td3<float> agent(env.observation_dim(), env.action_dim(), config, rng);
-  udil::ReplayBuffer<float> buffer(env.observation_dim(), env.action_dim(),
-                                   static_cast<Eigen::Index>(std::min<std::uint64_t>(o.steps, config.buffer_capacity)));
   // Snapshots of the actor, so a run stopped early (e.g. by a time budget) still leaves an expert.
   // With a snapshot directory every snapshot is also kept, as <dir>/<body>_<steps>.ckpt, so the
   // best one can be chosen afterwards (TD3's final actor is not always its best).
@@ -159,7 +172,7 @@ void train_expert_on(TrainEnv env, const TrainOptions& o) {
     if (!o.snapshot_dir.empty())
       snapshot.save(o.snapshot_dir + "/" + env.spec().name + "_" + std::to_string(t) + ".ckpt");
   };
-  udil::run_td3(env, agent, buffer, o.steps, rng, callbacks);
+  udil::run_td3(env, agent, buffer, o.steps - done, rng, callbacks, done);
   const ExpertPolicy expert(agent.actor());
   if (!o.out.empty()) expert.save(o.out);
   Env eval_env;
@@ -275,6 +288,13 @@ int main(int argc, char** argv) {
   train_cmd->add_flag("--end-when-fallen", train_options.end_when_fallen,
                       "training episodes end when the torso is not upright (Gym's termination; hopper, walker)");
   train_cmd->add_option("--eval-episodes", train_options.eval_episodes, "final evaluation episodes")->check(CLI::PositiveNumber);
+  train_cmd->add_option("--checkpoint", train_options.checkpoint,
+                        "save the whole run (networks, optimisers, replay buffer, generator) here every "
+                        "--checkpoint-interval env steps, and continue from it if it exists (the --log "
+                        "keeps its episodes up to it)");
+  train_cmd->add_option("--checkpoint-interval", train_options.checkpoint_interval,
+                        "env steps between checkpoints (taken at the next episode end)")
+      ->check(CLI::PositiveNumber);
 
   EvaluateOptions evaluate_options;
   CLI::App* evaluate_cmd = app.add_subcommand("evaluate", "Return, distance and upright fraction of an expert");

@@ -32,9 +32,8 @@ void run(const Options& o) {
               static_cast<unsigned long long>(run.steps),
               static_cast<unsigned long long>(run.seed));
   if (run.method == "gwil") {
-    udil::examples::CurveReport report(run.csv, "distance");
     udil::examples::run_gwil<LearnerEnv>(demos.trajectories.front().states,
-                                         learner_env.spec().horizon, run, report);
+                                         learner_env.spec().horizon, run, "distance");
     return;
   }
   // Part 1: what matters, from the expert's demonstrations alone.

@@ -1,0 +1,83 @@
+#pragma once
+/// @file
+/// Continuing a stopped run from its checkpoint, for the example programs: the rows its CSV log
+/// had when the checkpoint was written, and the load-or-start step of the learners and of
+/// `run_td3` runs. A continued run writes what the uninterrupted run would have, byte for byte.
+
+#include <charconv>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <string>
+#include <system_error>
+#include <vector>
+
+#include <udil/core/errors.hpp>
+#include <udil/core/random.hpp>
+#include <udil/rl/replay_buffer.hpp>
+#include <udil/rl/td3.hpp>
+
+namespace udil::examples {
+
+/// The lines of the CSV log at `path` that a run had written by its checkpoint at `steps` env
+/// steps: the header and each row whose first field, the env steps, is at most `steps` (none if
+/// the file does not exist). Throws `FileError` for a row that does not start with env steps.
+inline std::vector<std::string> csv_lines_up_to(const std::string& path, std::uint64_t steps) {
+  std::vector<std::string> kept;
+  std::ifstream in(path);
+  std::size_t number = 0;
+  for (std::string line; std::getline(in, line);) {
+    ++number;
+    if (kept.empty()) {
+      kept.push_back(line);  // the header
+      continue;
+    }
+    std::uint64_t row_steps = 0;
+    const auto [end, ec] = std::from_chars(line.data(), line.data() + line.size(), row_steps);
+    if (ec != std::errc{} || end == line.data() + line.size() || *end != ',')
+      throw FileError(path, "line " + std::to_string(number) +
+                                ": no env steps to resume at (not a run CSV?)");
+    if (row_steps <= steps) kept.push_back(line);
+  }
+  return kept;
+}
+
+/// Loads `learner`'s checkpoint (a DacLearner or GwilLearner) from `path` if that file exists and
+/// says so on stdout; returns the env steps it holds, or nothing for a new run.
+template <class Learner>
+std::optional<std::uint64_t> resume_from_checkpoint(Learner& learner, const std::string& path) {
+  if (path.empty() || !std::filesystem::exists(path)) return std::nullopt;
+  learner.load_checkpoint(path);
+  std::printf("resumed from %s at %llu env steps\n", path.c_str(),
+              static_cast<unsigned long long>(learner.env_steps()));
+  return learner.env_steps();
+}
+
+/// Makes a `run_td3` run of `agent` for `steps` env steps in all checkpointed: `callbacks` saves
+/// the run to `path` every `interval` env steps (at episode ends), and if `path` exists the agent,
+/// buffer and generator are first restored from it. Returns the env steps the checkpoint held
+/// (`run_td3`'s `steps_done`), or nothing for a new run; nothing changes when `path` is empty.
+/// Throws `InvalidArgument` if the checkpoint is beyond `steps`.
+template <class Scalar>
+std::optional<std::uint64_t> checkpoint_td3_run(const std::string& path, std::uint64_t interval,
+                                                std::uint64_t steps, Td3<Scalar>& agent,
+                                                ReplayBuffer<Scalar>& buffer, Rng& rng,
+                                                Td3Callbacks& callbacks) {
+  if (path.empty()) return std::nullopt;
+  callbacks.checkpoint_interval = interval;
+  callbacks.on_checkpoint = [path, a = &agent, b = &buffer, r = &rng](std::uint64_t t) {
+    save_td3_checkpoint(path, *a, *b, *r, t);
+  };
+  if (!std::filesystem::exists(path)) return std::nullopt;
+  const std::uint64_t done = load_td3_checkpoint(path, agent, buffer, rng);
+  if (done > steps)
+    throw InvalidArgument(path + " holds " + std::to_string(done) + " env steps, more than the " +
+                          std::to_string(steps) + " of this run");
+  std::printf("resumed from %s at %llu env steps\n", path.c_str(),
+              static_cast<unsigned long long>(done));
+  return done;
+}
+
+}  // namespace udil::examples
