@@ -74,7 +74,8 @@ figure sweep_goal_median_longstick "Longstick from Gripper: the goal at the medi
 figure rung3_hopper_from_cheetah_150k_init "rung 3: hopper from cheetah, D on the step alone, g starting small" "$distance" \
   "nonnegative g, every 10, standardised g inputs=docs/runs/rung3_150k/hopper_from_cheetah_udil_stddiff_nonneg_every10_stdg_s[0-9]*.csv" \
   "same, D on the step alone=docs/runs/rung3_150k/hopper_from_cheetah_udil_stdchange_nonneg_every10_stdg_s[0-9]*.csv" \
-  "same D as first, g's weights start at 0.25=docs/runs/rung3_150k/hopper_from_cheetah_udil_stddiff_nonneg_every10_stdg_init025_s[0-9]*.csv"
+  "same D as first, g's weights start at 0.25=docs/runs/rung3_150k/hopper_from_cheetah_udil_stddiff_nonneg_every10_stdg_init025_s[0-9]*.csv" \
+  "g's weights start at 0.25, every 5=docs/runs/rung3_150k/hopper_from_cheetah_udil_stddiff_nonneg_every5_stdg_init025_s[0-9]*.csv"
 figure sweep_final_longstick_from_gripper "Longstick from Gripper, seeds 0-5" "score (fraction of blocks in the zone)" \
   "simplified UDIL (median goal, final-spread weighting)=docs/runs/sweep_final/longstick_from_gripper_goal_median_spread_s[0-9]*.csv" \
   "XIRL-style full-state baseline=docs/runs/sweep_final/longstick_from_gripper_goal-full_s[0-9]*.csv" \
