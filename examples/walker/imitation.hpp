@@ -40,7 +40,7 @@ struct ImitationOptions {
   std::optional<bool> encoder_bias;  ///< Learn a bias in g.
   double encoder_bound = 5.0;        ///< Bound on |W_ij| and |b_i| of g (paper: 5).
   WeightRange encoder_range = WeightRange::symmetric;  ///< Interval of g's entries.
-  std::optional<double> encoder_initial_weight;        ///< Where g's weights start.
+  std::optional<double> encoder_initial_weight{};        ///< Where g's weights start.
   bool standardize_encoder_inputs = false;  ///< g on standardised learner states (paper: raw).
   double gradient_penalty = 10.0;           ///< WGAN-GP coefficient of D (DAC: 10).
   DiscriminatorConfig discriminator;        ///< Only its input options are used.

@@ -38,7 +38,7 @@ struct AffineEncoderConfig {
   /// (strictly inside the range). Unset: the range's centre, 0 (symmetric) or M / 2 (nonnegative),
   /// where a nonnegative g starts by mixing every state entry into every embedding entry at about
   /// M / 2. b always starts near the centre.
-  std::optional<double> initial_weight;
+  std::optional<double> initial_weight{};
 };
 
 /// z = W s + b per column, W = M (2 sigmoid(theta_W) - 1), b = M (2 sigmoid(theta_b) - 1), so

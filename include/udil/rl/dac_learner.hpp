@@ -75,7 +75,7 @@ struct DacConfig {
   /// g's entries in (-bound, bound) or (0, bound); the paper's text fits both.
   WeightRange encoder_range = WeightRange::symmetric;
   /// Where g's weights start (AffineEncoderConfig::initial_weight; unset: the range's centre).
-  std::optional<double> encoder_initial_weight;
+  std::optional<double> encoder_initial_weight{};
   /// g acts on the learner's states standardised by the mean and sd of the replay buffer's states
   /// at the first update (the warm-up: `td3.random_steps` env steps, to the end of that episode
   /// with per-episode updates), so that no entry dominates z by its units alone (paper: raw).
