@@ -219,7 +219,7 @@ RunInfo train_adversarial(const std::vector<Eigen::MatrixXd>& expert, const udil
   return info;
 }
 
-// TD3 on `env`'s reward for config.random_steps + o.steps env steps, by udil::run_td3 as the
+// TD3 on `env`'s reward for config.random_steps + o.steps env steps, by udil::run_agent as the
 // programs train experts and goal-distance learners.
 template <class Env>
 RunInfo train_td3(Env env, const udil::Td3Config& config, const Options& o,
@@ -236,7 +236,7 @@ RunInfo train_td3(Env env, const udil::Td3Config& config, const Options& o,
   info.update_args =
       update_args("td3", o.hidden, config.batch_size, env.observation_dim(), env.action_dim());
   env.arm(info.warmup, o.phases);
-  udil::run_td3(env, agent, buffer, total, rng);
+  udil::run_agent(env, agent, buffer, total, rng);
   info.timing = env.stop();
   info.checksum = actor_sum(agent);
   return info;

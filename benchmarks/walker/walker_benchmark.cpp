@@ -15,8 +15,7 @@ void BM_Step(benchmark::State& state) {
   env.reset(0);
   // Pre-drawn actions keep the RNG out of the timed loop.
   std::vector<typename Env::Action> actions(1000);
-  for (auto& a : actions)
-    for (Eigen::Index i = 0; i < a.size(); ++i) a(i) = rng.uniform(-1.0, 1.0);
+  for (auto& a : actions) a = udil::random_action(a.size(), rng);
   std::size_t t = 0;
   std::uint64_t episode = 0;
   for (auto _ : state) {

@@ -21,6 +21,7 @@
 #include <udil/core/errors.hpp>
 #include <udil/rl/dac_learner.hpp>
 #include <udil/rl/evaluation.hpp>
+#include <udil/rl/sac.hpp>
 #include <udil/rl/td3.hpp>
 
 #include "common/resume.hpp"
@@ -39,6 +40,7 @@ struct ImitationRun {
   std::string csv;                      ///< Learning curve as CSV (empty: none).
   std::string checkpoint;  ///< Checkpoint file (empty: none).
   std::uint64_t checkpoint_interval = 50'000;  ///< Env steps between checkpoints.
+  std::string embedding_dump;  ///< Adversarial methods: CSV of g(s) and the expert's z (empty: none).
 };
 
 /// Adds the options of `run` (all but `method`, whose choices differ per program) to `app`.
@@ -64,6 +66,12 @@ inline void add_run_options(CLI::App& app, ImitationRun& run) {
                  "env steps between checkpoints")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  app.add_option("--embedding-dump", run.embedding_dump,
+                 "adversarial methods: after training, write the expert's embedded "
+                 "demonstrations and g(s) along 3 deterministic episodes of the policy (seeds "
+                 "eval_seed + i) to this CSV: source,episode,t, then one column per embedding "
+                 "entry (with --checkpoint and --steps at the checkpoint's, a finished run is "
+                 "only dumped)");
 }
 
 /// Adds --discriminator-input, which sets how D sees a transition in `d`: stacked [z; z'] (DAC,
@@ -123,6 +131,18 @@ inline Td3Config imitation_td3_config(const ImitationRun& run) {
   Td3Config c = dac_td3_config();
   c.actor_hidden = {run.hidden, run.hidden};
   c.critic_hidden = {run.hidden, run.hidden};
+  return c;
+}
+
+/// SAC with hidden layers of `run.hidden`, minibatches of 256 and Adam steps of 3e-4 (Haarnoja et
+/// al.'s settings, affordable where XIRL's 1024-wide networks and batches are not); XIRL's
+/// initial temperature 0.1 and 5000 random steps.
+inline SacConfig imitation_sac_config(const ImitationRun& run) {
+  SacConfig c;
+  c.actor_hidden = {run.hidden, run.hidden};
+  c.critic_hidden = {run.hidden, run.hidden};
+  c.batch_size = 256;
+  c.actor_learning_rate = c.critic_learning_rate = c.temperature_learning_rate = 3e-4;
   return c;
 }
 
@@ -267,6 +287,53 @@ struct EntryNames {
   std::vector<std::string> embedding;  ///< One per embedding entry.
 };
 
+/// Writes what D compares, to `run.embedding_dump`: the expert's embedded demonstrations
+/// (source "expert") and g(s) along 3 deterministic episodes of the learner's policy (source
+/// "learner", reset seeds eval_seed + i), one row per state.
+template <Environment Env>
+void dump_embeddings(DacLearner<Env>& learner, const std::vector<Eigen::MatrixXd>& expert_embedded,
+                     const ImitationRun& run, const std::vector<std::string>& embedding_names) {
+  std::FILE* out = std::fopen(run.embedding_dump.c_str(), "w");
+  if (!out) throw FileError(run.embedding_dump, "cannot open for writing");
+  const std::unique_ptr<std::FILE, int (*)(std::FILE*)> close(out, &std::fclose);
+  const Eigen::Index d = learner.encoder().output_dim();
+  std::fprintf(out, "source,episode,t");
+  for (Eigen::Index k = 0; k < d; ++k) {
+    const auto i = static_cast<std::size_t>(k);
+    if (i < embedding_names.size())
+      std::fprintf(out, ",%s", embedding_names[i].c_str());
+    else
+      std::fprintf(out, ",z%td", k);
+  }
+  std::fprintf(out, "\n");
+  const auto row = [&](const char* source, std::size_t episode, Eigen::Index t, const auto& z) {
+    std::fprintf(out, "%s,%zu,%td", source, episode, t);
+    for (Eigen::Index k = 0; k < d; ++k) std::fprintf(out, ",%.9g", static_cast<double>(z(k)));
+    std::fprintf(out, "\n");
+  };
+  for (std::size_t i = 0; i < expert_embedded.size(); ++i)
+    for (Eigen::Index t = 0; t < expert_embedded[i].rows(); ++t)
+      row("expert", i, t, expert_embedded[i].row(t));
+  Env env;
+  nn::Matrix<float> z;
+  for (std::size_t e = 0; e < 3; ++e) {
+    typename Env::Observation s = env.reset(run.eval_seed + e);
+    for (Eigen::Index t = 0;; ++t) {
+      learner.encoder().forward(s.template cast<float>(), z);
+      row("learner", e, t, z.col(0));
+      const auto step = env.step(learner.act(s));
+      if (step.terminated || step.truncated) {
+        learner.encoder().forward(step.observation.template cast<float>(), z);
+        row("learner", e, t + 1, z.col(0));
+        break;
+      }
+      s = step.observation;
+    }
+  }
+  if (std::ferror(out)) throw FileError(run.embedding_dump, "write failed");
+  std::printf("embeddings written to %s\n", run.embedding_dump.c_str());
+}
+
 /// The learner of run_adversarial, untrained: on fresh `Env`s (training and evaluation), with
 /// `config` completed by adversarial_config and the run's checkpoint settings; g is learned, or
 /// fixed to `encoder` if one is given (the oracle).
@@ -302,6 +369,8 @@ void run_adversarial(const std::vector<Eigen::MatrixXd>& expert_embedded, const 
   std::printf("discriminator accuracy %.3f, |W| of g %.3f\n",
               learner.statistics().discriminator_accuracy,
               static_cast<double>(learner.encoder().weights().norm()));
+  if (!run.embedding_dump.empty())
+    dump_embeddings<Env>(learner, expert_embedded, run, names.embedding);
 }
 
 /// GWIL (the paper's other baseline) on `Env` from one expert trajectory of full states; nothing

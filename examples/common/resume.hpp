@@ -2,7 +2,7 @@
 /// @file
 /// Continuing a stopped run from its checkpoint, for the example programs: the rows its CSV log
 /// had when the checkpoint was written, and the load-or-start step of the learners and of
-/// `run_td3` runs. A continued run writes what the uninterrupted run would have, byte for byte.
+/// `run_agent` runs. A continued run writes what the uninterrupted run would have, byte for byte.
 
 #include <charconv>
 #include <cstdint>
@@ -17,7 +17,7 @@
 #include <udil/core/errors.hpp>
 #include <udil/core/random.hpp>
 #include <udil/rl/replay_buffer.hpp>
-#include <udil/rl/td3.hpp>
+#include <udil/rl/off_policy.hpp>
 
 namespace udil::examples {
 
@@ -55,23 +55,23 @@ std::optional<std::uint64_t> resume_from_checkpoint(Learner& learner, const std:
   return learner.env_steps();
 }
 
-/// Makes a `run_td3` run of `agent` for `steps` env steps in all checkpointed: `callbacks` saves
+/// Makes a `run_agent` run of `agent` for `steps` env steps in all checkpointed: `callbacks` saves
 /// the run to `path` every `interval` env steps (at episode ends), and if `path` exists the agent,
 /// buffer and generator are first restored from it. Returns the env steps the checkpoint held
-/// (`run_td3`'s `steps_done`), or nothing for a new run; nothing changes when `path` is empty.
+/// (`run_agent`'s `steps_done`), or nothing for a new run; nothing changes when `path` is empty.
 /// Throws `InvalidArgument` if the checkpoint is beyond `steps`.
-template <class Scalar>
-std::optional<std::uint64_t> checkpoint_td3_run(const std::string& path, std::uint64_t interval,
-                                                std::uint64_t steps, Td3<Scalar>& agent,
-                                                ReplayBuffer<Scalar>& buffer, Rng& rng,
-                                                Td3Callbacks& callbacks) {
+template <OffPolicyAgent Agent>
+std::optional<std::uint64_t> checkpoint_agent_run(const std::string& path, std::uint64_t interval,
+                                                  std::uint64_t steps, Agent& agent,
+                                                  ReplayBuffer<typename Agent::ScalarType>& buffer,
+                                                  Rng& rng, RunCallbacks& callbacks) {
   if (path.empty()) return std::nullopt;
   callbacks.checkpoint_interval = interval;
   callbacks.on_checkpoint = [path, a = &agent, b = &buffer, r = &rng](std::uint64_t t) {
-    save_td3_checkpoint(path, *a, *b, *r, t);
+    save_run_checkpoint(path, *a, *b, *r, t);
   };
   if (!std::filesystem::exists(path)) return std::nullopt;
-  const std::uint64_t done = load_td3_checkpoint(path, agent, buffer, rng);
+  const std::uint64_t done = load_run_checkpoint(path, agent, buffer, rng);
   if (done > steps)
     throw InvalidArgument(path + " holds " + std::to_string(done) + " env steps, more than the " +
                           std::to_string(steps) + " of this run");

@@ -27,9 +27,7 @@ class RandomPolicy {
   void reset() {}
   /// A fresh random action (the state is ignored).
   Action act(const ArenaState&) {
-    Action a;
-    for (Eigen::Index i = 0; i < a.size(); ++i) a(i) = rng_.uniform(-1.0, 1.0);
-    return a;
+    return Action(udil::random_action(Action::SizeAtCompileTime, rng_));
   }
 
  private:

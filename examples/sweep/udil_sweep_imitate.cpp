@@ -14,11 +14,13 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <udil/baselines/goal_distance.hpp>
 #include <udil/embedding/task_relevant_embedding.hpp>
 #include <udil/io/demonstrations.hpp>
+#include <udil/rl/sac.hpp>
 #include <udil/rl/td3.hpp>
 
 #include "sweep/environment.hpp"
@@ -32,21 +34,22 @@ struct Options {
   std::string expert = "gripper";
   std::string learner = "longstick";
   std::string demos;  // default: the shipped set of the expert body
+  std::string agent = "td3";  // policy learner of the goal and reward methods
   udil::examples::ImitationRun run;
   udil::GoalDistanceOptions goal;
 };
 
-// TD3 on `env`'s reward, evaluated on the task score of a fresh arena of the learner's body;
-// checkpointed and continued from its checkpoint like the other learners.
-template <class Env, class TrainEnv>
-void train_td3(TrainEnv env, const udil::examples::ImitationRun& run) {
+// `Agent` (TD3 or SAC) on `env`'s reward, evaluated on the task score of a fresh arena of the
+// learner's body; checkpointed and continued from its checkpoint like the other learners.
+template <class Env, class Agent, class TrainEnv>
+void train_agent(TrainEnv env, const typename Agent::Config& config,
+                 const udil::examples::ImitationRun& run) {
   udil::Rng rng(run.seed);
-  const udil::Td3Config config = udil::examples::imitation_td3_config(run);
-  udil::Td3<float> agent(env.observation_dim(), env.action_dim(), config, rng);
+  Agent agent(env.observation_dim(), env.action_dim(), config, rng);
   // Its capacity does not depend on --steps, so a checkpoint also continues into a longer run.
   udil::ReplayBuffer<float> buffer(env.observation_dim(), env.action_dim(), config.buffer_capacity);
-  udil::Td3Callbacks callbacks;
-  const std::optional<std::uint64_t> resumed = udil::examples::checkpoint_td3_run(
+  udil::RunCallbacks callbacks;
+  const std::optional<std::uint64_t> resumed = udil::examples::checkpoint_agent_run(
       run.checkpoint, run.checkpoint_interval, run.steps, agent, buffer, rng, callbacks);
   const std::uint64_t done = resumed.value_or(0);
   udil::examples::CurveReport report(run.csv, "score", resumed);
@@ -65,8 +68,19 @@ void train_td3(TrainEnv env, const udil::examples::ImitationRun& run) {
   };
   callbacks.evaluation_interval = run.eval_interval;
   callbacks.on_evaluation = evaluate;
-  udil::run_td3(env, agent, buffer, run.steps - done, rng, callbacks, done);
+  udil::run_agent(env, agent, buffer, run.steps - done, rng, callbacks, done);
   if (run.steps % run.eval_interval != 0) evaluate(run.steps);
+}
+
+// The goal and reward methods' policy learner, as --agent says.
+template <class Env, class TrainEnv>
+void train(TrainEnv env, const Options& o) {
+  if (o.agent == "sac")
+    train_agent<Env, udil::Sac<float>>(std::move(env), udil::examples::imitation_sac_config(o.run),
+                                       o.run);
+  else
+    train_agent<Env, udil::Td3<float>>(std::move(env), udil::examples::imitation_td3_config(o.run),
+                                       o.run);
 }
 
 template <class Env>
@@ -87,11 +101,10 @@ int run(const Options& o) {
               static_cast<unsigned long long>(run.seed));
   if (run.method == "goal" || run.method == "goal-full") {
     // Simplified UDIL (goal distance in f) or the XIRL-style baseline on the shared full state.
-    train_td3<Env>(goal_distance_environment(Env{}, expert, o.goal), run);
+    train<Env>(goal_distance_environment(Env{}, expert, o.goal), o);
   } else if (run.method == "reward" || run.method == "reward-dense") {
     // The ceiling: the same policy learner on the arena's own reward.
-    train_td3<Env>(Env({.reward = run.method == "reward" ? RewardKind::sparse : RewardKind::dense}),
-                   run);
+    train<Env>(Env({.reward = run.method == "reward" ? RewardKind::sparse : RewardKind::dense}), o);
   } else if (run.method == "gwil") {
     udil::examples::run_gwil<Env>(demos.trajectories.front().states, Env::episode_steps, run,
                                   "score");
@@ -128,6 +141,11 @@ int main(int argc, char** argv) {
   app.add_option("--demos", o.demos,
                  "expert demonstrations (default: the shipped set of --expert)");
   udil::examples::add_run_options(app, o.run);
+  app.add_option("--agent", o.agent,
+                 "policy learner of the goal and reward methods: td3 (DAC's settings) or sac "
+                 "(XIRL's learner; batch 256, Adam 3e-4)")
+      ->check(CLI::IsMember({"td3", "sac"}))
+      ->capture_default_str();
   app.add_option("--goal", o.goal.goal,
                  "goal methods: the goal among the demonstrations' final embedded states, their "
                  "mean (XIRL) or their median (robust to demonstrations that end short)")
@@ -141,6 +159,14 @@ int main(int argc, char** argv) {
           {"none", udil::GoalWeighting::none}, {"final-spread", udil::GoalWeighting::final_spread}}))
       ->default_str("none");
   CLI11_PARSE(app, argc, argv);
+  if (o.agent != "td3" && !(o.run.method == "goal" || o.run.method == "goal-full" ||
+                            o.run.method == "reward" || o.run.method == "reward-dense")) {
+    std::fprintf(stderr,
+                 "udil-sweep-imitate: --agent %s: only the goal and reward methods take another "
+                 "policy learner (the adversarial learners and GWIL are built on TD3)\n",
+                 o.agent.c_str());
+    return 2;
+  }
   if (o.demos.empty()) o.demos = std::string(UDIL_SWEEP_DATA_DIR) + "/" + o.expert + ".npz";
   try {
     if (o.learner == "gripper") return run<GripperEnv>(o);

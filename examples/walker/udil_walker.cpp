@@ -106,7 +106,7 @@ void render(const RenderOptions& o) {
     if (expert)
       a = (*expert)(env.observation());
     else if (o.policy == "random")
-      for (Eigen::Index i = 0; i < a.size(); ++i) a(i) = rng.uniform(-1.0, 1.0);
+      a = udil::random_action(a.size(), rng);
     env.step(a);
   }
   if (anim) anim->close();
@@ -141,8 +141,8 @@ void train_expert_on(TrainEnv env, const TrainOptions& o) {
   // Sampling depends on the stored count only: the capacity need not follow --steps, and a
   // checkpoint also continues into a longer run.
   udil::ReplayBuffer<float> buffer(env.observation_dim(), env.action_dim(), config.buffer_capacity);
-  udil::Td3Callbacks callbacks;
-  const std::optional<std::uint64_t> resumed = udil::examples::checkpoint_td3_run(
+  udil::RunCallbacks callbacks;
+  const std::optional<std::uint64_t> resumed = udil::examples::checkpoint_agent_run(
       o.checkpoint, o.checkpoint_interval, o.steps, agent, buffer, rng, callbacks);
   const std::uint64_t done = resumed.value_or(0);
   std::ofstream log;
@@ -172,7 +172,7 @@ void train_expert_on(TrainEnv env, const TrainOptions& o) {
     if (!o.snapshot_dir.empty())
       snapshot.save(o.snapshot_dir + "/" + env.spec().name + "_" + std::to_string(t) + ".ckpt");
   };
-  udil::run_td3(env, agent, buffer, o.steps - done, rng, callbacks, done);
+  udil::run_agent(env, agent, buffer, o.steps - done, rng, callbacks, done);
   const ExpertPolicy expert(agent.actor());
   if (!o.out.empty()) expert.save(o.out);
   Env eval_env;

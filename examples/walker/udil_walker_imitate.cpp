@@ -106,6 +106,10 @@ int main(int argc, char** argv) {
   app.add_option("--encoder-initial-weight", o.encoder_initial_weight,
                  "where g's weights start, strictly inside --encoder-range (default: its centre, "
                  "0 or bound / 2)");
+  app.add_option("--encoder-logit-bound", o.encoder_logit_bound,
+                 "keep g's raw parameters theta within +- this (W = squash(theta)), so an entry "
+                 "driven to an end of its range can come back (default: unbounded, the paper)")
+      ->check(CLI::PositiveNumber);
   app.add_flag("--standardize-encoder-inputs", o.standardize_encoder_inputs,
                "g acts on the learner's states standardised by the warm-up's mean and sd (the "
                "paper: raw states)");

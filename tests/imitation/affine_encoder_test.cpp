@@ -1,6 +1,12 @@
 #include <gtest/gtest.h>
 
 #include <udil/imitation/affine_encoder.hpp>
+#include <udil/nn/adam.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <utility>
 
 #include "../nn/gradient_check.hpp"
 
@@ -116,6 +122,43 @@ TEST(AffineEncoder, InitialWeightSetsWhereTheWeightsStart) {
                udil::InvalidArgument);
   EXPECT_THROW(AffineEncoder<2>(Config{.input_dim = 4, .initial_weight = 5.0}, rng), udil::InvalidArgument);
   EXPECT_THROW(AffineEncoder<2>(Config{.input_dim = 4, .initial_weight = -5.5}, rng), udil::InvalidArgument);
+}
+
+// A weight pushed toward 0 for 30000 steps drifts into the flat end of the sigmoid; when the push
+// reverses, it takes the unbounded raw parameter far longer to climb back above 1 than one kept
+// within +-5, which stops at 5 sigmoid(-5).
+TEST(AffineEncoder, LogitBoundLetsAWeightPushedToAnEndComeBackSooner) {
+  struct Path {
+    double lowest = 5.0;
+    int steps_back_above_one = -1;  // after the push reverses; -1: never
+  };
+  const auto push_down_then_up = [](std::optional<double> logit_bound) {
+    udil::Rng rng(3);
+    AffineEncoder<1, double> g({.input_dim = 1, .range = udil::WeightRange::nonnegative, .init_scale = 0.0,
+                                .initial_weight = 0.25, .logit_bound = logit_bound},
+                               rng);
+    udil::nn::Adam<double> adam({.learning_rate = 1e-3}, g.parameter_count());
+    const udil::nn::Matrix<double> s = udil::nn::Matrix<double>::Ones(1, 1);
+    Path path;
+    constexpr int down = 30000;
+    for (int step = 0; step < down + 30000 && path.steps_back_above_one < 0; ++step) {
+      g.zero_gradients();
+      g.backward(s, udil::nn::Matrix<double>::Constant(1, 1, step < down ? 1.0 : -1.0));
+      adam.step(g.parameters(), g.gradients());
+      g.clamp_to_logit_bound();
+      path.lowest = std::min(path.lowest, g.weights()(0, 0));
+      if (step >= down && g.weights()(0, 0) > 1.0) path.steps_back_above_one = step - down;
+    }
+    return path;
+  };
+  const Path free = push_down_then_up(std::nullopt), bounded = push_down_then_up(5.0);
+  EXPECT_LT(free.lowest, 1e-3);
+  EXPECT_NEAR(bounded.lowest, 5.0 / (1.0 + std::exp(5.0)), 1e-9);
+  ASSERT_GT(bounded.steps_back_above_one, 0);
+  EXPECT_TRUE(free.steps_back_above_one < 0 || free.steps_back_above_one > 2 * bounded.steps_back_above_one)
+      << "free " << free.steps_back_above_one << " steps, bounded " << bounded.steps_back_above_one;
+  udil::Rng rng(4);
+  EXPECT_THROW(AffineEncoder<1>({.input_dim = 2, .logit_bound = 0.0}, rng), udil::InvalidArgument);
 }
 
 TEST(AffineEncoder, StandardizedInputsActInUnitsOfTheirSpread) {

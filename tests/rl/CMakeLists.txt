@@ -1,12 +1,14 @@
-# Reinforcement learning: buffer, wrappers, checkpoints, evaluation, logs, TD3, DacLearner.
+# Reinforcement learning: buffer, wrappers, checkpoints, evaluation, logs, TD3, SAC, DacLearner.
 udil_add_test(NAME rl_tests
   SOURCES replay_buffer_test.cpp wrappers_test.cpp checkpoint_test.cpp evaluation_test.cpp
-          training_log_test.cpp td3_test.cpp dac_learner_test.cpp)
+          training_log_test.cpp td3_test.cpp sac_test.cpp dac_learner_test.cpp)
 target_include_directories(rl_tests PRIVATE ${PROJECT_SOURCE_DIR}/examples)
 
 # End-to-end: TD3 solves point-mass reaching.
 udil_add_test(NAME rl_td3_learns SOURCES td3_learning_test.cpp LABELS long TIMEOUT 120)
 target_include_directories(rl_td3_learns PRIVATE ${PROJECT_SOURCE_DIR}/examples)
+udil_add_test(NAME rl_sac_learns SOURCES sac_learning_test.cpp LABELS long TIMEOUT 120)
+target_include_directories(rl_sac_learns PRIVATE ${PROJECT_SOURCE_DIR}/examples)
 
 udil_add_compile_fail_test(NAME rl_wrapper_needs_environment SOURCE wrapper_of_non_environment.cpp
   REGEX "udil::Environment: the type must have `Observation reset")

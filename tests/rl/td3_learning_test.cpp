@@ -14,7 +14,7 @@ TEST(Td3Learning, SolvesPointMassReaching) {
   config.critic_hidden = {64, 64};
   config.random_steps = 500;
   udil::Rng rng(0);
-  auto agent = udil::train_td3(env, config, 6000, rng);
+  auto agent = udil::train_agent<udil::Td3<float>>(env, config, 6000, rng);
   const auto policy = [&](const Eigen::Vector2d& o) { return Eigen::Vector2d(agent.act(o)); };
   const auto result = udil::evaluate(env, policy, 20, 1'000'000);
   EXPECT_GT(result.mean, 0.9) << "mean task metric " << result.mean << " +- "

@@ -143,7 +143,7 @@ TEST(Td3, SameSeedSameAgentAndCheckpointResumesExactly) {
   EXPECT_EQ(a.update_count(), resumed.update_count());
 }
 
-// A run_td3 run interrupted after a checkpoint and continued from it takes the uninterrupted run's
+// A run_agent run interrupted after a checkpoint and continued from it takes the uninterrupted run's
 // steps: the same episode returns after the checkpoint, the same final networks.
 TEST(Td3, RunContinuedFromACheckpointEqualsTheUninterruptedRun) {
   udil::Td3Config config = small_config();
@@ -156,31 +156,31 @@ TEST(Td3, RunContinuedFromACheckpointEqualsTheUninterruptedRun) {
     udil::ReplayBuffer<float> buffer{2, 2, 1000};
     std::vector<std::pair<std::uint64_t, double>> episodes;
     std::vector<std::uint64_t> checkpoints;
-    udil::Td3Callbacks callbacks;
+    udil::RunCallbacks callbacks;
     Run(const udil::Td3Config& c, const std::string& path, std::uint64_t seed)
         : rng(seed), agent(2, 2, c, rng) {
       callbacks.on_episode = [this](std::uint64_t t, double r) { episodes.emplace_back(t, r); };
       callbacks.checkpoint_interval = 200;
       callbacks.on_checkpoint = [this, path](std::uint64_t t) {
         checkpoints.push_back(t);
-        udil::save_td3_checkpoint(path, agent, buffer, rng, t);
+        udil::save_run_checkpoint(path, agent, buffer, rng, t);
       };
     }
   };
   udil::toy::PointMass env_a, env_b;
   Run whole(config, path, 11);
-  udil::run_td3(env_a, whole.agent, whole.buffer, 600, whole.rng, whole.callbacks);
+  udil::run_agent(env_a, whole.agent, whole.buffer, 600, whole.rng, whole.callbacks);
   // Point-mass episodes are 15 steps: the first episode ends after 200, 400 (not at 600, the end).
   EXPECT_EQ(whole.checkpoints, (std::vector<std::uint64_t>{210, 405}));
 
   Run first(config, path, 11);
-  udil::run_td3(env_b, first.agent, first.buffer, 300, first.rng, first.callbacks);
+  udil::run_agent(env_b, first.agent, first.buffer, 300, first.rng, first.callbacks);
   EXPECT_EQ(first.checkpoints, (std::vector<std::uint64_t>{210}));
   Run resumed(config, path, 99);  // another initialisation: everything must come from the file
-  const std::uint64_t done = udil::load_td3_checkpoint(path, resumed.agent, resumed.buffer, resumed.rng);
+  const std::uint64_t done = udil::load_run_checkpoint(path, resumed.agent, resumed.buffer, resumed.rng);
   EXPECT_EQ(done, 210u);
   EXPECT_EQ(resumed.buffer.size(), 210);
-  EXPECT_EQ(udil::run_td3(env_b, resumed.agent, resumed.buffer, 600 - done, resumed.rng,
+  EXPECT_EQ(udil::run_agent(env_b, resumed.agent, resumed.buffer, 600 - done, resumed.rng,
                           resumed.callbacks, done),
             600u);
   EXPECT_EQ(resumed.checkpoints, (std::vector<std::uint64_t>{405}));
@@ -198,7 +198,7 @@ TEST(Td3, RunContinuedFromACheckpointEqualsTheUninterruptedRun) {
   udil::Td3Config wider = small_config();
   wider.actor_hidden = {32, 16};
   Run mismatched(wider, path, 11);
-  EXPECT_THROW(udil::load_td3_checkpoint(path, mismatched.agent, mismatched.buffer, mismatched.rng),
+  EXPECT_THROW(udil::load_run_checkpoint(path, mismatched.agent, mismatched.buffer, mismatched.rng),
                udil::FileError);
   std::filesystem::remove(path);
 }

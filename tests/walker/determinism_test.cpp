@@ -18,8 +18,7 @@ Eigen::MatrixXd rollout(Env& env, std::uint64_t seed, int steps) {
   Eigen::MatrixXd states(steps + 1, env.observation_dim());
   states.row(0) = env.reset(seed).transpose();
   for (int t = 0; t < steps; ++t) {
-    typename Env::Action a;
-    for (Eigen::Index i = 0; i < a.size(); ++i) a(i) = rng.uniform(-1.0, 1.0);
+    const typename Env::Action a(udil::random_action(Env::Action::SizeAtCompileTime, rng));
     const auto s = env.step(a);
     states.row(t + 1) = s.observation.transpose();
     states(t + 1, 0) += 0.0 * s.reward;

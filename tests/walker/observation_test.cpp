@@ -56,8 +56,7 @@ TYPED_TEST(WalkerObservation, PositionsAgreeWithTheLinkPoses) {
   udil::Rng rng(4);
   env.reset(4);
   for (int t = 0; t < 200; ++t) {
-    typename TypeParam::Action a;
-    for (Eigen::Index i = 0; i < a.size(); ++i) a(i) = rng.uniform(-1.0, 1.0);
+    const typename TypeParam::Action a(udil::random_action(TypeParam::Action::SizeAtCompileTime, rng));
     const auto o = env.step(a).observation;
     if (t % 50 != 49) continue;
     // Forward kinematics from the observation must reproduce Box2D's link poses (joints hold).

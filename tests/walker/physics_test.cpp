@@ -15,9 +15,7 @@ TYPED_TEST_SUITE(WalkerPhysics, Envs);
 
 template <class Env>
 typename Env::Action random_action(udil::Rng& rng) {
-  typename Env::Action a;
-  for (Eigen::Index i = 0; i < a.size(); ++i) a(i) = rng.uniform(-1.0, 1.0);
-  return a;
+  return typename Env::Action(udil::random_action(Env::Action::SizeAtCompileTime, rng));
 }
 
 TYPED_TEST(WalkerPhysics, ZeroActionComesToRest) {

@@ -44,8 +44,9 @@ TYPED_TEST(WalkerShippedData, DemonstrationsAreTwentyFullEpisodesFromSeedsZeroTo
   const double expected = env.spec().name == "cheetah" ? 200.0 : 15.0;
   EXPECT_GT(total_distance / 20.0, expected);
   // The walker walks upright (measured: 0.994 of its states); the hopper swims (0.002).
-  if (env.spec().name == "walker")
+  if (env.spec().name == "walker") {
     EXPECT_GT(upright / (20.0 * static_cast<double>(env.spec().horizon + 1)), 0.9);
+  }
 }
 
 TYPED_TEST(WalkerShippedData, ExpertMovesForwardFarBeyondRandomActions) {

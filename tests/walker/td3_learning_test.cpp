@@ -20,9 +20,7 @@ TEST(WalkerTd3, ShortRunBeatsTheRandomPolicyOnDistance) {
   // The random policy's distance over the evaluation seeds.
   udil::Rng action_rng(99);
   const auto random_policy = [&](const CheetahEnvironment::Observation&) {
-    CheetahEnvironment::Action a;
-    for (Eigen::Index i = 0; i < a.size(); ++i) a(i) = action_rng.uniform(-1.0, 1.0);
-    return a;
+    return CheetahEnvironment::Action(udil::random_action(CheetahEnvironment::Action::SizeAtCompileTime, action_rng));
   };
   const udil::Evaluation random = udil::evaluate(env, random_policy, 5, 1000);
 
@@ -31,7 +29,7 @@ TEST(WalkerTd3, ShortRunBeatsTheRandomPolicyOnDistance) {
   config.batch_size = 100;
   config.random_steps = 1000;
   udil::Rng rng(3);
-  const udil::Td3<float> agent = udil::train_td3(env, config, 10000, rng);
+  const udil::Td3<float> agent = udil::train_agent<udil::Td3<float>>(env, config, 10000, rng);
   const auto policy = [&](const CheetahEnvironment::Observation& o) -> CheetahEnvironment::Action {
     return agent.act(o);
   };

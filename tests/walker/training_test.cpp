@@ -21,8 +21,7 @@ TYPED_TEST(WalkerEndWhenFallen, EndsAtTheFirstStepThatIsNotUprightAndChangesNoth
   udil::Rng rng(7);
   int ended_at = -1;
   for (int t = 0; t < spec.horizon; ++t) {
-    typename TypeParam::Action a;
-    for (Eigen::Index i = 0; i < a.size(); ++i) a(i) = rng.uniform(-1.0, 1.0);
+    const typename TypeParam::Action a(udil::random_action(TypeParam::Action::SizeAtCompileTime, rng));
     const auto p = plain.step(a);
     const auto w = wrapped.step(a);
     ASSERT_EQ((p.observation - w.observation).cwiseAbs().maxCoeff(), 0.0) << "step " << t;

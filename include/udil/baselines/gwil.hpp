@@ -14,7 +14,6 @@
 #include <udil/core/errors.hpp>
 #include <udil/core/random.hpp>
 #include <udil/io/checkpoint.hpp>
-#include <udil/rl/dac_learner.hpp>
 #include <udil/rl/detail/learner_checkpoint.hpp>
 #include <udil/rl/detail/running_mean.hpp>
 #include <udil/rl/evaluation.hpp>
@@ -219,8 +218,7 @@ class GwilLearner {
     while (!done) {
       Eigen::VectorXd action;
       if (env_steps_ < config_.td3.random_steps) {
-        action.resize(a);
-        for (Eigen::Index i = 0; i < a; ++i) action(i) = rng_.uniform(-1.0, 1.0);
+        action = random_action(a, rng_);
       } else {
         action = td3_.explore(observations_.back(), rng_);
       }

@@ -3,12 +3,22 @@
 /// The `udil::Environment` concept: the Gymnasium-like interface every learner template is written
 /// against. Observations and actions are Eigen column vectors of double; actions live in [-1, 1]^n.
 
+#include <udil/core/random.hpp>
+
 #include <Eigen/Core>
 #include <concepts>
 #include <cstdint>
 #include <type_traits>
 
 namespace udil {
+
+/// A uniformly random action in [-1, 1]^action_dim, entry by entry from `rng` (learners' warm-up,
+/// random policies).
+inline Eigen::VectorXd random_action(Eigen::Index action_dim, Rng& rng) {
+  Eigen::VectorXd action(action_dim);
+  for (Eigen::Index i = 0; i < action_dim; ++i) action(i) = rng.uniform(-1.0, 1.0);
+  return action;
+}
 
 /// What `step` returns (Gymnasium's five-tuple without `info`).
 template <class Observation>

@@ -39,6 +39,12 @@ struct AffineEncoderConfig {
   /// where a nonnegative g starts by mixing every state entry into every embedding entry at about
   /// M / 2. b always starts near the centre.
   std::optional<double> initial_weight{};
+  /// Bound c on the raw parameters, |theta| <= c, kept by `clamp_to_logit_bound` after each
+  /// optimiser step. Adam moves theta by about its step size per update whatever the gradient's
+  /// size, so where the squashing is flat an entry pushed to an end of its range keeps drifting
+  /// and takes as long to come back; with c, W stays within [squash(-c), squash(c)] and can
+  /// return. Unset: unbounded (the paper).
+  std::optional<double> logit_bound{};
 };
 
 /// z = W s + b per column, W = M (2 sigmoid(theta_W) - 1), b = M (2 sigmoid(theta_b) - 1), so
@@ -201,6 +207,14 @@ class AffineEncoder {
     return bias_;
   }
 
+  /// Clamps the raw parameters to +- AffineEncoderConfig::logit_bound (no-op when unset); call it
+  /// after each optimiser step.
+  void clamp_to_logit_bound() {
+    if (!config_.logit_bound) return;
+    const auto c = static_cast<Scalar>(*config_.logit_bound);
+    parameters_ = parameters_.cwiseMax(-c).cwiseMin(c);
+  }
+
   /// Raw parameters theta (theta_W column-major, then theta_b), one flat buffer.
   Eigen::Map<nn::Vector<Scalar>> parameters() noexcept {
     return {parameters_.data(), parameters_.size()};
@@ -244,6 +258,9 @@ class AffineEncoder {
     if (!(config_.init_scale >= 0.0))
       throw InvalidArgument("udil::AffineEncoderConfig::init_scale: must be >= 0, got " +
                             std::to_string(config_.init_scale));
+    if (config_.logit_bound && !(*config_.logit_bound > 0.0 && std::isfinite(*config_.logit_bound)))
+      throw InvalidArgument("udil::AffineEncoderConfig::logit_bound: must be a finite number > 0, got " +
+                            std::to_string(*config_.logit_bound));
     if (config_.initial_weight) {
       const double w = *config_.initial_weight, m = config_.max_magnitude;
       const double low = config_.range == WeightRange::nonnegative ? 0.0 : -m;

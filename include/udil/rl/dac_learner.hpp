@@ -76,6 +76,8 @@ struct DacConfig {
   WeightRange encoder_range = WeightRange::symmetric;
   /// Where g's weights start (AffineEncoderConfig::initial_weight; unset: the range's centre).
   std::optional<double> encoder_initial_weight{};
+  /// Bound on g's raw parameters (AffineEncoderConfig::logit_bound; unset: none, the paper).
+  std::optional<double> encoder_logit_bound{};
   /// g acts on the learner's states standardised by the mean and sd of the replay buffer's states
   /// at the first update (the warm-up: `td3.random_steps` env steps, to the end of that episode
   /// with per-episode updates), so that no entry dominates z by its units alone (paper: raw).
@@ -118,14 +120,6 @@ struct DacConfig {
     if (checkpoint_interval > 0 && checkpoint_path.empty())
       fail("checkpoint_path: needed when checkpoint_interval > 0");
   }
-};
-
-/// One point of the learning curve.
-struct EvaluationPoint {
-  std::uint64_t env_steps = 0;  ///< Env steps when it was taken.
-  double mean = 0.0;            ///< Mean score over the evaluation episodes.
-  double standard_error = 0.0;  ///< Its standard error.
-  bool operator==(const EvaluationPoint&) const = default;
 };
 
 /// Means of the learner's training statistics since the last log row.
@@ -379,6 +373,7 @@ class DacLearner {
     c.max_magnitude = config.encoder_bound;
     c.range = config.encoder_range;
     c.initial_weight = config.encoder_initial_weight;
+    c.logit_bound = config.encoder_logit_bound;
     return Encoder(c, rng);
   }
 
@@ -407,8 +402,7 @@ class DacLearner {
     while (!done) {
       typename Env::Action action;
       if (env_steps_ < config_.td3.random_steps) {
-        action.resize(env_.action_dim());
-        for (Eigen::Index i = 0; i < action.size(); ++i) action(i) = rng_.uniform(-1.0, 1.0);
+        action = random_action(env_.action_dim(), rng_);
       } else {
         action = typename Env::Action(td3_.explore(Eigen::VectorXd(observation), rng_));
       }
@@ -481,6 +475,7 @@ class DacLearner {
         throw NumericalError("DacLearner: the encoder gradient is not finite at env step " +
                              std::to_string(env_steps_) + "; training stopped");
       encoder_adam_.step(encoder_.parameters(), encoder_.gradients());
+      encoder_.clamp_to_logit_bound();
     }
   }
 

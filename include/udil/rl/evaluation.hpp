@@ -22,6 +22,14 @@ struct Evaluation {
   double standard_error = 0.0;  ///< Sample standard deviation / sqrt(N) (0 for N = 1).
 };
 
+/// One point of a learner's learning curve.
+struct EvaluationPoint {
+  std::uint64_t env_steps = 0;  ///< Env steps when it was taken.
+  double mean = 0.0;            ///< Mean score over the evaluation episodes.
+  double standard_error = 0.0;  ///< Its standard error.
+  bool operator==(const EvaluationPoint&) const = default;
+};
+
 /// Mean and standard error of `values` (at least one value).
 inline Evaluation summarise(std::vector<double> values) {
   if (values.empty()) throw InvalidArgument("summarise: no values");

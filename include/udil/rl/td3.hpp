@@ -3,16 +3,15 @@
 /// TD3 (Fujimoto et al. 2018): a deterministic tanh actor, twin critics on [s; a], target networks
 /// with soft updates, target-policy smoothing and delayed actor updates. `Td3<Scalar>` is the agent
 /// (one `update` per minibatch, rewards supplied by the caller so imitation learners can recompute
-/// them); `run_td3` and `train_td3` train one on an environment's own reward (e.g. experts), and
-/// `save_td3_checkpoint` / `load_td3_checkpoint` let a `run_td3` run stop and continue bit for bit.
+/// them); rl/off_policy.hpp's `run_agent` and `train_agent` train it on an environment's own reward.
 
-#include <udil/core/environment.hpp>
 #include <udil/core/errors.hpp>
 #include <udil/core/random.hpp>
 #include <udil/io/adam_state.hpp>
 #include <udil/io/checkpoint.hpp>
 #include <udil/nn/adam.hpp>
 #include <udil/nn/mlp.hpp>
+#include <udil/rl/off_policy.hpp>
 #include <udil/rl/replay_buffer.hpp>
 
 #include <Eigen/Core>
@@ -20,7 +19,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <functional>
 #include <string>
 #include <vector>
 
@@ -44,7 +42,7 @@ struct Td3Config {
   Eigen::Index batch_size = 100;    ///< Minibatch size (DAC; SB3 256).
   Eigen::Index buffer_capacity = 1'000'000;  ///< Replay capacity in transitions (SB3, DAC).
   std::uint64_t random_steps = 1000;  ///< Initial env steps with uniform random actions (DAC; 1e4 for HalfCheetah).
-  int updates_per_step = 1;         ///< `train_td3`: updates per env step once random steps are over (SB3).
+  int updates_per_step = 1;         ///< `run_agent`: updates per env step once random steps are over (SB3).
 
   /// Throws `InvalidArgument` naming the first bad field.
   void validate() const {
@@ -77,7 +75,11 @@ struct Td3Losses {
 template <class Scalar = float>
 class Td3 {
  public:
+  using Config = Td3Config;
+  using ScalarType = Scalar;
   using Matrix = nn::Matrix<Scalar>;
+  /// Where `save_run_checkpoint` puts the agent's entries.
+  static constexpr const char* checkpoint_prefix = "td3/";
   using Vector = nn::Vector<Scalar>;
 
   /// A fresh agent; networks get PyTorch's default initialisation from `rng` (as in the TD3
@@ -279,119 +281,5 @@ class Td3 {
   // Workspace reused across updates (no allocation after the first).
   Matrix next_actions_, state_action_, q1_next_, q2_next_, target_, grad1_, grad2_, grad_q_;
 };
-
-/// Hooks called by `train_td3` (all optional).
-struct Td3Callbacks {
-  /// After each episode: env steps so far and the episode's return.
-  std::function<void(std::uint64_t env_steps, double episode_return)> on_episode;
-  /// Every `evaluation_interval` env steps (0 = never), with the env steps so far.
-  std::function<void(std::uint64_t env_steps)> on_evaluation;
-  std::uint64_t evaluation_interval = 0;  ///< Env steps between `on_evaluation` calls.
-  /// At the first episode end after every `checkpoint_interval` env steps (0 = never), after
-  /// `on_episode`, but not at the run's last step: where `save_td3_checkpoint` can save the run.
-  std::function<void(std::uint64_t env_steps)> on_checkpoint;
-  std::uint64_t checkpoint_interval = 0;  ///< Env steps between `on_checkpoint` calls.
-};
-
-/// Run `agent` on `env` for `steps` env steps, storing transitions in `buffer` and updating after
-/// every step (`updates_per_step` updates once `random_steps` have passed). Episodes end on
-/// termination (stored as terminal) or truncation (bootstrapped); each reset takes a seed drawn
-/// from `rng`. `steps_done` is the number of env steps already taken with this agent (for the
-/// random phase, the learning-rate schedule and the checkpoint times); the new total is returned.
-/// A run continued from a checkpoint (see `load_td3_checkpoint`) with the same `env`, callbacks
-/// and end takes exactly the steps the uninterrupted run took, provided `env.reset(seed)` makes
-/// the episode depend on its seed alone.
-template <Environment Env, class Scalar>
-std::uint64_t run_td3(Env& env, Td3<Scalar>& agent, ReplayBuffer<Scalar>& buffer, std::uint64_t steps, Rng& rng,
-                      const Td3Callbacks& callbacks = {}, std::uint64_t steps_done = 0) {
-  if (env.observation_dim() != agent.observation_dim() || env.action_dim() != agent.action_dim())
-    throw InvalidArgument("run_td3: the environment's dimensions (" + std::to_string(env.observation_dim()) + ", " +
-                          std::to_string(env.action_dim()) + ") differ from the agent's (" +
-                          std::to_string(agent.observation_dim()) + ", " + std::to_string(agent.action_dim()) + ")");
-  const Td3Config& config = agent.config();
-  TransitionBatch<Scalar> batch;
-  const std::uint64_t end = steps_done + steps;
-  std::uint64_t t = steps_done;
-  const std::uint64_t every = callbacks.on_checkpoint ? callbacks.checkpoint_interval : 0;
-  // The first multiple of `every` after `steps_done`: a resumed run checkpoints where the
-  // uninterrupted one did.
-  std::uint64_t next_checkpoint = every > 0 ? (steps_done / every + 1) * every : 0;
-  while (t < end) {
-    Eigen::VectorXd observation = env.reset(rng());
-    double episode_return = 0.0;
-    bool done = false;
-    while (!done && t < end) {
-      typename Env::Action action;
-      if (t < config.random_steps) {
-        action.resize(env.action_dim());
-        for (Eigen::Index i = 0; i < action.size(); ++i) action(i) = rng.uniform(-1.0, 1.0);
-      } else {
-        action = agent.explore(observation, rng);
-      }
-      auto s = env.step(action);
-      buffer.add(observation, action, s.reward, s.observation, s.terminated);
-      episode_return += s.reward;
-      observation = s.observation;
-      done = s.terminated || s.truncated;
-      ++t;
-      if (t >= config.random_steps) {
-        agent.apply_learning_rate_schedule(t);
-        for (int u = 0; u < config.updates_per_step; ++u) {
-          buffer.sample(config.batch_size, rng, batch);
-          agent.update(batch, rng);
-        }
-      }
-      if (callbacks.on_evaluation && callbacks.evaluation_interval > 0 && t % callbacks.evaluation_interval == 0)
-        callbacks.on_evaluation(t);
-    }
-    if (done && callbacks.on_episode) callbacks.on_episode(t, episode_return);
-    // Not at the end: a checkpoint there would continue a finished run into the same end again.
-    if (done && every > 0 && t >= next_checkpoint && t < end) {
-      next_checkpoint = (t / every + 1) * every;
-      callbacks.on_checkpoint(t);
-    }
-  }
-  return t;
-}
-
-/// Save what a `run_td3` run needs to continue exactly (the agent, its replay buffer, the run's
-/// generator and its env steps so far) to `path`, atomically; call it from
-/// `Td3Callbacks::on_checkpoint`, i.e. at an episode end.
-template <class Scalar>
-void save_td3_checkpoint(const std::string& path, const Td3<Scalar>& agent,
-                         const ReplayBuffer<Scalar>& buffer, const Rng& rng,
-                         std::uint64_t env_steps) {
-  Checkpoint c;
-  agent.save(c, "td3/");
-  buffer.save(c, "buffer/");
-  c.put_rng("rng", rng);
-  c.put_integer("env_steps", env_steps);
-  c.save(path);
-}
-
-/// Restore a run saved by `save_td3_checkpoint` into an agent and buffer built with the same
-/// settings; returns its env steps, the `steps_done` with which `run_td3` continues it.
-template <class Scalar>
-std::uint64_t load_td3_checkpoint(const std::string& path, Td3<Scalar>& agent,
-                                  ReplayBuffer<Scalar>& buffer, Rng& rng) {
-  const Checkpoint c = Checkpoint::load(path);
-  agent.load(c, "td3/");
-  buffer.load(c, "buffer/");
-  c.get_rng("rng", rng);
-  return c.integer("env_steps");
-}
-
-/// Train a new TD3 agent on `env`'s own reward for `steps` env steps; the simple entry point for
-/// training experts. Example:
-/// `udil::Rng rng(0); auto agent = udil::train_td3(env, udil::Td3Config{.batch_size = 256}, 100000, rng);`
-template <class Scalar = float, Environment Env>
-Td3<Scalar> train_td3(Env& env, const Td3Config& config, std::uint64_t steps, Rng& rng,
-                      const Td3Callbacks& callbacks = {}) {
-  Td3<Scalar> agent(env.observation_dim(), env.action_dim(), config, rng);
-  ReplayBuffer<Scalar> buffer(env.observation_dim(), env.action_dim(),
-                              std::min<Eigen::Index>(config.buffer_capacity, static_cast<Eigen::Index>(steps) + 1));
-  run_td3(env, agent, buffer, steps, rng, callbacks);
-  return agent;
-}
 
 }  // namespace udil

@@ -1,0 +1,156 @@
+#pragma once
+/// @file
+/// Training an off-policy agent (`Td3`, `Sac`) on an environment's own reward: the `OffPolicyAgent`
+/// requirements, the episode loop `run_agent` with its hooks `RunCallbacks`, the run checkpoint
+/// (`save_run_checkpoint` / `load_run_checkpoint`, so a run stops and continues bit for bit) and
+/// `train_agent`, the one-call entry point (e.g. for experts).
+
+#include <udil/core/environment.hpp>
+#include <udil/core/errors.hpp>
+#include <udil/core/random.hpp>
+#include <udil/io/checkpoint.hpp>
+#include <udil/rl/replay_buffer.hpp>
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <concepts>
+#include <cstdint>
+#include <functional>
+#include <string>
+
+namespace udil {
+
+/// What `run_agent` needs of an agent: its settings (`random_steps`, `batch_size`,
+/// `updates_per_step`, `buffer_capacity`), exploration, one update per minibatch, and saving
+/// under the prefix `checkpoint_prefix` names.
+template <class A>
+concept OffPolicyAgent = requires(A& agent, const A& const_agent, const Eigen::VectorXd& observation,
+                                  Rng& rng, const TransitionBatch<typename A::ScalarType>& batch,
+                                  Checkpoint& out, const Checkpoint& in, const std::string& prefix) {
+  typename A::Config;
+  { const_agent.config().random_steps } -> std::convertible_to<std::uint64_t>;
+  { const_agent.config().batch_size } -> std::convertible_to<Eigen::Index>;
+  { const_agent.config().updates_per_step } -> std::convertible_to<int>;
+  { const_agent.config().buffer_capacity } -> std::convertible_to<Eigen::Index>;
+  { const_agent.observation_dim() } -> std::convertible_to<Eigen::Index>;
+  { const_agent.action_dim() } -> std::convertible_to<Eigen::Index>;
+  { const_agent.explore(observation, rng) } -> std::convertible_to<Eigen::VectorXd>;
+  agent.update(batch, rng);
+  const_agent.save(out, prefix);
+  agent.load(in, prefix);
+  { A::checkpoint_prefix } -> std::convertible_to<std::string>;
+};
+
+/// Hooks called by `run_agent` (all optional).
+struct RunCallbacks {
+  /// After each episode: env steps so far and the episode's return.
+  std::function<void(std::uint64_t env_steps, double episode_return)> on_episode;
+  /// Every `evaluation_interval` env steps (0 = never), with the env steps so far.
+  std::function<void(std::uint64_t env_steps)> on_evaluation;
+  std::uint64_t evaluation_interval = 0;  ///< Env steps between `on_evaluation` calls.
+  /// At the first episode end after every `checkpoint_interval` env steps (0 = never), after
+  /// `on_episode`, but not at the run's last step: where `save_run_checkpoint` can save the run.
+  std::function<void(std::uint64_t env_steps)> on_checkpoint;
+  std::uint64_t checkpoint_interval = 0;  ///< Env steps between `on_checkpoint` calls.
+};
+
+/// Run `agent` on `env` for `steps` env steps, storing transitions in `buffer` and updating after
+/// every step (`updates_per_step` updates once `random_steps` have passed). Episodes end on
+/// termination (stored as terminal) or truncation (bootstrapped); each reset takes a seed drawn
+/// from `rng`. `steps_done` is the number of env steps already taken with this agent (for the
+/// random phase, a learning-rate schedule and the checkpoint times); the new total is returned.
+/// A run continued from a checkpoint (see `load_run_checkpoint`) with the same `env`, callbacks
+/// and end takes exactly the steps the uninterrupted run took, provided `env.reset(seed)` makes
+/// the episode depend on its seed alone.
+template <Environment Env, OffPolicyAgent Agent>
+std::uint64_t run_agent(Env& env, Agent& agent, ReplayBuffer<typename Agent::ScalarType>& buffer,
+                        std::uint64_t steps, Rng& rng, const RunCallbacks& callbacks = {},
+                        std::uint64_t steps_done = 0) {
+  if (env.observation_dim() != agent.observation_dim() || env.action_dim() != agent.action_dim())
+    throw InvalidArgument("run_agent: the environment's dimensions (" + std::to_string(env.observation_dim()) +
+                          ", " + std::to_string(env.action_dim()) + ") differ from the agent's (" +
+                          std::to_string(agent.observation_dim()) + ", " + std::to_string(agent.action_dim()) + ")");
+  const auto& config = agent.config();
+  TransitionBatch<typename Agent::ScalarType> batch;
+  const std::uint64_t end = steps_done + steps;
+  std::uint64_t t = steps_done;
+  const std::uint64_t every = callbacks.on_checkpoint ? callbacks.checkpoint_interval : 0;
+  // The first multiple of `every` after `steps_done`: a resumed run checkpoints where the
+  // uninterrupted one did.
+  std::uint64_t next_checkpoint = every > 0 ? (steps_done / every + 1) * every : 0;
+  while (t < end) {
+    Eigen::VectorXd observation = env.reset(rng());
+    double episode_return = 0.0;
+    bool done = false;
+    while (!done && t < end) {
+      const typename Env::Action action(t < config.random_steps ? random_action(env.action_dim(), rng)
+                                                                : agent.explore(observation, rng));
+      auto s = env.step(action);
+      buffer.add(observation, action, s.reward, s.observation, s.terminated);
+      episode_return += s.reward;
+      observation = s.observation;
+      done = s.terminated || s.truncated;
+      ++t;
+      if (t >= config.random_steps) {
+        if constexpr (requires { agent.apply_learning_rate_schedule(t); }) agent.apply_learning_rate_schedule(t);
+        for (int u = 0; u < config.updates_per_step; ++u) {
+          buffer.sample(config.batch_size, rng, batch);
+          agent.update(batch, rng);
+        }
+      }
+      if (callbacks.on_evaluation && callbacks.evaluation_interval > 0 && t % callbacks.evaluation_interval == 0)
+        callbacks.on_evaluation(t);
+    }
+    if (done && callbacks.on_episode) callbacks.on_episode(t, episode_return);
+    // Not at the end: a checkpoint there would continue a finished run into the same end again.
+    if (done && every > 0 && t >= next_checkpoint && t < end) {
+      next_checkpoint = (t / every + 1) * every;
+      callbacks.on_checkpoint(t);
+    }
+  }
+  return t;
+}
+
+/// Save what a `run_agent` run needs to continue exactly (the agent, its replay buffer, the run's
+/// generator and its env steps so far) to `path`, atomically; call it from
+/// `RunCallbacks::on_checkpoint`, i.e. at an episode end.
+template <OffPolicyAgent Agent>
+void save_run_checkpoint(const std::string& path, const Agent& agent,
+                         const ReplayBuffer<typename Agent::ScalarType>& buffer, const Rng& rng,
+                         std::uint64_t env_steps) {
+  Checkpoint c;
+  agent.save(c, Agent::checkpoint_prefix);
+  buffer.save(c, "buffer/");
+  c.put_rng("rng", rng);
+  c.put_integer("env_steps", env_steps);
+  c.save(path);
+}
+
+/// Restore a run saved by `save_run_checkpoint` into an agent and buffer built with the same
+/// settings; returns its env steps, the `steps_done` with which `run_agent` continues it.
+template <OffPolicyAgent Agent>
+std::uint64_t load_run_checkpoint(const std::string& path, Agent& agent,
+                                  ReplayBuffer<typename Agent::ScalarType>& buffer, Rng& rng) {
+  const Checkpoint c = Checkpoint::load(path);
+  agent.load(c, Agent::checkpoint_prefix);
+  buffer.load(c, "buffer/");
+  c.get_rng("rng", rng);
+  return c.integer("env_steps");
+}
+
+/// Train a new agent on `env`'s own reward for `steps` env steps; the simple entry point for
+/// training experts. Example:
+/// `udil::Rng rng(0); auto agent = udil::train_agent<udil::Td3<>>(env, {.batch_size = 256}, 100000, rng);`
+template <OffPolicyAgent Agent, Environment Env>
+Agent train_agent(Env& env, const typename Agent::Config& config, std::uint64_t steps, Rng& rng,
+                  const RunCallbacks& callbacks = {}) {
+  Agent agent(env.observation_dim(), env.action_dim(), config, rng);
+  ReplayBuffer<typename Agent::ScalarType> buffer(
+      env.observation_dim(), env.action_dim(),
+      std::min<Eigen::Index>(config.buffer_capacity, static_cast<Eigen::Index>(steps) + 1));
+  run_agent(env, agent, buffer, steps, rng, callbacks);
+  return agent;
+}
+
+}  // namespace udil
