@@ -85,4 +85,13 @@ figure sweep_gripper_ceiling "Gripper on its own dense reward: TD3 and SAC, 64 w
   "SAC (batch 256, Adam 3e-4)=docs/runs/sweep_gripper_ceiling/gripper_reward-dense_sac_s[0-9]*.csv"
 figure rung3_cheetah_from_hopper_150k "rung 3: cheetah from hopper, g's inputs" "$distance" \
   "standardised g inputs, every 10=docs/runs/rung3_150k/cheetah_from_hopper_udil_stddiff_nonneg_every10_stdg_s[0-9]*.csv" \
-  "raw g inputs, g from 0.25, every 5=docs/runs/rung3_150k/cheetah_from_hopper_udil_stddiff_nonneg_every5_rawg_init025_s[0-9]*.csv"
+  "raw g inputs, g from 0.25, every 5=docs/runs/rung3_150k/cheetah_from_hopper_udil_stddiff_nonneg_every5_rawg_init025_s[0-9]*.csv" \
+  "standardised g inputs, g from 0.25, every 5, embedding 2=docs/runs/rung3_150k/cheetah_from_hopper_udil_stddiff_nonneg_every5_stdg_init025_d2_s[0-9]*.csv" \
+  "standardised g inputs, g from 0.25, every 5, logit bound 5=docs/runs/rung3_150k/cheetah_from_hopper_udil_stddiff_nonneg_every5_stdg_init025_lb5_s[0-9]*.csv" \
+  "uncentred g inputs, g from 0.25, every 5=docs/runs/rung3_150k/cheetah_from_hopper_udil_stddiff_nonneg_every5_stdg_init025_unc_s[0-9]*.csv"
+figure rung3_hopper_from_cheetah_150k_logits "rung 3: hopper from cheetah, g's logit bound and uncentred inputs" "$distance" \
+  "g from 0.25, every 5 (session 6)=docs/runs/rung3_150k/hopper_from_cheetah_udil_stddiff_nonneg_every5_stdg_init025_s[0-9]*.csv" \
+  "same, logit bound 5=docs/runs/rung3_150k/hopper_from_cheetah_udil_stddiff_nonneg_every5_stdg_init025_lb5_s[0-9]*.csv" \
+  "same as first, uncentred g inputs=docs/runs/rung3_150k/hopper_from_cheetah_udil_stddiff_nonneg_every5_stdg_init025_unc_s[0-9]*.csv"
+figure walker_1m_hopper_from_cheetah "hopper from cheetah, 1M env steps, seeds 0-5" "$distance" \
+  "UDIL (standardized-difference D, nonnegative g from 0.25, every 5, standardised g inputs, 64 wide)=docs/runs/walker_1m/hopper_from_cheetah_udil_s[0-9]*.csv"

@@ -113,6 +113,9 @@ int main(int argc, char** argv) {
   app.add_flag("--standardize-encoder-inputs", o.standardize_encoder_inputs,
                "g acts on the learner's states standardised by the warm-up's mean and sd (the "
                "paper: raw states)");
+  app.add_flag("--uncentered-encoder-inputs", o.uncentered_encoder_inputs,
+               "with --standardize-encoder-inputs: divide by the warm-up's sd only, keeping each "
+               "entry's zero (a learner ahead of its start has a positive torso_x)");
   app.add_option("--expert-subsampling", o.expert_subsampling,
                  "keep every k-th expert transition (DAC: 20; 1 keeps all)")
       ->check(CLI::PositiveNumber)

@@ -140,6 +140,23 @@ TEST(DacLearner, StandardizedEncoderInputsComeFromTheWarmUpAndSurviveAResume) {
   std::filesystem::remove(path);
 }
 
+// Uncentred: the same scale, no shift.
+TEST(DacLearner, UncenteredEncoderInputsKeepTheScaleAndDropTheShift) {
+  const auto demos = udil::toy::expert_trajectories(5);
+  auto c = tiny_config();
+  c.standardize_encoder_inputs = true;
+  Learner centred(udil::toy::PointMass{}, demos, c, 7);
+  c.center_encoder_inputs = false;
+  Learner scaled(udil::toy::PointMass{}, demos, c, 7);
+  centred.train(300);
+  scaled.train(300);
+  ASSERT_TRUE(scaled.encoder().standardizes_inputs());
+  EXPECT_TRUE(scaled.encoder().input_shift().isZero());
+  EXPECT_FALSE(centred.encoder().input_shift().isZero());
+  EXPECT_EQ(Eigen::VectorXf(scaled.encoder().input_inverse_scale()),
+            Eigen::VectorXf(centred.encoder().input_inverse_scale()));
+}
+
 std::vector<double> fields(const udil::DacStatistics& s) {
   return {s.discriminator_loss, s.discriminator_accuracy, s.gradient_penalty, s.critic_loss,
           s.mean_reward};

@@ -82,6 +82,9 @@ struct DacConfig {
   /// at the first update (the warm-up: `td3.random_steps` env steps, to the end of that episode
   /// with per-episode updates), so that no entry dominates z by its units alone (paper: raw).
   bool standardize_encoder_inputs = false;
+  /// With standardize_encoder_inputs: subtract the warm-up's mean (true) or only divide by its sd
+  /// (false), keeping each entry's zero, e.g. a learner ahead of its start has a positive torso x.
+  bool center_encoder_inputs = true;
   double encoder_learning_rate =
       1e-3;  ///< Adam step size of g (paper, alpha-enc: 1e-3 Hopper/HalfCheetah, 1e-4 Walker).
   /// Discriminator updates per encoder update. The paper's table gives n-enc = 0.01 (Hopper,
@@ -437,8 +440,12 @@ class DacLearner {
   void discriminator_step() {
     // Once, before the first update: the buffer then holds the warm-up's states.
     if (config_.standardize_encoder_inputs && encoder_.trainable() &&
-        !encoder_.standardizes_inputs())
+        !encoder_.standardizes_inputs()) {
       encoder_.standardize_inputs(buffer_.observations());
+      if (!config_.center_encoder_inputs)
+        encoder_.set_input_standardization(nn::Vector<Scalar>::Zero(encoder_.input_dim()),
+                                           encoder_.input_inverse_scale());
+    }
     const Eigen::Index b = config_.discriminator_batch;
     buffer_.sample(b, rng_, learner_batch_);
     expert_batch_.resize(expert_.rows(), b);
