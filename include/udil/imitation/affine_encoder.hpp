@@ -40,10 +40,9 @@ struct AffineEncoderConfig {
   /// M / 2. b always starts near the centre.
   std::optional<double> initial_weight{};
   /// Bound c on the raw parameters, |theta| <= c, kept by `clamp_to_logit_bound` after each
-  /// optimiser step. Adam moves theta by about its step size per update whatever the gradient's
-  /// size, so where the squashing is flat an entry pushed to an end of its range keeps drifting
-  /// and takes as long to come back; with c, W stays within [squash(-c), squash(c)] and can
-  /// return. Unset: unbounded (the paper).
+  /// optimiser step: W stays within [squash(-c), squash(c)], so an entry pushed to an end of its
+  /// range does not drift deep into the flat part of the squashing and returns sooner when the
+  /// gradient turns. Unset: unbounded (the paper).
   std::optional<double> logit_bound{};
 };
 
