@@ -13,6 +13,7 @@
 #include <udil/nn/adam.hpp>
 #include <udil/nn/mlp.hpp>
 #include <udil/rl/detail/squashed_gaussian.hpp>
+#include <udil/rl/detail/twin_critics.hpp>
 #include <udil/rl/off_policy.hpp>
 #include <udil/rl/replay_buffer.hpp>
 
@@ -97,14 +98,9 @@ class Sac {
         action_dim_(action_dim),
         target_entropy_(config.target_entropy.value_or(-static_cast<double>(action_dim))),
         head_{static_cast<Scalar>(config.log_std_min), static_cast<Scalar>(config.log_std_max)},
-        actor_(network(observation_dim, config.actor_hidden, 2 * action_dim), rng),
-        critic1_(network(observation_dim + action_dim, config.critic_hidden, 1), rng),
-        critic2_(network(observation_dim + action_dim, config.critic_hidden, 1), rng),
-        critic1_target_(critic1_),
-        critic2_target_(critic2_),
+        actor_(actor_network(observation_dim, config.actor_hidden, 2 * action_dim), rng),
+        critics_(observation_dim + action_dim, config.critic_hidden, config.critic_learning_rate, rng),
         actor_adam_({.learning_rate = config.actor_learning_rate}, actor_.parameter_count()),
-        critic1_adam_({.learning_rate = config.critic_learning_rate}, critic1_.parameter_count()),
-        critic2_adam_({.learning_rate = config.critic_learning_rate}, critic2_.parameter_count()),
         temperature_adam_({.learning_rate = config.temperature_learning_rate}, 1),
         log_temperature_(nn::Vector<Scalar>::Constant(1, static_cast<Scalar>(std::log(config.initial_temperature)))) {}
 
@@ -145,26 +141,18 @@ class Sac {
     state_action_.resize(o + a, b);
     state_action_.topRows(o) = batch.next_observations;
     state_action_.bottomRows(a) = actions_;
-    critic1_target_.predict(state_action_, q1_);
-    critic2_target_.predict(state_action_, q2_);
+    critics_.target_minimum(state_action_, q_next_);
     target_ = batch.rewards.array() + static_cast<Scalar>(config_.discount) * batch.not_terminal.array() *
-                                          (q1_.cwiseMin(q2_).array() - alpha * log_prob_.array());
+                                          (q_next_.array() - alpha * log_prob_.array());
 
     // Critics: minimise the mean squared soft TD error of each.
     state_action_.topRows(o) = batch.observations;
     state_action_.bottomRows(a) = batch.actions;
-    critic1_.zero_gradients();
-    critic2_.zero_gradients();
-    grad1_ = critic1_.forward(state_action_) - target_;
-    grad2_ = critic2_.forward(state_action_) - target_;
-    losses.critic = static_cast<double>((grad1_.squaredNorm() + grad2_.squaredNorm()) * inv_b);
+    losses.critic = critics_.squared_error(state_action_, target_);
     if (!std::isfinite(losses.critic))
       throw NumericalError("Sac::update: the critic loss is not finite (" + std::to_string(losses.critic) +
                            ") at update " + std::to_string(updates_) + "; training stopped");
-    critic1_.accumulate_gradients(grad1_ * (Scalar(2) * inv_b));
-    critic2_.accumulate_gradients(grad2_ * (Scalar(2) * inv_b));
-    critic1_adam_.step(critic1_.parameters(), critic1_.gradients());
-    critic2_adam_.step(critic2_.parameters(), critic2_.gradients());
+    critics_.step();
     ++updates_;
 
     // Actor: minimise mean(alpha log pi(a | s) - min(Q1, Q2)(s, a)) with a = tanh(mean + std eps).
@@ -173,8 +161,8 @@ class Sac {
     fill_noise(a, b, rng);
     head_.sample(out, noise_, actions_, log_prob_);
     state_action_.bottomRows(a) = actions_;
-    const Matrix& q1 = critic1_.forward(state_action_);
-    const Matrix& q2 = critic2_.forward(state_action_);
+    const Matrix& q1 = critics_.first().forward(state_action_);
+    const Matrix& q2 = critics_.second().forward(state_action_);
     // d(-min Q)/dQk is -1/B where Qk is the smaller (Q1 on ties), 0 for the other.
     grad1_.resize(1, b);
     grad2_.resize(1, b);
@@ -191,8 +179,8 @@ class Sac {
     if (!std::isfinite(losses.actor))
       throw NumericalError("Sac::update: the actor loss is not finite at update " + std::to_string(updates_) +
                            "; training stopped");
-    grad_actions_ = critic1_.input_gradient(grad1_, o, a);
-    grad_actions_ += critic2_.input_gradient(grad2_, o, a);
+    grad_actions_ = critics_.first().input_gradient(grad1_, o, a);
+    grad_actions_ += critics_.second().input_gradient(grad2_, o, a);
     grad_log_prob_.setConstant(1, b, alpha * inv_b);
     head_.backward(out, noise_, actions_, grad_actions_, grad_log_prob_, grad_outputs_);
     actor_.accumulate_gradients(grad_outputs_);
@@ -207,8 +195,7 @@ class Sac {
     losses.temperature = std::exp(static_cast<double>(log_temperature_(0)));
 
     if (updates_ % static_cast<std::uint64_t>(config_.target_update_period) == 0) {
-      soft_update(critic1_target_, critic1_);
-      soft_update(critic2_target_, critic2_);
+      critics_.soft_update(config_.tau);
     }
     return losses;
   }
@@ -216,14 +203,9 @@ class Sac {
   /// Save everything (networks, targets, temperature, optimiser states, update count) under `prefix`.
   void save(Checkpoint& c, const std::string& prefix) const {
     c.put(prefix + "actor", actor_.parameters());
-    c.put(prefix + "critic1", critic1_.parameters());
-    c.put(prefix + "critic2", critic2_.parameters());
-    c.put(prefix + "critic1_target", critic1_target_.parameters());
-    c.put(prefix + "critic2_target", critic2_target_.parameters());
     c.put(prefix + "log_temperature", log_temperature_);
     save_adam_state(c, prefix + "actor_adam", actor_adam_);
-    save_adam_state(c, prefix + "critic1_adam", critic1_adam_);
-    save_adam_state(c, prefix + "critic2_adam", critic2_adam_);
+    critics_.save(c, prefix);
     save_adam_state(c, prefix + "temperature_adam", temperature_adam_);
     c.put_integer(prefix + "updates", updates_);
   }
@@ -231,14 +213,9 @@ class Sac {
   /// Restore a state saved by `save` into an agent of the same architecture.
   void load(const Checkpoint& c, const std::string& prefix) {
     c.get(prefix + "actor", actor_.parameters());
-    c.get(prefix + "critic1", critic1_.parameters());
-    c.get(prefix + "critic2", critic2_.parameters());
-    c.get(prefix + "critic1_target", critic1_target_.parameters());
-    c.get(prefix + "critic2_target", critic2_target_.parameters());
     c.get(prefix + "log_temperature", log_temperature_);
     load_adam_state(c, prefix + "actor_adam", actor_adam_);
-    load_adam_state(c, prefix + "critic1_adam", critic1_adam_);
-    load_adam_state(c, prefix + "critic2_adam", critic2_adam_);
+    critics_.load(c, prefix);
     load_adam_state(c, prefix + "temperature_adam", temperature_adam_);
     updates_ = c.integer(prefix + "updates");
   }
@@ -258,9 +235,9 @@ class Sac {
   /// The actor network (outputs [mean; raw log std]).
   const nn::Mlp<Scalar>& actor() const { return actor_; }
   /// The first critic.
-  const nn::Mlp<Scalar>& critic1() const { return critic1_; }
+  const nn::Mlp<Scalar>& critic1() const { return critics_.first(); }
   /// The second critic.
-  const nn::Mlp<Scalar>& critic2() const { return critic2_; }
+  const nn::Mlp<Scalar>& critic2() const { return critics_.second(); }
 
  private:
   static int check_dims(Eigen::Index o, Eigen::Index a) {
@@ -269,7 +246,7 @@ class Sac {
                             " and " + std::to_string(a));
     return 0;
   }
-  static nn::MlpConfig network(Eigen::Index in, const std::vector<Eigen::Index>& hidden, Eigen::Index out) {
+  static nn::MlpConfig actor_network(Eigen::Index in, const std::vector<Eigen::Index>& hidden, Eigen::Index out) {
     nn::MlpConfig m;
     m.sizes.push_back(in);
     m.sizes.insert(m.sizes.end(), hidden.begin(), hidden.end());
@@ -291,22 +268,19 @@ class Sac {
     for (Eigen::Index j = 0; j < b; ++j)
       for (Eigen::Index i = 0; i < a; ++i) noise_(i, j) = static_cast<Scalar>(rng.normal());
   }
-  void soft_update(nn::Mlp<Scalar>& target, const nn::Mlp<Scalar>& online) const {
-    const auto tau = static_cast<Scalar>(config_.tau);
-    target.parameters() = tau * online.parameters() + (Scalar(1) - tau) * target.parameters();
-  }
 
   SacConfig config_;
   Eigen::Index observation_dim_, action_dim_;
   double target_entropy_;
   detail::SquashedGaussian<Scalar> head_;
-  nn::Mlp<Scalar> actor_, critic1_, critic2_, critic1_target_, critic2_target_;
-  nn::Adam<Scalar> actor_adam_, critic1_adam_, critic2_adam_, temperature_adam_;
+  nn::Mlp<Scalar> actor_;
+  detail::TwinCritics<Scalar> critics_;
+  nn::Adam<Scalar> actor_adam_, temperature_adam_;
   nn::Vector<Scalar> log_temperature_;
   nn::Vector<Scalar> temperature_gradient_ = nn::Vector<Scalar>::Zero(1);
   std::uint64_t updates_ = 0;
   // Workspace reused across updates (no allocation after the first).
-  Matrix head_outputs_, noise_, actions_, log_prob_, state_action_, q1_, q2_, target_, grad1_, grad2_,
+  Matrix head_outputs_, noise_, actions_, log_prob_, state_action_, q_next_, target_, grad1_, grad2_,
       grad_actions_, grad_log_prob_, grad_outputs_;
 };
 

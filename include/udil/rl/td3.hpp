@@ -11,6 +11,7 @@
 #include <udil/io/checkpoint.hpp>
 #include <udil/nn/adam.hpp>
 #include <udil/nn/mlp.hpp>
+#include <udil/rl/detail/twin_critics.hpp>
 #include <udil/rl/off_policy.hpp>
 #include <udil/rl/replay_buffer.hpp>
 
@@ -89,14 +90,9 @@ class Td3 {
         observation_dim_(observation_dim),
         action_dim_(action_dim),
         actor_(actor_config(observation_dim, action_dim, config), rng),
-        critic1_(critic_config(observation_dim, action_dim, config), rng),
-        critic2_(critic_config(observation_dim, action_dim, config), rng),
+        critics_(observation_dim + action_dim, config.critic_hidden, config.critic_learning_rate, rng),
         actor_target_(actor_),
-        critic1_target_(critic1_),
-        critic2_target_(critic2_),
-        actor_adam_({.learning_rate = config.actor_learning_rate}, actor_.parameter_count()),
-        critic1_adam_({.learning_rate = config.critic_learning_rate}, critic1_.parameter_count()),
-        critic2_adam_({.learning_rate = config.critic_learning_rate}, critic2_.parameter_count()) {
+        actor_adam_({.learning_rate = config.actor_learning_rate}, actor_.parameter_count()) {
     if (observation_dim <= 0 || action_dim <= 0)
       throw InvalidArgument("Td3: observation_dim and action_dim must be positive, got " +
                             std::to_string(observation_dim) + " and " + std::to_string(action_dim));
@@ -147,27 +143,19 @@ class Td3 {
     state_action_.resize(o + a, b);
     state_action_.topRows(o) = batch.next_observations;
     state_action_.bottomRows(a) = next_actions_;
-    critic1_target_.predict(state_action_, q1_next_);
-    critic2_target_.predict(state_action_, q2_next_);
+    critics_.target_minimum(state_action_, q_next_);
     target_ = batch.rewards.array() +
-              static_cast<Scalar>(config_.discount) * batch.not_terminal.array() * q1_next_.cwiseMin(q2_next_).array();
+              static_cast<Scalar>(config_.discount) * batch.not_terminal.array() * q_next_.array();
 
     // Critics: minimise mean squared TD error of each.
     state_action_.topRows(o) = batch.observations;
     state_action_.bottomRows(a) = batch.actions;
     const Scalar inv_b = Scalar(1) / static_cast<Scalar>(b);
-    critic1_.zero_gradients();
-    critic2_.zero_gradients();
-    grad1_ = critic1_.forward(state_action_) - target_;
-    grad2_ = critic2_.forward(state_action_) - target_;
-    losses.critic = static_cast<double>((grad1_.squaredNorm() + grad2_.squaredNorm()) * inv_b);
+    losses.critic = critics_.squared_error(state_action_, target_);
     if (!std::isfinite(losses.critic))
       throw NumericalError("Td3::update: the critic loss is not finite (" + std::to_string(losses.critic) +
                            ") at update " + std::to_string(updates_) + "; training stopped");
-    critic1_.accumulate_gradients(grad1_ * (Scalar(2) * inv_b));
-    critic2_.accumulate_gradients(grad2_ * (Scalar(2) * inv_b));
-    critic1_adam_.step(critic1_.parameters(), critic1_.gradients());
-    critic2_adam_.step(critic2_.parameters(), critic2_.gradients());
+    critics_.step();
     ++updates_;
 
     // Delayed actor: maximise Q1(s, pi(s)); then move all targets.
@@ -175,18 +163,17 @@ class Td3 {
     if (updates_ % config_.policy_delay == 0) {
       actor_.zero_gradients();
       state_action_.bottomRows(a) = actor_.forward(batch.observations);
-      const Matrix& q = critic1_.forward(state_action_);
+      const Matrix& q = critics_.first().forward(state_action_);
       losses.actor = -static_cast<double>(q.sum() * inv_b);
       if (!std::isfinite(losses.actor))
         throw NumericalError("Td3::update: the actor loss is not finite at update " + std::to_string(updates_) +
                              "; training stopped");
       grad_q_.setConstant(1, b, -inv_b);
       // Only dQ1/da is needed: no critic parameter gradients, no dQ1/ds.
-      actor_.accumulate_gradients(critic1_.input_gradient(grad_q_, o, a));
+      actor_.accumulate_gradients(critics_.first().input_gradient(grad_q_, o, a));
       actor_adam_.step(actor_.parameters(), actor_.gradients());
-      soft_update(actor_target_, actor_);
-      soft_update(critic1_target_, critic1_);
-      soft_update(critic2_target_, critic2_);
+      detail::soft_update(actor_target_, actor_, config_.tau);
+      critics_.soft_update(config_.tau);
       losses.actor_updated = true;
     }
     return losses;
@@ -202,28 +189,18 @@ class Td3 {
   /// Save everything (networks, targets, optimiser states, update count) under `prefix`.
   void save(Checkpoint& c, const std::string& prefix) const {
     c.put(prefix + "actor", actor_.parameters());
-    c.put(prefix + "critic1", critic1_.parameters());
-    c.put(prefix + "critic2", critic2_.parameters());
     c.put(prefix + "actor_target", actor_target_.parameters());
-    c.put(prefix + "critic1_target", critic1_target_.parameters());
-    c.put(prefix + "critic2_target", critic2_target_.parameters());
     save_adam_state(c, prefix + "actor_adam", actor_adam_);
-    save_adam_state(c, prefix + "critic1_adam", critic1_adam_);
-    save_adam_state(c, prefix + "critic2_adam", critic2_adam_);
+    critics_.save(c, prefix);
     c.put_integer(prefix + "updates", updates_);
   }
 
   /// Restore a state saved by `save` into an agent of the same architecture.
   void load(const Checkpoint& c, const std::string& prefix) {
     c.get(prefix + "actor", actor_.parameters());
-    c.get(prefix + "critic1", critic1_.parameters());
-    c.get(prefix + "critic2", critic2_.parameters());
     c.get(prefix + "actor_target", actor_target_.parameters());
-    c.get(prefix + "critic1_target", critic1_target_.parameters());
-    c.get(prefix + "critic2_target", critic2_target_.parameters());
     load_adam_state(c, prefix + "actor_adam", actor_adam_);
-    load_adam_state(c, prefix + "critic1_adam", critic1_adam_);
-    load_adam_state(c, prefix + "critic2_adam", critic2_adam_);
+    critics_.load(c, prefix);
     updates_ = c.integer(prefix + "updates");
   }
 
@@ -238,9 +215,9 @@ class Td3 {
   /// The actor network (tanh output).
   const nn::Mlp<Scalar>& actor() const { return actor_; }
   /// The first critic.
-  const nn::Mlp<Scalar>& critic1() const { return critic1_; }
+  const nn::Mlp<Scalar>& critic1() const { return critics_.first(); }
   /// The second critic.
-  const nn::Mlp<Scalar>& critic2() const { return critic2_; }
+  const nn::Mlp<Scalar>& critic2() const { return critics_.second(); }
   /// The actor's current learning rate.
   double actor_learning_rate() const { return actor_adam_.learning_rate(); }
 
@@ -254,18 +231,6 @@ class Td3 {
     m.output = nn::Activation::tanh;
     return m;
   }
-  static nn::MlpConfig critic_config(Eigen::Index o, Eigen::Index a, const Td3Config& c) {
-    nn::MlpConfig m;
-    m.sizes.push_back(o + a);
-    m.sizes.insert(m.sizes.end(), c.critic_hidden.begin(), c.critic_hidden.end());
-    m.sizes.push_back(1);
-    m.hidden = nn::Activation::relu;
-    return m;
-  }
-  void soft_update(nn::Mlp<Scalar>& target, const nn::Mlp<Scalar>& online) const {
-    const auto tau = static_cast<Scalar>(config_.tau);
-    target.parameters() = tau * online.parameters() + (Scalar(1) - tau) * target.parameters();
-  }
   void check_observation(const Eigen::Ref<const Eigen::VectorXd>& o, const char* where) const {
     if (o.size() != observation_dim_)
       throw InvalidArgument(std::string("Td3::") + where + ": observation has size " + std::to_string(o.size()) +
@@ -274,12 +239,13 @@ class Td3 {
 
   Td3Config config_;
   Eigen::Index observation_dim_, action_dim_;
-  nn::Mlp<Scalar> actor_, critic1_, critic2_;
-  nn::Mlp<Scalar> actor_target_, critic1_target_, critic2_target_;
-  nn::Adam<Scalar> actor_adam_, critic1_adam_, critic2_adam_;
+  nn::Mlp<Scalar> actor_;
+  detail::TwinCritics<Scalar> critics_;
+  nn::Mlp<Scalar> actor_target_;
+  nn::Adam<Scalar> actor_adam_;
   std::uint64_t updates_ = 0;
   // Workspace reused across updates (no allocation after the first).
-  Matrix next_actions_, state_action_, q1_next_, q2_next_, target_, grad1_, grad2_, grad_q_;
+  Matrix next_actions_, state_action_, q_next_, target_, grad_q_;
 };
 
 }  // namespace udil
