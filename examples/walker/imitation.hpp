@@ -47,6 +47,7 @@ struct ImitationOptions {
   double gradient_penalty = 10.0;           ///< WGAN-GP coefficient of D (DAC: 10).
   DiscriminatorConfig discriminator;        ///< Only its input options are used.
   EncoderLoss encoder_loss = EncoderLoss::minimax;  ///< g's objective (paper: minimax).
+  bool encoder_fits_change_only = false;  ///< g fools D through z' - z alone.
   int expert_subsampling = 20;  ///< Keep every k-th expert transition (DAC: 20).
 };
 
@@ -56,6 +57,7 @@ inline DacConfig paper_config(const ImitationOptions& o) {
   DacConfig c;
   c.expert_subsampling = o.expert_subsampling;
   c.encoder_loss = o.encoder_loss;
+  c.encoder_fits_change_only = o.encoder_fits_change_only;
   c.encoder_bound = o.encoder_bound;
   c.encoder_range = o.encoder_range;
   c.encoder_initial_weight = o.encoder_initial_weight;

@@ -102,6 +102,9 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   udil::examples::add_discriminator_input_option(app, o.discriminator);
   udil::examples::add_encoder_loss_option(app, o.encoder_loss);
+  app.add_flag("--encoder-fits-change-only", o.encoder_fits_change_only,
+               "g fools D through the change z' - z alone (D and the reward still see the level "
+               "z); needs --discriminator-input difference or standardized-difference");
   udil::examples::add_encoder_range_option(app, o.encoder_range);
   app.add_option("--encoder-initial-weight", o.encoder_initial_weight,
                  "where g's weights start, strictly inside --encoder-range (default: its centre, "

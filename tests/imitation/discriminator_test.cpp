@@ -256,6 +256,48 @@ TEST(Discriminator, FoolingGradientTrainsEncoderAgainstTheLoss) {
   EXPECT_LT(udil::test::relative_error(g.gradients(), numeric), 1e-6);
 }
 
+TEST(Discriminator, FoolingGradientThroughTheChangeHoldsTheLevel) {
+  udil::Rng rng(19);
+  using Encoder = udil::AffineEncoder<2, double>;
+  Encoder g({.input_dim = 3, .use_bias = true, .init_scale = 2.0}, rng);
+  Discriminator<double, 2> d(
+      {.hidden = {6}, .gradient_penalty = 0.0, .features = udil::TransitionFeatures::difference}, rng);
+  const Matrix<double> expert = random_matrix(4, 5, rng);
+  const Matrix<double> s = random_matrix(3, 5, rng), s_next = random_matrix(3, 5, rng);
+  Matrix<double> level;
+  g.forward(s, level);
+  // D's input with the level z fixed at g's current one and the change z' - z from `enc`.
+  auto embed = [&](Encoder& enc) {
+    Matrix<double> z, z_next, x;
+    enc.forward(s, z);
+    enc.forward(s_next, z_next);
+    const Matrix<double> moved = level + (z_next - z);
+    udil::stack_transitions(level, moved, x);
+    return x;
+  };
+  d.compute_gradients(expert, embed(g), Vector<double>());
+  g.zero_gradients();
+  udil::add_fooling_gradient(g, d, s, s_next, udil::FoolingPath::change);
+  auto objective = [&](const Eigen::VectorXd& theta) {
+    Encoder copy = g;
+    copy.parameters() = theta;
+    Discriminator<double, 2> d_copy = d;
+    return -d_copy.compute_gradients(expert, embed(copy), Vector<double>()).cross_entropy;
+  };
+  const Eigen::VectorXd numeric = udil::test::numerical_gradient(objective, g.parameters());
+  EXPECT_LT(udil::test::relative_error(g.gradients(), numeric), 1e-6);
+  // The whole path differs: the level's part is not zero here.
+  Encoder whole = g;
+  whole.zero_gradients();
+  udil::add_fooling_gradient(whole, d, s, s_next);
+  EXPECT_GT((whole.gradients() - g.gradients()).norm(), 1e-3 * g.gradients().norm());
+  // Stacked features have no change path.
+  Discriminator<double, 2> stacked({.hidden = {6}, .gradient_penalty = 0.0}, rng);
+  stacked.compute_gradients(expert, embed(g), Vector<double>());
+  EXPECT_THROW(udil::add_fooling_gradient(g, stacked, s, s_next, udil::FoolingPath::change),
+               udil::InvalidArgument);
+}
+
 TEST(Discriminator, SeparatesTwoGaussiansAndIsDeterministic) {
   auto train = [](std::uint64_t seed, udil::DiscriminatorStats* last) {
     udil::Rng rng(seed);

@@ -59,6 +59,10 @@ TEST(DacLearner, RejectsBadExpertDataAndSettings) {
   c.encoder_every = 0;
   EXPECT_THROW(Learner(udil::toy::PointMass{}, udil::toy::expert_trajectories(2), c, 0),
                udil::InvalidArgument);
+  c = tiny_config();
+  c.encoder_fits_change_only = true;  // D's stacked features have no change path
+  EXPECT_THROW(Learner(udil::toy::PointMass{}, udil::toy::expert_trajectories(2), c, 0),
+               udil::InvalidArgument);
   // An encoder whose sizes do not fit the learner state.
   EXPECT_THROW(Learner(udil::toy::PointMass{}, udil::toy::expert_trajectories(2), tiny_config(), 0,
                        Learner::Encoder::selection(3, {0, 1})),
@@ -155,6 +159,25 @@ TEST(DacLearner, UncenteredEncoderInputsKeepTheScaleAndDropTheShift) {
   EXPECT_FALSE(centred.encoder().input_shift().isZero());
   EXPECT_EQ(Eigen::VectorXf(scaled.encoder().input_inverse_scale()),
             Eigen::VectorXf(centred.encoder().input_inverse_scale()));
+}
+
+TEST(DacLearner, EncoderFitsChangeOnlyTrainsGOnAnotherGradient) {
+  const auto demos = udil::toy::expert_trajectories(5);
+  auto c = tiny_config();
+  c.discriminator.features = udil::TransitionFeatures::difference;
+  c.encoder_every = 1;
+  Learner whole(udil::toy::PointMass{}, demos, c, 7);
+  c.encoder_fits_change_only = true;
+  Learner change(udil::toy::PointMass{}, demos, c, 7);
+  Learner again(udil::toy::PointMass{}, demos, c, 7);
+  const Eigen::MatrixXf start = change.encoder().weights();
+  whole.train(300);
+  change.train(300);
+  again.train(300);
+  EXPECT_GT((Eigen::MatrixXf(change.encoder().weights()) - start).norm(), 1e-3);
+  EXPECT_GT((Eigen::MatrixXf(change.encoder().weights()) -
+             Eigen::MatrixXf(whole.encoder().weights())).norm(), 1e-4);
+  EXPECT_EQ(Eigen::MatrixXf(change.encoder().weights()), Eigen::MatrixXf(again.encoder().weights()));
 }
 
 std::vector<double> fields(const udil::DacStatistics& s) {

@@ -489,6 +489,20 @@ constexpr void check_encoder_matches_discriminator() {
                 "udil: the AffineEncoder and the Discriminator must use the same Scalar type");
 }
 
+/// Which of D's inputs g's gradient goes through (`add_fooling_gradient`).
+enum class FoolingPath {
+  whole,  ///< z and z' (the paper).
+  change  ///< The change z' - z alone, for D's difference features [z; z' - z]: the part through
+          ///< the level z is dropped.
+};
+
+/// A gradient with respect to [z; z'] (2 dim x B) under difference features, cut to its part
+/// through z' - z: dL/dz = dL/d(level) - dL/d(change) becomes -dL/dz' = -dL/d(change).
+template <class Derived>
+void keep_change_path(Eigen::MatrixBase<Derived>& gradient, Eigen::Index dim) {
+  gradient.topRows(dim) = -gradient.bottomRows(dim);
+}
+
 /// Adds the encoder gradient that makes g fool D: minus dL_D/dz through the encoder, for the
 /// learner batch of the discriminator's last loss evaluation. With transitions, the gradient of
 /// z (top rows) goes through `states` and that of z' (bottom rows) through `next_states`; without,
@@ -496,7 +510,8 @@ constexpr void check_encoder_matches_discriminator() {
 template <class Encoder, class Disc>
 void add_fooling_gradient(Encoder& encoder, const Disc& discriminator,
                           const Eigen::Ref<const nn::Matrix<typename Encoder::ScalarType>>& states,
-                          const Eigen::Ref<const nn::Matrix<typename Encoder::ScalarType>>& next_states) {
+                          const Eigen::Ref<const nn::Matrix<typename Encoder::ScalarType>>& next_states,
+                          FoolingPath path = FoolingPath::whole) {
   check_encoder_matches_discriminator<Encoder, Disc>();
   const auto& grad = discriminator.policy_input_gradient();
   const Eigen::Index dim = discriminator.embedding_dim();
@@ -507,8 +522,19 @@ void add_fooling_gradient(Encoder& encoder, const Disc& discriminator,
     throw InvalidArgument("udil::add_fooling_gradient: the discriminator's last learner batch has " +
                           std::to_string(grad.cols()) + " samples but " + std::to_string(states.cols()) +
                           " states were given");
-  encoder.backward(states, -grad.topRows(dim));
-  if (discriminator.config().transitions) encoder.backward(next_states, -grad.bottomRows(dim));
+  if (path == FoolingPath::whole) {
+    encoder.backward(states, -grad.topRows(dim));
+    if (discriminator.config().transitions) encoder.backward(next_states, -grad.bottomRows(dim));
+    return;
+  }
+  if (!discriminator.config().transitions ||
+      discriminator.config().features != TransitionFeatures::difference)
+    throw InvalidArgument("udil::add_fooling_gradient: FoolingPath::change needs a discriminator on "
+                          "transitions with difference features [z; z' - z]");
+  nn::Matrix<typename Encoder::ScalarType> through_change = -grad;
+  keep_change_path(through_change, dim);
+  encoder.backward(states, through_change.topRows(dim));
+  encoder.backward(next_states, through_change.bottomRows(dim));
 }
 
 }  // namespace udil

@@ -92,6 +92,11 @@ struct DacConfig {
   int encoder_every = 100;
   bool train_encoder = true;  ///< false freezes g at its initialisation (ablation).
   EncoderLoss encoder_loss = EncoderLoss::minimax;  ///< g's objective (paper: minimax).
+  /// g fools D through the change z' - z alone: D's gradient through the level z is dropped for
+  /// g (D and the policy's reward still see both). A level g cannot reach (a cheetah's torso 0-250
+  /// m from a hopper that moves 18 m, with |W| <= 5) otherwise pulls g onto whatever entries hold an
+  /// offset. Needs D's `difference` features (paper: off).
+  bool encoder_fits_change_only = false;
   /// Keep every k-th expert transition from a random offset per trajectory (DAC: 20; 1 keeps all).
   int expert_subsampling = 20;
   UpdateSchedule schedule = UpdateSchedule::per_episode;  ///< Update schedule (DAC: per episode).
@@ -122,6 +127,10 @@ struct DacConfig {
     if (evaluation_episodes < 1) fail("evaluation_episodes: must be >= 1");
     if (checkpoint_interval > 0 && checkpoint_path.empty())
       fail("checkpoint_path: needed when checkpoint_interval > 0");
+    if (encoder_fits_change_only &&
+        !(discriminator.transitions && discriminator.features == TransitionFeatures::difference))
+      fail("encoder_fits_change_only: needs a discriminator on transitions with difference "
+           "features [z; z' - z]");
   }
 };
 
@@ -467,16 +476,19 @@ class DacLearner {
     if (config_.train_encoder && encoder_.trainable() &&
         discriminator_updates_ % config_.encoder_every == 0) {
       encoder_.zero_gradients();
+      const FoolingPath path =
+          config_.encoder_fits_change_only ? FoolingPath::change : FoolingPath::whole;
       if (config_.encoder_loss == EncoderLoss::minimax) {
         add_fooling_gradient(encoder_, discriminator_, learner_batch_.observations,
-                             learner_batch_.next_observations);
+                             learner_batch_.next_observations, path);
       } else {
         // On D after its step: the loss differs from D's, so its gradient needs a pass of its own.
-        const Matrix& dz = discriminator_.non_saturating_input_gradient(learner_inputs_);
+        encoder_gradient_ = discriminator_.non_saturating_input_gradient(learner_inputs_);
         const Eigen::Index d = encoder_.output_dim();
-        encoder_.backward(learner_batch_.observations, dz.topRows(d));
+        if (path == FoolingPath::change) keep_change_path(encoder_gradient_, d);
+        encoder_.backward(learner_batch_.observations, encoder_gradient_.topRows(d));
         if (config_.discriminator.transitions)
-          encoder_.backward(learner_batch_.next_observations, dz.bottomRows(d));
+          encoder_.backward(learner_batch_.next_observations, encoder_gradient_.bottomRows(d));
       }
       if (!encoder_.gradients().allFinite())
         throw NumericalError("DacLearner: the encoder gradient is not finite at env step " +
@@ -552,7 +564,7 @@ class DacLearner {
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
   // Workspace.
   TransitionBatch<Scalar> learner_batch_, policy_batch_;
-  Matrix expert_batch_, learner_inputs_, z_, z_next_, reward_row_;
+  Matrix expert_batch_, learner_inputs_, z_, z_next_, reward_row_, encoder_gradient_;
 };
 
 }  // namespace udil
