@@ -43,6 +43,7 @@ struct ImitationOptions {
   std::optional<double> encoder_initial_weight{};        ///< Where g's weights start.
   std::optional<double> encoder_logit_bound{};           ///< Bound on g's raw parameters.
   bool uncentered_encoder_inputs = false;                ///< Standardise g's inputs by sd only.
+  bool step_scaled_encoder_inputs = false;  ///< Scale g's inputs by the sd of their steps.
   bool standardize_encoder_inputs = false;  ///< g on standardised learner states (paper: raw).
   double gradient_penalty = 10.0;           ///< WGAN-GP coefficient of D (DAC: 10).
   DiscriminatorConfig discriminator;        ///< Only its input options are used.
@@ -63,6 +64,7 @@ inline DacConfig paper_config(const ImitationOptions& o) {
   c.encoder_initial_weight = o.encoder_initial_weight;
   c.encoder_logit_bound = o.encoder_logit_bound;
   c.center_encoder_inputs = !o.uncentered_encoder_inputs;
+  c.scale_encoder_inputs_by_step = o.step_scaled_encoder_inputs;
   c.standardize_encoder_inputs = o.standardize_encoder_inputs;
   c.discriminator.features = o.discriminator.features;
   c.discriminator.standardize_inputs = o.discriminator.standardize_inputs;

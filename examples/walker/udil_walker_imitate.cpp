@@ -119,6 +119,10 @@ int main(int argc, char** argv) {
   app.add_flag("--uncentered-encoder-inputs", o.uncentered_encoder_inputs,
                "with --standardize-encoder-inputs: divide by the warm-up's sd only, keeping each "
                "entry's zero (a learner ahead of its start has a positive torso_x)");
+  app.add_flag("--step-scaled-encoder-inputs", o.step_scaled_encoder_inputs,
+               "with --standardize-encoder-inputs: divide each entry by the sd of its change per "
+               "step on the warm-up, not of its value (a steadily drifting torso_x then weighs "
+               "as much per step as a jumping velocity)");
   app.add_option("--expert-subsampling", o.expert_subsampling,
                  "keep every k-th expert transition (DAC: 20; 1 keeps all)")
       ->check(CLI::PositiveNumber)

@@ -3,6 +3,8 @@
 #include <udil/imitation/affine_encoder.hpp>
 #include <udil/nn/adam.hpp>
 
+#include <limits>
+
 #include <algorithm>
 #include <cmath>
 #include <optional>
@@ -182,6 +184,27 @@ TEST(AffineEncoder, StandardizedInputsActInUnitsOfTheirSpread) {
   EXPECT_THROW(g.standardize_inputs(Matrix<double>::Zero(2, 4)), udil::InvalidArgument);
   auto fixed = AffineEncoder<2, double>::selection(3, {0, 1});
   EXPECT_THROW(fixed.standardize_inputs(warmup), udil::InvalidArgument);
+}
+
+TEST(AffineEncoder, StepScaledInputsActInUnitsOfTheirStepSpread) {
+  udil::Rng rng(8);
+  AffineEncoder<2, double> g({.input_dim = 2, .init_scale = 3.0}, rng);
+  // Entry 0 drifts by 1 or 3 per step (step sd 1), entry 1 jumps by +-10 (step sd 10).
+  Matrix<double> s(2, 4), s_next(2, 4);
+  s << 0, 1, 4, 5, 0, 10, 0, 10;
+  s_next << 1, 4, 5, 8, 10, 0, 10, 0;
+  g.standardize_inputs_by_steps(s, s_next);
+  EXPECT_NEAR(g.input_shift()(0), 2.5, 1e-12);
+  EXPECT_NEAR(g.input_shift()(1), 5.0, 1e-12);
+  EXPECT_NEAR(g.input_inverse_scale()(0), 1.0, 1e-12);
+  EXPECT_NEAR(g.input_inverse_scale()(1), 0.1, 1e-12);
+  AffineEncoder<2, double> by_value = g;
+  by_value.standardize_inputs(s);
+  EXPECT_GT(std::abs(by_value.input_inverse_scale()(0) - 1.0), 0.1);
+  EXPECT_THROW(g.standardize_inputs_by_steps(s, s_next.leftCols(3)), udil::InvalidArgument);
+  Matrix<double> bad = s_next;
+  bad(0, 1) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(g.standardize_inputs_by_steps(s, bad), udil::InvalidArgument);
 }
 
 TEST(AffineEncoder, SelectionFormCopiesDimensions) {

@@ -161,6 +161,25 @@ TEST(DacLearner, UncenteredEncoderInputsKeepTheScaleAndDropTheShift) {
             Eigen::VectorXf(centred.encoder().input_inverse_scale()));
 }
 
+TEST(DacLearner, StepScaledEncoderInputsUseTheWarmUpsSteps) {
+  const auto demos = udil::toy::expert_trajectories(5);
+  auto c = tiny_config();
+  c.standardize_encoder_inputs = true;
+  Learner by_value(udil::toy::PointMass{}, demos, c, 7);
+  c.scale_encoder_inputs_by_step = true;
+  Learner by_step(udil::toy::PointMass{}, demos, c, 7);
+  by_value.train(300);
+  by_step.train(300);
+  ASSERT_TRUE(by_step.encoder().standardizes_inputs());
+  // The point mass moves little per step compared with where it is: its steps' spread is smaller.
+  EXPECT_TRUE((by_step.encoder().input_inverse_scale().array() >
+               2.0f * by_value.encoder().input_inverse_scale().array()).all());
+  EXPECT_EQ(Eigen::VectorXf(by_step.encoder().input_shift()),
+            Eigen::VectorXf(by_value.encoder().input_shift()));
+  c.standardize_encoder_inputs = false;
+  EXPECT_THROW(Learner(udil::toy::PointMass{}, demos, c, 7), udil::InvalidArgument);
+}
+
 TEST(DacLearner, EncoderFitsChangeOnlyTrainsGOnAnotherGradient) {
   const auto demos = udil::toy::expert_trajectories(5);
   auto c = tiny_config();

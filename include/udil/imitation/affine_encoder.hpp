@@ -137,9 +137,29 @@ class AffineEncoder {
           std::to_string(states.cols()) + (states.allFinite() ? "" : " with non-finite entries"));
     const Eigen::MatrixXd x = states.template cast<double>();
     const Eigen::VectorXd mean = x.rowwise().mean();
-    const Eigen::ArrayXd sd = (x.colwise() - mean).array().square().rowwise().mean().sqrt();
+    set_input_standardization(mean.cast<Scalar>(), inverse_spread(x));
+  }
+  /// As standardize_inputs, but each entry is divided by the sd of its change per step,
+  /// `next_states - states` (pairs of consecutive states, one per column): every entry's step then
+  /// has unit spread, so an entry that drifts slowly but steadily (a torso's x) weighs as much per
+  /// step in z as one that jumps every step (a velocity).
+  void standardize_inputs_by_steps(const Eigen::Ref<const nn::Matrix<Scalar>>& states,
+                                   const Eigen::Ref<const nn::Matrix<Scalar>>& next_states) {
+    if (selection_)
+      throw InvalidArgument(
+          "udil::AffineEncoder::standardize_inputs_by_steps: the selection form is fixed");
+    check_states(states, "standardize_inputs_by_steps");
+    check_states(next_states, "standardize_inputs_by_steps");
+    if (states.cols() < 2 || next_states.cols() != states.cols() || !states.allFinite() ||
+        !next_states.allFinite())
+      throw InvalidArgument(
+          "udil::AffineEncoder::standardize_inputs_by_steps: needs at least 2 finite pairs of "
+          "states, got " + std::to_string(states.cols()) + " and " +
+          std::to_string(next_states.cols()) + " states");
+    const Eigen::MatrixXd x = states.template cast<double>();
+    const Eigen::VectorXd mean = x.rowwise().mean();
     set_input_standardization(mean.cast<Scalar>(),
-                              (sd > 1e-12).select(1.0 / sd, 1.0).cast<Scalar>().matrix());
+                              inverse_spread(next_states.template cast<double>() - x));
   }
   /// Sets the standardisation directly (e.g. from a checkpoint): inputs become
   /// (s - shift) .* inverse_scale.
@@ -234,6 +254,12 @@ class AffineEncoder {
   void zero_gradients() noexcept { gradients_.setZero(); }
 
  private:
+  // 1 / sd of each row (1 where a row is constant).
+  static nn::Vector<Scalar> inverse_spread(const Eigen::MatrixXd& x) {
+    const Eigen::VectorXd mean = x.rowwise().mean();
+    const Eigen::ArrayXd sd = (x.colwise() - mean).array().square().rowwise().mean().sqrt();
+    return (sd > 1e-12).select(1.0 / sd, 1.0).cast<Scalar>().matrix();
+  }
   AffineEncoder() = default;
 
   void validate() {

@@ -85,6 +85,10 @@ struct DacConfig {
   /// With standardize_encoder_inputs: subtract the warm-up's mean (true) or only divide by its sd
   /// (false), keeping each entry's zero, e.g. a learner ahead of its start has a positive torso x.
   bool center_encoder_inputs = true;
+  /// With standardize_encoder_inputs: divide each entry by the sd of its change per step s' - s on
+  /// the warm-up (true) instead of the sd of its value, so every entry's step starts with the same
+  /// weight in z's step; a torso's steady drift is then not drowned by the jumps of velocities.
+  bool scale_encoder_inputs_by_step = false;
   double encoder_learning_rate =
       1e-3;  ///< Adam step size of g (paper, alpha-enc: 1e-3 Hopper/HalfCheetah, 1e-4 Walker).
   /// Discriminator updates per encoder update. The paper's table gives n-enc = 0.01 (Hopper,
@@ -127,6 +131,8 @@ struct DacConfig {
     if (evaluation_episodes < 1) fail("evaluation_episodes: must be >= 1");
     if (checkpoint_interval > 0 && checkpoint_path.empty())
       fail("checkpoint_path: needed when checkpoint_interval > 0");
+    if (scale_encoder_inputs_by_step && !standardize_encoder_inputs)
+      fail("scale_encoder_inputs_by_step: needs standardize_encoder_inputs");
     if (encoder_fits_change_only &&
         !(discriminator.transitions && discriminator.features == TransitionFeatures::difference))
       fail("encoder_fits_change_only: needs a discriminator on transitions with difference "
@@ -450,7 +456,10 @@ class DacLearner {
     // Once, before the first update: the buffer then holds the warm-up's states.
     if (config_.standardize_encoder_inputs && encoder_.trainable() &&
         !encoder_.standardizes_inputs()) {
-      encoder_.standardize_inputs(buffer_.observations());
+      if (config_.scale_encoder_inputs_by_step)
+        encoder_.standardize_inputs_by_steps(buffer_.observations(), buffer_.next_observations());
+      else
+        encoder_.standardize_inputs(buffer_.observations());
       if (!config_.center_encoder_inputs)
         encoder_.set_input_standardization(nn::Vector<Scalar>::Zero(encoder_.input_dim()),
                                            encoder_.input_inverse_scale());
