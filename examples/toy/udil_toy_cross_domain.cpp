@@ -1,6 +1,7 @@
 // udil-toy-cross-domain: UDIL's learner on the cross-domain point-mass toy, with the knobs that
-// decide whether the learned map g recovers the expert's coordinates. Prints the learning curve,
-// the final discriminator accuracy and g's weights (columns: the two views of the position
+// decide whether the learned map g recovers the expert's coordinates. Prints each evaluation (and
+// writes it, with D's statistics and g's weights, to --csv), the final discriminator accuracy and
+// g's weights (columns: the two views of the position
 // interleaved with the two distractors).
 //
 //   udil-toy-cross-domain [--steps 12000] [--seed 1] [--gradient-penalty 10] [--encoder-lr 1e-3]
@@ -45,6 +46,7 @@ int main(int argc, char** argv) {
   udil::examples::keep_freed_memory_for_reuse();
   CLI::App app{"UDIL on the cross-domain point-mass toy (learner sees -2y, d1, 0.5x, d2)"};
   std::uint64_t steps = 12000, seed = 1;
+  std::string csv;
   bool frozen = false, oracle = false, rotated = false;
   udil::DacConfig config = udil::toy::small_dac_config();
   app.add_option("--steps", steps, "learner env steps")->capture_default_str();
@@ -71,7 +73,7 @@ int main(int argc, char** argv) {
                "R(-30 deg)) instead of (-2y, 0.5x)");
   udil::examples::add_discriminator_input_option(app, config.discriminator);
   udil::examples::add_encoder_loss_option(app, config.encoder_loss);
-  app.add_option("--csv", config.csv_path, "learning curve and training statistics as CSV");
+  app.add_option("--csv", csv, "learning curve, D's statistics and g's weights as CSV (udil-curves plots it)");
   CLI11_PARSE(app, argc, argv);
   config.train_encoder = !frozen;
 
@@ -82,10 +84,14 @@ int main(int argc, char** argv) {
     udil::DacLearner<udil::toy::CrossDomainPointMass> learner(
         udil::toy::CrossDomainPointMass(task), expert, config, seed);
     if (oracle) set_oracle_map(learner, task.view);
-    learner.train(steps);
-    std::cout << "learning curve (env steps: task metric):";
-    for (const auto& p : learner.learning_curve()) std::cout << ' ' << p.env_steps << ':' << p.mean;
-    std::cout << "\ndiscriminator accuracy " << learner.statistics().discriminator_accuracy
+    udil::examples::ImitationRun run;
+    run.steps = steps;
+    run.eval_interval = config.evaluation_interval;
+    udil::examples::CurveReport report(csv, "score");
+    udil::examples::train_and_report(learner, run, report, [](auto& l) {
+      return udil::examples::adversarial_columns(l, {}, {});
+    });
+    std::cout << "discriminator accuracy " << learner.statistics().discriminator_accuracy
               << "\ng weights\n"
               << learner.encoder().weights() << '\n';
   } catch (const std::exception& e) {

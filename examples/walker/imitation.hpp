@@ -49,6 +49,7 @@ struct ImitationOptions {
   DiscriminatorConfig discriminator;        ///< Only its input options are used.
   EncoderLoss encoder_loss = EncoderLoss::minimax;  ///< g's objective (paper: minimax).
   bool encoder_fits_change_only = false;  ///< g fools D through z' - z alone.
+  bool time_in_embedding = false;          ///< D sees each transition's time in its episode.
   int expert_subsampling = 20;  ///< Keep every k-th expert transition (DAC: 20).
 };
 
@@ -59,6 +60,7 @@ inline DacConfig paper_config(const ImitationOptions& o) {
   c.expert_subsampling = o.expert_subsampling;
   c.encoder_loss = o.encoder_loss;
   c.encoder_fits_change_only = o.encoder_fits_change_only;
+  c.time_in_embedding = o.time_in_embedding;
   c.encoder_bound = o.encoder_bound;
   c.encoder_range = o.encoder_range;
   c.encoder_initial_weight = o.encoder_initial_weight;

@@ -105,6 +105,10 @@ int main(int argc, char** argv) {
   app.add_flag("--encoder-fits-change-only", o.encoder_fits_change_only,
                "g fools D through the change z' - z alone (D and the reward still see the level "
                "z); needs --discriminator-input difference or standardized-difference");
+  app.add_flag("--time-in-embedding", o.time_in_embedding,
+               "D sees each transition's time in its episode (t / T, T the demonstrations' "
+               "length) beside z, from the demonstration's row and the learner's step count, "
+               "never from g (the paper: no)");
   udil::examples::add_encoder_range_option(app, o.encoder_range);
   app.add_option("--encoder-initial-weight", o.encoder_initial_weight,
                  "where g's weights start, strictly inside --encoder-range (default: its centre, "

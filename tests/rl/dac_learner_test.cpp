@@ -2,8 +2,9 @@
 
 #include <toy/imitation_setup.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 
 namespace {
@@ -118,6 +119,44 @@ TEST(DacLearner, SameSeedSameCurveAndResumeEqualsUninterrupted) {
               Eigen::VectorXf(fresh.encoder().parameters()));
     std::filesystem::remove(path);
   }
+}
+
+TEST(DacLearner, TimeInEmbeddingGivesDEachTransitionsTimeAndResumes) {
+  const auto demos = udil::toy::expert_trajectories(5);
+  auto c = tiny_config();
+  c.time_in_embedding = true;
+  Learner a(udil::toy::PointMass{}, demos, c, 7), b(udil::toy::PointMass{}, demos, c, 7);
+  // Expert columns are [z_t; t / T; z_t+1; (t + 1) / T], z_t the demonstration's row t.
+  Eigen::Index longest = 0;
+  for (const auto& t : demos) longest = std::max(longest, t.rows() - 1);
+  const auto& x = a.expert_inputs();
+  ASSERT_EQ(x.rows(), 6);
+  for (Eigen::Index j = 0; j < x.cols(); ++j) {
+    EXPECT_NEAR(x(5, j) - x(2, j), 1.0 / static_cast<double>(longest), 1e-6);
+    const auto row = static_cast<Eigen::Index>(std::lround(x(2, j) * static_cast<double>(longest)));
+    bool found = false;
+    for (const auto& t : demos)
+      found = found || (row + 1 < t.rows() && (t.row(row).transpose().cast<float>() - x.col(j).head(2)).norm() == 0);
+    EXPECT_TRUE(found) << "column " << j;
+  }
+  EXPECT_EQ(a.discriminator().embedding_dim(), 3);
+  Eigen::MatrixXf s = Eigen::MatrixXf::Random(2, 5), out;
+  EXPECT_THROW(a.rewards(s, s, out), udil::InvalidArgument);
+  a.train(600);
+  b.train(300);
+  const auto path = temp_path("time.ckpt");
+  b.save_checkpoint(path);
+  Learner resumed(udil::toy::PointMass{}, demos, c, 123);
+  resumed.load_checkpoint(path);
+  resumed.train(300);
+  EXPECT_EQ(a.learning_curve(), resumed.learning_curve());
+  EXPECT_EQ(Eigen::VectorXf(a.encoder().parameters()), Eigen::VectorXf(resumed.encoder().parameters()));
+  // D's time makes another run than without it.
+  c.time_in_embedding = false;
+  Learner timeless(udil::toy::PointMass{}, demos, c, 7);
+  timeless.train(600);
+  EXPECT_NE(Eigen::VectorXf(a.encoder().parameters()), Eigen::VectorXf(timeless.encoder().parameters()));
+  std::filesystem::remove(path);
 }
 
 TEST(DacLearner, StandardizedEncoderInputsComeFromTheWarmUpAndSurviveAResume) {
@@ -238,7 +277,6 @@ TEST(DacLearner, NonFiniteLossStopsTrainingAndKeepsTheLastGoodCheckpoint) {
   auto c = tiny_config();
   c.checkpoint_path = temp_path("poisoned.ckpt");
   c.checkpoint_interval = 150;
-  c.csv_path = temp_path("poisoned.csv");
   udil::DacLearner<Poisoned> learner(Poisoned{}, udil::toy::expert_trajectories(3), c, 0);
   EXPECT_THROW(learner.train(3000), udil::NumericalError);
   // The last checkpoint (step 300 or earlier) is intact and loads.
@@ -247,13 +285,9 @@ TEST(DacLearner, NonFiniteLossStopsTrainingAndKeepsTheLastGoodCheckpoint) {
   EXPECT_GE(restored.env_steps(), 150u);
   EXPECT_LE(restored.env_steps(), 405u);
   EXPECT_TRUE(restored.td3().actor().parameters().allFinite());
-  // The CSV log has its header and one row per evaluation so far.
-  std::ifstream csv(c.csv_path);
-  std::string header;
-  std::getline(csv, header);
-  EXPECT_EQ(header.rfind("env_steps,wall_seconds,eval_mean,eval_stderr,discriminator_loss", 0), 0u);
+  // The evaluations before the failure are kept.
+  EXPECT_FALSE(learner.learning_curve().empty());
   std::filesystem::remove(c.checkpoint_path);
-  std::filesystem::remove(c.csv_path);
 }
 
 }  // namespace

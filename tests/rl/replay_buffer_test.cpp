@@ -78,4 +78,42 @@ TEST(ReplayBuffer, CheckpointRoundTrip) {
   EXPECT_EQ(buffer.observations(), restored.observations());
 }
 
+TEST(ReplayBuffer, KeepsAContextPerTransition) {
+  udil::ReplayBuffer<float> buffer(1, 1, 3, 2), restored(1, 1, 3, 2);
+  for (int i = 0; i < 5; ++i)
+    buffer.add(Eigen::VectorXd::Constant(1, i), Eigen::VectorXd::Zero(1), 0, Eigen::VectorXd::Zero(1),
+               false, Eigen::Vector2d(10 * i, -i));
+  EXPECT_EQ(buffer.context_dim(), 2);
+  udil::Checkpoint c;
+  buffer.save(c, "buffer/");
+  restored.load(c, "buffer/");
+  udil::Rng a(5), b(5);
+  udil::TransitionBatch<float> x, y;
+  buffer.sample(40, a, x);
+  restored.sample(40, b, y);
+  ASSERT_EQ(x.contexts.rows(), 2);
+  for (Eigen::Index j = 0; j < 40; ++j) {
+    EXPECT_FLOAT_EQ(x.contexts(0, j), 10.f * x.observations(0, j));
+    EXPECT_FLOAT_EQ(x.contexts(1, j), -x.observations(0, j));
+  }
+  EXPECT_EQ(x.contexts, y.contexts);
+  // A context of the wrong size, or none, is refused, and the oldest transition stays intact.
+  EXPECT_THROW(buffer.add(Eigen::VectorXd::Zero(1), Eigen::VectorXd::Zero(1), 0, Eigen::VectorXd::Zero(1),
+                          false, Eigen::Vector3d::Zero()),
+               udil::InvalidArgument);
+  EXPECT_THROW(buffer.add(Eigen::VectorXd::Zero(2), Eigen::VectorXd::Zero(1), 0, Eigen::VectorXd::Zero(1),
+                          false, Eigen::Vector2d(7, 7)),
+               udil::InvalidArgument);
+  EXPECT_THROW(buffer.add(Eigen::VectorXd::Zero(1), Eigen::VectorXd::Zero(1), 0, Eigen::VectorXd::Zero(1),
+                          false),
+               udil::InvalidArgument);
+  EXPECT_EQ(buffer.contexts(), restored.contexts());
+  // A buffer without contexts samples empty ones.
+  udil::ReplayBuffer<float> plain(1, 1, 2);
+  plain.add(Eigen::VectorXd::Zero(1), Eigen::VectorXd::Zero(1), 0, Eigen::VectorXd::Zero(1), false);
+  plain.sample(3, a, x);
+  EXPECT_EQ(x.contexts.rows(), 0);
+  EXPECT_EQ(x.contexts.cols(), 3);
+}
+
 }  // namespace

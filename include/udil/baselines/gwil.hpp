@@ -19,7 +19,6 @@
 #include <udil/rl/evaluation.hpp>
 #include <udil/rl/replay_buffer.hpp>
 #include <udil/rl/td3.hpp>
-#include <udil/rl/training_log.hpp>
 
 #include <Eigen/Core>
 
@@ -27,8 +26,6 @@
 #include <cmath>
 #include <concepts>
 #include <cstdint>
-#include <optional>
-#include <ostream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -60,7 +57,6 @@ struct GwilConfig {
   int evaluation_episodes = 10;  ///< Deterministic episodes per evaluation.
   std::uint64_t evaluation_seed =
       1'000'000;  ///< Evaluation episode i is reset with seed evaluation_seed + i.
-  std::ostream* progress = nullptr;  ///< Progress line after each evaluation (nullptr = quiet).
   std::string checkpoint_path;  ///< Checkpoint file (empty = none), written atomically ...
   std::uint64_t checkpoint_interval =
       0;  ///< ... at the first episode end after every this many env steps (0 = never).
@@ -117,7 +113,6 @@ class GwilLearner {
   /// Train for `steps` more env steps (whole episodes: may overrun by less than one episode).
   void train(std::uint64_t steps) {
     const std::uint64_t end = env_steps_ + steps;
-    if (!progress_ && config_.progress) progress_.emplace(end, *config_.progress);
     while (env_steps_ < end) run_episode();
   }
 
@@ -276,7 +271,6 @@ class GwilLearner {
     const Evaluation e = evaluate_policy();
     curve_.push_back({env_steps_, e.mean, e.standard_error});
     for (const auto& [running, statistic] : statistic_fields(*this)) *statistic = running->take();
-    if (progress_) progress_->report(env_steps_, std::make_pair(e.mean, e.standard_error));
   }
 
   // Each running mean with the statistic it is taken into (const for a const learner).
@@ -302,7 +296,6 @@ class GwilLearner {
   struct {
     detail::RunningMean gw_loss, solver_iterations, converged_fraction, critic_loss;
   } running_;  // since the last evaluation
-  std::optional<ProgressLine> progress_;
   Eigen::VectorXd last_rewards_;
   // The current episode.
   std::vector<Eigen::VectorXd> observations_, actions_;

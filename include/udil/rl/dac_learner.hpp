@@ -20,18 +20,15 @@
 #include <udil/rl/evaluation.hpp>
 #include <udil/rl/replay_buffer.hpp>
 #include <udil/rl/td3.hpp>
-#include <udil/rl/training_log.hpp>
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <concepts>
 #include <cstdint>
-#include <memory>
 #include <optional>
-#include <ostream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -101,6 +98,12 @@ struct DacConfig {
   /// m from a hopper that moves 18 m, with |W| <= 5) otherwise pulls g onto whatever entries hold an
   /// offset. Needs D's `difference` features (paper: off).
   bool encoder_fits_change_only = false;
+  /// D sees each transition's time in its episode beside z: the embedding D reads gets one more
+  /// entry, t / T (T: the longest demonstration's transitions), from the demonstration's row for
+  /// the expert and from the step count for the learner, never from g. The expert's level moves
+  /// with t (a torso's x), so a level g builds from a held posture is wrong at most times (paper:
+  /// off, D compares transitions regardless of when they happen).
+  bool time_in_embedding = false;
   /// Keep every k-th expert transition from a random offset per trajectory (DAC: 20; 1 keeps all).
   int expert_subsampling = 20;
   UpdateSchedule schedule = UpdateSchedule::per_episode;  ///< Update schedule (DAC: per episode).
@@ -111,9 +114,6 @@ struct DacConfig {
   int evaluation_episodes = 10;  ///< Deterministic episodes per evaluation.
   std::uint64_t evaluation_seed =
       1'000'000;         ///< Evaluation episode i is reset with seed evaluation_seed + i.
-  std::string csv_path;  ///< CSV log, one row per evaluation (empty = none).
-  std::ostream* progress =
-      nullptr;  ///< Progress line after each evaluation (e.g. &std::cerr; nullptr = quiet).
   std::string checkpoint_path;  ///< Checkpoint file (empty = none), written atomically ...
   std::uint64_t checkpoint_interval =
       0;  ///< ... every this many env steps, at an episode end (0 = never).
@@ -137,6 +137,8 @@ struct DacConfig {
         !(discriminator.transitions && discriminator.features == TransitionFeatures::difference))
       fail("encoder_fits_change_only: needs a discriminator on transitions with difference "
            "features [z; z' - z]");
+    if (encoder_fits_change_only && time_in_embedding)
+      fail("encoder_fits_change_only: not with time_in_embedding");
   }
 };
 
@@ -194,7 +196,6 @@ class DacLearner {
   /// Throws `NumericalError` if a loss becomes non-finite; the last checkpoint on disk is kept.
   void train(std::uint64_t steps) {
     const std::uint64_t end = env_steps_ + steps;
-    if (!progress_ && config_.progress) progress_.emplace(end, *config_.progress);
     while (env_steps_ < end) run_episode();
   }
 
@@ -305,10 +306,20 @@ class DacLearner {
   const DacConfig& config() const { return config_; }
 
   /// The imitation reward of learner transitions (observation_dim x B each) under the current g and
-  /// D.
+  /// D. Not with `time_in_embedding` (the times are needed: use the batch form).
   void rewards(const Eigen::Ref<const Matrix>& observations,
                const Eigen::Ref<const Matrix>& next_observations, Matrix& out) {
-    embed(observations, next_observations, learner_inputs_);
+    if (config_.time_in_embedding)
+      throw InvalidArgument("DacLearner::rewards: with time_in_embedding, pass a TransitionBatch "
+                            "whose contexts hold each transition's time");
+    embed(observations, next_observations, nullptr, learner_inputs_);
+    discriminator_.rewards(learner_inputs_, config_.reward, out);
+  }
+
+  /// The imitation reward of a batch of learner transitions (with their times in `contexts` when
+  /// `time_in_embedding`, as the learner's replay buffer keeps them).
+  void rewards(const TransitionBatch<Scalar>& batch, Matrix& out) {
+    embed(batch.observations, batch.next_observations, &batch.contexts, learner_inputs_);
     discriminator_.rewards(learner_inputs_, config_.reward, out);
   }
 
@@ -323,9 +334,13 @@ class DacLearner {
         encoder_(encoder ? std::move(*encoder)
                          : make_encoder(env_, embedding_dim(expert_embedded), config_, rng_)),
         encoder_adam_({.learning_rate = config_.encoder_learning_rate}, encoder_.parameter_count()),
-        discriminator_(discriminator_config(embedding_dim(expert_embedded), config_), rng_),
+        discriminator_(discriminator_config(embedding_dim(expert_embedded) + (config_.time_in_embedding ? 1 : 0),
+                                            config_),
+                       rng_),
         td3_(env_.observation_dim(), env_.action_dim(), config_.td3, rng_),
-        buffer_(env_.observation_dim(), env_.action_dim(), config_.td3.buffer_capacity),
+        buffer_(env_.observation_dim(), env_.action_dim(), config_.td3.buffer_capacity,
+                config_.time_in_embedding ? 1 : 0),
+        time_scale_(1.0 / static_cast<double>(longest_transitions(expert_embedded))),
         next_evaluation_(config_.evaluation_interval),
         next_checkpoint_(config_.checkpoint_interval) {
     if (encoder_.input_dim() != env_.observation_dim() ||
@@ -336,18 +351,17 @@ class DacLearner {
                             " and the expert embedding " +
                             std::to_string(embedding_dim(expert_embedded)) + " dimensions");
     if (config_.discriminator.standardize_inputs) discriminator_.standardize(expert_);
-    if (!config_.csv_path.empty())
-      csv_ = std::make_unique<CsvLog>(
-          config_.csv_path,
-          std::vector<std::string>{
-              "env_steps", "wall_seconds", "eval_mean", "eval_stderr", "discriminator_loss",
-              "discriminator_accuracy", "gradient_penalty", "critic_loss", "mean_reward",
-              "encoder_weight_norm", "encoder_bias_norm", "encoder_max_abs_weight"});
   }
 
   static Eigen::Index embedding_dim(const std::vector<Eigen::MatrixXd>& expert) {
     if (expert.empty()) throw InvalidArgument("DacLearner: no expert trajectories");
     return expert.front().cols();
+  }
+
+  static Eigen::Index longest_transitions(const std::vector<Eigen::MatrixXd>& expert) {
+    Eigen::Index longest = 1;
+    for (const auto& t : expert) longest = std::max(longest, t.rows() - 1);
+    return longest;
   }
 
   // Subsample each trajectory's transitions (every k-th from a random offset) and stack them.
@@ -373,12 +387,18 @@ class DacLearner {
         kept.emplace_back(&t, static_cast<Eigen::Index>(s));
     }
     const bool transitions = config.discriminator.transitions;
-    Matrix out(transitions ? 2 * d : d, static_cast<Eigen::Index>(kept.size()));
+    const Eigen::Index e = config.time_in_embedding ? d + 1 : d;  // D's embedding
+    const double time_scale = 1.0 / static_cast<double>(longest_transitions(expert));
+    Matrix out(transitions ? 2 * e : e, static_cast<Eigen::Index>(kept.size()));
     for (std::size_t j = 0; j < kept.size(); ++j) {
       const auto& [t, s] = kept[j];
       const auto col = static_cast<Eigen::Index>(j);
       out.col(col).head(d) = t->row(s).transpose().template cast<Scalar>();
-      if (transitions) out.col(col).tail(d) = t->row(s + 1).transpose().template cast<Scalar>();
+      if (transitions) out.col(col).segment(e, d) = t->row(s + 1).transpose().template cast<Scalar>();
+      if (config.time_in_embedding) {
+        out(d, col) = static_cast<Scalar>(static_cast<double>(s) * time_scale);
+        if (transitions) out(e + d, col) = static_cast<Scalar>(static_cast<double>(s + 1) * time_scale);
+      }
     }
     return out;
   }
@@ -401,16 +421,24 @@ class DacLearner {
     return c;
   }
 
-  // D's input for learner transitions: [g(s); g(s')] or g(s).
+  // D's input for learner transitions: [g(s); g(s')] or g(s), each with its time after it when
+  // `time_in_embedding` (`times`: 1 x B, the time of s; s' is one step later).
   void embed(const Eigen::Ref<const Matrix>& s, const Eigen::Ref<const Matrix>& s_next,
-             Matrix& out) {
+             const Matrix* times, Matrix& out) {
     encoder_.forward(s, z_);
+    if (config_.time_in_embedding) append_time(z_, *times, Scalar(0));
     if (!config_.discriminator.transitions) {
       out = z_;
       return;
     }
     encoder_.forward(s_next, z_next_);
+    if (config_.time_in_embedding) append_time(z_next_, *times, static_cast<Scalar>(time_scale_));
     stack_transitions(z_, z_next_, out);
+  }
+
+  static void append_time(Matrix& z, const Matrix& times, Scalar later) {
+    z.conservativeResize(z.rows() + 1, Eigen::NoChange);
+    z.row(z.rows() - 1) = times.row(0).array() + later;
   }
 
   void run_episode() {
@@ -425,7 +453,12 @@ class DacLearner {
         action = typename Env::Action(td3_.explore(Eigen::VectorXd(observation), rng_));
       }
       auto s = env_.step(action);
-      buffer_.add(observation, action, s.reward, s.observation, s.terminated);
+      if (config_.time_in_embedding) {
+        const Eigen::Matrix<double, 1, 1> time(static_cast<double>(t) * time_scale_);
+        buffer_.add(observation, action, s.reward, s.observation, s.terminated, time);
+      } else {
+        buffer_.add(observation, action, s.reward, s.observation, s.terminated);
+      }
       observation = std::move(s.observation);
       ++t;
       ++env_steps_;
@@ -470,7 +503,8 @@ class DacLearner {
     for (Eigen::Index j = 0; j < b; ++j)
       expert_batch_.col(j) = expert_.col(static_cast<Eigen::Index>(
           rng_.uniform_index(static_cast<std::uint64_t>(expert_.cols()))));
-    embed(learner_batch_.observations, learner_batch_.next_observations, learner_inputs_);
+    embed(learner_batch_.observations, learner_batch_.next_observations, &learner_batch_.contexts,
+          learner_inputs_);
     const DiscriminatorStats stats = discriminator_.update(expert_batch_, learner_inputs_, rng_);
     if (!std::isfinite(stats.loss))
       throw NumericalError("DacLearner: the discriminator loss is not finite (" +
@@ -485,20 +519,19 @@ class DacLearner {
     if (config_.train_encoder && encoder_.trainable() &&
         discriminator_updates_ % config_.encoder_every == 0) {
       encoder_.zero_gradients();
-      const FoolingPath path =
-          config_.encoder_fits_change_only ? FoolingPath::change : FoolingPath::whole;
+      // g's loss gradient with respect to D's inputs [z; z'] (or z), each z of D's embedding size
+      // (g's outputs, then the time when `time_in_embedding`).
       if (config_.encoder_loss == EncoderLoss::minimax) {
-        add_fooling_gradient(encoder_, discriminator_, learner_batch_.observations,
-                             learner_batch_.next_observations, path);
+        encoder_gradient_ = -discriminator_.policy_input_gradient();
       } else {
         // On D after its step: the loss differs from D's, so its gradient needs a pass of its own.
         encoder_gradient_ = discriminator_.non_saturating_input_gradient(learner_inputs_);
-        const Eigen::Index d = encoder_.output_dim();
-        if (path == FoolingPath::change) keep_change_path(encoder_gradient_, d);
-        encoder_.backward(learner_batch_.observations, encoder_gradient_.topRows(d));
-        if (config_.discriminator.transitions)
-          encoder_.backward(learner_batch_.next_observations, encoder_gradient_.bottomRows(d));
       }
+      const Eigen::Index d = encoder_.output_dim(), e = discriminator_.embedding_dim();
+      if (config_.encoder_fits_change_only) keep_change_path(encoder_gradient_, e);
+      encoder_.backward(learner_batch_.observations, encoder_gradient_.topRows(d));
+      if (config_.discriminator.transitions)
+        encoder_.backward(learner_batch_.next_observations, encoder_gradient_.middleRows(e, d));
       if (!encoder_.gradients().allFinite())
         throw NumericalError("DacLearner: the encoder gradient is not finite at env step " +
                              std::to_string(env_steps_) + "; training stopped");
@@ -509,7 +542,7 @@ class DacLearner {
 
   void policy_step() {
     buffer_.sample(config_.td3.batch_size, rng_, policy_batch_);
-    rewards(policy_batch_.observations, policy_batch_.next_observations, reward_row_);
+    rewards(policy_batch_, reward_row_);
     policy_batch_.rewards = reward_row_;
     td3_.apply_learning_rate_schedule(env_steps_);
     const Td3Losses losses = td3_.update(policy_batch_, rng_);
@@ -524,17 +557,6 @@ class DacLearner {
     const Evaluation e = evaluate_policy();
     curve_.push_back({env_steps_, e.mean, e.standard_error});
     for (const auto& [running, statistic] : statistic_fields(*this)) *statistic = running->take();
-    if (progress_) progress_->report(env_steps_, std::make_pair(e.mean, e.standard_error));
-    if (csv_) {
-      const auto& w = encoder_.weights();
-      const auto& bias = encoder_.bias();
-      csv_->row({static_cast<double>(env_steps_),
-                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(),
-                 e.mean, e.standard_error, statistics_.discriminator_loss,
-                 statistics_.discriminator_accuracy, statistics_.gradient_penalty,
-                 statistics_.critic_loss, statistics_.mean_reward, static_cast<double>(w.norm()),
-                 static_cast<double>(bias.norm()), static_cast<double>(w.cwiseAbs().maxCoeff())});
-    }
   }
 
   DacConfig config_;
@@ -546,6 +568,7 @@ class DacLearner {
   Discriminator<Scalar> discriminator_;
   Td3<Scalar> td3_;
   ReplayBuffer<Scalar> buffer_;
+  double time_scale_;  // 1 / T of time_in_embedding
   std::uint64_t env_steps_ = 0, discriminator_updates_ = 0, episodes_ = 0;
   std::uint64_t next_evaluation_ = 0, next_checkpoint_ = 0;
   std::vector<EvaluationPoint> curve_;
@@ -568,9 +591,6 @@ class DacLearner {
                       std::pair{&r.mean_reward, &s.mean_reward},
                       std::pair{&r.reward_spread, &s.reward_spread}};
   }
-  std::optional<ProgressLine> progress_;
-  std::unique_ptr<CsvLog> csv_;
-  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
   // Workspace.
   TransitionBatch<Scalar> learner_batch_, policy_batch_;
   Matrix expert_batch_, learner_inputs_, z_, z_next_, reward_row_, encoder_gradient_;

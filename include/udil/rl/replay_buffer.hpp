@@ -2,7 +2,9 @@
 /// @file
 /// A replay buffer of raw learner transitions (s, a, r_env, s', terminated), one column per
 /// transition in the networks' scalar type, so a minibatch is a gather of contiguous columns. Rewards for imitation are never
-/// stored: learners recompute them from the current discriminator for every minibatch.
+/// stored: learners recompute them from the current discriminator for every minibatch. A buffer
+/// may also keep a context per transition that is not part of the state (e.g. its time in the
+/// episode), which a learner's reward can read.
 
 #include <udil/core/errors.hpp>
 #include <udil/core/random.hpp>
@@ -25,6 +27,7 @@ struct TransitionBatch {
   Matrix rewards;            ///< 1 x B: the environment's reward.
   Matrix next_observations;  ///< observation_dim x B.
   Matrix not_terminal;       ///< 1 x B: 0 where the episode terminated (no bootstrap), else 1.
+  Matrix contexts;           ///< context_dim x B (0 x B for a buffer without contexts).
 };
 
 /// A fixed-capacity ring buffer of transitions; the oldest are overwritten once it is full.
@@ -33,35 +36,40 @@ class ReplayBuffer {
  public:
   using Matrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
 
-  /// An empty buffer for `capacity` transitions of the given dimensions.
-  ReplayBuffer(Eigen::Index observation_dim, Eigen::Index action_dim, Eigen::Index capacity)
-      : observation_dim_(observation_dim), action_dim_(action_dim) {
-    if (observation_dim <= 0 || action_dim <= 0 || capacity <= 0)
-      throw InvalidArgument("ReplayBuffer: observation_dim, action_dim and capacity must be positive (got " +
-                            std::to_string(observation_dim) + ", " + std::to_string(action_dim) + ", " +
-                            std::to_string(capacity) + ")");
-    storage_.resize(2 * observation_dim + action_dim + 2, capacity);
+  /// An empty buffer for `capacity` transitions of the given dimensions, each with a context of
+  /// `context_dim` values (0: none).
+  ReplayBuffer(Eigen::Index observation_dim, Eigen::Index action_dim, Eigen::Index capacity,
+               Eigen::Index context_dim = 0)
+      : observation_dim_(observation_dim), action_dim_(action_dim), context_dim_(context_dim) {
+    if (observation_dim <= 0 || action_dim <= 0 || capacity <= 0 || context_dim < 0)
+      throw InvalidArgument("ReplayBuffer: observation_dim, action_dim and capacity must be positive and "
+                            "context_dim non-negative (got " + std::to_string(observation_dim) + ", " +
+                            std::to_string(action_dim) + ", " + std::to_string(capacity) + ", " +
+                            std::to_string(context_dim) + ")");
+    storage_.resize(2 * observation_dim + action_dim + 2 + context_dim, capacity);
   }
 
   /// Append one transition. `terminated` is true only for a real terminal state, never for a
-  /// time-limit end.
+  /// time-limit end. Only for a buffer without contexts.
   template <class O, class A, class N>
   void add(const Eigen::MatrixBase<O>& observation, const Eigen::MatrixBase<A>& action, double reward,
            const Eigen::MatrixBase<N>& next_observation, bool terminated) {
-    if (observation.size() != observation_dim() || next_observation.size() != observation_dim() ||
-        action.size() != action_dim())
-      throw InvalidArgument("ReplayBuffer::add: expected observation size " +
-                            std::to_string(observation_dim()) + " and action size " +
-                            std::to_string(action_dim()) + ", got " + std::to_string(observation.size()) +
-                            ", " + std::to_string(action.size()) + ", " +
-                            std::to_string(next_observation.size()));
-    storage_.col(cursor_).segment(0, observation_dim_) = observation.template cast<Scalar>();
-    storage_.col(cursor_).segment(action_row(), action_dim_) = action.template cast<Scalar>();
-    storage_(reward_row(), cursor_) = static_cast<Scalar>(reward);
-    storage_.col(cursor_).segment(next_observation_row(), observation_dim_) = next_observation.template cast<Scalar>();
-    storage_(not_terminal_row(), cursor_) = terminated ? Scalar(0) : Scalar(1);
-    cursor_ = (cursor_ + 1) % capacity();
-    if (size_ < capacity()) ++size_;
+    if (context_dim_ != 0)
+      throw InvalidArgument("ReplayBuffer::add: this buffer keeps a context of " + std::to_string(context_dim_) +
+                            " values per transition; pass it");
+    put(observation, action, reward, next_observation, terminated);
+  }
+
+  /// Append one transition with its context (`context_dim` values).
+  template <class O, class A, class N, class C>
+  void add(const Eigen::MatrixBase<O>& observation, const Eigen::MatrixBase<A>& action, double reward,
+           const Eigen::MatrixBase<N>& next_observation, bool terminated, const Eigen::MatrixBase<C>& context) {
+    if (context.size() != context_dim_)
+      throw InvalidArgument("ReplayBuffer::add: expected a context of " + std::to_string(context_dim_) +
+                            " values, got " + std::to_string(context.size()));
+    check_sizes(observation.size(), action.size(), next_observation.size());
+    storage_.col(cursor_).segment(context_row(), context_dim_) = context.template cast<Scalar>();
+    put(observation, action, reward, next_observation, terminated);
   }
 
   /// Draw `batch_size` transitions uniformly with replacement into `out` (resized as needed).
@@ -72,6 +80,7 @@ class ReplayBuffer {
     out.rewards.resize(1, batch_size);
     out.next_observations.resize(observation_dim(), batch_size);
     out.not_terminal.resize(1, batch_size);
+    out.contexts.resize(context_dim_, batch_size);
     // One transition is one contiguous column here (a few cache lines, where separate matrices
     // per field would touch five scattered places).
     const Eigen::Index o = observation_dim_, a = action_dim_;
@@ -83,6 +92,8 @@ class ReplayBuffer {
       out.rewards(0, j) = column[reward_row()];
       std::copy_n(column + next_observation_row(), o, out.next_observations.data() + j * o);
       out.not_terminal(0, j) = column[not_terminal_row()];
+      if (context_dim_ > 0)
+        std::copy_n(column + context_row(), context_dim_, out.contexts.data() + j * context_dim_);
     }
   }
 
@@ -94,11 +105,15 @@ class ReplayBuffer {
   Eigen::Index observation_dim() const { return observation_dim_; }
   /// Action size.
   Eigen::Index action_dim() const { return action_dim_; }
+  /// Context size (0: none).
+  Eigen::Index context_dim() const { return context_dim_; }
 
   /// All stored observations, observation_dim x size (oldest first only before wrap-around).
   auto observations() const { return storage_.topLeftCorner(observation_dim_, size_); }
   /// All stored next observations, observation_dim x size.
   auto next_observations() const { return storage_.block(next_observation_row(), 0, observation_dim_, size_); }
+  /// All stored contexts, context_dim x size.
+  auto contexts() const { return storage_.block(context_row(), 0, context_dim_, size_); }
 
   /// Save the contents under `prefix` in a checkpoint.
   void save(Checkpoint& c, const std::string& prefix) const {
@@ -107,6 +122,7 @@ class ReplayBuffer {
     c.put(prefix + "rewards", storage_.block(reward_row(), 0, 1, size_));
     c.put(prefix + "next_observations", next_observations());
     c.put(prefix + "not_terminal", storage_.block(not_terminal_row(), 0, 1, size_));
+    if (context_dim_ > 0) c.put(prefix + "contexts", contexts());
     c.put_integers(prefix + "cursor_size_capacity",
                    {static_cast<std::uint64_t>(cursor_), static_cast<std::uint64_t>(size_),
                     static_cast<std::uint64_t>(capacity())});
@@ -126,18 +142,41 @@ class ReplayBuffer {
     c.get(prefix + "rewards", storage_.block(reward_row(), 0, 1, n));
     c.get(prefix + "next_observations", storage_.block(next_observation_row(), 0, observation_dim_, n));
     c.get(prefix + "not_terminal", storage_.block(not_terminal_row(), 0, 1, n));
+    if (context_dim_ > 0) c.get(prefix + "contexts", storage_.block(context_row(), 0, context_dim_, n));
     cursor_ = static_cast<Eigen::Index>(meta[0]);
     size_ = n;
   }
 
  private:
-  // Rows of a transition's column: s, a, r, s', not_terminal.
+  template <class O, class A, class N>
+  void put(const Eigen::MatrixBase<O>& observation, const Eigen::MatrixBase<A>& action, double reward,
+           const Eigen::MatrixBase<N>& next_observation, bool terminated) {
+    check_sizes(observation.size(), action.size(), next_observation.size());
+    storage_.col(cursor_).segment(0, observation_dim_) = observation.template cast<Scalar>();
+    storage_.col(cursor_).segment(action_row(), action_dim_) = action.template cast<Scalar>();
+    storage_(reward_row(), cursor_) = static_cast<Scalar>(reward);
+    storage_.col(cursor_).segment(next_observation_row(), observation_dim_) = next_observation.template cast<Scalar>();
+    storage_(not_terminal_row(), cursor_) = terminated ? Scalar(0) : Scalar(1);
+    cursor_ = (cursor_ + 1) % capacity();
+    if (size_ < capacity()) ++size_;
+  }
+
+  void check_sizes(Eigen::Index observation, Eigen::Index action, Eigen::Index next_observation) const {
+    if (observation != observation_dim() || next_observation != observation_dim() || action != action_dim())
+      throw InvalidArgument("ReplayBuffer::add: expected observation size " + std::to_string(observation_dim()) +
+                            " and action size " + std::to_string(action_dim()) + ", got " +
+                            std::to_string(observation) + ", " + std::to_string(action) + ", " +
+                            std::to_string(next_observation));
+  }
+
+  // Rows of a transition's column: s, a, r, s', not_terminal, context.
   Eigen::Index action_row() const { return observation_dim_; }
   Eigen::Index reward_row() const { return observation_dim_ + action_dim_; }
   Eigen::Index next_observation_row() const { return observation_dim_ + action_dim_ + 1; }
   Eigen::Index not_terminal_row() const { return 2 * observation_dim_ + action_dim_ + 1; }
+  Eigen::Index context_row() const { return 2 * observation_dim_ + action_dim_ + 2; }
 
-  Eigen::Index observation_dim_, action_dim_;
+  Eigen::Index observation_dim_, action_dim_, context_dim_;
   Matrix storage_;
   Eigen::Index cursor_ = 0;
   Eigen::Index size_ = 0;
