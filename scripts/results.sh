@@ -95,3 +95,14 @@ figure rung3_hopper_from_cheetah_150k_logits "rung 3: hopper from cheetah, g's l
   "same as first, uncentred g inputs=docs/runs/rung3_150k/hopper_from_cheetah_udil_stddiff_nonneg_every5_stdg_init025_unc_s[0-9]*.csv"
 figure walker_1m_hopper_from_cheetah "hopper from cheetah, 1M env steps, seeds 0-5" "$distance" \
   "UDIL (standardized-difference D, nonnegative g from 0.25, every 5, standardised g inputs, 64 wide)=docs/runs/walker_1m/hopper_from_cheetah_udil_s[0-9]*.csv"
+figure ladder_rung2_hopper_from_cheetah "rung 2: hopper from cheetah, oracle g (torso_x) against the learned g" "$distance" \
+  "oracle g (torso_x), standardized-difference D=docs/runs/ladder_rung2/hopper_from_cheetah_oracle_s[0-9]*.csv" \
+  "learned g (the recipe: nonnegative from 0.25, every 5, standardised inputs)=docs/runs/rung3_150k/hopper_from_cheetah_udil_stddiff_nonneg_every5_stdg_init025_s[0-9]*.csv"
+figure ladder_rung2_cheetah_from_hopper "rung 2: cheetah from hopper, oracle g (torso_x)" "$distance" \
+  "oracle g (torso_x), standardized-difference D=docs/runs/ladder_rung2/cheetah_from_hopper_oracle_s[0-9]*.csv"
+figure rung3_hopper_from_cheetah_150k_session8 "rung 3: hopper from cheetah, what g fits and what D sees" "$distance" \
+  "the recipe=docs/runs/rung3_150k/hopper_from_cheetah_udil_stddiff_nonneg_every5_stdg_init025_s[0-9]*.csv" \
+  "g through the change only=docs/runs/rung3_150k/hopper_from_cheetah_udil_stddiff_nonneg_every5_stdg_init025_fitchange_s[0-9]*.csv" \
+  "step-scaled g inputs=docs/runs/rung3_150k/hopper_from_cheetah_udil_stddiff_nonneg_every5_stdg_init025_stepscale_s[0-9]*.csv" \
+  "D sees the time=docs/runs/rung3_150k/hopper_from_cheetah_udil_stddiff_nonneg_every5_stdg_init025_time_s[0-9]*.csv" \
+  "g every D step=docs/runs/rung3_150k/hopper_from_cheetah_udil_stddiff_nonneg_every1_stdg_init025_s[0-9]*.csv"

@@ -5,5 +5,5 @@ target_link_libraries(udil-toy-cross-domain PRIVATE udil_examples_common)
 if(UDIL_BUILD_TESTS)
   add_test(NAME toy_cross_domain_smoke COMMAND udil-toy-cross-domain --steps 1500 --oracle --frozen)
   set_tests_properties(toy_cross_domain_smoke PROPERTIES
-    PASS_REGULAR_EXPRESSION "learning curve \\(env steps: task metric\\):.*g weights\n +0 +0 +2 +0\n *-0.5 +0 +0 +0\n")
+    PASS_REGULAR_EXPRESSION "steps +1500  score [0-9.]+ \\+- [0-9.]+\n.*g weights\n +0 +0 +2 +0\n *-0.5 +0 +0 +0\n")
 endif()
