@@ -228,6 +228,20 @@ TEST(Discriminator, ChangeFeaturesIgnoreWhereTheStepIs) {
   EXPECT_GT(grad.norm(), 0.0);
 }
 
+// g's gradient against finite differences of its objective -L_D, with D's input `embed(g)`.
+template <class Encoder, class Embed>
+void expect_fooling_gradient(const Encoder& g, const Discriminator<double, 2>& d,
+                             const Matrix<double>& expert, Embed& embed) {
+  auto objective = [&](const Eigen::VectorXd& theta) {
+    Encoder copy = g;
+    copy.parameters() = theta;
+    Discriminator<double, 2> d_copy = d;
+    return -d_copy.compute_gradients(expert, embed(copy), Vector<double>()).cross_entropy;
+  };
+  const Eigen::VectorXd numeric = udil::test::numerical_gradient(objective, g.parameters());
+  EXPECT_LT(udil::test::relative_error(g.gradients(), numeric), 1e-6);
+}
+
 TEST(Discriminator, FoolingGradientTrainsEncoderAgainstTheLoss) {
   udil::Rng rng(9);
   using Encoder = udil::AffineEncoder<2, double>;
@@ -245,15 +259,7 @@ TEST(Discriminator, FoolingGradientTrainsEncoderAgainstTheLoss) {
   d.compute_gradients(expert, embed(g), Vector<double>());
   g.zero_gradients();
   udil::add_fooling_gradient(g, d, s, s_next);
-  // The encoder's objective is -L_D: compare with finite differences of -cross_entropy.
-  auto objective = [&](const Eigen::VectorXd& theta) {
-    Encoder copy = g;
-    copy.parameters() = theta;
-    Discriminator<double, 2> d_copy = d;
-    return -d_copy.compute_gradients(expert, embed(copy), Vector<double>()).cross_entropy;
-  };
-  const Eigen::VectorXd numeric = udil::test::numerical_gradient(objective, g.parameters());
-  EXPECT_LT(udil::test::relative_error(g.gradients(), numeric), 1e-6);
+  expect_fooling_gradient(g, d, expert, embed);
 }
 
 TEST(Discriminator, FoolingGradientThroughTheChangeHoldsTheLevel) {
@@ -278,14 +284,7 @@ TEST(Discriminator, FoolingGradientThroughTheChangeHoldsTheLevel) {
   d.compute_gradients(expert, embed(g), Vector<double>());
   g.zero_gradients();
   udil::add_fooling_gradient(g, d, s, s_next, udil::FoolingPath::change);
-  auto objective = [&](const Eigen::VectorXd& theta) {
-    Encoder copy = g;
-    copy.parameters() = theta;
-    Discriminator<double, 2> d_copy = d;
-    return -d_copy.compute_gradients(expert, embed(copy), Vector<double>()).cross_entropy;
-  };
-  const Eigen::VectorXd numeric = udil::test::numerical_gradient(objective, g.parameters());
-  EXPECT_LT(udil::test::relative_error(g.gradients(), numeric), 1e-6);
+  expect_fooling_gradient(g, d, expert, embed);
   // The whole path differs: the level's part is not zero here.
   Encoder whole = g;
   whole.zero_gradients();
