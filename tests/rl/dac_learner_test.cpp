@@ -76,9 +76,12 @@ TEST(DacLearner, RewardsFollowTheDiscriminatorLogit) {
   c.reward = udil::RewardForm::gail;
   Learner gail(udil::toy::PointMass{}, udil::toy::expert_trajectories(2), c, 0);
   Eigen::MatrixXf s = Eigen::MatrixXf::Random(2, 5), s2 = Eigen::MatrixXf::Random(2, 5);
+  udil::TransitionBatch<float> batch;
+  batch.observations = s;
+  batch.next_observations = s2;
   Eigen::MatrixXf ra, rg, logits, x;
-  airl.rewards(s, s2, ra);
-  gail.rewards(s, s2, rg);
+  airl.rewards(batch, ra);
+  gail.rewards(batch, rg);
   // Same seed: same D and g; airl = logit, gail = -log(1 - sigmoid(logit) + 1e-8).
   Eigen::MatrixXf z, z2;
   airl.encoder().forward(s, z);
@@ -140,8 +143,13 @@ TEST(DacLearner, TimeInEmbeddingGivesDEachTransitionsTimeAndResumes) {
     EXPECT_TRUE(found) << "column " << j;
   }
   EXPECT_EQ(a.discriminator().embedding_dim(), 3);
-  Eigen::MatrixXf s = Eigen::MatrixXf::Random(2, 5), out;
-  EXPECT_THROW(a.rewards(s, s, out), udil::InvalidArgument);
+  udil::TransitionBatch<float> timeless_batch;  // no contexts: the times are missing
+  timeless_batch.observations = timeless_batch.next_observations = Eigen::MatrixXf::Random(2, 5);
+  Eigen::MatrixXf out;
+  EXPECT_THROW(a.rewards(timeless_batch, out), udil::InvalidArgument);
+  timeless_batch.contexts = Eigen::MatrixXf::Constant(1, 5, 0.5f);
+  a.rewards(timeless_batch, out);
+  EXPECT_EQ(out.cols(), 5);
   a.train(600);
   b.train(300);
   const auto path = temp_path("time.ckpt");

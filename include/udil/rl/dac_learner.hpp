@@ -305,21 +305,17 @@ class DacLearner {
   /// The settings.
   const DacConfig& config() const { return config_; }
 
-  /// The imitation reward of learner transitions (observation_dim x B each) under the current g and
-  /// D. Not with `time_in_embedding` (the times are needed: use the batch form).
-  void rewards(const Eigen::Ref<const Matrix>& observations,
-               const Eigen::Ref<const Matrix>& next_observations, Matrix& out) {
-    if (config_.time_in_embedding)
-      throw InvalidArgument("DacLearner::rewards: with time_in_embedding, pass a TransitionBatch "
-                            "whose contexts hold each transition's time");
-    embed(observations, next_observations, nullptr, learner_inputs_);
-    discriminator_.rewards(learner_inputs_, config_.reward, out);
-  }
-
-  /// The imitation reward of a batch of learner transitions (with their times in `contexts` when
-  /// `time_in_embedding`, as the learner's replay buffer keeps them).
+  /// The imitation reward of a batch of learner transitions (observations and next_observations,
+  /// observation_dim x B) under the current g and D; with `time_in_embedding` its `contexts`
+  /// (1 x B) hold each transition's time t / T, as the learner's replay buffer keeps them.
   void rewards(const TransitionBatch<Scalar>& batch, Matrix& out) {
-    embed(batch.observations, batch.next_observations, &batch.contexts, learner_inputs_);
+    if (config_.time_in_embedding &&
+        (batch.contexts.rows() != 1 || batch.contexts.cols() != batch.observations.cols()))
+      throw InvalidArgument("DacLearner::rewards: with time_in_embedding the batch's contexts must "
+                            "be 1 x B (each transition's time), got " +
+                            std::to_string(batch.contexts.rows()) + " x " +
+                            std::to_string(batch.contexts.cols()));
+    embed(batch.observations, batch.next_observations, batch.contexts, learner_inputs_);
     discriminator_.rewards(learner_inputs_, config_.reward, out);
   }
 
@@ -424,21 +420,27 @@ class DacLearner {
   // D's input for learner transitions: [g(s); g(s')] or g(s), each with its time after it when
   // `time_in_embedding` (`times`: 1 x B, the time of s; s' is one step later).
   void embed(const Eigen::Ref<const Matrix>& s, const Eigen::Ref<const Matrix>& s_next,
-             const Matrix* times, Matrix& out) {
-    encoder_.forward(s, z_);
-    if (config_.time_in_embedding) append_time(z_, *times, Scalar(0));
+             const Matrix& times, Matrix& out) {
+    const Matrix& z = with_time(s, times, Scalar(0), z_, z_timed_);
     if (!config_.discriminator.transitions) {
-      out = z_;
+      out = z;
       return;
     }
-    encoder_.forward(s_next, z_next_);
-    if (config_.time_in_embedding) append_time(z_next_, *times, static_cast<Scalar>(time_scale_));
-    stack_transitions(z_, z_next_, out);
+    const Matrix& z_next =
+        with_time(s_next, times, static_cast<Scalar>(time_scale_), z_next_, z_next_timed_);
+    stack_transitions(z, z_next, out);
   }
 
-  static void append_time(Matrix& z, const Matrix& times, Scalar later) {
-    z.conservativeResize(z.rows() + 1, Eigen::NoChange);
-    z.row(z.rows() - 1) = times.row(0).array() + later;
+  // g(states) into `z`, or, with `time_in_embedding`, [g(states); times + later] into `timed`
+  // (both workspaces keep their size, so no allocation after the first batch).
+  const Matrix& with_time(const Eigen::Ref<const Matrix>& states, const Matrix& times, Scalar later,
+                          Matrix& z, Matrix& timed) {
+    encoder_.forward(states, z);
+    if (!config_.time_in_embedding) return z;
+    timed.resize(z.rows() + 1, z.cols());
+    timed.topRows(z.rows()) = z;
+    timed.row(z.rows()) = times.row(0).array() + later;
+    return timed;
   }
 
   void run_episode() {
@@ -503,7 +505,7 @@ class DacLearner {
     for (Eigen::Index j = 0; j < b; ++j)
       expert_batch_.col(j) = expert_.col(static_cast<Eigen::Index>(
           rng_.uniform_index(static_cast<std::uint64_t>(expert_.cols()))));
-    embed(learner_batch_.observations, learner_batch_.next_observations, &learner_batch_.contexts,
+    embed(learner_batch_.observations, learner_batch_.next_observations, learner_batch_.contexts,
           learner_inputs_);
     const DiscriminatorStats stats = discriminator_.update(expert_batch_, learner_inputs_, rng_);
     if (!std::isfinite(stats.loss))
@@ -593,7 +595,8 @@ class DacLearner {
   }
   // Workspace.
   TransitionBatch<Scalar> learner_batch_, policy_batch_;
-  Matrix expert_batch_, learner_inputs_, z_, z_next_, reward_row_, encoder_gradient_;
+  Matrix expert_batch_, learner_inputs_, z_, z_next_, z_timed_, z_next_timed_, reward_row_,
+      encoder_gradient_;
 };
 
 }  // namespace udil
