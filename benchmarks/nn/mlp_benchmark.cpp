@@ -78,7 +78,7 @@ BENCHMARK(BM_Gemm)->Arg(64)->Arg(256)->Unit(benchmark::kMicrosecond);
 void BM_DiscriminatorUpdate(benchmark::State& state) {
   const Eigen::Index dim = 3, batch = state.range(0);
   udil::Rng rng(1);
-  udil::Discriminator<float> d({.embedding_dim = dim, .hidden = {256, 256}}, rng);
+  udil::Discriminator<> d({.embedding_dim = dim, .hidden = {256, 256}}, rng);
   const Matrix<float> expert = Matrix<float>::Random(2 * dim, batch);
   const Matrix<float> policy = Matrix<float>::Random(2 * dim, batch);
   for (auto _ : state) {

@@ -56,7 +56,7 @@ int main(int argc, char** argv) {
   udil::DiscriminatorConfig d_config;
   d_config.embedding_dim = embedding_dim;
   d_config.hidden = {hidden, hidden};
-  udil::Discriminator<float> discriminator(d_config, rng);
+  udil::Discriminator<> discriminator(d_config, rng);
   const Eigen::MatrixXf expert = Eigen::MatrixXf::Random(2 * embedding_dim, 5000);
   Eigen::MatrixXf expert_batch(2 * embedding_dim, batch), z, z_next, inputs, rewards;
   const bool dac = mode == "dac";

@@ -321,7 +321,7 @@ void dump_embeddings(DacLearner<Env>& learner, const std::vector<Eigen::MatrixXd
     for (Eigen::Index t = 0;; ++t) {
       learner.encoder().forward(s.template cast<float>(), z);
       row("learner", e, t, z.col(0));
-      const auto step = env.step(learner.act(s));
+      const auto step = env.step(learner.act(s, t));
       if (step.terminated || step.truncated) {
         learner.encoder().forward(step.observation.template cast<float>(), z);
         row("learner", e, t + 1, z.col(0));

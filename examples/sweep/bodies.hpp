@@ -4,8 +4,12 @@
 /// the template argument of `SweepEnv<Body>`: action and observation sizes, episode length,
 /// shape. Numbers from X-Magical v0.0.4 (docs/sweep.md).
 
+#include <udil/core/errors.hpp>
+
 #include <numbers>
+#include <string>
 #include <string_view>
+#include <vector>
 
 namespace udil::sweep {
 
@@ -68,5 +72,21 @@ struct Mediumstick : Stick<60, 100> {
 struct Longstick : Stick<160, 50> {
   static constexpr std::string_view name = "longstick";  ///< Name used by the program and files.
 };
+
+/// The bodies' names, as the programs take them.
+inline const std::vector<std::string> body_names{"gripper", "shortstick", "mediumstick",
+                                                 "longstick"};
+
+/// The one place a body's name becomes its type: returns `f.template operator()<B>()` for the
+/// body B called `name`; an unknown name is an InvalidArgument listing the known ones.
+template <class F>
+decltype(auto) with_body(const std::string& name, F&& f) {
+  if (name == Gripper::name) return f.template operator()<Gripper>();
+  if (name == Shortstick::name) return f.template operator()<Shortstick>();
+  if (name == Mediumstick::name) return f.template operator()<Mediumstick>();
+  if (name == Longstick::name) return f.template operator()<Longstick>();
+  throw InvalidArgument("unknown body '" + name +
+                        "' (gripper, shortstick, mediumstick or longstick)");
+}
 
 }  // namespace udil::sweep

@@ -18,23 +18,11 @@ namespace {
 
 using namespace udil::sweep;
 
-// Calls f.template operator()<Body>() for the body named `name` ("all": every body).
+// Calls f.template operator()<Body>() for the body named `name`, or for every body ("all").
 template <class F>
-void for_body(const std::string& name, F&& f) {
-  bool found = false;
-  const auto one = [&]<class Body>() {
-    if (name == "all" || name == Body::name) {
-      found = true;
-      f.template operator()<Body>();
-    }
-  };
-  one.template operator()<Gripper>();
-  one.template operator()<Shortstick>();
-  one.template operator()<Mediumstick>();
-  one.template operator()<Longstick>();
-  if (!found)
-    throw udil::InvalidArgument("unknown body '" + name +
-                                "' (gripper, shortstick, mediumstick, longstick or all)");
+void for_bodies(const std::string& name, F&& f) {
+  if (name != "all") return with_body(name, f);
+  for (const std::string& body : body_names) with_body(body, f);
 }
 
 struct RenderOptions {
@@ -145,7 +133,7 @@ int main(int argc, char** argv) {
   try {
     if (*demos) {
       std::filesystem::create_directories(demo_dir);
-      for_body(demo_body, [&]<class Body>() {
+      for_bodies(demo_body, [&]<class Body>() {
         const auto d = record_demonstrations<Body>(demo_count, demo_seed,
                                                    {.layout = parse_layout(demo_layout)});
         const std::string path = demo_dir + "/" + std::string(Body::name) + ".npz";
@@ -157,9 +145,9 @@ int main(int argc, char** argv) {
                     path.c_str());
       });
     } else if (*render_cmd) {
-      for_body(ro.body, [&]<class Body>() { render<Body>(ro); });
+      with_body(ro.body, [&]<class Body>() { render<Body>(ro); });
     } else if (*score) {
-      for_body(score_body, [&]<class Body>() {
+      for_bodies(score_body, [&]<class Body>() {
         const double s =
             scripted_score<Body>(score_count, score_seed, {.layout = parse_layout(score_layout)});
         std::printf(

@@ -121,12 +121,11 @@ int main(int argc, char** argv) {
   Options o;
   CLI::App app{
       "Cross-domain imitation on the sweep arena: learn from another body's demonstrations"};
-  const std::vector<std::string> bodies{"gripper", "shortstick", "mediumstick", "longstick"};
   app.add_option("--expert", o.expert, "body that demonstrated")
-      ->check(CLI::IsMember(bodies))
+      ->check(CLI::IsMember(body_names))
       ->capture_default_str();
   app.add_option("--learner", o.learner, "body that learns")
-      ->check(CLI::IsMember(bodies))
+      ->check(CLI::IsMember(body_names))
       ->capture_default_str();
   app.add_option(
          "--method", o.run.method,
@@ -169,10 +168,7 @@ int main(int argc, char** argv) {
   }
   if (o.demos.empty()) o.demos = std::string(UDIL_SWEEP_DATA_DIR) + "/" + o.expert + ".npz";
   try {
-    if (o.learner == "gripper") return run<GripperEnv>(o);
-    if (o.learner == "shortstick") return run<ShortstickEnv>(o);
-    if (o.learner == "mediumstick") return run<MediumstickEnv>(o);
-    return run<LongstickEnv>(o);
+    return with_body(o.learner, [&]<class Body>() { return run<SweepEnv<Body>>(o); });
   } catch (const std::exception& e) {
     std::fprintf(stderr, "udil-sweep-imitate: %s\n", e.what());
     return 1;

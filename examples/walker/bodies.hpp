@@ -273,4 +273,17 @@ concept Body = requires {
   { B::spec() } -> std::same_as<BodySpec>;
 };
 
+/// The walker bodies' names, as the programs take them.
+inline const std::vector<std::string> body_names{"hopper", "walker", "cheetah"};
+
+/// The one place a walker body's name becomes its type: returns `f.template operator()<B>()` for
+/// the body B called `name`; an unknown name is an InvalidArgument listing the known ones.
+template <class F>
+decltype(auto) with_body(const std::string& name, F&& f) {
+  if (name == "hopper") return f.template operator()<Hopper>();
+  if (name == "walker") return f.template operator()<Walker2d>();
+  if (name == "cheetah") return f.template operator()<Cheetah>();
+  throw InvalidArgument("unknown walker body '" + name + "' (hopper, walker or cheetah)");
+}
+
 }  // namespace udil::walker

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Expert policies of the walkers: the TD3 actor (a tanh MLP) saved as a small udil checkpoint
+/// Expert policies of the walkers: the TD3 actor (a tanh MLP) saved as an nn parameter file
 /// (layer sizes and parameters only, no critics or optimiser state), and loaded as a policy.
 
 #include <Eigen/Core>
@@ -10,8 +10,8 @@
 
 #include <udil/core/errors.hpp>
 #include <udil/core/random.hpp>
-#include <udil/io/checkpoint.hpp>
 #include <udil/nn/mlp.hpp>
+#include <udil/nn/serialization.hpp>
 
 namespace udil::walker {
 
@@ -23,32 +23,29 @@ class ExpertPolicy {
 
   /// Loads an actor saved by `save`. Throws FileError when the file is missing or malformed.
   static ExpertPolicy load(const std::string& path) {
-    const Checkpoint c = Checkpoint::load(path);
-    if (!c.contains("actor_sizes") || !c.contains("actor_parameters"))
-      throw FileError(path, "not a walker expert (needs entries actor_sizes and actor_parameters)");
+    const nn::ParameterFile<float> file = nn::read_parameters<float>(path);
     nn::MlpConfig config;
-    for (std::uint64_t s : c.integers("actor_sizes")) config.sizes.push_back(static_cast<Eigen::Index>(s));
+    for (const std::int64_t s : file.shape) {
+      if (s <= 0) throw FileError(path, "not a walker expert: a layer size is " + std::to_string(s));
+      config.sizes.push_back(static_cast<Eigen::Index>(s));
+    }
+    if (config.sizes.size() < 2)
+      throw FileError(path, "not a walker expert: the shape holds " +
+                                std::to_string(config.sizes.size()) + " layer sizes, needs 2 or more");
     config.hidden = nn::Activation::relu;
     config.output = nn::Activation::tanh;
     Rng unused(0);  // the initial weights are overwritten below
     nn::Mlp<float> actor(config, unused);
-    const Eigen::MatrixXf p = c.matrix<float>("actor_parameters");
-    if (p.size() != actor.parameter_count())
-      throw FileError(path, "actor_parameters has " + std::to_string(p.size()) + " values, the sizes need " +
+    if (file.parameters.size() != actor.parameter_count())
+      throw FileError(path, "holds " + std::to_string(file.parameters.size()) +
+                                " parameters, the layer sizes need " +
                                 std::to_string(actor.parameter_count()));
-    actor.parameters() = Eigen::Map<const Eigen::VectorXf>(p.data(), p.size());
+    actor.parameters() = file.parameters;
     return ExpertPolicy(actor);
   }
 
-  /// Saves the actor's sizes and parameters to `path` (atomically).
-  void save(const std::string& path) const {
-    Checkpoint c;
-    std::vector<std::uint64_t> sizes;
-    for (Eigen::Index s : actor_.config().sizes) sizes.push_back(static_cast<std::uint64_t>(s));
-    c.put_integers("actor_sizes", sizes);
-    c.put("actor_parameters", Eigen::VectorXf(actor_.parameters()));
-    c.save(path);
-  }
+  /// Saves the actor's layer sizes and parameters to `path` (an nn parameter file, atomically).
+  void save(const std::string& path) const { nn::save_parameters(path, actor_); }
 
   /// The action for one observation. Throws InvalidArgument on a size mismatch.
   Eigen::VectorXd operator()(const Eigen::Ref<const Eigen::VectorXd>& observation) const {

@@ -50,6 +50,7 @@ struct ImitationOptions {
   EncoderLoss encoder_loss = EncoderLoss::minimax;  ///< g's objective (paper: minimax).
   bool encoder_fits_change_only = false;  ///< g fools D through z' - z alone.
   bool time_in_embedding = false;          ///< D sees each transition's time in its episode.
+  bool time_in_policy = false;             ///< The policy and critics see the time.
   int expert_subsampling = 20;  ///< Keep every k-th expert transition (DAC: 20).
 };
 
@@ -61,6 +62,7 @@ inline DacConfig paper_config(const ImitationOptions& o) {
   c.encoder_loss = o.encoder_loss;
   c.encoder_fits_change_only = o.encoder_fits_change_only;
   c.time_in_embedding = o.time_in_embedding;
+  c.time_in_policy = o.time_in_policy;
   c.encoder_bound = o.encoder_bound;
   c.encoder_range = o.encoder_range;
   c.encoder_initial_weight = o.encoder_initial_weight;
@@ -100,9 +102,7 @@ inline EmbeddingOptions embedding_options(const std::string& choice, std::uint64
 
 /// The spec of a body named hopper, walker or cheetah (for dimension checks and entry names).
 inline BodySpec body_spec(const std::string& body) {
-  if (body == "hopper") return Hopper::spec();
-  if (body == "walker") return Walker2d::spec();
-  return Cheetah::spec();
+  return with_body(body, []<class Body>() { return Body::spec(); });
 }
 
 /// The paper's oracle g: the learner's own entries with the names of the embedding's (the walkers

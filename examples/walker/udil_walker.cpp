@@ -245,13 +245,10 @@ void embedding(const EmbeddingCommandOptions& o) {
   std::printf("\n");
 }
 
-// Calls f.template operator()<Env>() for the environment named `body`.
+// Calls f.template operator()<Env>() for the environment of the body named `body`.
 template <class F>
-void with_body(const std::string& body, F&& f) {
-  if (body == "hopper") f.template operator()<HopperEnvironment>();
-  else if (body == "walker") f.template operator()<Walker2dEnvironment>();
-  else if (body == "cheetah") f.template operator()<CheetahEnvironment>();
-  else throw udil::InvalidArgument("unknown body '" + body + "' (hopper, walker, cheetah)");
+void with_environment(const std::string& body, F&& f) {
+  with_body(body, [&]<class Body>() { f.template operator()<PlanarEnvironment<Body>>(); });
 }
 
 }  // namespace
@@ -263,7 +260,7 @@ int main(int argc, char** argv) {
 
   RenderOptions render_options;
   CLI::App* render_cmd = app.add_subcommand("render", "Roll out a zero or random policy; write a PNG and/or a GIF/MP4");
-  render_cmd->add_option("--body", render_options.body, "hopper, walker or cheetah")->check(CLI::IsMember({"hopper", "walker", "cheetah"}));
+  render_cmd->add_option("--body", render_options.body, "hopper, walker or cheetah")->check(CLI::IsMember(body_names));
   render_cmd->add_option("--policy", render_options.policy, "zero or random")->check(CLI::IsMember({"zero", "random"}));
   render_cmd->add_option("--png", render_options.png, "PNG of the last state");
   render_cmd->add_option("--animation", render_options.animation, "animation file (.gif, or .mp4 with ffmpeg)");
@@ -275,7 +272,7 @@ int main(int argc, char** argv) {
 
   TrainOptions train_options;
   CLI::App* train_cmd = app.add_subcommand("train-expert", "Train a TD3 expert on the true reward");
-  train_cmd->add_option("--body", train_options.body, "hopper, walker or cheetah")->check(CLI::IsMember({"hopper", "walker", "cheetah"}));
+  train_cmd->add_option("--body", train_options.body, "hopper, walker or cheetah")->check(CLI::IsMember(body_names));
   train_cmd->add_option("--steps", train_options.steps, "env steps of training");
   train_cmd->add_option("--seed", train_options.seed, "seed of networks, exploration and resets");
   train_cmd->add_option("--hidden", train_options.hidden, "hidden widths of actor and critics");
@@ -298,14 +295,14 @@ int main(int argc, char** argv) {
 
   EvaluateOptions evaluate_options;
   CLI::App* evaluate_cmd = app.add_subcommand("evaluate", "Return, distance and upright fraction of an expert");
-  evaluate_cmd->add_option("--body", evaluate_options.body, "hopper, walker or cheetah")->check(CLI::IsMember({"hopper", "walker", "cheetah"}));
+  evaluate_cmd->add_option("--body", evaluate_options.body, "hopper, walker or cheetah")->check(CLI::IsMember(body_names));
   evaluate_cmd->add_option("--expert", evaluate_options.expert, "expert file from train-expert")->required();
   evaluate_cmd->add_option("--episodes", evaluate_options.episodes, "episodes")->check(CLI::PositiveNumber);
   evaluate_cmd->add_option("--seed", evaluate_options.seed, "reset seed of the first episode (train-expert evaluates from 1000)");
 
   DemoOptions demo_options;
   CLI::App* demos_cmd = app.add_subcommand("demos", "Record expert demonstrations (states only, .npz)");
-  demos_cmd->add_option("--body", demo_options.body, "hopper, walker or cheetah")->check(CLI::IsMember({"hopper", "walker", "cheetah"}));
+  demos_cmd->add_option("--body", demo_options.body, "hopper, walker or cheetah")->check(CLI::IsMember(body_names));
   demos_cmd->add_option("--expert", demo_options.expert, "expert file from train-expert")->required();
   demos_cmd->add_option("--out", demo_options.out, "demonstrations file (.npz)")->required();
   demos_cmd->add_option("--count", demo_options.count, "trajectories")->check(CLI::PositiveNumber);
@@ -313,21 +310,21 @@ int main(int argc, char** argv) {
 
   EmbeddingCommandOptions embedding_options;
   CLI::App* embedding_cmd = app.add_subcommand("embedding", "Task-relevant embedding of a demonstration set");
-  embedding_cmd->add_option("--body", embedding_options.body, "hopper, walker or cheetah")->check(CLI::IsMember({"hopper", "walker", "cheetah"}));
+  embedding_cmd->add_option("--body", embedding_options.body, "hopper, walker or cheetah")->check(CLI::IsMember(body_names));
   embedding_cmd->add_option("--demos", embedding_options.demos, "demonstrations file")->required();
 
   CLI11_PARSE(app, argc, argv);
   try {
     if (*render_cmd)
-      with_body(render_options.body, [&]<class Env>() { render<Env>(render_options); });
+      with_environment(render_options.body, [&]<class Env>() { render<Env>(render_options); });
     else if (*train_cmd)
-      with_body(train_options.body, [&]<class Env>() { train_expert<Env>(train_options); });
+      with_environment(train_options.body, [&]<class Env>() { train_expert<Env>(train_options); });
     else if (*evaluate_cmd)
-      with_body(evaluate_options.body, [&]<class Env>() { evaluate<Env>(evaluate_options); });
+      with_environment(evaluate_options.body, [&]<class Env>() { evaluate<Env>(evaluate_options); });
     else if (*demos_cmd)
-      with_body(demo_options.body, [&]<class Env>() { record_demos<Env>(demo_options); });
+      with_environment(demo_options.body, [&]<class Env>() { record_demos<Env>(demo_options); });
     else if (*embedding_cmd)
-      with_body(embedding_options.body, [&]<class Env>() { embedding<Env>(embedding_options); });
+      with_environment(embedding_options.body, [&]<class Env>() { embedding<Env>(embedding_options); });
   } catch (const std::exception& e) {
     std::fprintf(stderr, "udil-walker: %s\n", e.what());
     return 1;

@@ -60,12 +60,11 @@ int main(int argc, char** argv) {
   CLI::App app{
       "Cross-domain imitation on the planar walkers: learn to move from another body's "
       "demonstrations"};
-  const std::vector<std::string> bodies{"hopper", "walker", "cheetah"};
   app.add_option("--expert", o.expert, "body that demonstrated")
-      ->check(CLI::IsMember(bodies))
+      ->check(CLI::IsMember(body_names))
       ->capture_default_str();
   app.add_option("--learner", o.learner, "body that learns")
-      ->check(CLI::IsMember(bodies))
+      ->check(CLI::IsMember(body_names))
       ->capture_default_str();
   app.add_option("--method", o.run.method,
                  "udil (learned g), udil-frozen-g, udil-states (D on single states, no "
@@ -109,6 +108,9 @@ int main(int argc, char** argv) {
                "D sees each transition's time in its episode (t / T, T the demonstrations' "
                "length) beside z, from the demonstration's row and the learner's step count, "
                "never from g (the paper: no)");
+  app.add_flag("--time-in-policy", o.time_in_policy,
+               "the policy and its critics see the time t / T after the state (with "
+               "--time-in-embedding the reward depends on it; the paper: no)");
   udil::examples::add_encoder_range_option(app, o.encoder_range);
   app.add_option("--encoder-initial-weight", o.encoder_initial_weight,
                  "where g's weights start, strictly inside --encoder-range (default: its centre, "
@@ -134,12 +136,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   if (o.demos.empty()) o.demos = std::string(UDIL_WALKER_DATA_DIR) + "/" + o.expert + "_demos.npz";
   try {
-    if (o.learner == "hopper")
-      run<HopperEnvironment>(o);
-    else if (o.learner == "walker")
-      run<Walker2dEnvironment>(o);
-    else
-      run<CheetahEnvironment>(o);
+    with_body(o.learner, [&]<class Body>() { run<PlanarEnvironment<Body>>(o); });
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "udil-walker-imitate: %s\n", e.what());

@@ -14,7 +14,6 @@
 #include <udil/embedding/task_relevant_embedding.hpp>
 #include <udil/imitation/affine_encoder.hpp>
 #include <udil/imitation/discriminator.hpp>
-#include <udil/io/adam_state.hpp>
 #include <udil/io/checkpoint.hpp>
 #include <udil/io/demonstrations.hpp>
 #include <udil/io/npy.hpp>

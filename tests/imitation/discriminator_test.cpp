@@ -48,7 +48,7 @@ class DiscriminatorGradient : public ::testing::TestWithParam<PenaltyCase> {};
 TEST_P(DiscriminatorGradient, ParameterGradientMatchesFiniteDifferences) {
   udil::Rng rng(21);
   const PenaltyCase c = GetParam();
-  Discriminator<double> d({.embedding_dim = 2,
+  Discriminator<Eigen::Dynamic, double> d({.embedding_dim = 2,
                            .transitions = true,
                            .hidden = {6, 5},
                            .activation = c.activation,
@@ -72,7 +72,7 @@ TEST_P(DiscriminatorGradient, ParameterGradientMatchesFiniteDifferences) {
   const udil::DiscriminatorStats stats = d.compute_gradients(expert, policy, a, we, wp);
   const Eigen::VectorXd analytic = d.network().gradients();
   auto loss = [&](const Eigen::VectorXd& p) {
-    Discriminator<double> copy = d;
+    Discriminator<Eigen::Dynamic, double> copy = d;
     copy.network().parameters() = p;
     return copy.compute_gradients(expert, policy, a, we, wp).loss;
   };
@@ -103,7 +103,7 @@ class PolicyInputGradient : public ::testing::TestWithParam<std::pair<Transition
 TEST_P(PolicyInputGradient, MatchesFiniteDifferences) {
   udil::Rng rng(8);
   const auto [features, standardize] = GetParam();
-  Discriminator<double> d({.embedding_dim = 2,
+  Discriminator<Eigen::Dynamic, double> d({.embedding_dim = 2,
                            .hidden = {7, 7},
                            .gradient_penalty = 0.0,
                            .features = features,
@@ -115,7 +115,7 @@ TEST_P(PolicyInputGradient, MatchesFiniteDifferences) {
   d.compute_gradients(expert, policy, Vector<double>(), Vector<double>(), wp);
   const Matrix<double> analytic = d.policy_input_gradient();
   auto loss = [&](const Eigen::VectorXd& flat) {
-    Discriminator<double> copy = d;
+    Discriminator<Eigen::Dynamic, double> copy = d;
     const Matrix<double> p = Eigen::Map<const Matrix<double>>(flat.data(), 4, 6);
     return copy.compute_gradients(expert, p, Vector<double>(), Vector<double>(), wp).cross_entropy;
   };
@@ -134,7 +134,7 @@ TEST_P(PolicyInputGradient, MatchesFiniteDifferences) {
 TEST_P(PolicyInputGradient, NonSaturatingMatchesFiniteDifferences) {
   udil::Rng rng(9);
   const auto [features, standardize] = GetParam();
-  Discriminator<double> d({.embedding_dim = 2,
+  Discriminator<Eigen::Dynamic, double> d({.embedding_dim = 2,
                            .hidden = {7, 7},
                            .features = features,
                            .standardize_inputs = standardize},
@@ -170,7 +170,7 @@ INSTANTIATE_TEST_SUITE_P(FeatureMaps, PolicyInputGradient,
 // which the network then sees; a constant feature is only centred.
 TEST(Discriminator, StandardizesTheDifferenceFeatures) {
   udil::Rng rng(3);
-  Discriminator<double> d(
+  Discriminator<Eigen::Dynamic, double> d(
       {.embedding_dim = 1, .hidden = {3}, .features = TransitionFeatures::difference, .standardize_inputs = true},
       rng);
   Matrix<double> reference(2, 4);
@@ -188,7 +188,7 @@ TEST(Discriminator, StandardizesTheDifferenceFeatures) {
   d.logits(x, via_map);
   d.network().predict(features, direct);
   EXPECT_NEAR(via_map(0, 0), direct(0, 0), 1e-12);
-  Discriminator<double> off({.embedding_dim = 1, .hidden = {3}}, rng);
+  Discriminator<Eigen::Dynamic, double> off({.embedding_dim = 1, .hidden = {3}}, rng);
   EXPECT_THROW(off.standardize(reference), udil::InvalidArgument);
   EXPECT_THROW(d.standardize(reference.leftCols(1)), udil::InvalidArgument);
 }
@@ -197,7 +197,7 @@ TEST(Discriminator, StandardizesTheDifferenceFeatures) {
 // steps', and D cannot tell a transition from the same step taken elsewhere in z.
 TEST(Discriminator, ChangeFeaturesIgnoreWhereTheStepIs) {
   udil::Rng rng(4);
-  Discriminator<double> d(
+  Discriminator<Eigen::Dynamic, double> d(
       {.embedding_dim = 2, .hidden = {5}, .features = TransitionFeatures::change, .standardize_inputs = true},
       rng);
   EXPECT_EQ(d.input_dim(), 4);
@@ -230,12 +230,12 @@ TEST(Discriminator, ChangeFeaturesIgnoreWhereTheStepIs) {
 
 // g's gradient against finite differences of its objective -L_D, with D's input `embed(g)`.
 template <class Encoder, class Embed>
-void expect_fooling_gradient(const Encoder& g, const Discriminator<double, 2>& d,
+void expect_fooling_gradient(const Encoder& g, const Discriminator<2, double>& d,
                              const Matrix<double>& expert, Embed& embed) {
   auto objective = [&](const Eigen::VectorXd& theta) {
     Encoder copy = g;
     copy.parameters() = theta;
-    Discriminator<double, 2> d_copy = d;
+    Discriminator<2, double> d_copy = d;
     return -d_copy.compute_gradients(expert, embed(copy), Vector<double>()).cross_entropy;
   };
   const Eigen::VectorXd numeric = udil::test::numerical_gradient(objective, g.parameters());
@@ -246,7 +246,7 @@ TEST(Discriminator, FoolingGradientTrainsEncoderAgainstTheLoss) {
   udil::Rng rng(9);
   using Encoder = udil::AffineEncoder<2, double>;
   Encoder g({.input_dim = 3, .use_bias = true, .init_scale = 2.0}, rng);
-  Discriminator<double, 2> d({.hidden = {6}, .gradient_penalty = 0.0}, rng);
+  Discriminator<2, double> d({.hidden = {6}, .gradient_penalty = 0.0}, rng);
   const Matrix<double> expert = random_matrix(4, 5, rng);
   const Matrix<double> s = random_matrix(3, 5, rng), s_next = random_matrix(3, 5, rng);
   auto embed = [&](Encoder& enc) {
@@ -266,7 +266,7 @@ TEST(Discriminator, FoolingGradientThroughTheChangeHoldsTheLevel) {
   udil::Rng rng(19);
   using Encoder = udil::AffineEncoder<2, double>;
   Encoder g({.input_dim = 3, .use_bias = true, .init_scale = 2.0}, rng);
-  Discriminator<double, 2> d(
+  Discriminator<2, double> d(
       {.hidden = {6}, .gradient_penalty = 0.0, .features = udil::TransitionFeatures::difference}, rng);
   const Matrix<double> expert = random_matrix(4, 5, rng);
   const Matrix<double> s = random_matrix(3, 5, rng), s_next = random_matrix(3, 5, rng);
@@ -291,7 +291,7 @@ TEST(Discriminator, FoolingGradientThroughTheChangeHoldsTheLevel) {
   udil::add_fooling_gradient(whole, d, s, s_next);
   EXPECT_GT((whole.gradients() - g.gradients()).norm(), 1e-3 * g.gradients().norm());
   // Stacked features have no change path.
-  Discriminator<double, 2> stacked({.hidden = {6}, .gradient_penalty = 0.0}, rng);
+  Discriminator<2, double> stacked({.hidden = {6}, .gradient_penalty = 0.0}, rng);
   stacked.compute_gradients(expert, embed(g), Vector<double>());
   EXPECT_THROW(udil::add_fooling_gradient(g, stacked, s, s_next, udil::FoolingPath::change),
                udil::InvalidArgument);
@@ -300,7 +300,7 @@ TEST(Discriminator, FoolingGradientThroughTheChangeHoldsTheLevel) {
 TEST(Discriminator, SeparatesTwoGaussiansAndIsDeterministic) {
   auto train = [](std::uint64_t seed, udil::DiscriminatorStats* last) {
     udil::Rng rng(seed);
-    Discriminator<float> d({.embedding_dim = 2, .transitions = false, .hidden = {32, 32}}, rng);
+    Discriminator<> d({.embedding_dim = 2, .transitions = false, .hidden = {32, 32}}, rng);
     Matrix<float> expert(2, 64), policy(2, 64);
     for (int step = 0; step < 300; ++step) {
       for (int i = 0; i < 64; ++i) {
@@ -314,8 +314,8 @@ TEST(Discriminator, SeparatesTwoGaussiansAndIsDeterministic) {
     return d;
   };
   udil::DiscriminatorStats a_stats, b_stats;
-  Discriminator<float> a = train(3, &a_stats);
-  const Discriminator<float> b = train(3, &b_stats);
+  Discriminator<> a = train(3, &a_stats);
+  const Discriminator<> b = train(3, &b_stats);
   EXPECT_EQ(a.network().parameters(), b.network().parameters());
   EXPECT_EQ(a_stats.loss, b_stats.loss);
   // The Bayes accuracy of these classes is Phi(|mu| / sigma) = Phi(1.6) = 0.945.
@@ -332,7 +332,7 @@ TEST(Discriminator, SeparatesTwoGaussiansAndIsDeterministic) {
 
 TEST(Discriminator, RewardForms) {
   udil::Rng rng(2);
-  Discriminator<double> d({.embedding_dim = 1, .transitions = false, .hidden = {4}}, rng);
+  Discriminator<Eigen::Dynamic, double> d({.embedding_dim = 1, .transitions = false, .hidden = {4}}, rng);
   Matrix<double> x = random_matrix(1, 8, rng), logit, airl, gail;
   d.logits(x, logit);
   d.rewards(x, udil::RewardForm::airl, airl);
@@ -346,9 +346,9 @@ TEST(Discriminator, RewardForms) {
 
 TEST(Discriminator, RejectsBadInputs) {
   udil::Rng rng(2);
-  EXPECT_THROW((Discriminator<float>({}, rng)), udil::InvalidArgument);  // embedding_dim unset
-  EXPECT_THROW((Discriminator<float, 3>({.embedding_dim = 2}, rng)), udil::InvalidArgument);
-  Discriminator<float, 3> d({.hidden = {8}}, rng);
+  EXPECT_THROW((Discriminator<>({}, rng)), udil::InvalidArgument);  // embedding_dim unset
+  EXPECT_THROW((Discriminator<3>({.embedding_dim = 2}, rng)), udil::InvalidArgument);
+  Discriminator<3> d({.hidden = {8}}, rng);
   EXPECT_EQ(d.input_dim(), 6);
   const Matrix<float> e = Matrix<float>::Zero(6, 4);
   EXPECT_THROW(d.update(Matrix<float>::Zero(3, 4), e, rng), udil::InvalidArgument);

@@ -31,7 +31,7 @@ TEST(Guide, QuickStart) {
   // --- guide: imitation ---
   constexpr int dim = 3;  // expert embedding size
   udil::AffineEncoder<dim> g({.input_dim = 11, .use_bias = false, .max_magnitude = 5.0}, rng);
-  udil::Discriminator<float, dim> d({.hidden = {256, 256}}, rng);  // DAC defaults, on (z, z')
+  udil::Discriminator<dim> d({.hidden = {256, 256}}, rng);  // DAC defaults, on (z, z')
   udil::nn::Adam<float> g_adam({.learning_rate = 1e-3}, g.parameter_count());
 
   udil::nn::Matrix<float> s = udil::nn::Matrix<float>::Random(11, 100);       // learner states

@@ -3,7 +3,7 @@
 #include <udil/imitation/affine_encoder.hpp>
 #include <udil/imitation/discriminator.hpp>
 
-void train_encoder(udil::AffineEncoder<3>& g, const udil::Discriminator<float, 4>& d,
+void train_encoder(udil::AffineEncoder<3>& g, const udil::Discriminator<4>& d,
                    const udil::nn::Matrix<float>& s, const udil::nn::Matrix<float>& s_next) {
   udil::add_fooling_gradient(g, d, s, s_next);
 }

@@ -4,7 +4,8 @@
     numpy_files.py write DIR   writes arrays and expert datasets with numpy itself (np.save,
                                np.savez, np.savez_compressed); io_tests reads them.
     numpy_files.py check DIR   loads the files io_tests wrote (NumpyInterop.WriteFilesForNumpy)
-                               with np.load and checks every value; exits 1 on any mismatch.
+                               and the shipped walker experts with np.load and checks every
+                               value; exits 1 on any mismatch.
 
 The values follow simple formulas that tests/io/numpy_files_test.cpp repeats in C++. The committed
 files in tests/io/data/ were made with `numpy_files.py write tests/io/data` (numpy 1.24.2).
@@ -100,6 +101,25 @@ def check(directory):
         expect("short[episode_returns]", z["episode_returns"], np.array([2.0, 2.5]))
     expect("udil_states_3d.npy", np.load(p("udil_states_3d.npy")),
            np.arange(2 * 5 * 3, dtype=np.float64).reshape(2, 5, 3) / 2)
+    with np.load(p("udil_checkpoint.ckpt")) as z:
+        if sorted(z.files) != ["f4", "steps", "udil_checkpoint"]:
+            failures.append(f"udil_checkpoint.ckpt: keys {sorted(z.files)}")
+        else:
+            expect("checkpoint[f4]", z["f4"], grid(2, 5, np.float32))
+            expect("checkpoint[steps]", z["steps"], np.array([3, 1 << 20], dtype=np.uint64))
+            expect("checkpoint[udil_checkpoint]", z["udil_checkpoint"], np.array([2], dtype=np.uint64))
+    with np.load(p("udil_parameters.ckpt")) as z:
+        expect("parameters[shape]", z["shape"], np.array([2, 3], dtype=np.uint64))
+        expect("parameters[parameters]", z["parameters"], np.arange(6, dtype=np.float64).reshape(6, 1))
+    # The shipped walker experts: an Mlp's layer sizes and as many float32 parameters as they need.
+    data = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "examples", "walker", "data")
+    for body in ("hopper", "walker", "cheetah"):
+        with np.load(os.path.join(data, f"{body}_expert.ckpt")) as z:
+            sizes = [int(s) for s in z["shape"]]
+            need = sum((a + 1) * b for a, b in zip(sizes[:-1], sizes[1:]))
+            if z["parameters"].dtype != np.float32 or z["parameters"].shape != (need, 1):
+                failures.append(f"{body}_expert.ckpt: parameters {z['parameters'].dtype}"
+                                f"{z['parameters'].shape}, the sizes {sizes} need ({need}, 1) float32")
     for f in failures:
         print("MISMATCH", f)
     if failures:

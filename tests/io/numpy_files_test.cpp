@@ -3,9 +3,11 @@
 // when CTest has python3-numpy. WriteFilesForNumpy writes files that numpy_files.py then checks
 // with np.load (into $UDIL_NUMPY_OUT when set). Values follow the formulas in numpy_files.py.
 
+#include <udil/io/checkpoint.hpp>
 #include <udil/io/demonstrations.hpp>
 #include <udil/io/npy.hpp>
 #include <udil/io/npz.hpp>
+#include <udil/nn/serialization.hpp>
 
 #include "test_util.hpp"
 
@@ -158,6 +160,16 @@ TEST(NumpyInterop, WriteFilesForNumpy) {
   udil::save_demonstrations(file("udil_expert_compressed.npz"), demos, true);
   expect_expert(udil::load_demonstrations(file("udil_expert_stored.npz")), {4, 2, 3}, 3, 2);
   expect_expert(udil::load_demonstrations(file("udil_expert_compressed.npz")), {4, 2, 3}, 3, 2);
+
+  // A checkpoint and an Mlp's parameter file (numpy_files.py checks both, and the shipped experts).
+  udil::Checkpoint checkpoint;
+  checkpoint.put("f4", grid(2, 5).cast<float>());
+  checkpoint.put_integers("steps", {3, 1u << 20});
+  checkpoint.save(file("udil_checkpoint.ckpt"));
+  EXPECT_EQ(udil::Checkpoint::load(file("udil_checkpoint.ckpt")).matrix<float>("f4"),
+            grid(2, 5).cast<float>());
+  Eigen::VectorXd flat = Eigen::VectorXd::LinSpaced(6, 0.0, 5.0);
+  udil::nn::save_parameters<double>(file("udil_parameters.ckpt"), {2, 3}, flat);
 
   // Two trajectories with T-1 actions: numpy sees NaN where the last state has no action.
   udil::Demonstrations short_actions;

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <iterator>
 #include <udil/nn/schedule.hpp>
+#include <udil/io/npz.hpp>
 #include <udil/nn/serialization.hpp>
 
 namespace {
@@ -41,8 +42,10 @@ TEST(Serialization, MlpRoundTripIsExactForFloatAndDouble) {
   ASSERT_NE(a.parameters(), b.parameters());
   udil::nn::load_parameters(path, b);
   EXPECT_EQ(a.parameters(), b.parameters());
-  // Header: 8 magic + 3 * 4 + 3 shape entries * 8 + 8 count, then 32 floats and the CRC.
-  EXPECT_EQ(read_bytes(path).size(), 8u + 12u + 24u + 8u + 32u * 4u + 4u);
+  // An .npz archive of the layer sizes and the 32 parameters.
+  const udil::NpzArchive arrays = udil::read_npz(path);
+  EXPECT_EQ(arrays.at("shape").to_vector<double>(), Eigen::Vector3d(3, 5, 2));
+  EXPECT_EQ(arrays.at("parameters").to_vector<float>(), a.parameters());
 
   Mlp<double> c({.sizes = {2, 2}}, rng);
   udil::nn::save_parameters(temp_path("double.bin"), c);
@@ -61,22 +64,26 @@ TEST(Serialization, WrongOrDamagedFilesAreRejectedWithAReason) {
   expect_rejected([&] { udil::nn::load_parameters(temp_path("missing.bin"), net); }, "cannot open");
 
   write_bytes(bad, "PK\x03\x04 not parameters at all");
+  expect_rejected([&] { udil::nn::load_parameters(bad, net); }, "not a zip archive");
+
+  udil::Checkpoint other_kind;
+  other_kind.put_integer("steps", 3);
+  other_kind.save(bad);
   expect_rejected([&] { udil::nn::load_parameters(bad, net); }, "not a udil parameter file");
 
-  std::string v2 = bytes;
-  v2[8] = 2;
-  write_bytes(bad, v2);
-  expect_rejected([&] { udil::nn::load_parameters(bad, net); }, "version 2 is not supported");
-
   write_bytes(bad, bytes.substr(0, bytes.size() - 9));
-  expect_rejected([&] { udil::nn::load_parameters(bad, net); }, "size mismatch");
-  write_bytes(bad, bytes.substr(0, 14));
-  expect_rejected([&] { udil::nn::load_parameters(bad, net); }, "truncated");
+  expect_rejected([&] { udil::nn::load_parameters(bad, net); }, "bad.bin: ");
 
   std::string flipped = bytes;
-  flipped[60] = static_cast<char>(flipped[60] ^ 0x10);  // inside the parameters
+  // Past the local header's name, the .npy magic, its version and header length, the header.
+  const std::size_t npy = bytes.find("\x93NUMPY", bytes.find("parameters.npy"));
+  ASSERT_NE(npy, std::string::npos);
+  const std::size_t header = static_cast<unsigned char>(bytes[npy + 8]) +
+                             256 * static_cast<unsigned char>(bytes[npy + 9]);
+  const std::size_t inside = npy + 10 + header + 8;  // the third parameter
+  flipped[inside] = static_cast<char>(flipped[inside] ^ 0x10);
   write_bytes(bad, flipped);
-  expect_rejected([&] { udil::nn::load_parameters(bad, net); }, "checksum mismatch");
+  expect_rejected([&] { udil::nn::load_parameters(bad, net); }, "CRC-32 mismatch");
 
   Mlp<float> other({.sizes = {3, 5, 1}}, rng);
   expect_rejected([&] { udil::nn::load_parameters(good, other); }, "shape mismatch: the file holds [3, 4, 1]");

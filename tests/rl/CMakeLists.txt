@@ -12,6 +12,8 @@ target_include_directories(rl_sac_learns PRIVATE ${PROJECT_SOURCE_DIR}/examples)
 
 udil_add_compile_fail_test(NAME rl_wrapper_needs_environment SOURCE wrapper_of_non_environment.cpp
   REGEX "udil::Environment: the type must have `Observation reset")
+udil_add_compile_fail_test(NAME rl_evaluate_needs_environment SOURCE evaluate_non_environment.cpp
+  REGEX "udil::Environment: the type must have `Observation reset")
 
 # End-to-end imitation on the point-mass toys (same domain; cross domain with learned vs frozen g).
 # One executable, two CTest entries so each stays well under two minutes.

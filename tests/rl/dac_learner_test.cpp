@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <memory>
 
 namespace {
 
@@ -25,6 +26,20 @@ udil::DacConfig tiny_config() {
 
 std::string temp_path(const std::string& name) {
   return (std::filesystem::temp_directory_path() / ("udil_rl_dac_" + name)).string();
+}
+
+using Demonstrations = decltype(udil::toy::expert_trajectories(1));
+
+// A learner with settings `c` and another seed, restored from `from`'s checkpoint: trained on, it
+// must repeat what `from` does.
+std::unique_ptr<Learner> restored(const Learner& from, const Demonstrations& demos,
+                                  const udil::DacConfig& c) {
+  const auto path = temp_path("restored.ckpt");
+  from.save_checkpoint(path);
+  auto learner = std::make_unique<Learner>(udil::toy::PointMass{}, demos, c, 123);
+  learner->load_checkpoint(path);
+  std::filesystem::remove(path);
+  return learner;
 }
 
 TEST(DacLearner, ExpertTransitionsAreSubsampledAndStacked) {
@@ -152,19 +167,40 @@ TEST(DacLearner, TimeInEmbeddingGivesDEachTransitionsTimeAndResumes) {
   EXPECT_EQ(out.cols(), 5);
   a.train(600);
   b.train(300);
-  const auto path = temp_path("time.ckpt");
-  b.save_checkpoint(path);
-  Learner resumed(udil::toy::PointMass{}, demos, c, 123);
-  resumed.load_checkpoint(path);
-  resumed.train(300);
-  EXPECT_EQ(a.learning_curve(), resumed.learning_curve());
-  EXPECT_EQ(Eigen::VectorXf(a.encoder().parameters()), Eigen::VectorXf(resumed.encoder().parameters()));
+  const auto resumed = restored(b, demos, c);
+  resumed->train(300);
+  EXPECT_EQ(a.learning_curve(), resumed->learning_curve());
+  EXPECT_EQ(Eigen::VectorXf(a.encoder().parameters()), Eigen::VectorXf(resumed->encoder().parameters()));
   // D's time makes another run than without it.
   c.time_in_embedding = false;
   Learner timeless(udil::toy::PointMass{}, demos, c, 7);
   timeless.train(600);
   EXPECT_NE(Eigen::VectorXf(a.encoder().parameters()), Eigen::VectorXf(timeless.encoder().parameters()));
-  std::filesystem::remove(path);
+}
+
+TEST(DacLearner, TimeInPolicyGivesThePolicyTheStepAndResumes) {
+  const auto demos = udil::toy::expert_trajectories(5);
+  auto c = tiny_config();
+  c.time_in_embedding = true;
+  c.time_in_policy = true;
+  Learner a(udil::toy::PointMass{}, demos, c, 7), b(udil::toy::PointMass{}, demos, c, 7);
+  EXPECT_EQ(a.td3().observation_dim(), 3);  // the point mass's 2, then t / T
+  EXPECT_EQ(a.discriminator().embedding_dim(), 3);  // g's 2, then t / T: D's time is its own flag
+  const Eigen::Vector2d o(0.3, -0.2);
+  EXPECT_THROW(a.act(o), udil::InvalidArgument);
+  a.train(600);
+  EXPECT_NE(a.act(o, 0), a.act(o, 40));  // the same state at another time
+  b.train(300);
+  const auto resumed = restored(b, demos, c);
+  resumed->train(300);
+  EXPECT_EQ(a.learning_curve(), resumed->learning_curve());
+  EXPECT_EQ(a.act(o, 40), resumed->act(o, 40));
+  // Without it the policy is another.
+  c.time_in_policy = false;
+  Learner timeless(udil::toy::PointMass{}, demos, c, 7);
+  timeless.train(600);
+  EXPECT_EQ(timeless.td3().observation_dim(), 2);
+  EXPECT_NE(a.learning_curve(), timeless.learning_curve());
 }
 
 TEST(DacLearner, StandardizedEncoderInputsComeFromTheWarmUpAndSurviveAResume) {
@@ -178,17 +214,13 @@ TEST(DacLearner, StandardizedEncoderInputsComeFromTheWarmUpAndSurviveAResume) {
   // Set once from the warm-up's states: later states do not move it.
   b.train(300);
   EXPECT_EQ(Eigen::VectorXf(a.encoder().input_shift()), Eigen::VectorXf(b.encoder().input_shift()));
-  const auto path = temp_path("standardized.ckpt");
-  b.save_checkpoint(path);
-  Learner resumed(udil::toy::PointMass{}, demos, c, 123);
-  resumed.load_checkpoint(path);
-  EXPECT_EQ(Eigen::VectorXf(resumed.encoder().input_inverse_scale()),
+  const auto resumed = restored(b, demos, c);
+  EXPECT_EQ(Eigen::VectorXf(resumed->encoder().input_inverse_scale()),
             Eigen::VectorXf(a.encoder().input_inverse_scale()));
-  resumed.train(300);
-  EXPECT_EQ(a.learning_curve(), resumed.learning_curve());
+  resumed->train(300);
+  EXPECT_EQ(a.learning_curve(), resumed->learning_curve());
   EXPECT_EQ(Eigen::VectorXf(a.encoder().parameters()),
-            Eigen::VectorXf(resumed.encoder().parameters()));
-  std::filesystem::remove(path);
+            Eigen::VectorXf(resumed->encoder().parameters()));
 }
 
 // Uncentred: the same scale, no shift.

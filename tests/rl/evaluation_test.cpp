@@ -4,6 +4,8 @@
 #include <udil/rl/evaluation.hpp>
 
 #include <cmath>
+#include <cstdint>
+#include <vector>
 
 namespace {
 
@@ -30,6 +32,18 @@ TEST(Evaluation, ScoresByTaskMetricWithSeededEpisodes) {
   EXPECT_GT(good.mean, 0.95);
   EXPECT_NEAR(bad.mean, 0.0, 1e-12);
   EXPECT_EQ(udil::evaluate(env, expert, 10, 100).values, good.values);
+}
+
+TEST(Evaluation, APolicyOfTheObservationAndTheStepGetsEachStepFromZero) {
+  udil::toy::PointMass env;
+  std::vector<std::int64_t> steps;
+  const auto timed = [&](const udil::toy::PointMass::Observation& o, std::int64_t t) {
+    steps.push_back(t);
+    return env.expert_action(o);
+  };
+  const auto e = udil::evaluate(env, timed, 2, 100, 3);
+  EXPECT_EQ(steps, (std::vector<std::int64_t>{0, 1, 2, 0, 1, 2}));
+  EXPECT_EQ(e.values.size(), 2u);
 }
 
 }  // namespace

@@ -124,13 +124,22 @@ class GoalDistanceReward {
   double scale_ = 1.0;
 };
 
+/// A map of `Env`'s observations into the expert's embedding, as GoalDistanceEnvironment calls it.
+template <class Embed, class Env>
+concept LearnerEmbedding = Environment<Env> &&
+    std::is_invocable_r_v<Eigen::VectorXd, Embed&, const typename Env::Observation&>;
+
 /// Replaces an environment's reward by the goal-distance reward of `embed(next observation)`, where
 /// `embed` maps a learner observation into the expert's embedding (f_L). Training any RL agent on
 /// it is the simplified UDIL of the paper's sweep experiments. Dynamics and task metric are
 /// unchanged.
-template <Environment Env, class Embed>
-requires std::is_invocable_r_v<Eigen::VectorXd, Embed&, const typename Env::Observation&>
+template <class Env, class Embed>
 class GoalDistanceEnvironment {
+  static_assert(check_environment<Env>(),
+                "udil::GoalDistanceEnvironment: Env must satisfy udil::Environment.");
+  static_assert(!Environment<Env> || LearnerEmbedding<Embed, Env>,
+                "udil::GoalDistanceEnvironment: embed(observation) must return an Eigen::VectorXd.");
+
  public:
   using Observation = typename Env::Observation;
   using Action = typename Env::Action;

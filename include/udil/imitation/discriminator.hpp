@@ -83,7 +83,7 @@ void stack_transitions(const Eigen::MatrixBase<A>& z, const Eigen::MatrixBase<B>
 /// the inputs through a fixed affine feature map (identity by default; see
 /// `DiscriminatorConfig::features` and `standardize_inputs`); the penalty is taken in feature
 /// space and every input gradient is returned with respect to the inputs.
-template <class Scalar = float, int Dim = Eigen::Dynamic>
+template <int Dim = Eigen::Dynamic, class Scalar = float>
 class Discriminator {
   static_assert(std::is_floating_point_v<Scalar>, "udil::Discriminator: Scalar must be float or double");
   static_assert(Dim == Eigen::Dynamic || Dim > 0, "udil::Discriminator: Dim must be positive or Eigen::Dynamic");

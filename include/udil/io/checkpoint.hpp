@@ -1,44 +1,36 @@
 #pragma once
 /// @file
-/// Checkpoints: a named set of float/double matrices and unsigned integers in one binary file,
-/// written atomically (temporary file, flush to disk, rename) and verified by a CRC-32 on load.
-/// Format (little endian), version 1:
-///   "UDILCKPT" | u32 version | u32 entry count |
-///   per entry: u32 name length | name bytes | u8 type (1 f32, 2 f64, 3 u64) |
-///              u64 rows | u64 cols | rows*cols values, column-major |
-///   u32 CRC-32 (zlib) of every preceding byte.
+/// Checkpoints: a named set of float/double matrices and unsigned integers in one .npz archive
+/// (`numpy.load` opens it), written atomically (temporary file, flush to disk, rename). Each
+/// matrix is a 2-d Fortran-order float32/float64 array, each integer list a 1-d uint64 array; the
+/// array `udil_checkpoint` holds the format version. Loading checks every member's CRC-32 and the
+/// archive's structure, so a damaged or truncated file is rejected with its name and the problem.
 
 #include <udil/core/errors.hpp>
 #include <udil/core/random.hpp>
+#include <udil/io/npz.hpp>
 
-#include <zlib.h>
 #include <Eigen/Core>
 
 #include <bit>
 #include <cstdint>
-#include <cstdio>
 #include <cstring>
-#include <fstream>
-#include <iterator>
-#include <map>
 #include <string>
 #include <type_traits>
 #include <vector>
-
-#if defined(__unix__) || defined(__APPLE__)
-#include <unistd.h>
-#endif
 
 namespace udil {
 
 /// A named collection of matrices and integers, saved and loaded as one verified file.
 class Checkpoint {
  public:
-  /// Element type of an entry, as stored in the file.
-  enum class Type : std::uint8_t { f32 = 1, f64 = 2, u64 = 3 };
+  /// The format version this code writes and reads (1 was a udil-specific binary layout).
+  static constexpr std::uint64_t version = 2;
+  /// The reserved array holding the version, which marks an .npz archive as a checkpoint.
+  static constexpr const char* version_entry = "udil_checkpoint";
 
-  /// The format version this code writes and reads.
-  static constexpr std::uint32_t version = 1;
+  /// A checkpoint holding only its format version.
+  Checkpoint() { arrays_.emplace(version_entry, version_array()); }
 
   /// Store a float or double matrix (or vector) under `name`, replacing any previous entry.
   template <class Derived>
@@ -47,24 +39,23 @@ class Checkpoint {
     static_assert(std::is_same_v<Scalar, float> || std::is_same_v<Scalar, double>,
                   "udil::Checkpoint stores float or double matrices only.");
     const Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> plain = value;
-    Entry e;
-    e.type = std::is_same_v<Scalar, float> ? Type::f32 : Type::f64;
-    e.rows = static_cast<std::uint64_t>(plain.rows());
-    e.cols = static_cast<std::uint64_t>(plain.cols());
-    e.bytes.resize(static_cast<std::size_t>(plain.size()) * sizeof(Scalar));
-    if (!e.bytes.empty()) std::memcpy(e.bytes.data(), plain.data(), e.bytes.size());
-    entries_[name] = std::move(e);
+    NpyArray a;
+    a.type = detail::npy_type_of<Scalar>();
+    a.shape = {static_cast<std::uint64_t>(plain.rows()), static_cast<std::uint64_t>(plain.cols())};
+    a.fortran_order = true;  // Eigen's order: one memcpy each way (NpyArray holds host order)
+    a.data.resize(static_cast<std::size_t>(plain.size()) * sizeof(Scalar));
+    if (!a.data.empty()) std::memcpy(a.data.data(), plain.data(), a.data.size());
+    store(name, std::move(a));
   }
 
-  /// Store unsigned integers under `name` (a column of u64).
+  /// Store unsigned integers under `name` (a 1-d uint64 array).
   void put_integers(const std::string& name, const std::vector<std::uint64_t>& values) {
-    Entry e;
-    e.type = Type::u64;
-    e.rows = values.size();
-    e.cols = 1;
-    e.bytes.resize(values.size() * sizeof(std::uint64_t));
-    if (!e.bytes.empty()) std::memcpy(e.bytes.data(), values.data(), e.bytes.size());
-    entries_[name] = std::move(e);
+    NpyArray a;
+    a.type = NpyType::uint64;
+    a.shape = {values.size()};
+    a.data.resize(values.size() * sizeof(std::uint64_t));
+    if (!a.data.empty()) std::memcpy(a.data.data(), values.data(), a.data.size());
+    store(name, std::move(a));
   }
 
   /// Store one unsigned integer under `name`.
@@ -79,16 +70,23 @@ class Checkpoint {
   }
 
   /// Whether an entry called `name` exists.
-  bool contains(const std::string& name) const { return entries_.count(name) != 0; }
+  bool contains(const std::string& name) const { return arrays_.count(name) != 0; }
 
-  /// The matrix stored under `name`; its element type must be `Scalar`.
+  /// The element type of the entry `name`.
+  NpyType type_of(const std::string& name) const {
+    const auto it = arrays_.find(name);
+    if (it == arrays_.end()) throw FileError(source_, "checkpoint has no entry '" + name + "'");
+    return it->second.type;
+  }
+
+  /// The matrix stored under `name`; its element type must be `Scalar`. A 1-d array is a column.
   template <class Scalar>
   Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> matrix(const std::string& name) const {
-    const Entry& e = find(name, std::is_same_v<Scalar, float> ? Type::f32 : Type::f64);
-    Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> out(static_cast<Eigen::Index>(e.rows),
-                                                              static_cast<Eigen::Index>(e.cols));
-    if (!e.bytes.empty()) std::memcpy(out.data(), e.bytes.data(), e.bytes.size());
-    return out;
+    const NpyArray& a = find(name, detail::npy_type_of<Scalar>());
+    if (a.shape.size() > 2)
+      throw FileError(source_, "checkpoint entry '" + name + "' has " +
+                                   std::to_string(a.shape.size()) + " dimensions, expected 1 or 2");
+    return a.to_matrix<Scalar>();
   }
 
   /// Copy the matrix under `name` into `out`, which must already have the stored shape.
@@ -110,9 +108,12 @@ class Checkpoint {
 
   /// The integers stored under `name`.
   std::vector<std::uint64_t> integers(const std::string& name) const {
-    const Entry& e = find(name, Type::u64);
-    std::vector<std::uint64_t> out(e.rows * e.cols);
-    if (!out.empty()) std::memcpy(out.data(), e.bytes.data(), e.bytes.size());
+    const NpyArray& a = find(name, NpyType::uint64);
+    if (a.shape.size() > 1)
+      throw FileError(source_, "checkpoint entry '" + name + "' is not a list of integers (" +
+                                   std::to_string(a.shape.size()) + " dimensions)");
+    std::vector<std::uint64_t> out(a.size());
+    if (!out.empty()) std::memcpy(out.data(), a.data.data(), out.size() * sizeof(std::uint64_t));
     return out;
   }
 
@@ -133,151 +134,63 @@ class Checkpoint {
     rng.set_state({{v[0], v[1], v[2], v[3]}, std::bit_cast<double>(v[4]), v[5] != 0});
   }
 
-  /// Write the file atomically: a temporary file next to `path` is written, flushed to disk and
-  /// renamed over `path`, so a crash leaves either the old or the new checkpoint, never half of
-  /// one.
-  void save(const std::string& path) const {
-    const std::vector<unsigned char> bytes = serialise();
-    const std::string tmp = path + ".tmp";
-    std::FILE* f = std::fopen(tmp.c_str(), "wb");
-    if (f == nullptr) throw FileError(tmp, "cannot open for writing");
-    const bool written =
-        std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size() && std::fflush(f) == 0;
-#if defined(__unix__) || defined(__APPLE__)
-    const bool synced = written && ::fsync(::fileno(f)) == 0;
-#else
-    const bool synced = written;
-#endif
-    if (std::fclose(f) != 0 || !synced) {
-      std::remove(tmp.c_str());
-      throw FileError(tmp, "write failed (disk full?)");
-    }
-    if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-      std::remove(tmp.c_str());
-      throw FileError(path, "cannot rename the temporary file " + tmp + " onto it");
-    }
-  }
+  /// Write the file atomically: a crash leaves either the old or the new checkpoint, never half
+  /// of one. Members are stored, not deflated: replay buffers barely compress and deflating
+  /// hundreds of megabytes at every checkpoint would cost seconds.
+  void save(const std::string& path) const { detail::write_file_atomically(path, serialise()); }
 
   /// Read and verify a file written by `save`.
   static Checkpoint load(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw FileError(path, "cannot open for reading");
-    const std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)),
-                                           std::istreambuf_iterator<char>());
-    return parse(bytes, path);
+    return parse(detail::read_file(path).view(), path);
   }
 
-  /// Parse bytes in the file format; `source` names them in error messages.
-  static Checkpoint parse(const std::vector<unsigned char>& bytes, const std::string& source) {
+  /// Parse the bytes of a checkpoint file; `source` names them in error messages.
+  static Checkpoint parse(detail::ByteView bytes, const std::string& source) {
     Checkpoint c;
     c.source_ = source;
-    if (bytes.size() < 8 + 4 + 4 + 4 || std::memcmp(bytes.data(), magic, 8) != 0)
-      throw FileError(source, "not a udil checkpoint (bad magic or too short)");
-    const std::size_t body = bytes.size() - 4;
-    std::uint32_t stored_crc = 0;
-    std::memcpy(&stored_crc, bytes.data() + body, 4);
-    if (stored_crc != crc(bytes.data(), body))
-      throw FileError(source, "checksum mismatch: the file is damaged or truncated");
-    std::size_t pos = 8;
-    const auto take = [&](void* dst, std::size_t n) {
-      if (pos + n > body) throw FileError(source, "truncated entry at byte " + std::to_string(pos));
-      std::memcpy(dst, bytes.data() + pos, n);
-      pos += n;
-    };
-    std::uint32_t file_version = 0, count = 0;
-    take(&file_version, 4);
-    if (file_version != version)
-      throw FileError(source, "checkpoint format version " + std::to_string(file_version) +
+    c.arrays_ = parse_npz(bytes, source);
+    const auto marker = c.arrays_.find(version_entry);
+    if (marker == c.arrays_.end())
+      throw FileError(source, std::string("not a udil checkpoint (an .npz archive without the '") +
+                                  version_entry + "' array)");
+    const std::vector<std::uint64_t> v = c.integers(version_entry);
+    if (v.size() != 1 || v[0] != version)
+      throw FileError(source, "checkpoint format version " +
+                                  (v.size() == 1 ? std::to_string(v[0]) : std::string("?")) +
                                   " is not supported (this build reads version " +
                                   std::to_string(version) + ")");
-    take(&count, 4);
-    for (std::uint32_t i = 0; i < count; ++i) {
-      std::uint32_t name_length = 0;
-      take(&name_length, 4);
-      if (name_length > body - pos)
-        throw FileError(source, "bad name length in entry " + std::to_string(i));
-      std::string name(name_length, '\0');
-      take(name.data(), name_length);
-      Entry e;
-      std::uint8_t type = 0;
-      take(&type, 1);
-      if (type < 1 || type > 3)
-        throw FileError(source, "entry '" + name + "' has unknown type " + std::to_string(type));
-      e.type = static_cast<Type>(type);
-      take(&e.rows, 8);
-      take(&e.cols, 8);
-      const std::size_t element = e.type == Type::f32 ? 4 : 8;
-      if (e.cols != 0 && e.rows > (body - pos) / element / e.cols)
-        throw FileError(source, "entry '" + name + "' claims more data than the file holds");
-      e.bytes.resize(e.rows * e.cols * element);
-      if (!e.bytes.empty()) take(e.bytes.data(), e.bytes.size());
-      c.entries_[name] = std::move(e);
-    }
-    if (pos != body) throw FileError(source, "trailing bytes after the last entry");
     return c;
   }
 
   /// The bytes `save` writes.
-  std::vector<unsigned char> serialise() const {
-    static_assert(
-        std::endian::native == std::endian::little,
-        "udil::Checkpoint writes little-endian files and supports little-endian hosts only.");
-    std::vector<unsigned char> out(magic, magic + 8);
-    const auto append = [&](const void* src, std::size_t n) {
-      const auto* p = static_cast<const unsigned char*>(src);
-      out.insert(out.end(), p, p + n);
-    };
-    const std::uint32_t v = version;
-    const auto count = static_cast<std::uint32_t>(entries_.size());
-    append(&v, 4);
-    append(&count, 4);
-    for (const auto& [name, e] : entries_) {
-      const auto name_length = static_cast<std::uint32_t>(name.size());
-      append(&name_length, 4);
-      append(name.data(), name.size());
-      const auto type = static_cast<std::uint8_t>(e.type);
-      append(&type, 1);
-      append(&e.rows, 8);
-      append(&e.cols, 8);
-      append(e.bytes.data(), e.bytes.size());
-    }
-    const std::uint32_t checksum = crc(out.data(), out.size());
-    append(&checksum, 4);
-    return out;
-  }
+  detail::Bytes serialise() const { return encode_npz(arrays_, /*compress=*/false); }
 
  private:
-  struct Entry {
-    Type type = Type::f64;
-    std::uint64_t rows = 0;
-    std::uint64_t cols = 0;
-    std::vector<unsigned char> bytes;
-  };
-
-  static constexpr char magic[8] = {'U', 'D', 'I', 'L', 'C', 'K', 'P', 'T'};
-
-  static std::uint32_t crc(const unsigned char* data, std::size_t n) {
-    uLong c = crc32(0L, Z_NULL, 0);
-    while (n > 0) {  // zlib takes uInt lengths
-      const uInt chunk = n > (1u << 30) ? (1u << 30) : static_cast<uInt>(n);
-      c = crc32(c, data, chunk);
-      data += chunk;
-      n -= chunk;
-    }
-    return static_cast<std::uint32_t>(c);
+  static NpyArray version_array() {
+    NpyArray v;
+    v.type = NpyType::uint64;
+    v.shape = {1};
+    v.data.resize(sizeof(std::uint64_t));
+    std::memcpy(v.data.data(), &version, sizeof(std::uint64_t));
+    return v;
+  }
+  void store(const std::string& name, NpyArray a) {
+    if (name.empty() || name == version_entry)
+      throw InvalidArgument("udil::Checkpoint: the entry name '" + name + "' is reserved or empty");
+    arrays_[name] = std::move(a);
   }
   static std::string shape(Eigen::Index r, Eigen::Index c) {
     return std::to_string(r) + "x" + std::to_string(c);
   }
-  const Entry& find(const std::string& name, Type type) const {
-    const auto it = entries_.find(name);
-    if (it == entries_.end()) throw FileError(source_, "checkpoint has no entry '" + name + "'");
-    if (it->second.type != type)
-      throw FileError(source_, "checkpoint entry '" + name + "' has another element type");
-    return it->second;
+  const NpyArray& find(const std::string& name, NpyType type) const {
+    if (type_of(name) != type)
+      throw FileError(source_, "checkpoint entry '" + name + "' holds " +
+                                   std::string(npy_type_code(type_of(name))) + ", expected " +
+                                   std::string(npy_type_code(type)));
+    return arrays_.at(name);
   }
 
-  std::map<std::string, Entry> entries_;
+  NpzArchive arrays_;
   std::string source_ = "<checkpoint in memory>";
 };
 

@@ -13,7 +13,7 @@
 #include <udil/core/random.hpp>
 #include <udil/imitation/affine_encoder.hpp>
 #include <udil/imitation/discriminator.hpp>
-#include <udil/io/adam_state.hpp>
+#include <udil/nn/serialization.hpp>
 #include <udil/io/checkpoint.hpp>
 #include <udil/nn/adam.hpp>
 #include <udil/rl/detail/running_mean.hpp>
@@ -104,6 +104,11 @@ struct DacConfig {
   /// with t (a torso's x), so a level g builds from a held posture is wrong at most times (paper:
   /// off, D compares transitions regardless of when they happen).
   bool time_in_embedding = false;
+  /// The policy and its critics see the time t / T (T as for `time_in_embedding`) after the
+  /// state: with `time_in_embedding` the reward depends on t, which a policy of the state alone
+  /// cannot tell apart (Pardo et al. 2018, time limits in RL). g and D never see it through this
+  /// setting; `act` then needs the step (paper: off).
+  bool time_in_policy = false;
   /// Keep every k-th expert transition from a random offset per trajectory (DAC: 20; 1 keeps all).
   int expert_subsampling = 20;
   UpdateSchedule schedule = UpdateSchedule::per_episode;  ///< Update schedule (DAC: per episode).
@@ -201,16 +206,24 @@ class DacLearner {
 
   /// Deterministic evaluation of the current policy (the env's task metric, or the return).
   Evaluation evaluate_policy() {
-    const auto policy = [this](const typename Env::Observation& o) {
-      return typename Env::Action(td3_.act(Eigen::VectorXd(o)));
+    const auto policy = [this](const typename Env::Observation& o, std::int64_t t) {
+      return act(o, t);
     };
     return evaluate(eval_env_, policy, config_.evaluation_episodes, config_.evaluation_seed,
                     config_.max_episode_steps);
   }
 
-  /// The deterministic action for an observation.
+  /// The deterministic action for an observation at step `t` of its episode (0 at the reset; the
+  /// policy reads it only with `time_in_policy`).
+  typename Env::Action act(const typename Env::Observation& observation, std::int64_t t) const {
+    return typename Env::Action(td3_.act(policy_input(observation, t)));
+  }
+  /// The deterministic action for an observation, for a policy that does not see the time.
   typename Env::Action act(const typename Env::Observation& observation) const {
-    return typename Env::Action(td3_.act(Eigen::VectorXd(observation)));
+    if (config_.time_in_policy)
+      throw InvalidArgument("DacLearner::act: the policy sees the time (time_in_policy): call "
+                            "act(observation, step)");
+    return act(observation, 0);
   }
 
   /// Write the whole learner state to `path` atomically (at an episode boundary: between `train`
@@ -221,13 +234,13 @@ class DacLearner {
     td3_.save(c, "td3/");
     buffer_.save(c, "buffer/");
     c.put("discriminator/parameters", discriminator_.network().parameters());
-    save_adam_state(c, "discriminator/adam", discriminator_.optimizer());
+    nn::save_adam_state(c, "discriminator/adam", discriminator_.optimizer());
     c.put("encoder/parameters", encoder_.parameters());
     if (encoder_.standardizes_inputs()) {
       c.put("encoder/input_shift", encoder_.input_shift());
       c.put("encoder/input_inverse_scale", encoder_.input_inverse_scale());
     }
-    save_adam_state(c, "encoder/adam", encoder_adam_);
+    nn::save_adam_state(c, "encoder/adam", encoder_adam_);
     c.put("expert", expert_);
     c.put_rng("rng", rng_);
     c.put_integers("counters", {env_steps_, discriminator_updates_, episodes_, next_evaluation_,
@@ -253,7 +266,7 @@ class DacLearner {
     td3_.load(c, "td3/");
     buffer_.load(c, "buffer/");
     c.get("discriminator/parameters", discriminator_.network().parameters());
-    load_adam_state(c, "discriminator/adam", discriminator_.optimizer());
+    nn::load_adam_state(c, "discriminator/adam", discriminator_.optimizer());
     c.get("encoder/parameters", encoder_.parameters());
     if (c.contains("encoder/input_shift")) {
       nn::Vector<Scalar> shift(encoder_.input_dim()), inverse_scale(encoder_.input_dim());
@@ -261,7 +274,7 @@ class DacLearner {
       c.get("encoder/input_inverse_scale", inverse_scale);
       encoder_.set_input_standardization(shift, inverse_scale);
     }
-    load_adam_state(c, "encoder/adam", encoder_adam_);
+    nn::load_adam_state(c, "encoder/adam", encoder_adam_);
     c.get("expert", expert_);
     c.get_rng("rng", rng_);
     const auto counters = c.integers("counters");
@@ -297,7 +310,7 @@ class DacLearner {
   /// The learner encoder g.
   Encoder& encoder() { return encoder_; }
   /// The discriminator.
-  const Discriminator<Scalar>& discriminator() const { return discriminator_; }
+  const Discriminator<Eigen::Dynamic, Scalar>& discriminator() const { return discriminator_; }
   /// The expert's transitions as D sees them (stacked [z; z'] per column, or z alone).
   const Matrix& expert_inputs() const { return expert_; }
   /// The learner's environment.
@@ -333,9 +346,10 @@ class DacLearner {
         discriminator_(discriminator_config(embedding_dim(expert_embedded) + (config_.time_in_embedding ? 1 : 0),
                                             config_),
                        rng_),
-        td3_(env_.observation_dim(), env_.action_dim(), config_.td3, rng_),
+        td3_(env_.observation_dim() + (config_.time_in_policy ? 1 : 0), env_.action_dim(),
+             config_.td3, rng_),
         buffer_(env_.observation_dim(), env_.action_dim(), config_.td3.buffer_capacity,
-                config_.time_in_embedding ? 1 : 0),
+                keeps_time() ? 1 : 0),
         time_scale_(1.0 / static_cast<double>(longest_transitions(expert_embedded))),
         next_evaluation_(config_.evaluation_interval),
         next_checkpoint_(config_.checkpoint_interval) {
@@ -347,6 +361,16 @@ class DacLearner {
                             " and the expert embedding " +
                             std::to_string(embedding_dim(expert_embedded)) + " dimensions");
     if (config_.discriminator.standardize_inputs) discriminator_.standardize(expert_);
+  }
+
+  bool keeps_time() const { return config_.time_in_embedding || config_.time_in_policy; }
+
+  // The policy's input: the observation, then its time t / T with `time_in_policy`.
+  Eigen::VectorXd policy_input(const typename Env::Observation& observation, std::int64_t t) const {
+    if (!config_.time_in_policy) return Eigen::VectorXd(observation);
+    Eigen::VectorXd input(observation.size() + 1);
+    input << observation, static_cast<double>(t) * time_scale_;
+    return input;
   }
 
   static Eigen::Index embedding_dim(const std::vector<Eigen::MatrixXd>& expert) {
@@ -452,10 +476,10 @@ class DacLearner {
       if (env_steps_ < config_.td3.random_steps) {
         action = random_action(env_.action_dim(), rng_);
       } else {
-        action = typename Env::Action(td3_.explore(Eigen::VectorXd(observation), rng_));
+        action = typename Env::Action(td3_.explore(policy_input(observation, t), rng_));
       }
       auto s = env_.step(action);
-      if (config_.time_in_embedding) {
+      if (keeps_time()) {
         const Eigen::Matrix<double, 1, 1> time(static_cast<double>(t) * time_scale_);
         buffer_.add(observation, action, s.reward, s.observation, s.terminated, time);
       } else {
@@ -546,6 +570,14 @@ class DacLearner {
     buffer_.sample(config_.td3.batch_size, rng_, policy_batch_);
     rewards(policy_batch_, reward_row_);
     policy_batch_.rewards = reward_row_;
+    if (config_.time_in_policy) {  // the policy's states: [s; t / T] and [s'; (t + 1) / T]
+      const Eigen::Index n = policy_batch_.observations.rows();
+      for (Matrix* m : {&policy_batch_.observations, &policy_batch_.next_observations})
+        m->conservativeResize(n + 1, Eigen::NoChange);
+      policy_batch_.observations.row(n) = policy_batch_.contexts.row(0);
+      policy_batch_.next_observations.row(n) =
+          policy_batch_.contexts.row(0).array() + static_cast<Scalar>(time_scale_);
+    }
     td3_.apply_learning_rate_schedule(env_steps_);
     const Td3Losses losses = td3_.update(policy_batch_, rng_);
     running_.critic_loss.add(losses.critic);
@@ -567,10 +599,10 @@ class DacLearner {
   Matrix expert_;
   Encoder encoder_;
   nn::Adam<Scalar> encoder_adam_;
-  Discriminator<Scalar> discriminator_;
+  Discriminator<Eigen::Dynamic, Scalar> discriminator_;
   Td3<Scalar> td3_;
   ReplayBuffer<Scalar> buffer_;
-  double time_scale_;  // 1 / T of time_in_embedding
+  double time_scale_;  // 1 / T of time_in_embedding and time_in_policy
   std::uint64_t env_steps_ = 0, discriminator_updates_ = 0, episodes_ = 0;
   std::uint64_t next_evaluation_ = 0, next_checkpoint_ = 0;
   std::vector<EvaluationPoint> curve_;

@@ -51,12 +51,26 @@ concept PolicyFor = Environment<Env> && requires(P& p, const typename Env::Obser
   { p(o) } -> std::convertible_to<typename Env::Action>;
 };
 
+/// A callable mapping an observation and its step in the episode (0 at the reset) to an action:
+/// a policy that sees the time.
+template <class P, class Env>
+concept TimedPolicyFor = Environment<Env> &&
+    requires(P& p, const typename Env::Observation& o, std::int64_t t) {
+  { p(o, t) } -> std::convertible_to<typename Env::Action>;
+};
+
 /// Run `episodes` episodes with the deterministic `policy`; episode i is reset with seed
 /// `seed + i`. An episode ends when the environment terminates or truncates, or after `max_steps`.
 /// The score is `task_metric()` at the episode's end if the environment has one, else the return.
-template <Environment Env, PolicyFor<Env> Policy>
+/// A policy callable only as policy(observation, step) gets each observation's step too.
+template <class Env, class Policy>
 Evaluation evaluate(Env& env, Policy&& policy, int episodes, std::uint64_t seed,
                     std::int64_t max_steps = 1'000'000) {
+  static_assert(check_environment<Env>());  // a sentence naming the missing requirement
+  static_assert(!Environment<Env> || PolicyFor<Policy, Env> || TimedPolicyFor<Policy, Env>,
+                "udil::evaluate: the policy must be callable as policy(observation) or "
+                "policy(observation, step) and return something convertible to the environment's "
+                "Action.");
   if (episodes <= 0)
     throw InvalidArgument("evaluate: episodes must be positive, got " + std::to_string(episodes));
   std::vector<double> values;
@@ -65,7 +79,12 @@ Evaluation evaluate(Env& env, Policy&& policy, int episodes, std::uint64_t seed,
     typename Env::Observation o = env.reset(seed + static_cast<std::uint64_t>(i));
     double episode_return = 0.0;
     for (std::int64_t t = 0; t < max_steps; ++t) {
-      auto s = env.step(policy(o));
+      auto s = [&] {
+        if constexpr (PolicyFor<Policy, Env>)
+          return env.step(policy(o));
+        else
+          return env.step(policy(o, t));
+      }();
       episode_return += s.reward;
       o = std::move(s.observation);
       if (s.terminated || s.truncated) break;

@@ -63,10 +63,11 @@ struct RunCallbacks {
 /// A run continued from a checkpoint (see `load_run_checkpoint`) with the same `env`, callbacks
 /// and end takes exactly the steps the uninterrupted run took, provided `env.reset(seed)` makes
 /// the episode depend on its seed alone.
-template <Environment Env, OffPolicyAgent Agent>
+template <class Env, OffPolicyAgent Agent>
 std::uint64_t run_agent(Env& env, Agent& agent, ReplayBuffer<typename Agent::ScalarType>& buffer,
                         std::uint64_t steps, Rng& rng, const RunCallbacks& callbacks = {},
                         std::uint64_t steps_done = 0) {
+  static_assert(check_environment<Env>());  // a sentence naming the missing requirement
   if (env.observation_dim() != agent.observation_dim() || env.action_dim() != agent.action_dim())
     throw InvalidArgument("run_agent: the environment's dimensions (" + std::to_string(env.observation_dim()) +
                           ", " + std::to_string(env.action_dim()) + ") differ from the agent's (" +
@@ -142,9 +143,10 @@ std::uint64_t load_run_checkpoint(const std::string& path, Agent& agent,
 /// Train a new agent on `env`'s own reward for `steps` env steps; the simple entry point for
 /// training experts. Example:
 /// `udil::Rng rng(0); auto agent = udil::train_agent<udil::Td3<>>(env, {.batch_size = 256}, 100000, rng);`
-template <OffPolicyAgent Agent, Environment Env>
+template <OffPolicyAgent Agent, class Env>
 Agent train_agent(Env& env, const typename Agent::Config& config, std::uint64_t steps, Rng& rng,
                   const RunCallbacks& callbacks = {}) {
+  static_assert(check_environment<Env>());  // a sentence naming the missing requirement
   Agent agent(env.observation_dim(), env.action_dim(), config, rng);
   ReplayBuffer<typename Agent::ScalarType> buffer(
       env.observation_dim(), env.action_dim(),

@@ -8,7 +8,7 @@
 
 #include <udil/core/errors.hpp>
 #include <udil/core/random.hpp>
-#include <udil/io/adam_state.hpp>
+#include <udil/nn/serialization.hpp>
 #include <udil/io/checkpoint.hpp>
 #include <udil/nn/adam.hpp>
 #include <udil/nn/mlp.hpp>
@@ -204,9 +204,9 @@ class Sac {
   void save(Checkpoint& c, const std::string& prefix) const {
     c.put(prefix + "actor", actor_.parameters());
     c.put(prefix + "log_temperature", log_temperature_);
-    save_adam_state(c, prefix + "actor_adam", actor_adam_);
+    nn::save_adam_state(c, prefix + "actor_adam", actor_adam_);
     critics_.save(c, prefix);
-    save_adam_state(c, prefix + "temperature_adam", temperature_adam_);
+    nn::save_adam_state(c, prefix + "temperature_adam", temperature_adam_);
     c.put_integer(prefix + "updates", updates_);
   }
 
@@ -214,9 +214,9 @@ class Sac {
   void load(const Checkpoint& c, const std::string& prefix) {
     c.get(prefix + "actor", actor_.parameters());
     c.get(prefix + "log_temperature", log_temperature_);
-    load_adam_state(c, prefix + "actor_adam", actor_adam_);
+    nn::load_adam_state(c, prefix + "actor_adam", actor_adam_);
     critics_.load(c, prefix);
-    load_adam_state(c, prefix + "temperature_adam", temperature_adam_);
+    nn::load_adam_state(c, prefix + "temperature_adam", temperature_adam_);
     updates_ = c.integer(prefix + "updates");
   }
 

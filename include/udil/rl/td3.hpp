@@ -7,7 +7,7 @@
 
 #include <udil/core/errors.hpp>
 #include <udil/core/random.hpp>
-#include <udil/io/adam_state.hpp>
+#include <udil/nn/serialization.hpp>
 #include <udil/io/checkpoint.hpp>
 #include <udil/nn/adam.hpp>
 #include <udil/nn/mlp.hpp>
@@ -190,7 +190,7 @@ class Td3 {
   void save(Checkpoint& c, const std::string& prefix) const {
     c.put(prefix + "actor", actor_.parameters());
     c.put(prefix + "actor_target", actor_target_.parameters());
-    save_adam_state(c, prefix + "actor_adam", actor_adam_);
+    nn::save_adam_state(c, prefix + "actor_adam", actor_adam_);
     critics_.save(c, prefix);
     c.put_integer(prefix + "updates", updates_);
   }
@@ -199,7 +199,7 @@ class Td3 {
   void load(const Checkpoint& c, const std::string& prefix) {
     c.get(prefix + "actor", actor_.parameters());
     c.get(prefix + "actor_target", actor_target_.parameters());
-    load_adam_state(c, prefix + "actor_adam", actor_adam_);
+    nn::load_adam_state(c, prefix + "actor_adam", actor_adam_);
     critics_.load(c, prefix);
     updates_ = c.integer(prefix + "updates");
   }

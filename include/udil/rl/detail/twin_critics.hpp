@@ -3,7 +3,7 @@
 /// The twin Q networks on [s; a] that TD3 and SAC share: two critics with soft-updated targets and
 /// their Adam states, the clipped double-Q target min(Q1', Q2'), and one squared-TD-error step.
 
-#include <udil/io/adam_state.hpp>
+#include <udil/nn/serialization.hpp>
 #include <udil/io/checkpoint.hpp>
 #include <udil/nn/adam.hpp>
 #include <udil/nn/mlp.hpp>
@@ -76,8 +76,8 @@ class TwinCritics {
     c.put(prefix + "critic2", second_.parameters());
     c.put(prefix + "critic1_target", first_target_.parameters());
     c.put(prefix + "critic2_target", second_target_.parameters());
-    save_adam_state(c, prefix + "critic1_adam", first_adam_);
-    save_adam_state(c, prefix + "critic2_adam", second_adam_);
+    nn::save_adam_state(c, prefix + "critic1_adam", first_adam_);
+    nn::save_adam_state(c, prefix + "critic2_adam", second_adam_);
   }
 
   void load(const Checkpoint& c, const std::string& prefix) {
@@ -85,8 +85,8 @@ class TwinCritics {
     c.get(prefix + "critic2", second_.parameters());
     c.get(prefix + "critic1_target", first_target_.parameters());
     c.get(prefix + "critic2_target", second_target_.parameters());
-    load_adam_state(c, prefix + "critic1_adam", first_adam_);
-    load_adam_state(c, prefix + "critic2_adam", second_adam_);
+    nn::load_adam_state(c, prefix + "critic1_adam", first_adam_);
+    nn::load_adam_state(c, prefix + "critic2_adam", second_adam_);
   }
 
   nn::Mlp<Scalar>& first() { return first_; }
