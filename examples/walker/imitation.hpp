@@ -37,6 +37,7 @@ struct ImitationOptions {
   // g's settings; unset means the paper's value for the learner body (appendix, table 3).
   std::optional<double> encoder_lr;  ///< Adam step size of g.
   std::optional<int> encoder_every;  ///< D steps per g step.
+  std::uint64_t encoder_start = 0;   ///< Env steps before g's first step.
   std::optional<bool> encoder_bias;  ///< Learn a bias in g.
   double encoder_bound = 5.0;        ///< Bound on |W_ij| and |b_i| of g (paper: 5).
   WeightRange encoder_range = WeightRange::symmetric;  ///< Interval of g's entries.
@@ -75,6 +76,7 @@ inline DacConfig paper_config(const ImitationOptions& o) {
   const bool walker = o.learner == "walker";
   c.encoder_learning_rate = o.encoder_lr.value_or(walker ? 1e-4 : 1e-3);
   c.encoder_every = o.encoder_every.value_or(walker ? 10 : 100);
+  c.encoder_start_steps = o.encoder_start;
   c.encoder_bias = o.encoder_bias.value_or(o.learner == "cheetah");
   c.discriminator.gradient_penalty = o.gradient_penalty;
   return c;

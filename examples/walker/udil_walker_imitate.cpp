@@ -90,6 +90,10 @@ int main(int argc, char** argv) {
   app.add_option("--encoder-every", o.encoder_every,
                  "D steps per g step (default: 100, walker learner 10)")
       ->check(CLI::PositiveNumber);
+  app.add_option("--encoder-start", o.encoder_start,
+                 "env steps before g's first step; until then D and the policy learn with g at "
+                 "its initialisation (the paper: 0)")
+      ->capture_default_str();
   app.add_option("--encoder-bias", o.encoder_bias,
                  "learn a bias in g (default: true for a cheetah learner only)");
   app.add_option("--encoder-bound", o.encoder_bound,

@@ -203,6 +203,19 @@ TEST(DacLearner, TimeInPolicyGivesThePolicyTheStepAndResumes) {
   EXPECT_NE(a.learning_curve(), timeless.learning_curve());
 }
 
+TEST(DacLearner, EncoderStartStepsKeepsGAtItsInitialisationUntilThen) {
+  const auto demos = udil::toy::expert_trajectories(5);
+  auto c = tiny_config();
+  c.encoder_start_steps = 450;
+  Learner a(udil::toy::PointMass{}, demos, c, 7);
+  const Eigen::VectorXf initial = a.encoder().parameters();
+  a.train(300);  // D and the policy have trained (random steps end at 150), g not
+  EXPECT_GT(a.statistics().discriminator_loss, 0.0);
+  EXPECT_EQ(Eigen::VectorXf(a.encoder().parameters()), initial);
+  a.train(300);
+  EXPECT_NE(Eigen::VectorXf(a.encoder().parameters()), initial);
+}
+
 TEST(DacLearner, StandardizedEncoderInputsComeFromTheWarmUpAndSurviveAResume) {
   const auto demos = udil::toy::expert_trajectories(5);
   auto c = tiny_config();

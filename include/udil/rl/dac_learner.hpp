@@ -91,6 +91,11 @@ struct DacConfig {
   /// Discriminator updates per encoder update. The paper's table gives n-enc = 0.01 (Hopper,
   /// HalfCheetah) and 0.1 (Walker), read here as a rate: one encoder step per 100 (or 10) D steps.
   int encoder_every = 100;
+  /// g is trained only from this many env steps on; before, D and the policy learn with g at its
+  /// initialisation (paper: 0). Meant for D seeing the time: a policy that first learns to raise
+  /// the initial z over t has to move to do it, so g starts from a moving learner rather than
+  /// from one whose held posture it can fit.
+  std::uint64_t encoder_start_steps = 0;
   bool train_encoder = true;  ///< false freezes g at its initialisation (ablation).
   EncoderLoss encoder_loss = EncoderLoss::minimax;  ///< g's objective (paper: minimax).
   /// g fools D through the change z' - z alone: D's gradient through the level z is dropped for
@@ -543,6 +548,7 @@ class DacLearner {
     running_.gradient_penalty.add(stats.penalty);
     ++discriminator_updates_;
     if (config_.train_encoder && encoder_.trainable() &&
+        env_steps_ >= config_.encoder_start_steps &&
         discriminator_updates_ % config_.encoder_every == 0) {
       encoder_.zero_gradients();
       // g's loss gradient with respect to D's inputs [z; z'] (or z), each z of D's embedding size
