@@ -5,8 +5,9 @@
 // interleaved with the two distractors).
 //
 //   udil-toy-cross-domain [--steps 12000] [--seed 1] [--gradient-penalty 10] [--encoder-lr 1e-3]
-//                         [--encoder-every 1] [--reward airl|gail] [--encoder-bias] [--frozen]
-//                         [--oracle] [--rotated] [--csv run.csv]
+//                         [--encoder-every 1] [--encoder-start 0] [--reward airl|gail] [--encoder-bias] [--frozen]
+//                         [--oracle] [--rotated] [--time-in-embedding] [--time-in-policy]
+//                         [--csv run.csv]
 #include <toy/cross_domain_point_mass.hpp>
 #include <toy/imitation_setup.hpp>
 
@@ -65,7 +66,14 @@ int main(int argc, char** argv) {
                                                         {"gail", udil::RewardForm::gail}};
   app.add_option("--reward", config.reward, "reward from D's logit: airl (r = D) or gail")
       ->transform(CLI::CheckedTransformer(rewards));
+  app.add_option("--encoder-start", config.encoder_start_steps,
+                 "env steps before g's first step (the paper: 0)")
+      ->capture_default_str();
   app.add_flag("--encoder-bias", config.encoder_bias, "learn a bias in g");
+  app.add_flag("--time-in-embedding", config.time_in_embedding,
+               "D sees each transition's time in its episode (t / T) beside z (the paper: no)");
+  app.add_flag("--time-in-policy", config.time_in_policy,
+               "the policy and its critics see t / T after the state (the paper: no)");
   app.add_flag("--frozen", frozen, "never train g (the ablation)");
   app.add_flag("--oracle", oracle, "start g at the exact map back to the expert's coordinates");
   app.add_flag("--rotated", rotated,

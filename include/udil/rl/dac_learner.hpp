@@ -576,21 +576,32 @@ class DacLearner {
     buffer_.sample(config_.td3.batch_size, rng_, policy_batch_);
     rewards(policy_batch_, reward_row_);
     policy_batch_.rewards = reward_row_;
-    if (config_.time_in_policy) {  // the policy's states: [s; t / T] and [s'; (t + 1) / T]
-      const Eigen::Index n = policy_batch_.observations.rows();
-      for (Matrix* m : {&policy_batch_.observations, &policy_batch_.next_observations})
-        m->conservativeResize(n + 1, Eigen::NoChange);
-      policy_batch_.observations.row(n) = policy_batch_.contexts.row(0);
-      policy_batch_.next_observations.row(n) =
-          policy_batch_.contexts.row(0).array() + static_cast<Scalar>(time_scale_);
-    }
     td3_.apply_learning_rate_schedule(env_steps_);
-    const Td3Losses losses = td3_.update(policy_batch_, rng_);
+    const Td3Losses losses =
+        td3_.update(config_.time_in_policy ? with_time(policy_batch_) : policy_batch_, rng_);
     running_.critic_loss.add(losses.critic);
     const double mean = static_cast<double>(reward_row_.mean());
     running_.mean_reward.add(mean);
     running_.reward_spread.add(std::sqrt(
         (reward_row_.array().template cast<double>() - mean).square().mean()));
+  }
+
+  // The batch as the timed policy sees it: states [s; t / T] and [s'; (t + 1) / T], in a kept
+  // workspace (same sizes every step, so no allocation).
+  const TransitionBatch<Scalar>& with_time(const TransitionBatch<Scalar>& batch) {
+    const Eigen::Index n = batch.observations.rows(), b = batch.observations.cols();
+    auto& timed = timed_batch_;
+    timed.observations.resize(n + 1, b);
+    timed.next_observations.resize(n + 1, b);
+    timed.observations.topRows(n) = batch.observations;
+    timed.observations.row(n) = batch.contexts.row(0);
+    timed.next_observations.topRows(n) = batch.next_observations;
+    timed.next_observations.row(n) =
+        batch.contexts.row(0).array() + static_cast<Scalar>(time_scale_);
+    timed.actions = batch.actions;
+    timed.rewards = batch.rewards;
+    timed.not_terminal = batch.not_terminal;
+    return timed;
   }
 
   void record_evaluation() {
@@ -632,7 +643,7 @@ class DacLearner {
                       std::pair{&r.reward_spread, &s.reward_spread}};
   }
   // Workspace.
-  TransitionBatch<Scalar> learner_batch_, policy_batch_;
+  TransitionBatch<Scalar> learner_batch_, policy_batch_, timed_batch_;
   Matrix expert_batch_, learner_inputs_, z_, z_next_, z_timed_, z_next_timed_, reward_row_,
       encoder_gradient_;
 };
