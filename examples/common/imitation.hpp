@@ -28,9 +28,40 @@
 
 namespace udil::examples {
 
+/// What learns, and from what (each program offers its own subset, see add_method_option).
+enum class Method {
+  udil,           ///< UDIL: the policy, g and D together.
+  udil_frozen_g,  ///< Ablation: g stays at its initialisation.
+  udil_states,    ///< Ablation: D on single states (no time-invariance constraint).
+  udil_oracle,    ///< g fixed to the learner's entries named as the embedding's.
+  gwil,           ///< Gromov-Wasserstein imitation from the first demonstration, full states.
+  goal,           ///< Simplified UDIL: goal distance in f.
+  goal_full,      ///< XIRL-style baseline: goal distance in the full shared state.
+  reward,         ///< No imitation: the environment's sparse reward (the ceiling).
+  reward_dense,   ///< No imitation: the environment's dense reward.
+};
+
+/// Each method's name on the command line.
+inline const std::map<std::string, Method>& method_names() {
+  static const std::map<std::string, Method> names{
+      {"udil", Method::udil},         {"udil-frozen-g", Method::udil_frozen_g},
+      {"udil-states", Method::udil_states}, {"udil-oracle", Method::udil_oracle},
+      {"gwil", Method::gwil},         {"goal", Method::goal},
+      {"goal-full", Method::goal_full}, {"reward", Method::reward},
+      {"reward-dense", Method::reward_dense}};
+  return names;
+}
+
+/// The command-line name of `method`.
+inline std::string method_name(Method method) {
+  for (const auto& [name, m] : method_names())
+    if (m == method) return name;
+  throw InvalidArgument("method_name: unknown method");
+}
+
 /// The settings every imitation run has.
 struct ImitationRun {
-  std::string method = "udil";          ///< Learner (the programs list their choices).
+  Method method = Method::udil;         ///< Learner (the programs list their choices).
   std::uint64_t steps = 20'000;         ///< Learner env steps.
   std::uint64_t seed = 0;               ///< Seed of everything stochastic.
   int eval_episodes = 20;               ///< Deterministic episodes per evaluation.
@@ -72,6 +103,17 @@ inline void add_run_options(CLI::App& app, ImitationRun& run) {
                  "eval_seed + i) to this CSV: source,episode,t, then one column per embedding "
                  "entry (with --checkpoint and --steps at the checkpoint's, a finished run is "
                  "only dumped)");
+}
+
+/// Adds --method, choosing among `choices` (command-line names, see method_names).
+inline CLI::Option* add_method_option(CLI::App& app, Method& method,
+                                      const std::vector<std::string>& choices,
+                                      const std::string& description) {
+  std::map<std::string, Method> offered;
+  for (const std::string& name : choices) offered.emplace(name, method_names().at(name));
+  return app.add_option("--method", method, description)
+      ->transform(CLI::CheckedTransformer(offered))
+      ->default_str(method_name(method));
 }
 
 /// Adds --discriminator-input, which sets how D sees a transition in `d`: stacked [z; z'] (DAC,
@@ -268,15 +310,15 @@ Columns adversarial_columns(Learner& learner, const std::vector<std::string>& st
 }
 
 /// `config` with the run's TD3 and evaluation settings, and the ablation `run.method` names:
-/// "udil-frozen-g" freezes g, "udil-states" gives D single states instead of transitions (the
-/// oracle, "udil-oracle", is a given encoder: see run_adversarial).
+/// udil_frozen_g freezes g, udil_states gives D single states instead of transitions (the oracle,
+/// udil_oracle, is a given encoder: see run_adversarial).
 inline DacConfig adversarial_config(DacConfig config, const ImitationRun& run) {
   config.td3 = imitation_td3_config(run);
   config.evaluation_interval = run.eval_interval;
   config.evaluation_episodes = run.eval_episodes;
   config.evaluation_seed = run.eval_seed;
-  if (run.method == "udil-frozen-g") config.train_encoder = false;
-  if (run.method == "udil-states") config.discriminator.transitions = false;
+  if (run.method == Method::udil_frozen_g) config.train_encoder = false;
+  if (run.method == Method::udil_states) config.discriminator.transitions = false;
   return config;
 }
 

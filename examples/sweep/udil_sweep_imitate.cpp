@@ -30,11 +30,15 @@ namespace {
 
 using namespace udil::sweep;
 
+using udil::examples::Method;
+
+enum class Agent { td3, sac };
+
 struct Options {
   std::string expert = "gripper";
   std::string learner = "longstick";
   std::string demos;  // default: the shipped set of the expert body
-  std::string agent = "td3";  // policy learner of the goal and reward methods
+  Agent agent = Agent::td3;  // policy learner of the goal and reward methods
   udil::examples::ImitationRun run;
   udil::GoalDistanceOptions goal;
 };
@@ -75,7 +79,7 @@ void train_agent(TrainEnv env, const typename Agent::Config& config,
 // The goal and reward methods' policy learner, as --agent says.
 template <class Env, class TrainEnv>
 void train(TrainEnv env, const Options& o) {
-  if (o.agent == "sac")
+  if (o.agent == Agent::sac)
     train_agent<Env, udil::Sac<float>>(std::move(env), udil::examples::imitation_sac_config(o.run),
                                        o.run);
   else
@@ -91,21 +95,22 @@ int run(const Options& o) {
   const Eigen::Index learner_dim = probe.observation_dim();
 
   // Part 1: what matters, from the expert's demonstrations alone.
-  const ExpertEmbedding expert = embed_expert(demos, run.method, learner_dim, run.seed);
+  const ExpertEmbedding expert =
+      embed_expert(demos, run.method == Method::goal_full, learner_dim, run.seed);
   const udil::ExpertEncoder& f = expert.f;
   std::printf("expert %s: %zu demonstrations, embedding of %td dimensions:", o.expert.c_str(),
               demos.trajectories.size(), f.output_dim());
   for (const Eigen::Index d : f.dims()) std::printf(" %td", d);
   std::printf("\nlearner %s, method %s, %llu env steps, seed %llu\n", o.learner.c_str(),
-              run.method.c_str(), static_cast<unsigned long long>(run.steps),
+              udil::examples::method_name(run.method).c_str(), static_cast<unsigned long long>(run.steps),
               static_cast<unsigned long long>(run.seed));
-  if (run.method == "goal" || run.method == "goal-full") {
+  if (run.method == Method::goal || run.method == Method::goal_full) {
     // Simplified UDIL (goal distance in f) or the XIRL-style baseline on the shared full state.
     train<Env>(goal_distance_environment(Env{}, expert, o.goal), o);
-  } else if (run.method == "reward" || run.method == "reward-dense") {
+  } else if (run.method == Method::reward || run.method == Method::reward_dense) {
     // The ceiling: the same policy learner on the arena's own reward.
-    train<Env>(Env({.reward = run.method == "reward" ? RewardKind::sparse : RewardKind::dense}), o);
-  } else if (run.method == "gwil") {
+    train<Env>(Env({.reward = run.method == Method::reward ? RewardKind::sparse : RewardKind::dense}), o);
+  } else if (run.method == Method::gwil) {
     udil::examples::run_gwil<Env>(demos.trajectories.front().states, Env::episode_steps, run,
                                   "score");
   } else {
@@ -127,24 +132,23 @@ int main(int argc, char** argv) {
   app.add_option("--learner", o.learner, "body that learns")
       ->check(CLI::IsMember(body_names))
       ->capture_default_str();
-  app.add_option(
-         "--method", o.run.method,
-         "udil (learned g), udil-frozen-g, udil-states (D on single states), goal (simplified "
-         "UDIL: goal distance in f), goal-full (goal distance in the full shared state), gwil "
-         "(Gromov-Wasserstein imitation from the first demonstration, full states); reward and "
-         "reward-dense train on the arena's own sparse or dense reward (no imitation: the "
-         "ceiling)")
-      ->check(CLI::IsMember({"udil", "udil-frozen-g", "udil-states", "goal", "goal-full", "gwil",
-                             "reward", "reward-dense"}))
-      ->capture_default_str();
+  udil::examples::add_method_option(
+      app, o.run.method,
+      {"udil", "udil-frozen-g", "udil-states", "goal", "goal-full", "gwil", "reward",
+       "reward-dense"},
+      "udil (learned g), udil-frozen-g, udil-states (D on single states), goal (simplified UDIL: "
+      "goal distance in f), goal-full (goal distance in the full shared state), gwil "
+      "(Gromov-Wasserstein imitation from the first demonstration, full states); reward and "
+      "reward-dense train on the arena's own sparse or dense reward (no imitation: the ceiling)");
   app.add_option("--demos", o.demos,
                  "expert demonstrations (default: the shipped set of --expert)");
   udil::examples::add_run_options(app, o.run);
   app.add_option("--agent", o.agent,
                  "policy learner of the goal and reward methods: td3 (DAC's settings) or sac "
                  "(XIRL's learner; batch 256, Adam 3e-4)")
-      ->check(CLI::IsMember({"td3", "sac"}))
-      ->capture_default_str();
+      ->transform(CLI::CheckedTransformer(
+          std::map<std::string, Agent>{{"td3", Agent::td3}, {"sac", Agent::sac}}))
+      ->default_str("td3");
   app.add_option("--goal", o.goal.goal,
                  "goal methods: the goal among the demonstrations' final embedded states, their "
                  "mean (XIRL) or their median (robust to demonstrations that end short)")
@@ -158,12 +162,12 @@ int main(int argc, char** argv) {
           {"none", udil::GoalWeighting::none}, {"final-spread", udil::GoalWeighting::final_spread}}))
       ->default_str("none");
   CLI11_PARSE(app, argc, argv);
-  if (o.agent != "td3" && !(o.run.method == "goal" || o.run.method == "goal-full" ||
-                            o.run.method == "reward" || o.run.method == "reward-dense")) {
+  const Method m = o.run.method;
+  if (o.agent != Agent::td3 && !(m == Method::goal || m == Method::goal_full ||
+                                 m == Method::reward || m == Method::reward_dense)) {
     std::fprintf(stderr,
-                 "udil-sweep-imitate: --agent %s: only the goal and reward methods take another "
-                 "policy learner (the adversarial learners and GWIL are built on TD3)\n",
-                 o.agent.c_str());
+                 "udil-sweep-imitate: --agent sac: only the goal and reward methods take another "
+                 "policy learner (the adversarial learners and GWIL are built on TD3)\n");
     return 2;
   }
   if (o.demos.empty()) o.demos = std::string(UDIL_SWEEP_DATA_DIR) + "/" + o.expert + ".npz";

@@ -21,6 +21,7 @@ namespace {
 
 using namespace udil::walker;
 using Options = ImitationOptions;
+using udil::examples::Method;
 
 template <class LearnerEnv>
 void run(const Options& o) {
@@ -28,10 +29,11 @@ void run(const Options& o) {
   const udil::Demonstrations demos = load_expert_demonstrations(o);
   const LearnerEnv learner_env;
   std::printf("expert %s: %zu demonstrations; learner %s, method %s, %llu env steps, seed %llu\n",
-              o.expert.c_str(), demos.trajectories.size(), o.learner.c_str(), run.method.c_str(),
+              o.expert.c_str(), demos.trajectories.size(), o.learner.c_str(),
+              udil::examples::method_name(run.method).c_str(),
               static_cast<unsigned long long>(run.steps),
               static_cast<unsigned long long>(run.seed));
-  if (run.method == "gwil") {
+  if (run.method == Method::gwil) {
     udil::examples::run_gwil<LearnerEnv>(demos.trajectories.front().states,
                                          learner_env.spec().horizon, run, "distance");
     return;
@@ -44,7 +46,7 @@ void run(const Options& o) {
   for (const std::string& name : entries.embedding) std::printf(" %s", name.c_str());
   std::printf("\n");
   std::optional<udil::AffineEncoder<Eigen::Dynamic, float>> oracle;
-  if (run.method == "udil-oracle") oracle = oracle_encoder(entries.state, entries.embedding);
+  if (run.method == Method::udil_oracle) oracle = oracle_encoder(entries.state, entries.embedding);
   udil::examples::run_adversarial<LearnerEnv>(expert.embedded, paper_config(o), run, "distance",
                                               entries, std::move(oracle));
 }
@@ -66,13 +68,11 @@ int main(int argc, char** argv) {
   app.add_option("--learner", o.learner, "body that learns")
       ->check(CLI::IsMember(body_names))
       ->capture_default_str();
-  app.add_option("--method", o.run.method,
-                 "udil (learned g), udil-frozen-g, udil-states (D on single states, no "
-                 "time-invariance constraint), udil-oracle (g fixed to the learner's entries "
-                 "named as the embedding's), gwil (Gromov-Wasserstein imitation from the first "
-                 "demonstration, full states)")
-      ->check(CLI::IsMember({"udil", "udil-frozen-g", "udil-states", "udil-oracle", "gwil"}))
-      ->capture_default_str();
+  udil::examples::add_method_option(
+      app, o.run.method, {"udil", "udil-frozen-g", "udil-states", "udil-oracle", "gwil"},
+      "udil (learned g), udil-frozen-g, udil-states (D on single states, no time-invariance "
+      "constraint), udil-oracle (g fixed to the learner's entries named as the embedding's), gwil "
+      "(Gromov-Wasserstein imitation from the first demonstration, full states)");
   app.add_option("--embedding", o.embedding,
                  "expert dimensions UDIL keeps: elbow (the paper), a number d (the d of highest "
                  "MI) or all")
