@@ -19,6 +19,9 @@
 
 namespace udil::examples {
 
+/// True when `path` names a still image (ends in .png): the render commands then write one frame.
+inline bool is_png_path(const std::string& path) { return path.ends_with(".png"); }
+
 /// True when an `ffmpeg` executable is found on PATH.
 inline bool ffmpeg_available() { return std::system("command -v ffmpeg >/dev/null 2>&1") == 0; }
 
@@ -190,13 +193,14 @@ class AnimationWriter {
   AnimationWriter(const std::string& path, int width, int height, int fps) {
     if (fps <= 0)
       throw InvalidArgument("AnimationWriter: fps must be positive, got " + std::to_string(fps));
-    if (ends_with(path, ".gif")) {
+    if (path.ends_with(".gif")) {
       gif_ = std::make_unique<GifWriter>(path, width, height, (100 + fps / 2) / fps);
-    } else if (ends_with(path, ".mp4")) {
+    } else if (path.ends_with(".mp4")) {
       if (!ffmpeg_available()) throw FileError(path, "writing MP4 needs ffmpeg on PATH; use .gif");
       mp4_ = std::make_unique<Mp4Writer>(path, width, height, fps);
     } else {
-      throw InvalidArgument("AnimationWriter: the file must end in .gif or .mp4: " + path);
+      throw InvalidArgument("AnimationWriter: the file must end in .gif or .mp4 (or .png for a "
+                            "still image): " + path);
     }
   }
 
@@ -217,10 +221,6 @@ class AnimationWriter {
   }
 
  private:
-  static bool ends_with(const std::string& s, const std::string& suffix) {
-    return s.size() >= suffix.size() &&
-           s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-  }
   std::unique_ptr<GifWriter> gif_;
   std::unique_ptr<Mp4Writer> mp4_;
 };

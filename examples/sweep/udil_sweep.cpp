@@ -47,8 +47,7 @@ void render_with(const RenderOptions& o, Policy& policy) {
     return std::string(text);
   };
   udil::examples::Canvas canvas(o.size, o.size, arena_view());
-  const bool png = o.out.size() >= 4 && o.out.compare(o.out.size() - 4, 4, ".png") == 0;
-  if (png) {
+  if (udil::examples::is_png_path(o.out)) {
     const int until = o.step < 0 ? 0 : std::min(o.step, Body::episode_steps);
     while (env.steps_taken() < until) env.step(policy.act(env.state()));
     draw_state<Body>(canvas, env.state(), caption());
@@ -94,7 +93,7 @@ int main(int argc, char** argv) {
   int demo_count = 100;
   std::uint64_t demo_seed = 0;
   auto* demos =
-      app.add_subcommand("demos", "write scripted-expert demonstrations <dir>/<body>.npz");
+      app.add_subcommand("demos", "write scripted-expert demonstrations <out-dir>/<body>.npz");
   demos->add_option("--body", demo_body, "gripper, shortstick, mediumstick, longstick or all")
       ->capture_default_str();
   demos->add_option("--count", demo_count, "demonstrations per body")
@@ -102,7 +101,7 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   demos->add_option("--seed", demo_seed, "episode i uses reset(seed + i)")->capture_default_str();
   demos->add_option("--layout", demo_layout, "test (randomised) or demo")->capture_default_str();
-  demos->add_option("--out", demo_dir, "output directory")->capture_default_str();
+  demos->add_option("--out-dir", demo_dir, "output directory")->capture_default_str();
 
   RenderOptions ro;
   auto* render_cmd = app.add_subcommand("render", "PNG of a state, or GIF/MP4 of a rollout");

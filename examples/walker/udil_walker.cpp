@@ -31,8 +31,7 @@ struct RenderOptions {
   std::string body = "hopper";
   std::string policy = "random";
   std::string expert;
-  std::string png;
-  std::string animation;
+  std::string out = "walker.gif";
   int steps = 200;
   int frame_every = 2;
   std::uint64_t seed = 0;
@@ -80,7 +79,7 @@ void evaluate(const EvaluateOptions& o) {
   report_policy(env, ExpertPolicy::load(o.expert), o.episodes, o.seed);
 }
 
-// A rollout of a simple policy, written as a PNG of the last state and/or an animation.
+// A rollout of a simple policy (or an expert), written as a PNG of the last state or an animation.
 template <class Env>
 void render(const RenderOptions& o) {
   Env env;
@@ -91,9 +90,10 @@ void render(const RenderOptions& o) {
   const DrawOptions draw;
   std::unique_ptr<udil::examples::AnimationWriter> anim;
   const double seconds_per_frame = env.spec().control_step * o.frame_every;
-  if (!o.animation.empty())
+  const bool png = udil::examples::is_png_path(o.out);
+  if (!png)
     anim = std::make_unique<udil::examples::AnimationWriter>(
-        o.animation, draw.width, draw.height, std::max(1, static_cast<int>(std::lround(1.0 / seconds_per_frame))));
+        o.out, draw.width, draw.height, std::max(1, static_cast<int>(std::lround(1.0 / seconds_per_frame))));
   const auto caption = [&](int t) {
     char buf[128];
     std::snprintf(buf, sizeof buf, "%s  t = %d  x = %.2f m", env.spec().name.c_str(), t, env.task_metric());
@@ -110,7 +110,7 @@ void render(const RenderOptions& o) {
     env.step(a);
   }
   if (anim) anim->close();
-  if (!o.png.empty()) draw_walker(env.spec(), env.link_poses(), draw, caption(o.steps)).write_png(o.png);
+  if (png) draw_walker(env.spec(), env.link_poses(), draw, caption(o.steps)).write_png(o.out);
   std::printf("%s: %d steps of the %s policy, distance %.3f m\n", env.spec().name.c_str(), o.steps,
               expert ? "expert" : o.policy.c_str(), env.task_metric());
 }
@@ -257,13 +257,14 @@ int main(int argc, char** argv) {
   udil::examples::keep_freed_memory_for_reuse();
   CLI::App app{"udil-walker: the planar walker family (hopper, walker, cheetah) on Box2D"};
   app.require_subcommand(1);
+  app.option_defaults()->always_capture_default();  // --help shows every default
 
   RenderOptions render_options;
-  CLI::App* render_cmd = app.add_subcommand("render", "Roll out a zero or random policy; write a PNG and/or a GIF/MP4");
+  CLI::App* render_cmd = app.add_subcommand("render", "Roll out a zero or random policy or an expert; write a PNG or a GIF/MP4");
   render_cmd->add_option("--body", render_options.body, "hopper, walker or cheetah")->check(CLI::IsMember(body_names));
   render_cmd->add_option("--policy", render_options.policy, "zero or random")->check(CLI::IsMember({"zero", "random"}));
-  render_cmd->add_option("--png", render_options.png, "PNG of the last state");
-  render_cmd->add_option("--animation", render_options.animation, "animation file (.gif, or .mp4 with ffmpeg)");
+  render_cmd->add_option("--out", render_options.out,
+                         "file ending in .png (the last state), .gif or .mp4 (ffmpeg)");
   render_cmd->add_option("--steps", render_options.steps, "env steps")->check(CLI::Range(0, 1000));
   render_cmd->add_option("--frame-every", render_options.frame_every, "env steps per animation frame")->check(CLI::PositiveNumber);
   render_cmd->add_option("--seed", render_options.seed, "reset and policy seed");

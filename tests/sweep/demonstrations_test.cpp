@@ -13,7 +13,7 @@ namespace {
 
 using namespace udil::sweep;
 
-// The shipped sets: `udil-sweep demos --count 20 --seed 0 --out examples/sweep/data`.
+// The shipped sets: `udil-sweep demos --count 20 --seed 0 --out-dir examples/sweep/data`.
 constexpr int shipped_count = 20;
 
 template <class Body>
