@@ -173,9 +173,9 @@ struct RunInfo {
   Timing timing;
 };
 
-udil::examples::ImitationRun imitation_run(const Options& o, const std::string& method) {
+// The run settings of udil-*-imitate for the benchmark's seed and width (method: udil).
+udil::examples::ImitationRun imitation_run(const Options& o) {
   udil::examples::ImitationRun run;
-  run.method = method;
   run.seed = o.seed;
   run.hidden = o.hidden;
   run.eval_interval = 0;  // DacLearner: never evaluate (training throughput only)
@@ -200,7 +200,7 @@ template <class Env>
 RunInfo train_adversarial(const std::vector<Eigen::MatrixXd>& expert, const udil::DacConfig& config,
                           const Options& o, std::string description) {
   udil::DacLearner<Env> learner =
-      udil::examples::make_adversarial_learner<Env>(expert, config, imitation_run(o, "udil"));
+      udil::examples::make_adversarial_learner<Env>(expert, config, imitation_run(o));
   const udil::DacConfig& c = learner.config();
   // td3_update --mode dac draws one batch size for D and for TD3.
   if (c.discriminator_batch != c.td3.batch_size)
@@ -254,7 +254,7 @@ RunInfo run(const Options& o) {
   }
   if (o.learner == "dac-walker") {
     walker::ImitationOptions w;  // udil-walker-imitate's defaults: cheetah -> hopper, elbow
-    w.run = imitation_run(o, "udil");
+    w.run = imitation_run(o);
     w.demos = std::string(UDIL_WALKER_DATA_DIR) + "/" + w.expert + "_demos.npz";
     const Demonstrations demos = walker::load_expert_demonstrations(w);
     const walker::ExpertEmbedding expert = walker::embed_expert(demos, w);
@@ -267,16 +267,15 @@ RunInfo run(const Options& o) {
   // The sweep arena: Longstick from the Gripper's demonstrations.
   const Demonstrations demos =
       load_demonstrations(std::string(UDIL_SWEEP_DATA_DIR) + "/gripper.npz");
-  const std::string method = o.learner == "dac-sweep" ? "udil" : "goal";
   const sweep::ExpertEmbedding expert =
-      sweep::embed_expert(demos, method, sweep::Longstick::observation_dim, o.seed);
+      sweep::embed_expert(demos, {.seed = o.seed}, false, sweep::Longstick::observation_dim);
   const std::string embedding = ", embedding of " + std::to_string(expert.f.output_dim());
   if (o.learner == "dac-sweep")
     return train_adversarial<Timed<sweep::LongstickEnv>>(
         expert.embedded, DacConfig{}, o,
         "UDIL, Longstick from the Gripper's demonstrations, learned g" + embedding);
   return train_td3(Timed(sweep::goal_distance_environment(sweep::LongstickEnv{}, expert)),
-                   examples::imitation_td3_config(imitation_run(o, method)), o,
+                   examples::imitation_td3_config(imitation_run(o)), o,
                    "goal distance, Longstick from the Gripper's demonstrations" + embedding);
 }
 

@@ -3,7 +3,7 @@
 // dimensions, and writes the sorted cumulative MI curve as CSV and as a PNG plot.
 //
 //   udil-embedding [demos.npz] [--frame-skip 15] [-k 3] [--seed 0] [--form pair|difference]
-//                  [--top-d D | --all] [--threads 1] [--csv curve.csv] [--png curve.png]
+//                  [--embedding elbow|all|D] [--threads 1] [--csv curve.csv] [--png curve.png]
 //
 // Without a file it uses built-in synthetic demonstrations (13-D states; dimensions 2, 7 and 11
 // follow each trajectory's path, the rest are noise), which --save-demos writes out.
@@ -19,6 +19,7 @@
 #include <map>
 #include <string>
 
+#include "common/embedding_option.hpp"
 #include "common/plot.hpp"
 #include "embedding/synthetic_demonstrations.hpp"
 
@@ -28,8 +29,6 @@ int main(int argc, char** argv) {
                                      png_path = "embedding_curve.png";
   std::string form = "pair";
   udil::EmbeddingOptions options;
-  Eigen::Index top_d = 0;
-  bool all = false;
   app.add_option("demos", demos_path,
                  "Demonstrations (.npz with obs/episode_starts, or .npy); default: synthetic");
   app.add_option("--save-demos", save_path,
@@ -43,9 +42,7 @@ int main(int argc, char** argv) {
   app.add_option("--form", form, "Transition form per dimension: pair or difference")
       ->check(CLI::IsMember({"pair", "difference"}))
       ->capture_default_str();
-  auto* top_opt =
-      app.add_option("--top-d", top_d, "Keep the D dimensions of highest MI instead of the elbow");
-  app.add_flag("--all", all, "Keep every dimension")->excludes(top_opt);
+  udil::examples::add_embedding_option(app, options);
   app.add_option("--threads", options.threads, "Worker threads over dimensions")
       ->capture_default_str();
   app.add_option("--csv", csv_path, "Output: the cumulative MI curve as CSV")
@@ -57,12 +54,6 @@ int main(int argc, char** argv) {
   try {
     options.transition_form =
         form == "pair" ? udil::TransitionForm::pair : udil::TransitionForm::difference;
-    if (top_opt->count() > 0) {
-      options.size = udil::EmbeddingSize::top_d;
-      options.top_d = top_d;
-    } else if (all) {
-      options.size = udil::EmbeddingSize::all;
-    }
     const udil::Demonstrations demos =
         demos_path.empty() ? udil::examples::synthetic_demonstrations(10, 100, options.seed)
                            : udil::load_demonstrations(demos_path);

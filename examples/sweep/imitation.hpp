@@ -44,12 +44,12 @@ struct ExpertEmbedding {
   std::vector<Eigen::MatrixXd> embedded;  ///< Each demonstration through f (T_i x d).
 };
 
-/// Part 1, from the expert's demonstrations alone: the task-relevant embedding, or with
-/// `full_state` the first min(expert, learner) entries (the shared full state of the XIRL-style
-/// baseline).
-inline ExpertEmbedding embed_expert(const Demonstrations& demos, bool full_state,
-                                    Eigen::Index learner_dim, std::uint64_t seed) {
-  ExpertEmbedding e{find_task_relevant_embedding(demos, {.seed = seed}).encoder, {}};
+/// Part 1, from the expert's demonstrations alone: the task-relevant embedding as `options` say,
+/// or with `full_state` the first min(expert, learner) entries (the shared full state of the
+/// XIRL-style baseline).
+inline ExpertEmbedding embed_expert(const Demonstrations& demos, const EmbeddingOptions& options,
+                                    bool full_state, Eigen::Index learner_dim) {
+  ExpertEmbedding e{find_task_relevant_embedding(demos, options).encoder, {}};
   if (full_state)
     e.f = first_dims(demos.state_dim(), std::min(demos.state_dim(), learner_dim));
   for (const Trajectory& t : demos.trajectories) e.embedded.push_back(e.f.encode(t.states));

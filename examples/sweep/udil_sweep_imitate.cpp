@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include "common/allocator.hpp"
+#include "common/embedding_option.hpp"
 #include "common/imitation.hpp"
 #include "common/resume.hpp"
 
@@ -41,6 +42,7 @@ struct Options {
   Agent agent = Agent::td3;  // policy learner of the goal and reward methods
   udil::examples::ImitationRun run;
   udil::GoalDistanceOptions goal;
+  udil::EmbeddingOptions embedding;  // its size (the seed is the run's)
 };
 
 // `Agent` (TD3 or SAC) on `env`'s reward, evaluated on the task score of a fresh arena of the
@@ -95,8 +97,10 @@ int run(const Options& o) {
   const Eigen::Index learner_dim = probe.observation_dim();
 
   // Part 1: what matters, from the expert's demonstrations alone.
+  udil::EmbeddingOptions embedding = o.embedding;
+  embedding.seed = run.seed;
   const ExpertEmbedding expert =
-      embed_expert(demos, run.method == Method::goal_full, learner_dim, run.seed);
+      embed_expert(demos, embedding, run.method == Method::goal_full, learner_dim);
   const udil::ExpertEncoder& f = expert.f;
   std::printf("expert %s: %zu demonstrations, embedding of %td dimensions:", o.expert.c_str(),
               demos.trajectories.size(), f.output_dim());
@@ -142,6 +146,7 @@ int main(int argc, char** argv) {
       "reward-dense train on the arena's own sparse or dense reward (no imitation: the ceiling)");
   app.add_option("--demos", o.demos,
                  "expert demonstrations (default: the shipped set of --expert)");
+  udil::examples::add_embedding_option(app, o.embedding);
   udil::examples::add_run_options(app, o.run);
   app.add_option("--agent", o.agent,
                  "policy learner of the goal and reward methods: td3 (DAC's settings) or sac "

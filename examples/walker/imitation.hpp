@@ -32,7 +32,7 @@ struct ImitationOptions {
   std::string learner = "hopper";  ///< Body that learns.
   std::string demos;   ///< Demonstrations file (the programs default to the shipped set).
   int demo_count = 0;  ///< Use only the first N demonstrations (0: all).
-  std::string embedding = "elbow";  ///< elbow, all or a number of dimensions.
+  EmbeddingOptions embedding;       ///< Its size (the seed is the run's).
   examples::ImitationRun run;       ///< Steps, seed, evaluation, widths, logs.
   // g's settings; unset means the paper's value for the learner body (appendix, table 3).
   std::optional<double> encoder_lr;  ///< Adam step size of g.
@@ -82,26 +82,6 @@ inline DacConfig paper_config(const ImitationOptions& o) {
   return c;
 }
 
-/// The embedding options of `--embedding choice` (elbow, all or a positive number).
-inline EmbeddingOptions embedding_options(const std::string& choice, std::uint64_t seed) {
-  EmbeddingOptions e{.seed = seed};
-  if (choice == "elbow") return e;
-  if (choice == "all") {
-    e.size = EmbeddingSize::all;
-    return e;
-  }
-  e.size = EmbeddingSize::top_d;
-  try {
-    std::size_t used = 0;
-    e.top_d = std::stoi(choice, &used);
-    if (used != choice.size() || e.top_d < 1) throw std::invalid_argument(choice);
-  } catch (const std::exception&) {
-    throw InvalidArgument("--embedding: '" + choice +
-                          "' is not elbow, all or a positive number of dimensions");
-  }
-  return e;
-}
-
 /// The spec of a body named hopper, walker or cheetah (for dimension checks and entry names).
 inline BodySpec body_spec(const std::string& body) {
   return with_body(body, []<class Body>() { return Body::spec(); });
@@ -147,11 +127,12 @@ struct ExpertEmbedding {
   std::vector<Eigen::MatrixXd> embedded;  ///< Each demonstration through f (T_i x d).
 };
 
-/// The task-relevant embedding of `demos` (the expert of `o`) as `o.embedding` chooses it, and the
+/// The task-relevant embedding of `demos` (the expert of `o`) of `o.embedding`'s size, and the
 /// demonstrations embedded by it.
 inline ExpertEmbedding embed_expert(const Demonstrations& demos, const ImitationOptions& o) {
-  ExpertEmbedding e{
-      find_task_relevant_embedding(demos, embedding_options(o.embedding, o.run.seed)), {}, {}};
+  EmbeddingOptions options = o.embedding;
+  options.seed = o.run.seed;
+  ExpertEmbedding e{find_task_relevant_embedding(demos, options), {}, {}};
   const std::vector<std::string> names = observation_names(body_spec(o.expert));
   for (const Eigen::Index d : e.embedding.selected)
     e.names.push_back(names[static_cast<std::size_t>(d)]);

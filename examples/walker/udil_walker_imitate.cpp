@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include "common/allocator.hpp"
+#include "common/embedding_option.hpp"
 #include "common/imitation.hpp"
 
 #include <cstdio>
@@ -41,7 +42,8 @@ void run(const Options& o) {
   // Part 1: what matters, from the expert's demonstrations alone.
   ExpertEmbedding expert = embed_expert(demos, o);
   udil::examples::EntryNames entries{observation_names(learner_env.spec()), expert.names};
-  std::printf("embedding (%s) of %td dimensions:", o.embedding.c_str(),
+  std::printf("embedding (%s) of %td dimensions:",
+              udil::examples::embedding_size_name(o.embedding).c_str(),
               expert.embedding.encoder.output_dim());
   for (const std::string& name : entries.embedding) std::printf(" %s", name.c_str());
   std::printf("\n");
@@ -73,10 +75,7 @@ int main(int argc, char** argv) {
       "udil (learned g), udil-frozen-g, udil-states (D on single states, no time-invariance "
       "constraint), udil-oracle (g fixed to the learner's entries named as the embedding's), gwil "
       "(Gromov-Wasserstein imitation from the first demonstration, full states)");
-  app.add_option("--embedding", o.embedding,
-                 "expert dimensions UDIL keeps: elbow (the paper), a number d (the d of highest "
-                 "MI) or all")
-      ->capture_default_str();
+  udil::examples::add_embedding_option(app, o.embedding);
   app.add_option("--demos", o.demos,
                  "expert demonstrations (default: the shipped set of --expert)");
   app.add_option(
