@@ -33,5 +33,5 @@ for body in hopper walker cheetah; do
     --out "$data/${body}_demos.npz"
   "$walker" embedding --body "$body" --demos "$data/${body}_demos.npz" > "$data/${body}_embedding.txt"
   "$walker" render --body "$body" --expert "$data/${body}_expert.ckpt" --steps 1000 --frame-every 5 \
-    --png "$data/${body}_expert.png"
+    --out "$data/${body}_expert.png"
 done

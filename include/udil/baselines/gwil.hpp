@@ -16,6 +16,7 @@
 #include <udil/io/checkpoint.hpp>
 #include <udil/rl/detail/learner_checkpoint.hpp>
 #include <udil/rl/detail/running_mean.hpp>
+#include <udil/rl/detail/schedule.hpp>
 #include <udil/rl/evaluation.hpp>
 #include <udil/rl/replay_buffer.hpp>
 #include <udil/rl/td3.hpp>
@@ -234,14 +235,10 @@ class GwilLearner {
       }
     }
     store_episode(o, a);
-    if (config_.evaluation_interval > 0 && env_steps_ >= next_evaluation_) {
-      while (next_evaluation_ <= env_steps_) next_evaluation_ += config_.evaluation_interval;
+    if (detail::event_due(env_steps_, config_.evaluation_interval, next_evaluation_))
       record_evaluation();
-    }
-    if (config_.checkpoint_interval > 0 && env_steps_ >= next_checkpoint_) {
-      while (next_checkpoint_ <= env_steps_) next_checkpoint_ += config_.checkpoint_interval;
+    if (detail::event_due(env_steps_, config_.checkpoint_interval, next_checkpoint_))
       save_checkpoint(config_.checkpoint_path);
-    }
   }
 
   // Couple the episode with the expert and store its transitions with their pseudo-rewards.

@@ -16,7 +16,9 @@
 #include <udil/nn/serialization.hpp>
 #include <udil/io/checkpoint.hpp>
 #include <udil/nn/adam.hpp>
+#include <udil/rl/detail/learner_checkpoint.hpp>
 #include <udil/rl/detail/running_mean.hpp>
+#include <udil/rl/detail/schedule.hpp>
 #include <udil/rl/evaluation.hpp>
 #include <udil/rl/replay_buffer.hpp>
 #include <udil/rl/td3.hpp>
@@ -250,18 +252,8 @@ class DacLearner {
     c.put_rng("rng", rng_);
     c.put_integers("counters", {env_steps_, discriminator_updates_, episodes_, next_evaluation_,
                                 next_checkpoint_});
-    Eigen::MatrixXd curve(3, static_cast<Eigen::Index>(curve_.size()));
-    for (std::size_t i = 0; i < curve_.size(); ++i)
-      curve.col(static_cast<Eigen::Index>(i)) << static_cast<double>(curve_[i].env_steps),
-          curve_[i].mean, curve_[i].standard_error;
-    c.put("learning_curve", curve);
-    // The statistics, so that statistics() after a resume is the uninterrupted run's.
-    const auto fields = statistic_fields(*this);
-    Eigen::Matrix<double, 3, Eigen::Dynamic> stats(3, static_cast<Eigen::Index>(fields.size()));
-    for (std::size_t i = 0; i < fields.size(); ++i)
-      stats.col(static_cast<Eigen::Index>(i)) << fields[i].first->sum(),
-          static_cast<double>(fields[i].first->count()), *fields[i].second;
-    c.put("statistics", stats);
+    detail::put_learning_curve(c, "learning_curve", curve_);
+    detail::put_statistics(c, "statistics", statistic_fields(*this));
     c.save(path);
   }
 
@@ -290,18 +282,8 @@ class DacLearner {
     episodes_ = counters[2];
     next_evaluation_ = counters[3];
     next_checkpoint_ = counters[4];
-    const auto curve = c.matrix<double>("learning_curve");
-    curve_.clear();
-    for (Eigen::Index i = 0; i < curve.cols(); ++i)
-      curve_.push_back({static_cast<std::uint64_t>(curve(0, i)), curve(1, i), curve(2, i)});
-    const auto fields = statistic_fields(*this);
-    Eigen::Matrix<double, 3, Eigen::Dynamic> stats(3, static_cast<Eigen::Index>(fields.size()));
-    c.get("statistics", stats);
-    for (std::size_t i = 0; i < fields.size(); ++i) {
-      const auto col = static_cast<Eigen::Index>(i);
-      fields[i].first->restore(stats(0, col), static_cast<std::uint64_t>(stats(1, col)));
-      *fields[i].second = stats(2, col);
-    }
+    curve_ = detail::get_learning_curve<EvaluationPoint>(c, "learning_curve");
+    detail::get_statistics(c, "statistics", statistic_fields(*this));
   }
 
   /// Env steps taken so far.
@@ -504,14 +486,10 @@ class DacLearner {
       for (std::int64_t i = 0; i < t; ++i) discriminator_step();
       for (std::int64_t i = 0; i < t; ++i) policy_step();
     }
-    if (config_.evaluation_interval > 0 && env_steps_ >= next_evaluation_) {
-      while (next_evaluation_ <= env_steps_) next_evaluation_ += config_.evaluation_interval;
+    if (detail::event_due(env_steps_, config_.evaluation_interval, next_evaluation_))
       record_evaluation();
-    }
-    if (config_.checkpoint_interval > 0 && env_steps_ >= next_checkpoint_) {
-      while (next_checkpoint_ <= env_steps_) next_checkpoint_ += config_.checkpoint_interval;
+    if (detail::event_due(env_steps_, config_.checkpoint_interval, next_checkpoint_))
       save_checkpoint(config_.checkpoint_path);
-    }
   }
 
   bool warm() const { return env_steps_ >= config_.td3.random_steps; }
