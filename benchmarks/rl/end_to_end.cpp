@@ -266,7 +266,7 @@ RunInfo run(const Options& o) {
   }
   // The sweep arena: Longstick from the Gripper's demonstrations.
   const Demonstrations demos =
-      load_demonstrations(std::string(UDIL_SWEEP_DATA_DIR) + "/gripper.npz");
+      load_demonstrations(std::string(UDIL_SWEEP_DATA_DIR) + "/gripper_demos.npz");
   const sweep::ExpertEmbedding expert =
       sweep::embed_expert(demos, {.seed = o.seed}, false, sweep::Longstick::observation_dim);
   const std::string embedding = ", embedding of " + std::to_string(expert.f.output_dim());

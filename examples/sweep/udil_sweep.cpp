@@ -93,7 +93,7 @@ int main(int argc, char** argv) {
   int demo_count = 100;
   std::uint64_t demo_seed = 0;
   auto* demos =
-      app.add_subcommand("demos", "write scripted-expert demonstrations <out-dir>/<body>.npz");
+      app.add_subcommand("demos", "write scripted-expert demonstrations <out-dir>/<body>_demos.npz");
   demos->add_option("--body", demo_body, "gripper, shortstick, mediumstick, longstick or all")
       ->capture_default_str();
   demos->add_option("--count", demo_count, "demonstrations per body")
@@ -135,7 +135,7 @@ int main(int argc, char** argv) {
       for_bodies(demo_body, [&]<class Body>() {
         const auto d = record_demonstrations<Body>(demo_count, demo_seed,
                                                    {.layout = parse_layout(demo_layout)});
-        const std::string path = demo_dir + "/" + std::string(Body::name) + ".npz";
+        const std::string path = demo_dir + "/" + std::string(Body::name) + "_demos.npz";
         udil::save_demonstrations(path, d);
         double final_score = 0.0;
         for (const auto& t : d.trajectories) final_score += t.rewards(t.rewards.size() - 1);

@@ -175,7 +175,7 @@ int main(int argc, char** argv) {
                  "policy learner (the adversarial learners and GWIL are built on TD3)\n");
     return 2;
   }
-  if (o.demos.empty()) o.demos = std::string(UDIL_SWEEP_DATA_DIR) + "/" + o.expert + ".npz";
+  if (o.demos.empty()) o.demos = std::string(UDIL_SWEEP_DATA_DIR) + "/" + o.expert + "_demos.npz";
   try {
     return with_body(o.learner, [&]<class Body>() { return run<SweepEnv<Body>>(o); });
   } catch (const std::exception& e) {

@@ -12,7 +12,7 @@ string(SUBSTRING "${rest}" 0 ${stop} usage)
 file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/readme_usage.cpp CONTENT "${usage}" @ONLY)
 add_executable(readme_usage ${CMAKE_CURRENT_BINARY_DIR}/readme_usage.cpp)
 target_link_libraries(readme_usage PRIVATE udil::udil udil_dev_options)
-add_test(NAME readme_usage COMMAND readme_usage examples/sweep/data/gripper.npz
+add_test(NAME readme_usage COMMAND readme_usage examples/sweep/data/gripper_demos.npz
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 # The Gripper demonstrations' task-relevant dimensions are the 9 describing the blocks.
 set_tests_properties(readme_usage PROPERTIES

@@ -18,7 +18,7 @@ constexpr int shipped_count = 20;
 
 template <class Body>
 std::string shipped_path() {
-  return std::string(UDIL_SWEEP_DATA_DIR) + "/" + std::string(Body::name) + ".npz";
+  return std::string(UDIL_SWEEP_DATA_DIR) + "/" + std::string(Body::name) + "_demos.npz";
 }
 
 template <class Body>
