@@ -5,9 +5,9 @@
 // interleaved with the two distractors).
 //
 //   udil-toy-cross-domain [--steps 12000] [--seed 1] [--gradient-penalty 10] [--encoder-lr 1e-3]
-//                         [--encoder-every 1] [--encoder-start 0] [--reward airl|gail] [--encoder-bias] [--frozen]
-//                         [--oracle] [--rotated] [--time-in-embedding] [--time-in-policy]
-//                         [--csv run.csv]
+//                         [--encoder-every 1] [--encoder-start 0] [--reward airl|gail]
+//                         [--encoder-bias] [--frozen] [--oracle] [--rotated]
+//                         [--time-in-embedding] [--time-in-policy] [--csv run.csv]
 #include <toy/cross_domain_point_mass.hpp>
 #include <toy/imitation_setup.hpp>
 
