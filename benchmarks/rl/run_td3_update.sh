@@ -11,9 +11,17 @@ build=${1:?usage: run_td3_update.sh BUILD_DIR [ROUNDS]}
 rounds=${2:-3}
 here=$(cd "$(dirname "$0")" && pwd)
 export OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 MKL_NUM_THREADS=1
+# The peer: Debian's PyTorch, on the same OpenBLAS as udil's default build.
+if ! "$python" -c "import torch" 2>/dev/null; then
+  sudo_if_needed() { if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi; }
+  sudo_if_needed apt-get update -q
+  sudo_if_needed env DEBIAN_FRONTEND=noninteractive apt-get install -y -q python3-torch
+fi
 rate() { "$@" | awk '/^updates_per_second/ {print $2}'; }
 median() { printf '%s\n' "$@" | sort -g | awk '{v[NR] = $1} END {print NR % 2 ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2}'; }
 echo "load average at start: $(cut -d' ' -f1-3 /proc/loadavg)"
+# Some machines pin OpenBLAS's kernels (OPENBLAS_CORETYPE) for every process; both sides run the same.
+echo "OPENBLAS_CORETYPE=${OPENBLAS_CORETYPE:-unset}; OpenBLAS runs its $(OPENBLAS_VERBOSE=2 "$build/benchmarks/rl/td3_update" --updates 1 2>&1 | sed -n 's/^Core: //p') kernels"
 echo "| update | hidden | batch | udil portable | udil native | PyTorch | portable / PyTorch | native / PyTorch |"
 echo "|---|---:|---:|---:|---:|---:|---:|---:|"
 for mode in td3 dac; do

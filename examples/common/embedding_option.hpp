@@ -5,45 +5,38 @@
 
 #include <CLI/CLI.hpp>
 
-#include <cstddef>
-#include <exception>
-#include <stdexcept>
+#include <algorithm>
 #include <string>
 
-#include <udil/core/errors.hpp>
 #include <udil/embedding/embedding_options.hpp>
 
 namespace udil::examples {
 
 /// Sets `options.size` (and `top_d`) from `choice`: elbow (the paper), all, or a positive number d
-/// (the d dimensions of highest MI).
-inline void set_embedding_size(EmbeddingOptions& options, const std::string& choice) {
-  if (choice == "elbow") {
-    options.size = EmbeddingSize::elbow;
-    return;
+/// (the d dimensions of highest MI). False, with `options` unchanged, for anything else.
+[[nodiscard]] inline bool set_embedding_size(EmbeddingOptions& options, const std::string& choice) {
+  if (choice == "elbow" || choice == "all") {
+    options.size = choice == "elbow" ? EmbeddingSize::elbow : EmbeddingSize::all;
+    return true;
   }
-  if (choice == "all") {
-    options.size = EmbeddingSize::all;
-    return;
-  }
-  try {
-    std::size_t used = 0;
-    const int d = std::stoi(choice, &used);
-    if (used != choice.size() || d < 1) throw std::invalid_argument(choice);
-    options.size = EmbeddingSize::top_d;
-    options.top_d = d;
-  } catch (const std::exception&) {
-    throw InvalidArgument("'" + choice +
-                          "' is not elbow, all or a positive number of dimensions");
-  }
+  const bool digits =
+      !choice.empty() && choice.size() <= 9 &&
+      std::all_of(choice.begin(), choice.end(), [](char c) { return c >= '0' && c <= '9'; });
+  if (!digits || std::stoi(choice) < 1) return false;
+  options.size = EmbeddingSize::top_d;
+  options.top_d = std::stoi(choice);
+  return true;
 }
 
 /// The command-line name of `options`' size (the inverse of set_embedding_size).
 inline std::string embedding_size_name(const EmbeddingOptions& options) {
   switch (options.size) {
-    case EmbeddingSize::all: return "all";
-    case EmbeddingSize::top_d: return std::to_string(options.top_d);
-    case EmbeddingSize::elbow: break;
+    case EmbeddingSize::all:
+      return "all";
+    case EmbeddingSize::top_d:
+      return std::to_string(options.top_d);
+    case EmbeddingSize::elbow:
+      break;
   }
   return "elbow";
 }
@@ -54,11 +47,9 @@ inline CLI::Option* add_embedding_option(CLI::App& app, EmbeddingOptions& option
       .add_option_function<std::string>(
           "--embedding",
           [&options](const std::string& choice) {
-            try {
-              set_embedding_size(options, choice);
-            } catch (const InvalidArgument& e) {
-              throw CLI::ValidationError("--embedding", e.what());
-            }
+            if (set_embedding_size(options, choice)) return;
+            const std::string why = "is not elbow, all or a positive number of dimensions";
+            throw CLI::ValidationError("--embedding", "'" + choice + "' " + why);
           },
           "expert dimensions the embedding keeps: elbow (the paper), a number d (the d of "
           "highest MI) or all")

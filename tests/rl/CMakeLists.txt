@@ -1,7 +1,7 @@
 # Reinforcement learning: buffer, wrappers, checkpoints, evaluation, logs, TD3, SAC, DacLearner.
 udil_add_test(NAME rl_tests
   SOURCES replay_buffer_test.cpp wrappers_test.cpp checkpoint_test.cpp evaluation_test.cpp
-          training_log_test.cpp td3_test.cpp sac_test.cpp dac_learner_test.cpp)
+          training_log_test.cpp td3_test.cpp sac_test.cpp dac_learner_test.cpp schedule_test.cpp)
 target_include_directories(rl_tests PRIVATE ${PROJECT_SOURCE_DIR}/examples)
 
 # End-to-end: TD3 solves point-mass reaching.

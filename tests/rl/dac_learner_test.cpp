@@ -109,6 +109,23 @@ TEST(DacLearner, RewardsFollowTheDiscriminatorLogit) {
   }
 }
 
+TEST(DacLearner, AFixedEmbeddingSizeGivesAFixedEncoderAndRejectsOtherWidths) {
+  const auto demos = udil::toy::expert_trajectories(3);
+  ASSERT_EQ(demos.front().cols(), 2);
+  using Fixed = udil::DacLearner<udil::toy::PointMass, 2>;
+  static_assert(Fixed::Encoder::output_size == 2);
+  Fixed learner(udil::toy::PointMass{}, demos, tiny_config(), 7);
+  learner.train(300);
+  ASSERT_EQ(learner.learning_curve().size(), 2u);
+  EXPECT_TRUE(std::isfinite(learner.learning_curve().back().mean));
+  try {
+    udil::DacLearner<udil::toy::PointMass, 3>(udil::toy::PointMass{}, demos, tiny_config(), 7);
+    ADD_FAILURE() << "a 2-dimensional expert embedding was accepted by DacLearner<Env, 3>";
+  } catch (const udil::InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("has 2 dimensions"), std::string::npos) << e.what();
+  }
+}
+
 TEST(DacLearner, SameSeedSameCurveAndResumeEqualsUninterrupted) {
   const auto demos = udil::toy::expert_trajectories(5);
   for (auto schedule : {udil::UpdateSchedule::per_episode, udil::UpdateSchedule::per_step}) {

@@ -168,14 +168,16 @@ struct DacStatistics {
       std::nan("");  ///< Mean over TD3 minibatches of the rewards' standard deviation in each.
 };
 
-/// The cross-domain learner (see the file comment). `Env` is the learner's environment.
-template <class Env, class Scalar = float>
+/// The cross-domain learner (see the file comment). `Env` is the learner's environment;
+/// `EmbeddingDim` fixes the size of the expert embedding (and of g's output) at compile time, or is
+/// Eigen::Dynamic to take it from the expert trajectories.
+template <class Env, int EmbeddingDim = Eigen::Dynamic, class Scalar = float>
 class DacLearner {
   static_assert(check_environment<Env>(),
                 "udil::DacLearner<Env>: Env must be a udil::Environment.");
 
  public:
-  using Encoder = AffineEncoder<Eigen::Dynamic, Scalar>;
+  using Encoder = AffineEncoder<EmbeddingDim, Scalar>;
   using Matrix = nn::Matrix<Scalar>;
 
   /// A learner for `env` imitating the expert's embedded trajectories (each T_i x d, rows = time,
@@ -362,7 +364,11 @@ class DacLearner {
 
   static Eigen::Index embedding_dim(const std::vector<Eigen::MatrixXd>& expert) {
     if (expert.empty()) throw InvalidArgument("DacLearner: no expert trajectories");
-    return expert.front().cols();
+    const Eigen::Index d = expert.front().cols();
+    if (EmbeddingDim != Eigen::Dynamic && d != EmbeddingDim)
+      throw InvalidArgument("DacLearner<Env, " + std::to_string(EmbeddingDim) +
+                            ">: the expert embedding has " + std::to_string(d) + " dimensions");
+    return d;
   }
 
   static Eigen::Index longest_transitions(const std::vector<Eigen::MatrixXd>& expert) {

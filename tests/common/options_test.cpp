@@ -1,0 +1,72 @@
+// The example programs' shared command-line options (examples/common): what each accepts, what
+// it rejects, and the default it shows.
+#include "common/embedding_option.hpp"
+#include "common/imitation.hpp"
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+namespace {
+
+using udil::EmbeddingOptions;
+using udil::EmbeddingSize;
+
+// Parses `args` (after the program name) into a fresh app that has only --embedding.
+EmbeddingOptions parse_embedding(std::vector<std::string> args) {
+  EmbeddingOptions options;
+  CLI::App app;
+  udil::examples::add_embedding_option(app, options);
+  args.insert(args.begin(), "program");
+  std::vector<const char*> argv;
+  for (const std::string& a : args) argv.push_back(a.c_str());
+  app.parse(static_cast<int>(argv.size()), argv.data());
+  return options;
+}
+
+TEST(EmbeddingOption, AcceptsElbowAllAndAPositiveCount) {
+  EXPECT_EQ(parse_embedding({}).size, EmbeddingOptions{}.size);
+  EXPECT_EQ(parse_embedding({"--embedding", "elbow"}).size, EmbeddingSize::elbow);
+  EXPECT_EQ(parse_embedding({"--embedding", "all"}).size, EmbeddingSize::all);
+  const EmbeddingOptions three = parse_embedding({"--embedding", "3"});
+  EXPECT_EQ(three.size, EmbeddingSize::top_d);
+  EXPECT_EQ(three.top_d, 3);
+}
+
+TEST(EmbeddingOption, RejectsAnythingElseNamingTheValue) {
+  for (const std::string bad : {"0", "-2", "3x", "x", "", "1.5", "9999999999"}) {
+    try {
+      parse_embedding({"--embedding", bad});
+      ADD_FAILURE() << "'" << bad << "' was accepted";
+    } catch (const CLI::ValidationError& e) {
+      EXPECT_NE(std::string(e.what()).find("'" + bad + "'"), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(EmbeddingOption, NamesEachSizeAsItIsParsed) {
+  for (const std::string name : {"elbow", "all", "1", "12"}) {
+    EmbeddingOptions options;
+    ASSERT_TRUE(udil::examples::set_embedding_size(options, name));
+    EXPECT_EQ(udil::examples::embedding_size_name(options), name);
+  }
+  EmbeddingOptions unchanged;
+  unchanged.size = EmbeddingSize::all;
+  EXPECT_FALSE(udil::examples::set_embedding_size(unchanged, "none"));
+  EXPECT_EQ(unchanged.size, EmbeddingSize::all);
+}
+
+TEST(MethodOption, OffersOnlyTheProgramsChoices) {
+  using udil::examples::Method;
+  Method method = udil::examples::method_names().at("udil");
+  CLI::App app;
+  udil::examples::add_method_option(app, method, {"udil", "udil-frozen-g"}, "what learns");
+  const char* frozen_g[] = {"program", "--method", "udil-frozen-g"};
+  app.parse(3, frozen_g);
+  EXPECT_EQ(udil::examples::method_name(method), "udil-frozen-g");
+  const char* gwil[] = {"program", "--method", "gwil"};
+  EXPECT_THROW(app.parse(3, gwil), CLI::ValidationError);
+}
+
+}  // namespace
