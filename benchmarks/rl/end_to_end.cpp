@@ -271,10 +271,10 @@ RunInfo run(const Options& o) {
       sweep::embed_expert(demos, {.seed = o.seed}, false, sweep::Longstick::observation_dim);
   const std::string embedding = ", embedding of " + std::to_string(expert.f.output_dim());
   if (o.learner == "dac-sweep")
-    return train_adversarial<Timed<sweep::LongstickEnv>>(
+    return train_adversarial<Timed<sweep::LongstickEnvironment>>(
         expert.embedded, DacConfig{}, o,
         "UDIL, Longstick from the Gripper's demonstrations, learned g" + embedding);
-  return train_td3(Timed(sweep::goal_distance_environment(sweep::LongstickEnv{}, expert)),
+  return train_td3(Timed(sweep::goal_distance_environment(sweep::LongstickEnvironment{}, expert)),
                    examples::imitation_td3_config(imitation_run(o)), o,
                    "goal distance, Longstick from the Gripper's demonstrations" + embedding);
 }

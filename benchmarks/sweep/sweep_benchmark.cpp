@@ -11,7 +11,7 @@ using namespace udil::sweep;
 
 template <class Body>
 void BM_SweepRandomSteps(benchmark::State& state) {
-  SweepEnv<Body> env;
+  SweepEnvironment<Body> env;
   RandomPolicy<Body> policy(1);
   std::uint64_t episode = 0;
   env.reset(episode);
@@ -28,7 +28,7 @@ void BM_SweepRandomSteps(benchmark::State& state) {
 // The same, with the scripted expert choosing the actions (it reads the state every step).
 template <class Body>
 void BM_SweepExpertSteps(benchmark::State& state) {
-  SweepEnv<Body> env;
+  SweepEnvironment<Body> env;
   ScriptedExpert<Body> expert;
   std::uint64_t episode = 0;
   env.reset(episode);

@@ -43,12 +43,15 @@ enum class Method {
 
 /// Each method's name on the command line.
 inline const std::map<std::string, Method>& method_names() {
-  static const std::map<std::string, Method> names{
-      {"udil", Method::udil},         {"udil-frozen-g", Method::udil_frozen_g},
-      {"udil-states", Method::udil_states}, {"udil-oracle", Method::udil_oracle},
-      {"gwil", Method::gwil},         {"goal", Method::goal},
-      {"goal-full", Method::goal_full}, {"reward", Method::reward},
-      {"reward-dense", Method::reward_dense}};
+  static const std::map<std::string, Method> names{{"udil", Method::udil},
+                                                   {"udil-frozen-g", Method::udil_frozen_g},
+                                                   {"udil-states", Method::udil_states},
+                                                   {"udil-oracle", Method::udil_oracle},
+                                                   {"gwil", Method::gwil},
+                                                   {"goal", Method::goal},
+                                                   {"goal-full", Method::goal_full},
+                                                   {"reward", Method::reward},
+                                                   {"reward-dense", Method::reward_dense}};
   return names;
 }
 
@@ -69,9 +72,10 @@ struct ImitationRun {
   std::uint64_t eval_seed = 1'000'000;  ///< Evaluation episode i is reset with eval_seed + i.
   int hidden = 256;                     ///< Width of the two hidden layers of actor and critics.
   std::string csv;                      ///< Learning curve as CSV (empty: none).
-  std::string checkpoint;  ///< Checkpoint file (empty: none).
+  std::string checkpoint;               ///< Checkpoint file (empty: none).
   std::uint64_t checkpoint_interval = 50'000;  ///< Env steps between checkpoints.
-  std::string embedding_dump;  ///< Adversarial methods: CSV of g(s) and the expert's z (empty: none).
+  std::string
+      embedding_dump;  ///< Adversarial methods: CSV of g(s) and the expert's z (empty: none).
 };
 
 /// Adds the options of `run` (all but `method`, whose choices differ per program) to `app`.
@@ -93,8 +97,7 @@ inline void add_run_options(CLI::App& app, ImitationRun& run) {
   app.add_option("--checkpoint", run.checkpoint,
                  "save the whole run here every --checkpoint-interval env steps, and continue "
                  "from it if it exists (the CSV keeps its rows up to it)");
-  app.add_option("--checkpoint-interval", run.checkpoint_interval,
-                 "env steps between checkpoints")
+  app.add_option("--checkpoint-interval", run.checkpoint_interval, "env steps between checkpoints")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   app.add_option("--embedding-dump", run.embedding_dump,
@@ -126,10 +129,9 @@ inline CLI::Option* add_discriminator_input_option(CLI::App& app, DiscriminatorC
           [&d](const std::string& choice) {
             const std::string prefix = "standardized-";
             d.standardize_inputs = choice.rfind("standardized", 0) == 0;
-            const std::string form =
-                choice == "standardized" ? "stacked"
-                : d.standardize_inputs   ? choice.substr(prefix.size())
-                                         : choice;
+            const std::string form = choice == "standardized" ? "stacked"
+                                     : d.standardize_inputs   ? choice.substr(prefix.size())
+                                                              : choice;
             d.features = form == "difference" ? TransitionFeatures::difference
                          : form == "change"   ? TransitionFeatures::change
                                               : TransitionFeatures::stacked;
@@ -260,12 +262,14 @@ void train_and_report(Learner& learner, const ImitationRun& run, CurveReport& re
   // A resumed run reported its evaluations so far, unless it was stopped between writing its
   // checkpoint and the CSV row of the evaluation at the same episode end: that row comes first.
   std::size_t reported = curve.size();
-  while (reported > 0 && report.last_steps() && curve[reported - 1].env_steps > *report.last_steps())
+  while (reported > 0 && report.last_steps() &&
+         curve[reported - 1].env_steps > *report.last_steps())
     --reported;
   const auto report_new = [&] {
     for (; reported < curve.size(); ++reported)
       report(curve[reported].env_steps,
-             Evaluation{{}, curve[reported].mean, curve[reported].standard_error}, columns(learner));
+             Evaluation{{}, curve[reported].mean, curve[reported].standard_error},
+             columns(learner));
   };
   report_new();
   for (std::uint64_t done = learner.env_steps(); done < run.steps;) {
@@ -295,7 +299,7 @@ Columns adversarial_columns(Learner& learner, const std::vector<std::string>& st
             {"reward_spread", s.reward_spread}};
   const auto name = [](const std::vector<std::string>& names, Eigen::Index i) {
     return static_cast<std::size_t>(i) < names.size() ? names[static_cast<std::size_t>(i)]
-                                                       : std::to_string(i);
+                                                      : std::to_string(i);
   };
   const auto w = learner.encoder().weights();
   const auto b = learner.encoder().bias();
@@ -419,14 +423,14 @@ void run_adversarial(const std::vector<Eigen::MatrixXd>& expert_embedded, const 
 /// of part 1 is used. Reports as run_adversarial does and prints the solver's statistics at the
 /// end.
 template <Environment Env>
-void run_gwil(const Eigen::MatrixXd& expert_states, std::int64_t episode_steps,
-              const ImitationRun& run, const std::string& metric) {
+void run_gwil(const Eigen::MatrixXd& expert_states, std::int64_t horizon, const ImitationRun& run,
+              const std::string& metric) {
   GwilConfig config;
   config.td3 = imitation_td3_config(run);
   config.td3.actor_lr_halving_period = 0;
   // An episode's pseudo-rewards sum to minus the GW loss; scaled by the number of learner points
   // they are of order one per step.
-  config.reward_scale = static_cast<double>(episode_steps + 1);
+  config.reward_scale = static_cast<double>(horizon + 1);
   config.evaluation_interval = run.eval_interval;
   config.evaluation_episodes = run.eval_episodes;
   config.evaluation_seed = run.eval_seed;

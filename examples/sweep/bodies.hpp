@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// The four robot bodies of the sweep arena. Each is a small type of compile-time facts used as
-/// the template argument of `SweepEnv<Body>`: action and observation sizes, episode length,
+/// the template argument of `SweepEnvironment<Body>`: action and observation sizes, episode length,
 /// shape. Numbers from X-Magical v0.0.4 (docs/sweep.md).
 
 #include <udil/core/errors.hpp>
@@ -31,7 +31,7 @@ struct Gripper {
   static constexpr std::string_view name = "gripper";  ///< Name used by the program and files.
   static constexpr int action_dim = 3;                 ///< a0 forward, a1 turn, a2 finger closing.
   static constexpr int observation_dim = 17;           ///< 16 shared + the finger opening.
-  static constexpr int episode_steps = 100;            ///< Time limit (X-Magical).
+  static constexpr int horizon = 100;                  ///< Time limit (X-Magical).
   static constexpr bool has_fingers = true;            ///< Fingers are simulated and observed.
   static constexpr double radius = 0.2;                ///< Base radius (X-Magical).
   static constexpr double finger_mass = 1.0 / 8.0;     ///< Mass of each finger (X-Magical).
@@ -50,11 +50,11 @@ struct Gripper {
 };
 
 /// A stick robot: one rectangle `width` across the direction of travel, 0.1 deep.
-template <int WidthCentiUnits, int EpisodeSteps>
+template <int WidthCentiUnits, int Horizon>
 struct Stick {
   static constexpr int action_dim = 2;                      ///< a0 forward, a1 turn.
   static constexpr int observation_dim = 16;                ///< See observation.hpp.
-  static constexpr int episode_steps = EpisodeSteps;        ///< Time limit (X-Magical).
+  static constexpr int horizon = Horizon;                   ///< Time limit (X-Magical).
   static constexpr bool has_fingers = false;                ///< No fingers.
   static constexpr double width = WidthCentiUnits / 100.0;  ///< Extent along the body's x axis.
   static constexpr double depth = 0.1;  ///< Extent along the heading (X-Magical).

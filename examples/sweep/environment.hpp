@@ -1,7 +1,8 @@
 #pragma once
 /// @file
-/// `SweepEnv<Body>`: the SweepToTop task on Box2D 2.4 for one of the four bodies (bodies.hpp).
-/// Satisfies `udil::Environment` and `udil::EnvironmentWithMetric` (task_metric = score).
+/// `SweepEnvironment<Body>`: the SweepToTop task on Box2D 2.4 for one of the four bodies
+/// (bodies.hpp). Satisfies `udil::Environment` and `udil::EnvironmentWithMetric` (task_metric =
+/// score).
 
 #include <box2d/box2d.h>
 
@@ -60,19 +61,19 @@ inline float length_b2(double l) { return static_cast<float>(l * arena::world_sc
 
 /// The sweep arena with robot `Body` (Gripper, Shortstick, Mediumstick or Longstick).
 template <class Body>
-class SweepEnv {
+class SweepEnvironment {
  public:
   using Observation =
       Eigen::Matrix<double, Body::observation_dim, 1>;        ///< 16 (sticks) or 17 (Gripper).
   using Action = Eigen::Matrix<double, Body::action_dim, 1>;  ///< In [-1, 1]^n (clipped).
-  static constexpr int episode_steps = Body::episode_steps;   ///< Time limit, env steps.
+  static constexpr int horizon = Body::horizon;               ///< Time limit, env steps.
 
   /// An arena with the given layout and reward; call reset before step.
-  explicit SweepEnv(SweepConfig config = {}) : config_(config) { build(0); }
-  SweepEnv(const SweepEnv&) = delete;
-  SweepEnv& operator=(const SweepEnv&) = delete;
-  SweepEnv(SweepEnv&&) = default;
-  SweepEnv& operator=(SweepEnv&&) = default;
+  explicit SweepEnvironment(SweepConfig config = {}) : config_(config) { build(0); }
+  SweepEnvironment(const SweepEnvironment&) = delete;
+  SweepEnvironment& operator=(const SweepEnvironment&) = delete;
+  SweepEnvironment(SweepEnvironment&&) = default;
+  SweepEnvironment& operator=(SweepEnvironment&&) = default;
 
   /// Observation size.
   Eigen::Index observation_dim() const noexcept { return Body::observation_dim; }
@@ -91,10 +92,10 @@ class SweepEnv {
   /// non-finite action or a step after the time limit.
   Step<Observation> step(const Action& action) {
     if (!action.allFinite())
-      throw InvalidArgument("SweepEnv::step: the action contains NaN or infinity");
-    if (steps_ >= episode_steps)
-      throw InvalidArgument("SweepEnv::step: the episode ended after " +
-                            std::to_string(episode_steps) + " steps; call reset");
+      throw InvalidArgument("SweepEnvironment::step: the action contains NaN or infinity");
+    if (steps_ >= horizon)
+      throw InvalidArgument("SweepEnvironment::step: the episode ended after " +
+                            std::to_string(horizon) + " steps; call reset");
     const Action a = action.cwiseMax(-1.0).cwiseMin(1.0);
     const double speed = std::clamp(a(0), -drive::max_speed, drive::max_speed);
     const double turn_rate =
@@ -119,7 +120,7 @@ class SweepEnv {
     }
     ++steps_;
     const ArenaState s = state();
-    return {observation(s), reward(s, config_.reward), false, steps_ >= episode_steps};
+    return {observation(s), reward(s, config_.reward), false, steps_ >= horizon};
   }
 
   /// The score of the current state: the fraction of blocks inside the goal zone (at the end of an
@@ -317,19 +318,21 @@ class SweepEnv {
 };
 
 /// The Gripper arena.
-using GripperEnv = SweepEnv<Gripper>;
+using GripperEnvironment = SweepEnvironment<Gripper>;
 /// The Shortstick arena.
-using ShortstickEnv = SweepEnv<Shortstick>;
+using ShortstickEnvironment = SweepEnvironment<Shortstick>;
 /// The Mediumstick arena.
-using MediumstickEnv = SweepEnv<Mediumstick>;
+using MediumstickEnvironment = SweepEnvironment<Mediumstick>;
 /// The Longstick arena.
-using LongstickEnv = SweepEnv<Longstick>;
+using LongstickEnvironment = SweepEnvironment<Longstick>;
 
-static_assert(check_environment<GripperEnv>());
-static_assert(check_environment<ShortstickEnv>());
-static_assert(check_environment<MediumstickEnv>());
-static_assert(check_environment<LongstickEnv>());
-static_assert(EnvironmentWithMetric<GripperEnv> && EnvironmentWithMetric<ShortstickEnv> &&
-              EnvironmentWithMetric<MediumstickEnv> && EnvironmentWithMetric<LongstickEnv>);
+static_assert(check_environment<GripperEnvironment>());
+static_assert(check_environment<ShortstickEnvironment>());
+static_assert(check_environment<MediumstickEnvironment>());
+static_assert(check_environment<LongstickEnvironment>());
+static_assert(EnvironmentWithMetric<GripperEnvironment> &&
+              EnvironmentWithMetric<ShortstickEnvironment> &&
+              EnvironmentWithMetric<MediumstickEnvironment> &&
+              EnvironmentWithMetric<LongstickEnvironment>);
 
 }  // namespace udil::sweep

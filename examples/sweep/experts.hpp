@@ -113,7 +113,8 @@ inline std::array<double, 2> turn_to(const Pose& robot, double angle) {
 template <class Body>
 class ScriptedExpert {
  public:
-  using Action = Eigen::Matrix<double, Body::action_dim, 1>;  ///< As SweepEnv<Body>::Action.
+  using Action =
+      Eigen::Matrix<double, Body::action_dim, 1>;  ///< As SweepEnvironment<Body>::Action.
 
   /// An expert with the given tuning.
   explicit ScriptedExpert(ExpertConfig config = default_expert_config<Body>()) : config_(config) {}

@@ -20,7 +20,7 @@ namespace udil::sweep {
 template <class Body>
 class RandomPolicy {
  public:
-  using Action = typename SweepEnv<Body>::Action;  ///< As the environment's.
+  using Action = typename SweepEnvironment<Body>::Action;  ///< As the environment's.
   /// A policy whose action stream is fixed by `seed`.
   explicit RandomPolicy(std::uint64_t seed) : rng_(seed) {}
   /// Does nothing (the stream continues across episodes).
@@ -39,13 +39,15 @@ class RandomPolicy {
 template <class Body, class F>
 class ObservationPolicy {
  public:
-  using Action = typename SweepEnv<Body>::Action;  ///< As the environment's.
+  using Action = typename SweepEnvironment<Body>::Action;  ///< As the environment's.
   /// Wraps `f`, called as `f(observation)` and returning something convertible to Action.
   explicit ObservationPolicy(F f) : f_(std::move(f)) {}
   /// Does nothing (the callable holds no episode state).
   void reset() {}
   /// The callable's action for the observation of `state`.
-  Action act(const ArenaState& state) { return Action(f_(SweepEnv<Body>::observation(state))); }
+  Action act(const ArenaState& state) {
+    return Action(f_(SweepEnvironment<Body>::observation(state)));
+  }
 
  private:
   F f_;
@@ -54,8 +56,8 @@ class ObservationPolicy {
 /// Runs one episode of `policy` from `reset(seed)` and returns its trajectory: T + 1 observations
 /// (the first included), T actions and T rewards.
 template <class Body, class Policy>
-Trajectory run_episode(SweepEnv<Body>& env, Policy& policy, std::uint64_t seed) {
-  constexpr int T = Body::episode_steps;
+Trajectory run_episode(SweepEnvironment<Body>& env, Policy& policy, std::uint64_t seed) {
+  constexpr int T = Body::horizon;
   Trajectory t;
   t.states.resize(T + 1, Body::observation_dim);
   t.actions.resize(T, Body::action_dim);
@@ -75,7 +77,7 @@ Trajectory run_episode(SweepEnv<Body>& env, Policy& policy, std::uint64_t seed) 
 /// `count` scripted-expert demonstrations; episode i starts from `reset(seed + i)`.
 template <class Body>
 Demonstrations record_demonstrations(int count, std::uint64_t seed, SweepConfig config = {}) {
-  SweepEnv<Body> env(config);
+  SweepEnvironment<Body> env(config);
   ScriptedExpert<Body> expert;
   Demonstrations demos;
   demos.source = "udil-sweep scripted " + std::string(Body::name) + " expert, " +
@@ -89,7 +91,7 @@ Demonstrations record_demonstrations(int count, std::uint64_t seed, SweepConfig 
 /// Mean final score of the scripted expert over seeds seed .. seed + count - 1.
 template <class Body>
 double scripted_score(int count, std::uint64_t seed, SweepConfig config = {}) {
-  SweepEnv<Body> env(config);
+  SweepEnvironment<Body> env(config);
   ScriptedExpert<Body> expert;
   double total = 0.0;
   for (int i = 0; i < count; ++i) {

@@ -37,7 +37,7 @@ struct RenderOptions {
 
 template <class Body, class Policy>
 void render_with(const RenderOptions& o, Policy& policy) {
-  SweepEnv<Body> env({.layout = parse_layout(o.layout)});
+  SweepEnvironment<Body> env({.layout = parse_layout(o.layout)});
   env.reset(o.seed);
   policy.reset();
   const auto caption = [&] {
@@ -48,7 +48,7 @@ void render_with(const RenderOptions& o, Policy& policy) {
   };
   udil::examples::Canvas canvas(o.size, o.size, arena_view());
   if (udil::examples::is_png_path(o.out)) {
-    const int until = o.step < 0 ? 0 : std::min(o.step, Body::episode_steps);
+    const int until = o.step < 0 ? 0 : std::min(o.step, Body::horizon);
     while (env.steps_taken() < until) env.step(policy.act(env.state()));
     draw_state<Body>(canvas, env.state(), caption());
     canvas.write_png(o.out);
@@ -57,7 +57,7 @@ void render_with(const RenderOptions& o, Policy& policy) {
                                            udil::sweep::arena::steps_per_second);
     draw_state<Body>(canvas, env.state(), caption());
     writer.add_frame(canvas);
-    while (env.steps_taken() < Body::episode_steps) {
+    while (env.steps_taken() < Body::horizon) {
       env.step(policy.act(env.state()));
       draw_state<Body>(canvas, env.state(), caption());
       writer.add_frame(canvas);
@@ -92,8 +92,8 @@ int main(int argc, char** argv) {
   std::string demo_body = "all", demo_dir = ".", demo_layout = "test";
   int demo_count = 100;
   std::uint64_t demo_seed = 0;
-  auto* demos =
-      app.add_subcommand("demos", "write scripted-expert demonstrations <out-dir>/<body>_demos.npz");
+  auto* demos = app.add_subcommand(
+      "demos", "write scripted-expert demonstrations <out-dir>/<body>_demos.npz");
   demos->add_option("--body", demo_body, "gripper, shortstick, mediumstick, longstick or all")
       ->capture_default_str();
   demos->add_option("--count", demo_count, "demonstrations per body")

@@ -38,7 +38,7 @@ enum class Agent { td3, sac };
 struct Options {
   std::string expert = "gripper";
   std::string learner = "longstick";
-  std::string demos;  // default: the shipped set of the expert body
+  std::string demos;         // default: the shipped set of the expert body
   Agent agent = Agent::td3;  // policy learner of the goal and reward methods
   udil::examples::ImitationRun run;
   udil::GoalDistanceOptions goal;
@@ -61,16 +61,15 @@ void train_agent(TrainEnv env, const typename Agent::Config& config,
   udil::examples::CurveReport report(run.csv, "score", resumed);
   Env eval_env;
   const auto evaluate = [&](std::uint64_t steps) {
-    report(steps,
-           udil::evaluate(
-               eval_env,
-               [&](const typename Env::Observation& s) {
-                 return typename Env::Action(agent.act(s));
-               },
-               run.eval_episodes, run.eval_seed),
-           // The networks' size: it moves with every update, so two runs that train alike agree.
-           {{"actor_weight_norm", static_cast<double>(agent.actor().parameters().norm())},
-            {"critic_weight_norm", static_cast<double>(agent.critic1().parameters().norm())}});
+    report(
+        steps,
+        udil::evaluate(
+            eval_env,
+            [&](const typename Env::Observation& s) { return typename Env::Action(agent.act(s)); },
+            run.eval_episodes, run.eval_seed),
+        // The networks' size: it moves with every update, so two runs that train alike agree.
+        {{"actor_weight_norm", static_cast<double>(agent.actor().parameters().norm())},
+         {"critic_weight_norm", static_cast<double>(agent.critic1().parameters().norm())}});
   };
   callbacks.evaluation_interval = run.eval_interval;
   callbacks.on_evaluation = evaluate;
@@ -106,17 +105,18 @@ int run(const Options& o) {
               demos.trajectories.size(), f.output_dim());
   for (const Eigen::Index d : f.dims()) std::printf(" %td", d);
   std::printf("\nlearner %s, method %s, %llu env steps, seed %llu\n", o.learner.c_str(),
-              udil::examples::method_name(run.method).c_str(), static_cast<unsigned long long>(run.steps),
+              udil::examples::method_name(run.method).c_str(),
+              static_cast<unsigned long long>(run.steps),
               static_cast<unsigned long long>(run.seed));
   if (run.method == Method::goal || run.method == Method::goal_full) {
     // Simplified UDIL (goal distance in f) or the XIRL-style baseline on the shared full state.
     train<Env>(goal_distance_environment(Env{}, expert, o.goal), o);
   } else if (run.method == Method::reward || run.method == Method::reward_dense) {
     // The ceiling: the same policy learner on the arena's own reward.
-    train<Env>(Env({.reward = run.method == Method::reward ? RewardKind::sparse : RewardKind::dense}), o);
+    train<Env>(
+        Env({.reward = run.method == Method::reward ? RewardKind::sparse : RewardKind::dense}), o);
   } else if (run.method == Method::gwil) {
-    udil::examples::run_gwil<Env>(demos.trajectories.front().states, Env::episode_steps, run,
-                                  "score");
+    udil::examples::run_gwil<Env>(demos.trajectories.front().states, Env::horizon, run, "score");
   } else {
     udil::examples::run_adversarial<Env>(expert.embedded, udil::DacConfig{}, run, "score");
   }
@@ -164,7 +164,8 @@ int main(int argc, char** argv) {
                  "goal methods: none (XIRL's distance) or final-spread (each entry of z - goal "
                  "divided by the demonstrations' final-state spread)")
       ->transform(CLI::CheckedTransformer(std::map<std::string, udil::GoalWeighting>{
-          {"none", udil::GoalWeighting::none}, {"final-spread", udil::GoalWeighting::final_spread}}))
+          {"none", udil::GoalWeighting::none},
+          {"final-spread", udil::GoalWeighting::final_spread}}))
       ->default_str("none");
   CLI11_PARSE(app, argc, argv);
   const Method m = o.run.method;
@@ -177,7 +178,7 @@ int main(int argc, char** argv) {
   }
   if (o.demos.empty()) o.demos = std::string(UDIL_SWEEP_DATA_DIR) + "/" + o.expert + "_demos.npz";
   try {
-    return with_body(o.learner, [&]<class Body>() { return run<SweepEnv<Body>>(o); });
+    return with_body(o.learner, [&]<class Body>() { return run<SweepEnvironment<Body>>(o); });
   } catch (const std::exception& e) {
     std::fprintf(stderr, "udil-sweep-imitate: %s\n", e.what());
     return 1;

@@ -171,7 +171,7 @@ class PlanarEnvironment {
   double task_metric() const { return world_ ? torso()->GetPosition().x - start_x_ : 0.0; }
 
   /// Steps taken in the current episode.
-  int steps() const { return steps_; }
+  int steps_taken() const noexcept { return steps_; }
 
   /// The reward terms of the last step.
   const RewardTerms& last_reward_terms() const { return last_reward_; }

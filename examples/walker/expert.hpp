@@ -26,12 +26,14 @@ class ExpertPolicy {
     const nn::ParameterFile<float> file = nn::read_parameters<float>(path);
     nn::MlpConfig config;
     for (const std::int64_t s : file.shape) {
-      if (s <= 0) throw FileError(path, "not a walker expert: a layer size is " + std::to_string(s));
+      if (s <= 0)
+        throw FileError(path, "not a walker expert: a layer size is " + std::to_string(s));
       config.sizes.push_back(static_cast<Eigen::Index>(s));
     }
     if (config.sizes.size() < 2)
       throw FileError(path, "not a walker expert: the shape holds " +
-                                std::to_string(config.sizes.size()) + " layer sizes, needs 2 or more");
+                                std::to_string(config.sizes.size()) +
+                                " layer sizes, needs 2 or more");
     config.hidden = nn::Activation::relu;
     config.output = nn::Activation::tanh;
     Rng unused(0);  // the initial weights are overwritten below
@@ -48,10 +50,11 @@ class ExpertPolicy {
   void save(const std::string& path) const { nn::save_parameters(path, actor_); }
 
   /// The action for one observation. Throws InvalidArgument on a size mismatch.
-  Eigen::VectorXd operator()(const Eigen::Ref<const Eigen::VectorXd>& observation) const {
+  Eigen::VectorXd act(const Eigen::Ref<const Eigen::VectorXd>& observation) const {
     if (observation.size() != actor_.input_dim())
-      throw InvalidArgument("walker::ExpertPolicy: observation of length " + std::to_string(observation.size()) +
-                            ", the policy takes " + std::to_string(actor_.input_dim()));
+      throw InvalidArgument("walker::ExpertPolicy: observation of length " +
+                            std::to_string(observation.size()) + ", the policy takes " +
+                            std::to_string(actor_.input_dim()));
     const Eigen::MatrixXf x = observation.cast<float>();
     Eigen::MatrixXf y;
     actor_.predict(x, y);

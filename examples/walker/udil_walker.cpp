@@ -48,7 +48,7 @@ void report_policy(Env& env, const Policy& policy, int episodes, std::uint64_t b
     auto o = env.reset(base_seed + static_cast<std::uint64_t>(e));
     bool done = false;
     while (!done) {
-      const auto s = env.step(policy(o));
+      const auto s = env.step(policy.act(o));
       total_return += s.reward;
       upright_steps += is_upright(env.spec().healthy, s.observation(1), s.observation(2)) ? 1 : 0;
       ++steps;
@@ -58,11 +58,13 @@ void report_policy(Env& env, const Policy& policy, int episodes, std::uint64_t b
     distances.push_back(env.task_metric());
   }
   const udil::Evaluation d = udil::summarise(distances);
-  std::printf("%s evaluation over %d episodes (reset seeds %llu..): return %.1f, distance %.2f +- %.2f m",
-              env.spec().name.c_str(), episodes, static_cast<unsigned long long>(base_seed),
-              total_return / episodes, d.mean, d.standard_error);
+  std::printf(
+      "%s evaluation over %d episodes (reset seeds %llu..): return %.1f, distance %.2f +- %.2f m",
+      env.spec().name.c_str(), episodes, static_cast<unsigned long long>(base_seed),
+      total_return / episodes, d.mean, d.standard_error);
   if (env.spec().healthy_bonus > 0)
-    std::printf(", upright %.3f of steps", static_cast<double>(upright_steps) / static_cast<double>(steps));
+    std::printf(", upright %.3f of steps",
+                static_cast<double>(upright_steps) / static_cast<double>(steps));
   std::printf("\n");
 }
 
@@ -93,18 +95,21 @@ void render(const RenderOptions& o) {
   const bool png = udil::examples::is_png_path(o.out);
   if (!png)
     anim = std::make_unique<udil::examples::AnimationWriter>(
-        o.out, draw.width, draw.height, std::max(1, static_cast<int>(std::lround(1.0 / seconds_per_frame))));
+        o.out, draw.width, draw.height,
+        std::max(1, static_cast<int>(std::lround(1.0 / seconds_per_frame))));
   const auto caption = [&](int t) {
     char buf[128];
-    std::snprintf(buf, sizeof buf, "%s  t = %d  x = %.2f m", env.spec().name.c_str(), t, env.task_metric());
+    std::snprintf(buf, sizeof buf, "%s  t = %d  x = %.2f m", env.spec().name.c_str(), t,
+                  env.task_metric());
     return std::string(buf);
   };
   for (int t = 0; t <= o.steps; ++t) {
-    if (anim && t % o.frame_every == 0) anim->add_frame(draw_walker(env.spec(), env.link_poses(), draw, caption(t)));
+    if (anim && t % o.frame_every == 0)
+      anim->add_frame(draw_walker(env.spec(), env.link_poses(), draw, caption(t)));
     if (t == o.steps) break;
     typename Env::Action a = Env::Action::Zero();
     if (expert)
-      a = (*expert)(env.observation());
+      a = expert->act(env.observation());
     else if (o.policy == "random")
       a = udil::random_action(a.size(), rng);
     env.step(a);
@@ -183,8 +188,10 @@ void train_expert_on(TrainEnv env, const TrainOptions& o) {
 // on the unwrapped (fixed-horizon) environment.
 template <class Env>
 void train_expert(const TrainOptions& o) {
-  if (o.end_when_fallen) train_expert_on<Env>(EndWhenFallen<Env>(), o);
-  else train_expert_on<Env>(Env(), o);
+  if (o.end_when_fallen)
+    train_expert_on<Env>(EndWhenFallen<Env>(), o);
+  else
+    train_expert_on<Env>(Env(), o);
 }
 
 struct DemoOptions {
@@ -210,7 +217,7 @@ void record_demos(const DemoOptions& o) {
     auto obs = env.reset(o.seed + static_cast<std::uint64_t>(e));
     tr.states.row(0) = obs.transpose();
     for (int t = 0; t < env.spec().horizon; ++t) {
-      obs = env.step(expert(obs)).observation;
+      obs = env.step(expert.act(obs)).observation;
       tr.states.row(t + 1) = obs.transpose();
     }
     distances.push_back(env.task_metric());
@@ -218,8 +225,8 @@ void record_demos(const DemoOptions& o) {
   }
   udil::save_demonstrations(o.out, demos);
   const udil::Evaluation d = udil::summarise(distances);
-  std::printf("%s: %d demonstrations to %s, distance %.2f +- %.2f m\n", env.spec().name.c_str(), o.count,
-              o.out.c_str(), d.mean, d.standard_error);
+  std::printf("%s: %d demonstrations to %s, distance %.2f +- %.2f m\n", env.spec().name.c_str(),
+              o.count, o.out.c_str(), d.mean, d.standard_error);
 }
 
 struct EmbeddingCommandOptions {
@@ -234,12 +241,14 @@ void embedding(const EmbeddingCommandOptions& o) {
   const std::vector<std::string> names = observation_names(env.spec());
   const udil::Demonstrations demos = udil::load_demonstrations(o.demos);
   if (demos.state_dim() != env.observation_dim())
-    throw udil::InvalidArgument(o.demos + ": states of dimension " + std::to_string(demos.state_dim()) +
-                                ", the " + env.spec().name + " observes " + std::to_string(env.observation_dim()));
+    throw udil::InvalidArgument(o.demos + ": states of dimension " +
+                                std::to_string(demos.state_dim()) + ", the " + env.spec().name +
+                                " observes " + std::to_string(env.observation_dim()));
   const udil::TaskRelevantEmbedding r = udil::find_task_relevant_embedding(demos);
   std::printf("%s: MI per dimension (nats), by decreasing MI\n", env.spec().name.c_str());
   for (Eigen::Index d : r.order)
-    std::printf("  %2ld %-28s %.4f\n", static_cast<long>(d), names[static_cast<std::size_t>(d)].c_str(), r.mi(d));
+    std::printf("  %2ld %-28s %.4f\n", static_cast<long>(d),
+                names[static_cast<std::size_t>(d)].c_str(), r.mi(d));
   std::printf("elbow: %s\nselected:", r.elbow ? std::to_string(*r.elbow).c_str() : "none");
   for (Eigen::Index d : r.selected) std::printf(" %s", names[static_cast<std::size_t>(d)].c_str());
   std::printf("\n");
@@ -260,58 +269,84 @@ int main(int argc, char** argv) {
   app.option_defaults()->always_capture_default();  // --help shows every default
 
   RenderOptions render_options;
-  CLI::App* render_cmd = app.add_subcommand("render", "Roll out a zero or random policy or an expert; write a PNG or a GIF/MP4");
-  render_cmd->add_option("--body", render_options.body, "hopper, walker or cheetah")->check(CLI::IsMember(body_names));
-  render_cmd->add_option("--policy", render_options.policy, "zero or random")->check(CLI::IsMember({"zero", "random"}));
+  CLI::App* render_cmd = app.add_subcommand(
+      "render", "Roll out a zero or random policy or an expert; write a PNG or a GIF/MP4");
+  render_cmd->add_option("--body", render_options.body, "hopper, walker or cheetah")
+      ->check(CLI::IsMember(body_names));
+  render_cmd->add_option("--policy", render_options.policy, "zero or random")
+      ->check(CLI::IsMember({"zero", "random"}));
   render_cmd->add_option("--out", render_options.out,
                          "file ending in .png (the last state), .gif or .mp4 (ffmpeg)");
   render_cmd->add_option("--steps", render_options.steps, "env steps")->check(CLI::Range(0, 1000));
-  render_cmd->add_option("--frame-every", render_options.frame_every, "env steps per animation frame")->check(CLI::PositiveNumber);
+  render_cmd
+      ->add_option("--frame-every", render_options.frame_every, "env steps per animation frame")
+      ->check(CLI::PositiveNumber);
   render_cmd->add_option("--seed", render_options.seed, "reset and policy seed");
 
   render_cmd->add_option("--expert", render_options.expert, "expert file (overrides --policy)");
 
   TrainOptions train_options;
   CLI::App* train_cmd = app.add_subcommand("train-expert", "Train a TD3 expert on the true reward");
-  train_cmd->add_option("--body", train_options.body, "hopper, walker or cheetah")->check(CLI::IsMember(body_names));
+  train_cmd->add_option("--body", train_options.body, "hopper, walker or cheetah")
+      ->check(CLI::IsMember(body_names));
   train_cmd->add_option("--steps", train_options.steps, "env steps of training");
   train_cmd->add_option("--seed", train_options.seed, "seed of networks, exploration and resets");
   train_cmd->add_option("--hidden", train_options.hidden, "hidden widths of actor and critics");
   train_cmd->add_option("--batch", train_options.batch, "minibatch size");
-  train_cmd->add_option("--random-steps", train_options.random_steps, "initial uniformly random env steps");
+  train_cmd->add_option("--random-steps", train_options.random_steps,
+                        "initial uniformly random env steps");
   train_cmd->add_option("--out", train_options.out, "expert file to write (actor only)");
-  train_cmd->add_option("--save-every", train_options.save_every, "env steps between snapshots of the expert file");
-  train_cmd->add_option("--snapshot-dir", train_options.snapshot_dir, "existing directory to keep every snapshot in")->check(CLI::ExistingDirectory);
-  train_cmd->add_option("--log", train_options.log, "CSV of env_steps, return, distance per episode");
-  train_cmd->add_flag("--end-when-fallen", train_options.end_when_fallen,
-                      "training episodes end when the torso is not upright (Gym's termination; hopper, walker)");
-  train_cmd->add_option("--eval-episodes", train_options.eval_episodes, "final evaluation episodes")->check(CLI::PositiveNumber);
-  train_cmd->add_option("--checkpoint", train_options.checkpoint,
-                        "save the whole run (networks, optimisers, replay buffer, generator) here every "
-                        "--checkpoint-interval env steps, and continue from it if it exists (the --log "
-                        "keeps its episodes up to it)");
-  train_cmd->add_option("--checkpoint-interval", train_options.checkpoint_interval,
-                        "env steps between checkpoints (taken at the next episode end)")
+  train_cmd->add_option("--save-every", train_options.save_every,
+                        "env steps between snapshots of the expert file");
+  train_cmd
+      ->add_option("--snapshot-dir", train_options.snapshot_dir,
+                   "existing directory to keep every snapshot in")
+      ->check(CLI::ExistingDirectory);
+  train_cmd->add_option("--log", train_options.log,
+                        "CSV of env_steps, return, distance per episode");
+  train_cmd->add_flag(
+      "--end-when-fallen", train_options.end_when_fallen,
+      "training episodes end when the torso is not upright (Gym's termination; hopper, walker)");
+  train_cmd->add_option("--eval-episodes", train_options.eval_episodes, "final evaluation episodes")
+      ->check(CLI::PositiveNumber);
+  train_cmd->add_option(
+      "--checkpoint", train_options.checkpoint,
+      "save the whole run (networks, optimisers, replay buffer, generator) here every "
+      "--checkpoint-interval env steps, and continue from it if it exists (the --log "
+      "keeps its episodes up to it)");
+  train_cmd
+      ->add_option("--checkpoint-interval", train_options.checkpoint_interval,
+                   "env steps between checkpoints (taken at the next episode end)")
       ->check(CLI::PositiveNumber);
 
   EvaluateOptions evaluate_options;
-  CLI::App* evaluate_cmd = app.add_subcommand("evaluate", "Return, distance and upright fraction of an expert");
-  evaluate_cmd->add_option("--body", evaluate_options.body, "hopper, walker or cheetah")->check(CLI::IsMember(body_names));
-  evaluate_cmd->add_option("--expert", evaluate_options.expert, "expert file from train-expert")->required();
-  evaluate_cmd->add_option("--episodes", evaluate_options.episodes, "episodes")->check(CLI::PositiveNumber);
-  evaluate_cmd->add_option("--seed", evaluate_options.seed, "reset seed of the first episode (train-expert evaluates from 1000)");
+  CLI::App* evaluate_cmd =
+      app.add_subcommand("evaluate", "Return, distance and upright fraction of an expert");
+  evaluate_cmd->add_option("--body", evaluate_options.body, "hopper, walker or cheetah")
+      ->check(CLI::IsMember(body_names));
+  evaluate_cmd->add_option("--expert", evaluate_options.expert, "expert file from train-expert")
+      ->required();
+  evaluate_cmd->add_option("--episodes", evaluate_options.episodes, "episodes")
+      ->check(CLI::PositiveNumber);
+  evaluate_cmd->add_option("--seed", evaluate_options.seed,
+                           "reset seed of the first episode (train-expert evaluates from 1000)");
 
   DemoOptions demo_options;
-  CLI::App* demos_cmd = app.add_subcommand("demos", "Record expert demonstrations (states only, .npz)");
-  demos_cmd->add_option("--body", demo_options.body, "hopper, walker or cheetah")->check(CLI::IsMember(body_names));
-  demos_cmd->add_option("--expert", demo_options.expert, "expert file from train-expert")->required();
+  CLI::App* demos_cmd =
+      app.add_subcommand("demos", "Record expert demonstrations (states only, .npz)");
+  demos_cmd->add_option("--body", demo_options.body, "hopper, walker or cheetah")
+      ->check(CLI::IsMember(body_names));
+  demos_cmd->add_option("--expert", demo_options.expert, "expert file from train-expert")
+      ->required();
   demos_cmd->add_option("--out", demo_options.out, "demonstrations file (.npz)")->required();
   demos_cmd->add_option("--count", demo_options.count, "trajectories")->check(CLI::PositiveNumber);
   demos_cmd->add_option("--seed", demo_options.seed, "reset seed of the first trajectory");
 
   EmbeddingCommandOptions embedding_options;
-  CLI::App* embedding_cmd = app.add_subcommand("embedding", "Task-relevant embedding of a demonstration set");
-  embedding_cmd->add_option("--body", embedding_options.body, "hopper, walker or cheetah")->check(CLI::IsMember(body_names));
+  CLI::App* embedding_cmd =
+      app.add_subcommand("embedding", "Task-relevant embedding of a demonstration set");
+  embedding_cmd->add_option("--body", embedding_options.body, "hopper, walker or cheetah")
+      ->check(CLI::IsMember(body_names));
   embedding_cmd->add_option("--demos", embedding_options.demos, "demonstrations file")->required();
 
   CLI11_PARSE(app, argc, argv);
@@ -321,11 +356,13 @@ int main(int argc, char** argv) {
     else if (*train_cmd)
       with_environment(train_options.body, [&]<class Env>() { train_expert<Env>(train_options); });
     else if (*evaluate_cmd)
-      with_environment(evaluate_options.body, [&]<class Env>() { evaluate<Env>(evaluate_options); });
+      with_environment(evaluate_options.body,
+                       [&]<class Env>() { evaluate<Env>(evaluate_options); });
     else if (*demos_cmd)
       with_environment(demo_options.body, [&]<class Env>() { record_demos<Env>(demo_options); });
     else if (*embedding_cmd)
-      with_environment(embedding_options.body, [&]<class Env>() { embedding<Env>(embedding_options); });
+      with_environment(embedding_options.body,
+                       [&]<class Env>() { embedding<Env>(embedding_options); });
   } catch (const std::exception& e) {
     std::fprintf(stderr, "udil-walker: %s\n", e.what());
     return 1;

@@ -33,7 +33,7 @@ TYPED_TEST(SweepShippedDemos, RegenerateExactly) {
   for (std::size_t i = 0; i < fresh.trajectories.size(); ++i) {
     const auto& a = shipped.trajectories[i];
     const auto& b = fresh.trajectories[i];
-    ASSERT_EQ(a.states.rows(), TypeParam::episode_steps + 1);
+    ASSERT_EQ(a.states.rows(), TypeParam::horizon + 1);
     ASSERT_EQ(a.states.cols(), TypeParam::observation_dim);
     EXPECT_TRUE(a.states == b.states) << "trajectory " << i;  // bit for bit
     EXPECT_TRUE(a.actions == b.actions) << "trajectory " << i;
@@ -48,7 +48,7 @@ TEST(SweepExperts, ScoresOnFixedSeeds) {
   EXPECT_GE(scripted_score<Mediumstick>(20, 0), 0.9);
   EXPECT_GE(scripted_score<Longstick>(20, 0), 0.85);
   // A random policy almost never scores: the experts' scores come from their plans.
-  SweepEnv<Gripper> env;
+  SweepEnvironment<Gripper> env;
   RandomPolicy<Gripper> random(0);
   double random_score = 0.0;
   for (int i = 0; i < 20; ++i) {

@@ -30,11 +30,11 @@ bool inside_arena(const Pose& block) {
 }
 
 TYPED_TEST(SweepBodyTest, DimensionsAndEpisodeLength) {
-  SweepEnv<TypeParam> env;
+  SweepEnvironment<TypeParam> env;
   EXPECT_EQ(env.observation_dim(), TypeParam::has_fingers ? 17 : 16);
   EXPECT_EQ(env.action_dim(), TypeParam::has_fingers ? 3 : 2);
   env.reset(7);
-  typename SweepEnv<TypeParam>::Action a = SweepEnv<TypeParam>::Action::Zero();
+  typename SweepEnvironment<TypeParam>::Action a = SweepEnvironment<TypeParam>::Action::Zero();
   const int expected = std::is_same_v<TypeParam, Longstick> ? 50 : 100;
   for (int t = 1; t <= expected; ++t) {
     const auto s = env.step(a);
@@ -48,13 +48,13 @@ TYPED_TEST(SweepBodyTest, DimensionsAndEpisodeLength) {
 }
 
 TYPED_TEST(SweepBodyTest, BlocksStayInsideAndSpeedIsBounded) {
-  SweepEnv<TypeParam> env;
+  SweepEnvironment<TypeParam> env;
   RandomPolicy<TypeParam> policy(11);
   double max_speed = 0.0, max_move = 0.0;
   int steps = 0;
   for (std::uint64_t episode = 0; steps < 10000; ++episode) {
     env.reset(episode);
-    while (env.steps_taken() < TypeParam::episode_steps && steps < 10000) {
+    while (env.steps_taken() < TypeParam::horizon && steps < 10000) {
       const ArenaState before = env.state();
       auto action = policy.act(before);
       if (episode % 2 == 1) action(0) = 1.0;  // every other episode drives into walls and blocks
@@ -75,7 +75,7 @@ TYPED_TEST(SweepBodyTest, BlocksStayInsideAndSpeedIsBounded) {
 }
 
 TYPED_TEST(SweepBodyTest, ObservationLayoutMatchesTheReference) {
-  SweepEnv<TypeParam> env({.layout = Layout::demo});
+  SweepEnvironment<TypeParam> env({.layout = Layout::demo});
   const auto o = env.reset(0);
   const ArenaState s = env.state();
   EXPECT_NEAR(o(0), arena::robot_start_x, 1e-6);
@@ -93,7 +93,7 @@ TYPED_TEST(SweepBodyTest, ObservationLayoutMatchesTheReference) {
     EXPECT_NEAR(o(16), 1.0, 1e-6);  // fingers start open
   }
   // After moving, the observation still reads the state in the same order.
-  typename SweepEnv<TypeParam>::Action a = SweepEnv<TypeParam>::Action::Zero();
+  typename SweepEnvironment<TypeParam>::Action a = SweepEnvironment<TypeParam>::Action::Zero();
   a(0) = 0.5;
   a(1) = 0.3;
   const auto o2 = env.step(a).observation;
@@ -122,7 +122,7 @@ std::uint64_t hash_trajectory(const udil::Trajectory& t) {
 
 TYPED_TEST(SweepBodyTest, SameSeedSameTrajectoryBitForBit) {
   const auto run = [](std::uint64_t env_seed) {
-    SweepEnv<TypeParam> env;
+    SweepEnvironment<TypeParam> env;
     RandomPolicy<TypeParam> policy(5);
     run_episode(env, policy, 99);  // a previous episode must not leak into the next
     return hash_trajectory(run_episode(env, policy, env_seed));
@@ -179,12 +179,12 @@ TEST(SweepArena, GoalZoneAndRewards) {
 
 TEST(SweepArena, PushedBlockCountsAsInsideAndRewardsTakeTheirValues) {
   // Demo layout: the middle block at (0, 0) lies straight ahead of the robot at (0, -0.6).
-  SweepEnv<Shortstick> sparse({.layout = Layout::demo, .reward = RewardKind::sparse});
-  SweepEnv<Shortstick> dense({.layout = Layout::demo, .reward = RewardKind::dense});
+  SweepEnvironment<Shortstick> sparse({.layout = Layout::demo, .reward = RewardKind::sparse});
+  SweepEnvironment<Shortstick> dense({.layout = Layout::demo, .reward = RewardKind::dense});
   sparse.reset(0);
   dense.reset(0);
-  const SweepEnv<Shortstick>::Action forward(1.0, 0.0);
-  udil::Step<SweepEnv<Shortstick>::Observation> s, d;
+  const SweepEnvironment<Shortstick>::Action forward(1.0, 0.0);
+  udil::Step<SweepEnvironment<Shortstick>::Observation> s, d;
   for (int t = 0; t < 20; ++t) {
     s = sparse.step(forward);
     d = dense.step(forward);
@@ -202,11 +202,12 @@ TEST(SweepArena, PushedBlockCountsAsInsideAndRewardsTakeTheirValues) {
 }
 
 TEST(SweepArena, GripperFingersFollowA2) {
-  SweepEnv<Gripper> env({.layout = Layout::demo});
+  SweepEnvironment<Gripper> env({.layout = Layout::demo});
   env.reset(0);
   auto o = env.observation();
   EXPECT_NEAR(o(16), 1.0, 1e-6);  // open at the start
-  const SweepEnv<Gripper>::Action close(0.0, 0.0, 1.0), open(0.0, 0.0, -1.0), half(0.0, 0.0, 0.2);
+  const SweepEnvironment<Gripper>::Action close(0.0, 0.0, 1.0), open(0.0, 0.0, -1.0),
+      half(0.0, 0.0, 0.2);
   for (int t = 0; t < 8; ++t) o = env.step(close).observation;
   EXPECT_LT(o(16), 0.02);
   EXPECT_NEAR(env.state().finger_left, 0.0, 0.01);
@@ -221,12 +222,12 @@ TEST(SweepArena, GripperFingersFollowA2) {
 }
 
 TEST(SweepArena, TurnRateSaturates) {
-  SweepEnv<Shortstick> env({.layout = Layout::demo});
+  SweepEnvironment<Shortstick> env({.layout = Layout::demo});
   env.reset(0);
   double previous = 0.0;
-  for (int t = 0; t < 3; ++t) env.step(SweepEnv<Shortstick>::Action(0.0, 1.0));
+  for (int t = 0; t < 3; ++t) env.step(SweepEnvironment<Shortstick>::Action(0.0, 1.0));
   previous = env.state().robot.angle;
-  env.step(SweepEnv<Shortstick>::Action(0.0, 1.0));
+  env.step(SweepEnvironment<Shortstick>::Action(0.0, 1.0));
   // At most 2.5 rad/s: 0.3125 rad per env step once up to speed.
   EXPECT_NEAR(env.state().robot.angle - previous, drive::max_turn_rate / arena::steps_per_second,
               0.01);
@@ -238,7 +239,7 @@ namespace {
 
 TEST(SweepRollout, ObservationPolicySeesTheObservation) {
   using namespace udil::sweep;
-  SweepEnv<Shortstick> env({.layout = Layout::demo});
+  SweepEnvironment<Shortstick> env({.layout = Layout::demo});
   int calls = 0;
   // Drive forward while the robot is below y = 0.2, then stop: reads the observation's robot y.
   ObservationPolicy<Shortstick, std::function<Eigen::Vector2d(const Eigen::VectorXd&)>> policy(
@@ -248,9 +249,9 @@ TEST(SweepRollout, ObservationPolicySeesTheObservation) {
         return Eigen::Vector2d(o(1) < 0.2 ? 1.0 : 0.0, 0.0);
       });
   const udil::Trajectory t = run_episode(env, policy, 0);
-  EXPECT_EQ(calls, Shortstick::episode_steps);
-  EXPECT_EQ(t.states.rows(), Shortstick::episode_steps + 1);
-  EXPECT_NEAR(t.states(Shortstick::episode_steps, 1), 0.2, 0.12);
+  EXPECT_EQ(calls, Shortstick::horizon);
+  EXPECT_EQ(t.states.rows(), Shortstick::horizon + 1);
+  EXPECT_NEAR(t.states(Shortstick::horizon, 1), 0.2, 0.12);
 }
 
 }  // namespace

@@ -16,11 +16,14 @@ class WalkerShippedData : public ::testing::Test {};
 using Envs = ::testing::Types<HopperEnvironment, Walker2dEnvironment, CheetahEnvironment>;
 TYPED_TEST_SUITE(WalkerShippedData, Envs);
 
-std::string data_file(const std::string& name) { return std::string(UDIL_WALKER_DATA) + "/" + name; }
+std::string data_file(const std::string& name) {
+  return std::string(UDIL_WALKER_DATA) + "/" + name;
+}
 
 TYPED_TEST(WalkerShippedData, DemonstrationsAreTwentyFullEpisodesFromSeedsZeroToNineteen) {
   TypeParam env;
-  const udil::Demonstrations demos = udil::load_demonstrations(data_file(env.spec().name + "_demos.npz"));
+  const udil::Demonstrations demos =
+      udil::load_demonstrations(data_file(env.spec().name + "_demos.npz"));
   ASSERT_EQ(demos.trajectories.size(), 20u);
   double total_distance = 0.0, upright = 0.0;
   for (std::size_t i = 0; i < demos.trajectories.size(); ++i) {
@@ -56,7 +59,7 @@ TYPED_TEST(WalkerShippedData, ExpertMovesForwardFarBeyondRandomActions) {
   ASSERT_EQ(expert.action_dim(), env.action_dim());
   auto o = env.reset(0);
   for (int t = 0; t < 100; ++t) {
-    const Eigen::VectorXd a = expert(o);
+    const Eigen::VectorXd a = expert.act(o);
     ASSERT_LE(a.cwiseAbs().maxCoeff(), 1.0);
     o = env.step(a).observation;
   }
