@@ -10,6 +10,7 @@
 #include <udil/io/demonstrations.hpp>
 
 #include "common/animation.hpp"
+#include "common/body_option.hpp"
 #include "common/render.hpp"
 #include "sweep/draw.hpp"
 #include "sweep/rollout.hpp"
@@ -94,8 +95,7 @@ int main(int argc, char** argv) {
   std::uint64_t demo_seed = 0;
   auto* demos = app.add_subcommand(
       "demos", "write scripted-expert demonstrations <out-dir>/<body>_demos.npz");
-  demos->add_option("--body", demo_body, "gripper, shortstick, mediumstick, longstick or all")
-      ->capture_default_str();
+  udil::examples::add_body_option(*demos, "--body", demo_body, body_names, "body", "all");
   demos->add_option("--count", demo_count, "demonstrations per body")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
@@ -105,8 +105,7 @@ int main(int argc, char** argv) {
 
   RenderOptions ro;
   auto* render_cmd = app.add_subcommand("render", "PNG of a state, or GIF/MP4 of a rollout");
-  render_cmd->add_option("--body", ro.body, "gripper, shortstick, mediumstick or longstick")
-      ->capture_default_str();
+  udil::examples::add_body_option(*render_cmd, "--body", ro.body, body_names, "body");
   render_cmd->add_option("--policy", ro.policy, "scripted or random")->capture_default_str();
   render_cmd->add_option("--layout", ro.layout, "test or demo")->capture_default_str();
   render_cmd->add_option("--seed", ro.seed, "episode seed (also the random policy's)")
@@ -121,7 +120,7 @@ int main(int argc, char** argv) {
   int score_count = 100;
   std::uint64_t score_seed = 0;
   auto* score = app.add_subcommand("score", "mean final score of the scripted experts");
-  score->add_option("--body", score_body, "a body or all")->capture_default_str();
+  udil::examples::add_body_option(*score, "--body", score_body, body_names, "body", "all");
   score->add_option("--count", score_count, "episodes (seeds seed .. seed + count - 1)")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);

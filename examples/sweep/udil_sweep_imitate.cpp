@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include "common/allocator.hpp"
+#include "common/body_option.hpp"
 #include "common/embedding_option.hpp"
 #include "common/imitation.hpp"
 #include "common/resume.hpp"
@@ -130,12 +131,8 @@ int main(int argc, char** argv) {
   Options o;
   CLI::App app{
       "Cross-domain imitation on the sweep arena: learn from another body's demonstrations"};
-  app.add_option("--expert", o.expert, "body that demonstrated")
-      ->check(CLI::IsMember(body_names))
-      ->capture_default_str();
-  app.add_option("--learner", o.learner, "body that learns")
-      ->check(CLI::IsMember(body_names))
-      ->capture_default_str();
+  udil::examples::add_body_option(app, "--expert", o.expert, body_names, "body that demonstrated");
+  udil::examples::add_body_option(app, "--learner", o.learner, body_names, "body that learns");
   udil::examples::add_method_option(
       app, o.run.method,
       {"udil", "udil-frozen-g", "udil-states", "goal", "goal-full", "gwil", "reward",

@@ -16,6 +16,7 @@
 
 #include "common/allocator.hpp"
 #include "common/animation.hpp"
+#include "common/body_option.hpp"
 #include "common/render.hpp"
 #include "common/resume.hpp"
 #include "walker/draw.hpp"
@@ -271,8 +272,7 @@ int main(int argc, char** argv) {
   RenderOptions render_options;
   CLI::App* render_cmd = app.add_subcommand(
       "render", "Roll out a zero or random policy or an expert; write a PNG or a GIF/MP4");
-  render_cmd->add_option("--body", render_options.body, "hopper, walker or cheetah")
-      ->check(CLI::IsMember(body_names));
+  udil::examples::add_body_option(*render_cmd, "--body", render_options.body, body_names, "body");
   render_cmd->add_option("--policy", render_options.policy, "zero or random")
       ->check(CLI::IsMember({"zero", "random"}));
   render_cmd->add_option("--out", render_options.out,
@@ -287,8 +287,7 @@ int main(int argc, char** argv) {
 
   TrainOptions train_options;
   CLI::App* train_cmd = app.add_subcommand("train-expert", "Train a TD3 expert on the true reward");
-  train_cmd->add_option("--body", train_options.body, "hopper, walker or cheetah")
-      ->check(CLI::IsMember(body_names));
+  udil::examples::add_body_option(*train_cmd, "--body", train_options.body, body_names, "body");
   train_cmd->add_option("--steps", train_options.steps, "env steps of training");
   train_cmd->add_option("--seed", train_options.seed, "seed of networks, exploration and resets");
   train_cmd->add_option("--hidden", train_options.hidden, "hidden widths of actor and critics");
@@ -322,8 +321,8 @@ int main(int argc, char** argv) {
   EvaluateOptions evaluate_options;
   CLI::App* evaluate_cmd =
       app.add_subcommand("evaluate", "Return, distance and upright fraction of an expert");
-  evaluate_cmd->add_option("--body", evaluate_options.body, "hopper, walker or cheetah")
-      ->check(CLI::IsMember(body_names));
+  udil::examples::add_body_option(*evaluate_cmd, "--body", evaluate_options.body, body_names,
+                                  "body");
   evaluate_cmd->add_option("--expert", evaluate_options.expert, "expert file from train-expert")
       ->required();
   evaluate_cmd->add_option("--episodes", evaluate_options.episodes, "episodes")
@@ -334,8 +333,7 @@ int main(int argc, char** argv) {
   DemoOptions demo_options;
   CLI::App* demos_cmd =
       app.add_subcommand("demos", "Record expert demonstrations (states only, .npz)");
-  demos_cmd->add_option("--body", demo_options.body, "hopper, walker or cheetah")
-      ->check(CLI::IsMember(body_names));
+  udil::examples::add_body_option(*demos_cmd, "--body", demo_options.body, body_names, "body");
   demos_cmd->add_option("--expert", demo_options.expert, "expert file from train-expert")
       ->required();
   demos_cmd->add_option("--out", demo_options.out, "demonstrations file (.npz)")->required();
@@ -345,8 +343,8 @@ int main(int argc, char** argv) {
   EmbeddingCommandOptions embedding_options;
   CLI::App* embedding_cmd =
       app.add_subcommand("embedding", "Task-relevant embedding of a demonstration set");
-  embedding_cmd->add_option("--body", embedding_options.body, "hopper, walker or cheetah")
-      ->check(CLI::IsMember(body_names));
+  udil::examples::add_body_option(*embedding_cmd, "--body", embedding_options.body, body_names,
+                                  "body");
   embedding_cmd->add_option("--demos", embedding_options.demos, "demonstrations file")->required();
 
   CLI11_PARSE(app, argc, argv);

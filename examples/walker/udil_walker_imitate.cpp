@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include "common/allocator.hpp"
+#include "common/body_option.hpp"
 #include "common/embedding_option.hpp"
 #include "common/imitation.hpp"
 
@@ -42,9 +43,9 @@ void run(const Options& o) {
   // Part 1: what matters, from the expert's demonstrations alone.
   ExpertEmbedding expert = embed_expert(demos, o);
   udil::examples::EntryNames entries{observation_names(learner_env.spec()), expert.names};
-  std::printf("embedding (%s) of %td dimensions:",
-              udil::examples::embedding_size_name(o.embedding).c_str(),
-              expert.embedding.encoder.output_dim());
+  std::printf(
+      "embedding (%s) of %td dimensions:", udil::examples::embedding_size_name(o.embedding).c_str(),
+      expert.embedding.encoder.output_dim());
   for (const std::string& name : entries.embedding) std::printf(" %s", name.c_str());
   std::printf("\n");
   std::optional<udil::AffineEncoder<Eigen::Dynamic, float>> oracle;
@@ -64,12 +65,8 @@ int main(int argc, char** argv) {
   CLI::App app{
       "Cross-domain imitation on the planar walkers: learn to move from another body's "
       "demonstrations"};
-  app.add_option("--expert", o.expert, "body that demonstrated")
-      ->check(CLI::IsMember(body_names))
-      ->capture_default_str();
-  app.add_option("--learner", o.learner, "body that learns")
-      ->check(CLI::IsMember(body_names))
-      ->capture_default_str();
+  udil::examples::add_body_option(app, "--expert", o.expert, body_names, "body that demonstrated");
+  udil::examples::add_body_option(app, "--learner", o.learner, body_names, "body that learns");
   udil::examples::add_method_option(
       app, o.run.method, {"udil", "udil-frozen-g", "udil-states", "udil-oracle", "gwil"},
       "udil (learned g), udil-frozen-g, udil-states (D on single states, no time-invariance "

@@ -1,5 +1,6 @@
 // The example programs' shared command-line options (examples/common): what each accepts, what
 // it rejects, and the default it shows.
+#include "common/body_option.hpp"
 #include "common/embedding_option.hpp"
 #include "common/imitation.hpp"
 
@@ -67,6 +68,24 @@ TEST(MethodOption, OffersOnlyTheProgramsChoices) {
   EXPECT_EQ(udil::examples::method_name(method), "udil-frozen-g");
   const char* gwil[] = {"program", "--method", "gwil"};
   EXPECT_THROW(app.parse(3, gwil), CLI::ValidationError);
+}
+
+TEST(BodyOption, TakesOneOfTheBodiesAndListsThem) {
+  const std::vector<std::string> bodies{"hopper", "walker", "cheetah"};
+  EXPECT_EQ(udil::examples::either_of(bodies), "hopper, walker or cheetah");
+  std::string body = "hopper", every = "hopper";
+  CLI::App app;
+  auto* option = udil::examples::add_body_option(app, "--body", body, bodies, "body");
+  EXPECT_NE(option->get_description().find("hopper, walker or cheetah"), std::string::npos);
+  udil::examples::add_body_option(app, "--bodies", every, bodies, "bodies", "all");
+  const char* walker_all[] = {"program", "--body", "walker", "--bodies", "all"};
+  app.parse(5, walker_all);
+  EXPECT_EQ(body, "walker");
+  EXPECT_EQ(every, "all");
+  const char* all[] = {"program", "--body", "all"};
+  EXPECT_THROW(app.parse(3, all), CLI::ValidationError);
+  const char* ant[] = {"program", "--bodies", "ant"};
+  EXPECT_THROW(app.parse(3, ant), CLI::ValidationError);
 }
 
 }  // namespace

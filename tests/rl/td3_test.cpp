@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <limits>
+#include <string>
 #include <vector>
 
 namespace {
@@ -105,6 +106,24 @@ TEST(Td3, DelayedActorAndSoftTargets) {
   EXPECT_EQ(agent.update_count(), 3u);
 }
 
+TEST(Td3, RejectsABatchOfOtherShapesNamingTheAgent) {
+  udil::Rng rng(5);
+  udil::Td3<float> agent(2, 1, small_config(), rng);
+  auto wide = random_batch<float>(3, 1, 8, rng);
+  auto ragged = random_batch<float>(2, 1, 8, rng);
+  ragged.rewards.resize(1, 7);
+  for (const auto* batch : {&wide, &ragged}) {
+    try {
+      agent.update(*batch, rng);
+      ADD_FAILURE() << "a mismatched batch was accepted";
+    } catch (const udil::InvalidArgument& e) {
+      EXPECT_NE(std::string(e.what()).find("Td3::update: batch shapes"), std::string::npos)
+          << e.what();
+    }
+  }
+  EXPECT_EQ(agent.update_count(), 0u);
+}
+
 TEST(Td3, NonFiniteLossStopsWithoutTouchingParameters) {
   udil::Rng rng(5);
   udil::Td3<float> agent(2, 1, small_config(), rng);
@@ -143,8 +162,8 @@ TEST(Td3, SameSeedSameAgentAndCheckpointResumesExactly) {
   EXPECT_EQ(a.update_count(), resumed.update_count());
 }
 
-// A run_agent run interrupted after a checkpoint and continued from it takes the uninterrupted run's
-// steps: the same episode returns after the checkpoint, the same final networks.
+// A run_agent run interrupted after a checkpoint and continued from it takes the uninterrupted
+// run's steps: the same episode returns after the checkpoint, the same final networks.
 TEST(Td3, RunContinuedFromACheckpointEqualsTheUninterruptedRun) {
   udil::Td3Config config = small_config();
   config.random_steps = 100;
@@ -177,11 +196,12 @@ TEST(Td3, RunContinuedFromACheckpointEqualsTheUninterruptedRun) {
   udil::run_agent(env_b, first.agent, first.buffer, 300, first.rng, first.callbacks);
   EXPECT_EQ(first.checkpoints, (std::vector<std::uint64_t>{210}));
   Run resumed(config, path, 99);  // another initialisation: everything must come from the file
-  const std::uint64_t done = udil::load_run_checkpoint(path, resumed.agent, resumed.buffer, resumed.rng);
+  const std::uint64_t done =
+      udil::load_run_checkpoint(path, resumed.agent, resumed.buffer, resumed.rng);
   EXPECT_EQ(done, 210u);
   EXPECT_EQ(resumed.buffer.size(), 210);
   EXPECT_EQ(udil::run_agent(env_b, resumed.agent, resumed.buffer, 600 - done, resumed.rng,
-                          resumed.callbacks, done),
+                            resumed.callbacks, done),
             600u);
   EXPECT_EQ(resumed.checkpoints, (std::vector<std::uint64_t>{405}));
   const std::vector<std::pair<std::uint64_t, double>> after(whole.episodes.begin() + 14,

@@ -1,10 +1,10 @@
 #pragma once
 /// @file
 /// A replay buffer of raw learner transitions (s, a, r_env, s', terminated), one column per
-/// transition in the networks' scalar type, so a minibatch is a gather of contiguous columns. Rewards for imitation are never
-/// stored: learners recompute them from the current discriminator for every minibatch. A buffer
-/// may also keep a context per transition that is not part of the state (e.g. its time in the
-/// episode), which a learner's reward can read.
+/// transition in the networks' scalar type, so a minibatch is a gather of contiguous columns.
+/// Rewards for imitation are never stored: learners recompute them from the current discriminator
+/// for every minibatch. A buffer may also keep a context per transition that is not part of the
+/// state (e.g. its time in the episode), which a learner's reward can read.
 
 #include <udil/core/errors.hpp>
 #include <udil/core/random.hpp>
@@ -28,6 +28,19 @@ struct TransitionBatch {
   Matrix next_observations;  ///< observation_dim x B.
   Matrix not_terminal;       ///< 1 x B: 0 where the episode terminated (no bootstrap), else 1.
   Matrix contexts;           ///< context_dim x B (0 x B for a buffer without contexts).
+
+  /// Throws InvalidArgument naming `who` unless every matrix but `contexts` has B columns and the
+  /// observations and actions have `observation_dim` and `action_dim` rows.
+  void check_shapes(Eigen::Index observation_dim, Eigen::Index action_dim,
+                    const std::string& who) const {
+    const Eigen::Index b = observations.cols();
+    if (observations.rows() != observation_dim || actions.rows() != action_dim ||
+        next_observations.rows() != observation_dim || actions.cols() != b || rewards.cols() != b ||
+        next_observations.cols() != b || not_terminal.cols() != b)
+      throw InvalidArgument(who + ": batch shapes do not match the agent (observation_dim " +
+                            std::to_string(observation_dim) + ", action_dim " +
+                            std::to_string(action_dim) + ")");
+  }
 };
 
 /// A fixed-capacity ring buffer of transitions; the oldest are overwritten once it is full.
@@ -42,31 +55,34 @@ class ReplayBuffer {
                Eigen::Index context_dim = 0)
       : observation_dim_(observation_dim), action_dim_(action_dim), context_dim_(context_dim) {
     if (observation_dim <= 0 || action_dim <= 0 || capacity <= 0 || context_dim < 0)
-      throw InvalidArgument("ReplayBuffer: observation_dim, action_dim and capacity must be positive and "
-                            "context_dim non-negative (got " + std::to_string(observation_dim) + ", " +
-                            std::to_string(action_dim) + ", " + std::to_string(capacity) + ", " +
-                            std::to_string(context_dim) + ")");
+      throw InvalidArgument(
+          "ReplayBuffer: observation_dim, action_dim and capacity must be positive and "
+          "context_dim non-negative (got " +
+          std::to_string(observation_dim) + ", " + std::to_string(action_dim) + ", " +
+          std::to_string(capacity) + ", " + std::to_string(context_dim) + ")");
     storage_.resize(2 * observation_dim + action_dim + 2 + context_dim, capacity);
   }
 
   /// Append one transition. `terminated` is true only for a real terminal state, never for a
   /// time-limit end. Only for a buffer without contexts.
   template <class O, class A, class N>
-  void add(const Eigen::MatrixBase<O>& observation, const Eigen::MatrixBase<A>& action, double reward,
-           const Eigen::MatrixBase<N>& next_observation, bool terminated) {
+  void add(const Eigen::MatrixBase<O>& observation, const Eigen::MatrixBase<A>& action,
+           double reward, const Eigen::MatrixBase<N>& next_observation, bool terminated) {
     if (context_dim_ != 0)
-      throw InvalidArgument("ReplayBuffer::add: this buffer keeps a context of " + std::to_string(context_dim_) +
-                            " values per transition; pass it");
+      throw InvalidArgument("ReplayBuffer::add: this buffer keeps a context of " +
+                            std::to_string(context_dim_) + " values per transition; pass it");
     put(observation, action, reward, next_observation, terminated);
   }
 
   /// Append one transition with its context (`context_dim` values).
   template <class O, class A, class N, class C>
-  void add(const Eigen::MatrixBase<O>& observation, const Eigen::MatrixBase<A>& action, double reward,
-           const Eigen::MatrixBase<N>& next_observation, bool terminated, const Eigen::MatrixBase<C>& context) {
+  void add(const Eigen::MatrixBase<O>& observation, const Eigen::MatrixBase<A>& action,
+           double reward, const Eigen::MatrixBase<N>& next_observation, bool terminated,
+           const Eigen::MatrixBase<C>& context) {
     if (context.size() != context_dim_)
-      throw InvalidArgument("ReplayBuffer::add: expected a context of " + std::to_string(context_dim_) +
-                            " values, got " + std::to_string(context.size()));
+      throw InvalidArgument("ReplayBuffer::add: expected a context of " +
+                            std::to_string(context_dim_) + " values, got " +
+                            std::to_string(context.size()));
     check_sizes(observation.size(), action.size(), next_observation.size());
     storage_.col(cursor_).segment(context_row(), context_dim_) = context.template cast<Scalar>();
     put(observation, action, reward, next_observation, terminated);
@@ -85,7 +101,8 @@ class ReplayBuffer {
     // per field would touch five scattered places).
     const Eigen::Index o = observation_dim_, a = action_dim_;
     for (Eigen::Index j = 0; j < batch_size; ++j) {
-      const auto i = static_cast<Eigen::Index>(rng.uniform_index(static_cast<std::uint64_t>(size_)));
+      const auto i =
+          static_cast<Eigen::Index>(rng.uniform_index(static_cast<std::uint64_t>(size_)));
       const Scalar* column = storage_.data() + i * storage_.rows();
       std::copy_n(column, o, out.observations.data() + j * o);
       std::copy_n(column + action_row(), a, out.actions.data() + j * a);
@@ -111,7 +128,9 @@ class ReplayBuffer {
   /// All stored observations, observation_dim x size (oldest first only before wrap-around).
   auto observations() const { return storage_.topLeftCorner(observation_dim_, size_); }
   /// All stored next observations, observation_dim x size.
-  auto next_observations() const { return storage_.block(next_observation_row(), 0, observation_dim_, size_); }
+  auto next_observations() const {
+    return storage_.block(next_observation_row(), 0, observation_dim_, size_);
+  }
   /// All stored contexts, context_dim x size.
   auto contexts() const { return storage_.block(context_row(), 0, context_dim_, size_); }
 
@@ -131,41 +150,48 @@ class ReplayBuffer {
   /// Restore the contents saved under `prefix`; dimensions and capacity must match this buffer.
   void load(const Checkpoint& c, const std::string& prefix) {
     const auto meta = c.integers(prefix + "cursor_size_capacity");
-    if (meta.size() != 3 || meta[2] != static_cast<std::uint64_t>(capacity()) || meta[1] > meta[2] ||
-        meta[0] >= meta[2])
+    if (meta.size() != 3 || meta[2] != static_cast<std::uint64_t>(capacity()) ||
+        meta[1] > meta[2] || meta[0] >= meta[2])
       throw InvalidArgument("ReplayBuffer::load: the checkpoint's buffer (capacity " +
                             std::to_string(meta.size() == 3 ? meta[2] : 0) +
-                            ") does not fit this buffer (capacity " + std::to_string(capacity()) + ")");
+                            ") does not fit this buffer (capacity " + std::to_string(capacity()) +
+                            ")");
     const auto n = static_cast<Eigen::Index>(meta[1]);
     c.get(prefix + "observations", storage_.block(0, 0, observation_dim_, n));
     c.get(prefix + "actions", storage_.block(action_row(), 0, action_dim_, n));
     c.get(prefix + "rewards", storage_.block(reward_row(), 0, 1, n));
-    c.get(prefix + "next_observations", storage_.block(next_observation_row(), 0, observation_dim_, n));
+    c.get(prefix + "next_observations",
+          storage_.block(next_observation_row(), 0, observation_dim_, n));
     c.get(prefix + "not_terminal", storage_.block(not_terminal_row(), 0, 1, n));
-    if (context_dim_ > 0) c.get(prefix + "contexts", storage_.block(context_row(), 0, context_dim_, n));
+    if (context_dim_ > 0)
+      c.get(prefix + "contexts", storage_.block(context_row(), 0, context_dim_, n));
     cursor_ = static_cast<Eigen::Index>(meta[0]);
     size_ = n;
   }
 
  private:
   template <class O, class A, class N>
-  void put(const Eigen::MatrixBase<O>& observation, const Eigen::MatrixBase<A>& action, double reward,
-           const Eigen::MatrixBase<N>& next_observation, bool terminated) {
+  void put(const Eigen::MatrixBase<O>& observation, const Eigen::MatrixBase<A>& action,
+           double reward, const Eigen::MatrixBase<N>& next_observation, bool terminated) {
     check_sizes(observation.size(), action.size(), next_observation.size());
     storage_.col(cursor_).segment(0, observation_dim_) = observation.template cast<Scalar>();
     storage_.col(cursor_).segment(action_row(), action_dim_) = action.template cast<Scalar>();
     storage_(reward_row(), cursor_) = static_cast<Scalar>(reward);
-    storage_.col(cursor_).segment(next_observation_row(), observation_dim_) = next_observation.template cast<Scalar>();
+    storage_.col(cursor_).segment(next_observation_row(), observation_dim_) =
+        next_observation.template cast<Scalar>();
     storage_(not_terminal_row(), cursor_) = terminated ? Scalar(0) : Scalar(1);
     cursor_ = (cursor_ + 1) % capacity();
     if (size_ < capacity()) ++size_;
   }
 
-  void check_sizes(Eigen::Index observation, Eigen::Index action, Eigen::Index next_observation) const {
-    if (observation != observation_dim() || next_observation != observation_dim() || action != action_dim())
-      throw InvalidArgument("ReplayBuffer::add: expected observation size " + std::to_string(observation_dim()) +
-                            " and action size " + std::to_string(action_dim()) + ", got " +
-                            std::to_string(observation) + ", " + std::to_string(action) + ", " +
+  void check_sizes(Eigen::Index observation, Eigen::Index action,
+                   Eigen::Index next_observation) const {
+    if (observation != observation_dim() || next_observation != observation_dim() ||
+        action != action_dim())
+      throw InvalidArgument("ReplayBuffer::add: expected observation size " +
+                            std::to_string(observation_dim()) + " and action size " +
+                            std::to_string(action_dim()) + ", got " + std::to_string(observation) +
+                            ", " + std::to_string(action) + ", " +
                             std::to_string(next_observation));
   }
 

@@ -123,12 +123,8 @@ class Sac {
   /// temperature, then the critic targets every `target_update_period` updates. Throws
   /// `NumericalError` before changing any parameter if the critic loss is not finite.
   SacLosses update(const TransitionBatch<Scalar>& batch, Rng& rng) {
+    batch.check_shapes(observation_dim_, action_dim_, "Sac::update");
     const Eigen::Index b = batch.observations.cols();
-    if (batch.observations.rows() != observation_dim_ || batch.actions.rows() != action_dim_ ||
-        batch.next_observations.rows() != observation_dim_ || batch.actions.cols() != b ||
-        batch.rewards.cols() != b || batch.next_observations.cols() != b || batch.not_terminal.cols() != b)
-      throw InvalidArgument("Sac::update: batch shapes do not match the agent (observation_dim " +
-                            std::to_string(observation_dim_) + ", action_dim " + std::to_string(action_dim_) + ")");
     SacLosses losses;
     const Eigen::Index o = observation_dim_, a = action_dim_;
     const Scalar alpha = std::exp(log_temperature_(0));

@@ -122,12 +122,8 @@ class Td3 {
   /// One TD3 update on `batch` (its `rewards` row is the reward used). Throws `NumericalError`
   /// before changing any parameter if a loss is not finite.
   Td3Losses update(const TransitionBatch<Scalar>& batch, Rng& rng) {
+    batch.check_shapes(observation_dim_, action_dim_, "Td3::update");
     const Eigen::Index b = batch.observations.cols();
-    if (batch.observations.rows() != observation_dim_ || batch.actions.rows() != action_dim_ ||
-        batch.next_observations.rows() != observation_dim_ || batch.actions.cols() != b ||
-        batch.rewards.cols() != b || batch.next_observations.cols() != b || batch.not_terminal.cols() != b)
-      throw InvalidArgument("Td3::update: batch shapes do not match the agent (observation_dim " +
-                            std::to_string(observation_dim_) + ", action_dim " + std::to_string(action_dim_) + ")");
     Td3Losses losses;
     const Eigen::Index o = observation_dim_, a = action_dim_;
 
