@@ -106,8 +106,8 @@ figure rung3_hopper_from_cheetah_150k_session8 "rung 3: hopper from cheetah, wha
   "step-scaled g inputs=docs/runs/rung3_150k/hopper_from_cheetah_udil_stddiff_nonneg_every5_stdg_init025_stepscale_s[0-9]*.csv" \
   "D sees the time=docs/runs/rung3_150k/hopper_from_cheetah_udil_stddiff_nonneg_every5_stdg_init025_time_s[0-9]*.csv" \
   "g every D step=docs/runs/rung3_150k/hopper_from_cheetah_udil_stddiff_nonneg_every1_stdg_init025_s[0-9]*.csv"
-figure rung3_hopper_from_cheetah_time_1m "rung 3: hopper from cheetah, D sees the time, 1M env steps (tuning seeds)" "$distance" \
-  "the recipe + D sees the time=docs/runs/rung3_long/hopper_from_cheetah_udil_stddiff_nonneg_every5_stdg_init025_time_s[0-9]*.csv"
+figure rung3_hopper_from_cheetah_time_1m "rung 3: hopper from cheetah, D sees the time, 1M env steps (tuning seeds 100-102)" "$distance" \
+  "the recipe + D sees the time=docs/runs/rung3_long/hopper_from_cheetah_udil_stddiff_nonneg_every5_stdg_init025_time_s10[0-2].csv"
 figure rung3_hopper_from_cheetah_encoder_start_1m "rung 3: hopper from cheetah, g waits 100k env steps, 1M (tuning seeds)" "$distance" \
   "the recipe + D sees the time=docs/runs/rung3_long/hopper_from_cheetah_udil_stddiff_nonneg_every5_stdg_init025_time_s[0-9]*.csv" \
   "same, g waits 100k env steps=docs/runs/rung3_long/hopper_from_cheetah_udil_stddiff_nonneg_every5_stdg_init025_time_encstart100k_s[0-9]*.csv"
