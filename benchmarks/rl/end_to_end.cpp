@@ -270,9 +270,10 @@ RunInfo run(const Options& o) {
   const sweep::ExpertEmbedding expert =
       sweep::embed_expert(demos, {.seed = o.seed}, false, sweep::Longstick::observation_dim);
   const std::string embedding = ", embedding of " + std::to_string(expert.f.output_dim());
+  const DacConfig defaults;  // named: GCC 12 misreads a temporary's string as uninitialised
   if (o.learner == "dac-sweep")
     return train_adversarial<Timed<sweep::LongstickEnvironment>>(
-        expert.embedded, DacConfig{}, o,
+        expert.embedded, defaults, o,
         "UDIL, Longstick from the Gripper's demonstrations, learned g" + embedding);
   return train_td3(Timed(sweep::goal_distance_environment(sweep::LongstickEnvironment{}, expert)),
                    examples::imitation_td3_config(imitation_run(o)), o,

@@ -119,7 +119,8 @@ int run(const Options& o) {
   } else if (run.method == Method::gwil) {
     udil::examples::run_gwil<Env>(demos.trajectories.front().states, Env::horizon, run, "score");
   } else {
-    udil::examples::run_adversarial<Env>(expert.embedded, udil::DacConfig{}, run, "score");
+    const udil::DacConfig defaults;  // named: GCC 12 misreads a temporary's string as uninitialised
+    udil::examples::run_adversarial<Env>(expert.embedded, defaults, run, "score");
   }
   return 0;
 }

@@ -1,8 +1,12 @@
+#include <udil/baselines/gwil.hpp>
+#include <udil/rl/dac_learner.hpp>
 #include <udil/rl/detail/schedule.hpp>
+#include <udil/rl/run_schedule.hpp>
 
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace {
@@ -39,6 +43,32 @@ TEST(EventDue, IntervalZeroNeverFires) {
   EXPECT_FALSE(udil::detail::event_due(0, 0, next));
   EXPECT_FALSE(udil::detail::event_due(1000, 0, next));
   EXPECT_EQ(next, 0U);
+}
+
+// The message `config.validate()` throws, or "" if it accepts `config`.
+template <class Config>
+std::string rejection(const Config& config) {
+  try {
+    config.validate();
+  } catch (const udil::InvalidArgument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(RunSchedule, EachLearnersConfigRejectsABadScheduleUnderItsOwnName) {
+  udil::DacConfig dac;
+  udil::GwilConfig gwil;
+  EXPECT_EQ(rejection(dac), "");
+  EXPECT_EQ(rejection(gwil), "");
+  dac.checkpoint_interval = gwil.checkpoint_interval = 1000;
+  EXPECT_EQ(rejection(dac), "DacConfig::checkpoint_path: needed when checkpoint_interval > 0");
+  EXPECT_EQ(rejection(gwil), "GwilConfig::checkpoint_path: needed when checkpoint_interval > 0");
+  dac.checkpoint_path = gwil.checkpoint_path = "run.ckpt";
+  dac.evaluation_episodes = 0;
+  gwil.max_episode_steps = 0;
+  EXPECT_EQ(rejection(dac), "DacConfig::evaluation_episodes: must be >= 1");
+  EXPECT_EQ(rejection(gwil), "GwilConfig::max_episode_steps: must be >= 1");
 }
 
 }  // namespace

@@ -19,6 +19,7 @@
 #include <udil/rl/detail/schedule.hpp>
 #include <udil/rl/evaluation.hpp>
 #include <udil/rl/replay_buffer.hpp>
+#include <udil/rl/run_schedule.hpp>
 #include <udil/rl/td3.hpp>
 
 #include <Eigen/Core>
@@ -42,9 +43,9 @@ enum class GwilPoints {
   states_and_actions
 };
 
-/// Settings of a GwilLearner. Defaults: GWIL's (entropic GW, epsilon 5e-3, normalised distances)
-/// and udil's TD3 defaults (`Td3Config`; GWIL used SAC).
-struct GwilConfig {
+/// Settings of a GwilLearner (the run schedule's from `RunSchedule`). Defaults: GWIL's (entropic
+/// GW, epsilon 5e-3, normalised distances) and udil's TD3 defaults (`Td3Config`; GWIL used SAC).
+struct GwilConfig : RunSchedule {
   Td3Config td3{};                  ///< The policy learner (TD3 instead of GWIL's SAC).
   GromovWassersteinConfig gw{};     ///< The coupling's solver (GWIL: entropic, epsilon 5e-3).
   bool normalise_distances = true;  ///< Divide each distance matrix by its maximum (GWIL).
@@ -52,15 +53,6 @@ struct GwilConfig {
   /// Factor on the pseudo-rewards before they are stored (1: GWIL's formula; rewards lie in
   /// [-1/m, 0] for m learner points, so a factor of about m gives rewards of order one).
   double reward_scale = 1.0;
-  std::int64_t max_episode_steps = 100'000;  ///< Guard against episodes that never end.
-  std::uint64_t evaluation_interval =
-      10'000;  ///< Env steps between evaluations (checked at episode ends; 0 = never).
-  int evaluation_episodes = 10;  ///< Deterministic episodes per evaluation.
-  std::uint64_t evaluation_seed =
-      1'000'000;  ///< Evaluation episode i is reset with seed evaluation_seed + i.
-  std::string checkpoint_path;  ///< Checkpoint file (empty = none), written atomically ...
-  std::uint64_t checkpoint_interval =
-      0;  ///< ... at the first episode end after every this many env steps (0 = never).
 
   /// Throws `InvalidArgument` naming the first bad field.
   void validate() const {
@@ -69,10 +61,7 @@ struct GwilConfig {
     const auto fail = [](const std::string& what) { throw InvalidArgument("GwilConfig::" + what); };
     if (!(reward_scale > 0) || !std::isfinite(reward_scale))
       fail("reward_scale: must be finite and > 0");
-    if (max_episode_steps < 1) fail("max_episode_steps: must be >= 1");
-    if (evaluation_episodes < 1) fail("evaluation_episodes: must be >= 1");
-    if (checkpoint_interval > 0 && checkpoint_path.empty())
-      fail("checkpoint_path: needed when checkpoint_interval > 0");
+    validate_schedule("GwilConfig");
   }
 };
 

@@ -21,6 +21,7 @@
 #include <udil/rl/detail/schedule.hpp>
 #include <udil/rl/evaluation.hpp>
 #include <udil/rl/replay_buffer.hpp>
+#include <udil/rl/run_schedule.hpp>
 #include <udil/rl/td3.hpp>
 
 #include <Eigen/Core>
@@ -59,8 +60,9 @@ inline Td3Config dac_td3_config() {
   return c;
 }
 
-/// Settings of a DacLearner. Defaults: DAC (google-research/dac) and the paper's appendix.
-struct DacConfig {
+/// Settings of a DacLearner (the run schedule's from `RunSchedule`). Defaults: DAC
+/// (google-research/dac) and the paper's appendix.
+struct DacConfig : RunSchedule {
   Td3Config td3 = dac_td3_config();  ///< The policy learner (DAC's TD3 settings).
   /// The discriminator (DAC: 256-256 tanh, orthogonal init, Adam 1e-3, gradient penalty 10);
   /// `embedding_dim` is taken from the expert data, `transitions = false` is the state-only
@@ -119,16 +121,6 @@ struct DacConfig {
   /// Keep every k-th expert transition from a random offset per trajectory (DAC: 20; 1 keeps all).
   int expert_subsampling = 20;
   UpdateSchedule schedule = UpdateSchedule::per_episode;  ///< Update schedule (DAC: per episode).
-  std::int64_t max_episode_steps =
-      100'000;  ///< Guard against environments that never end an episode.
-  std::uint64_t evaluation_interval =
-      10'000;  ///< Env steps between evaluations (checked at episode ends; 0 = never).
-  int evaluation_episodes = 10;  ///< Deterministic episodes per evaluation.
-  std::uint64_t evaluation_seed =
-      1'000'000;         ///< Evaluation episode i is reset with seed evaluation_seed + i.
-  std::string checkpoint_path;  ///< Checkpoint file (empty = none), written atomically ...
-  std::uint64_t checkpoint_interval =
-      0;  ///< ... every this many env steps, at an episode end (0 = never).
 
   /// Throws `InvalidArgument` naming the first bad field.
   void validate() const {
@@ -139,10 +131,7 @@ struct DacConfig {
     if (!(encoder_learning_rate > 0)) fail("encoder_learning_rate: must be > 0");
     if (encoder_every < 1) fail("encoder_every: must be >= 1");
     if (expert_subsampling < 1) fail("expert_subsampling: must be >= 1");
-    if (max_episode_steps < 1) fail("max_episode_steps: must be >= 1");
-    if (evaluation_episodes < 1) fail("evaluation_episodes: must be >= 1");
-    if (checkpoint_interval > 0 && checkpoint_path.empty())
-      fail("checkpoint_path: needed when checkpoint_interval > 0");
+    validate_schedule("DacConfig");
     if (scale_encoder_inputs_by_step && !standardize_encoder_inputs)
       fail("scale_encoder_inputs_by_step: needs standardize_encoder_inputs");
     if (encoder_fits_change_only &&
