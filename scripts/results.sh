@@ -80,9 +80,10 @@ figure sweep_final_longstick_from_gripper "Longstick from Gripper, seeds 0-5" "s
   "simplified UDIL (median goal, final-spread weighting)=docs/runs/sweep_final/longstick_from_gripper_goal_median_spread_s[0-9]*.csv" \
   "XIRL-style full-state baseline=docs/runs/sweep_final/longstick_from_gripper_goal-full_s[0-9]*.csv" \
   "sparse reward (ceiling)=docs/runs/sweep_final/longstick_from_gripper_reward_s[0-9]*.csv"
-figure sweep_gripper_ceiling "Gripper on its own dense reward: TD3 and SAC, 64 wide" "score (fraction of blocks in the zone)" \
+figure sweep_gripper_ceiling "Gripper on its own dense reward: TD3 and SAC, 64 and 256 wide" "score (fraction of blocks in the zone)" \
   "TD3 (DAC's settings)=docs/runs/sweep_gripper_ceiling/gripper_reward-dense_td3_s[0-9]*.csv" \
-  "SAC (batch 256, Adam 3e-4)=docs/runs/sweep_gripper_ceiling/gripper_reward-dense_sac_s[0-9]*.csv"
+  "SAC (batch 256, Adam 3e-4)=docs/runs/sweep_gripper_ceiling/gripper_reward-dense_sac_s[0-9]*.csv" \
+  "SAC, 256 wide=docs/runs/sweep_gripper_ceiling/gripper_reward-dense_sac256_s[0-9]*.csv"
 figure rung3_cheetah_from_hopper_150k "rung 3: cheetah from hopper, g's inputs" "$distance" \
   "standardised g inputs, every 10=docs/runs/rung3_150k/cheetah_from_hopper_udil_stddiff_nonneg_every10_stdg_s[0-9]*.csv" \
   "raw g inputs, g from 0.25, every 5=docs/runs/rung3_150k/cheetah_from_hopper_udil_stddiff_nonneg_every5_rawg_init025_s[0-9]*.csv" \
