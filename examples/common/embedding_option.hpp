@@ -19,12 +19,14 @@ namespace udil::examples {
     options.size = choice == "elbow" ? EmbeddingSize::elbow : EmbeddingSize::all;
     return true;
   }
+  // Digits only (no sign, space or suffix), and few enough that std::stoi cannot overflow.
   const bool digits =
       !choice.empty() && choice.size() <= 9 &&
       std::all_of(choice.begin(), choice.end(), [](char c) { return c >= '0' && c <= '9'; });
-  if (!digits || std::stoi(choice) < 1) return false;
+  const int d = digits ? std::stoi(choice) : 0;
+  if (d < 1) return false;
   options.size = EmbeddingSize::top_d;
-  options.top_d = std::stoi(choice);
+  options.top_d = d;
   return true;
 }
 
