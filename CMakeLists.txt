@@ -40,6 +40,7 @@ option(UDIL_BUILD_TESTS "Build the tests" ON)
 option(UDIL_BUILD_EXAMPLES "Build the example programs and environments" ON)
 option(UDIL_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(UDIL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(UDIL_WARNINGS_AS_ERRORS "Fail the build on any warning in udil's own code (CI)" OFF)
 # Measured (docs/benchmarks-nn.md): with portable flags OpenBLAS is faster at 64- and 256-wide
 # layers; with -march=native Eigen's own kernels are faster at both and OpenBLAS should be off.
 option(UDIL_USE_OPENBLAS "Route Eigen's matrix products in examples and benchmarks to OpenBLAS" ON)
@@ -53,6 +54,9 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 # Warnings and sanitizers for udil's own targets only (udil_dev_options).
 add_library(udil_dev_options INTERFACE)
 target_compile_options(udil_dev_options INTERFACE -Wall -Wextra -Wpedantic)
+if(UDIL_WARNINGS_AS_ERRORS)
+  target_compile_options(udil_dev_options INTERFACE -Werror)
+endif()
 if(UDIL_SANITIZE)
   target_compile_options(udil_dev_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
                                                     -fno-sanitize-recover=undefined)

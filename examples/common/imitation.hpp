@@ -119,6 +119,15 @@ inline CLI::Option* add_method_option(CLI::App& app, Method& method,
       ->default_str(method_name(method));
 }
 
+/// The --discriminator-input choice that `d`'s features and standardisation make.
+inline std::string discriminator_input_name(const DiscriminatorConfig& d) {
+  const std::string form = d.features == TransitionFeatures::difference ? "difference"
+                           : d.features == TransitionFeatures::change   ? "change"
+                                                                        : "stacked";
+  if (!d.standardize_inputs) return form;
+  return form == "stacked" ? "standardized" : "standardized-" + form;
+}
+
 /// Adds --discriminator-input, which sets how D sees a transition in `d`: stacked [z; z'] (DAC,
 /// the paper), difference [z; z' - z], change z' - z alone, each optionally standardized- (every
 /// feature standardised by the expert's mean and sd).
@@ -141,7 +150,7 @@ inline CLI::Option* add_discriminator_input_option(CLI::App& app, DiscriminatorC
           "and standardized-change standardise each feature by the expert's mean and sd")
       ->check(CLI::IsMember({"stacked", "difference", "change", "standardized",
                              "standardized-difference", "standardized-change"}))
-      ->default_str("stacked");
+      ->default_str(discriminator_input_name(d));
 }
 
 /// Adds --encoder-loss: what g minimises to fool D (minimax, the paper, or non-saturating).

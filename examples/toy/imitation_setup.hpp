@@ -32,11 +32,13 @@ inline std::vector<Eigen::MatrixXd> expert_trajectories(int n, const PointMass::
 }
 
 /// DAC settings scaled down for the toys: 64-64 networks, 600 random steps, no actor learning-rate
-/// halving, every expert transition, one encoder step per 5 discriminator steps, evaluations of 20
-/// episodes every 1500 env steps, and no gradient penalty: the penalty pulls D's input gradient
-/// toward norm 1, so on these toys, whose states span about one unit and move 0.03-0.07 per step,
-/// D's logits could differ by little more than those distances (accuracy about 0.55-0.6 with
-/// DAC's coefficient 10) and neither the policy's rewards nor g's gradient carried a usable signal.
+/// halving, every expert transition, evaluations of 20 episodes every 1500 env steps; and what
+/// learning g across domains took here (docs/notes/2026-12-18-session13.md; the stacked D of DAC
+/// stays reachable through `discriminator.features`): D sees [z; z' - z] standardised by the
+/// expert's statistics and each transition's time, with DAC's penalty 10; one g step per D step;
+/// and a price of 1 on the correlation of g's outputs (`encoder_decorrelation`), without which a
+/// third to a half of the seeds fold g onto the line through the goal. Rotated view, 30k env
+/// steps, seeds 0-5: 0.89 +- 0.01 of the expert with the price, 0.02 +- 0.39 without.
 inline DacConfig small_dac_config() {
   DacConfig c;
   c.td3.actor_hidden = {64, 64};
@@ -44,9 +46,12 @@ inline DacConfig small_dac_config() {
   c.td3.random_steps = 600;
   c.td3.actor_lr_halving_period = 0;
   c.discriminator.hidden = {64, 64};
-  c.discriminator.gradient_penalty = 0.0;
+  c.discriminator.features = TransitionFeatures::difference;
+  c.discriminator.standardize_inputs = true;
+  c.time_in_embedding = true;
   c.expert_subsampling = 1;
-  c.encoder_every = 5;
+  c.encoder_every = 1;
+  c.encoder_decorrelation = 1.0;
   c.evaluation_interval = 1500;
   c.evaluation_episodes = 20;
   return c;

@@ -6,8 +6,8 @@
 //
 //   udil-toy-cross-domain [--steps 12000] [--seed 1] [--gradient-penalty 10] [--encoder-lr 1e-3]
 //                         [--encoder-every 1] [--encoder-start 0] [--reward airl|gail]
-//                         [--encoder-bias] [--frozen] [--oracle] [--rotated]
-//                         [--time-in-embedding] [--time-in-policy] [--csv run.csv]
+//                         [--encoder-bias] [--decorrelation 1] [--frozen] [--oracle] [--rotated]
+//                         [--no-time-in-embedding] [--time-in-policy] [--csv run.csv]
 #include <toy/cross_domain_point_mass.hpp>
 #include <toy/imitation_setup.hpp>
 
@@ -70,8 +70,13 @@ int main(int argc, char** argv) {
                  "env steps before g's first step (the paper: 0)")
       ->capture_default_str();
   app.add_flag("--encoder-bias", config.encoder_bias, "learn a bias in g");
-  app.add_flag("--time-in-embedding", config.time_in_embedding,
-               "D sees each transition's time in its episode (t / T) beside z (the paper: no)");
+  app.add_option("--decorrelation", config.encoder_decorrelation,
+                 "weight of -log det of the correlation of g's outputs in g's loss (the paper: 0)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_flag("--time-in-embedding,!--no-time-in-embedding", config.time_in_embedding,
+               "D sees each transition's time in its episode (t / T) beside z (default: yes; "
+               "the paper: no)");
   app.add_flag("--time-in-policy", config.time_in_policy,
                "the policy and its critics see t / T after the state (the paper: no)");
   app.add_flag("--frozen", frozen, "never train g (the ablation)");

@@ -50,6 +50,7 @@ struct ImitationOptions {
   DiscriminatorConfig discriminator;        ///< Only its input options are used.
   EncoderLoss encoder_loss = EncoderLoss::minimax;  ///< g's objective (paper: minimax).
   bool encoder_fits_change_only = false;  ///< g fools D through z' - z alone.
+  double encoder_decorrelation = 0.0;      ///< Weight of the price on g's output correlation.
   bool time_in_embedding = false;          ///< D sees each transition's time in its episode.
   bool time_in_policy = false;             ///< The policy and critics see the time.
   int expert_subsampling = 20;  ///< Keep every k-th expert transition (DAC: 20).
@@ -62,6 +63,7 @@ inline DacConfig paper_config(const ImitationOptions& o) {
   c.expert_subsampling = o.expert_subsampling;
   c.encoder_loss = o.encoder_loss;
   c.encoder_fits_change_only = o.encoder_fits_change_only;
+  c.encoder_decorrelation = o.encoder_decorrelation;
   c.time_in_embedding = o.time_in_embedding;
   c.time_in_policy = o.time_in_policy;
   c.encoder_bound = o.encoder_bound;

@@ -104,6 +104,11 @@ int main(int argc, char** argv) {
   app.add_flag("--encoder-fits-change-only", o.encoder_fits_change_only,
                "g fools D through the change z' - z alone (D and the reward still see the level "
                "z); needs --discriminator-input difference or standardized-difference");
+  app.add_option("--decorrelation", o.encoder_decorrelation,
+                 "weight of -log det of the correlation of g's outputs over each batch in g's "
+                 "loss: keeps g's outputs from folding onto one direction (the paper: 0)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   app.add_flag("--time-in-embedding", o.time_in_embedding,
                "D sees each transition's time in its episode (t / T, T the demonstrations' "
                "length) beside z, from the demonstration's row and the learner's step count, "

@@ -19,6 +19,11 @@ udil::DacConfig tiny_config() {
   c.td3.random_steps = 150;
   c.discriminator.hidden = {16, 16};
   c.discriminator.gradient_penalty = 10.0;  // determinism and resume cover its random interpolates
+  // DAC's D on [z; z'] without the time, whose layout the tests below read; the toys' price on
+  // g's output correlation stays, so determinism and resume cover it.
+  c.discriminator.features = udil::TransitionFeatures::stacked;
+  c.discriminator.standardize_inputs = false;
+  c.time_in_embedding = false;
   c.evaluation_interval = 150;
   c.evaluation_episodes = 3;
   return c;
@@ -73,6 +78,10 @@ TEST(DacLearner, RejectsBadExpertDataAndSettings) {
   demos[1](3, 1) = std::numeric_limits<double>::quiet_NaN();
   EXPECT_THROW(Learner(udil::toy::PointMass{}, demos, c, 0), udil::InvalidArgument);
   c.encoder_every = 0;
+  EXPECT_THROW(Learner(udil::toy::PointMass{}, udil::toy::expert_trajectories(2), c, 0),
+               udil::InvalidArgument);
+  c = tiny_config();
+  c.encoder_decorrelation = -1.0;
   EXPECT_THROW(Learner(udil::toy::PointMass{}, udil::toy::expert_trajectories(2), c, 0),
                udil::InvalidArgument);
   c = tiny_config();

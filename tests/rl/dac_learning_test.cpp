@@ -47,7 +47,7 @@ double settled(const std::vector<udil::EvaluationPoint>& curve) {
 // Cross domain: the learner sees (-2y, d1, 0.5x, d2). With the learned g it reaches >= 70% of the
 // expert's score; g drops the distractors and maps the learner's goal close to the expert's. With
 // g frozen at its initialisation the learner moves away from the goal. (One seed; across seeds 1-6
-// at 20k steps, 4 of 6 end >= 0.7: docs/rl.md.)
+// at 20k steps, 6 of 6 end >= 0.7, 0.85 +- 0.02: docs/results.md.)
 TEST(DacLearning, CrossDomainReachesSeventyPercentOnlyWithTheLearnedEncoder) {
   using Learner = udil::DacLearner<udil::toy::CrossDomainPointMass>;
   const auto task = udil::toy::off_origin_point_mass();
@@ -81,13 +81,15 @@ namespace {
 // Cross domain through a view that mixes the coordinates (R(50 deg) diag(1.5, 0.75), actions
 // through R(-30 deg)): no permutation or axis scaling undoes it, so g must learn a rotation. The
 // learner reaches >= 70% of the expert, and g composed with the view is the identity or the
-// mirror x <-> y (equally valid: the goal (1, 1) lies on the mirror's axis), within 0.3.
-// (One seed; the program's results over seeds: docs/notes/2026-12-15-ladder-and-discriminator-input.md.)
+// mirror x <-> y (equally valid: the goal (1, 1) lies on the mirror's axis), within 0.3. Seed 104
+// folds g onto one direction without the price on its outputs' correlation (-0.81 of the expert
+// with `encoder_decorrelation = 0`; 0.83 with it). Over seeds:
+// docs/notes/2026-12-18-session13.md.
 TEST(DacLearning, CrossDomainLearnsAMixingMap) {
   const auto task = udil::toy::CrossDomainPointMass::rotated_view();
   const auto demos = expert_trajectories(20, task.task);
   udil::DacLearner<udil::toy::CrossDomainPointMass> learner(
-      udil::toy::CrossDomainPointMass(task), demos, small_dac_config(), 100);
+      udil::toy::CrossDomainPointMass(task), demos, small_dac_config(), 104);
   learner.train(30000);
   print_curve("rotated view, learned g", learner.learning_curve());
   const Eigen::MatrixXd w = learner.encoder().weights().cast<double>();

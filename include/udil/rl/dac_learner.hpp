@@ -12,6 +12,7 @@
 #include <udil/core/errors.hpp>
 #include <udil/core/random.hpp>
 #include <udil/imitation/affine_encoder.hpp>
+#include <udil/imitation/decorrelation.hpp>
 #include <udil/imitation/discriminator.hpp>
 #include <udil/nn/serialization.hpp>
 #include <udil/io/checkpoint.hpp>
@@ -107,6 +108,11 @@ struct DacConfig : RunSchedule {
   /// m from a hopper that moves 18 m, with |W| <= 5) otherwise pulls g onto whatever entries hold an
   /// offset. Needs D's `difference` features (paper: off).
   bool encoder_fits_change_only = false;
+  /// Weight of a price on the correlation of g's outputs over each learner batch, -log det R
+  /// (correlation_log_det_price), added to g's loss: it keeps g from folding a map that mixes
+  /// coordinates onto one direction of the embedding, which fools D about as well early on
+  /// (paper: 0, none).
+  double encoder_decorrelation = 0.0;
   /// D sees each transition's time in its episode beside z: the embedding D reads gets one more
   /// entry, t / T (T: the longest demonstration's transitions), from the demonstration's row for
   /// the expert and from the step count for the learner, never from g. The expert's level moves
@@ -131,6 +137,7 @@ struct DacConfig : RunSchedule {
     if (!(encoder_learning_rate > 0)) fail("encoder_learning_rate: must be > 0");
     if (encoder_every < 1) fail("encoder_every: must be >= 1");
     if (expert_subsampling < 1) fail("expert_subsampling: must be >= 1");
+    if (!(encoder_decorrelation >= 0)) fail("encoder_decorrelation: must be >= 0");
     validate_schedule("DacConfig");
     if (scale_encoder_inputs_by_step && !standardize_encoder_inputs)
       fail("scale_encoder_inputs_by_step: needs standardize_encoder_inputs");
@@ -534,6 +541,11 @@ class DacLearner {
       }
       const Eigen::Index d = encoder_.output_dim(), e = discriminator_.embedding_dim();
       if (config_.encoder_fits_change_only) keep_change_path(encoder_gradient_, e);
+      if (config_.encoder_decorrelation > 0) {
+        correlation_log_det_price<Scalar>(z_, decorrelation_gradient_);
+        encoder_gradient_.topRows(d) +=
+            static_cast<Scalar>(config_.encoder_decorrelation) * decorrelation_gradient_;
+      }
       encoder_.backward(learner_batch_.observations, encoder_gradient_.topRows(d));
       if (config_.discriminator.transitions)
         encoder_.backward(learner_batch_.next_observations, encoder_gradient_.middleRows(e, d));
@@ -618,7 +630,7 @@ class DacLearner {
   // Workspace.
   TransitionBatch<Scalar> learner_batch_, policy_batch_, timed_batch_;
   Matrix expert_batch_, learner_inputs_, z_, z_next_, z_timed_, z_next_timed_, reward_row_,
-      encoder_gradient_;
+      encoder_gradient_, decorrelation_gradient_;
 };
 
 }  // namespace udil
