@@ -113,7 +113,10 @@ figure rung3_hopper_from_cheetah_encoder_start_1m "rung 3: hopper from cheetah, 
   "the recipe + D sees the time=docs/runs/rung3_long/hopper_from_cheetah_udil_stddiff_nonneg_every5_stdg_init025_time_s[0-9]*.csv" \
   "same, g waits 100k env steps=docs/runs/rung3_long/hopper_from_cheetah_udil_stddiff_nonneg_every5_stdg_init025_time_encstart100k_s[0-9]*.csv"
 figure walker_1m_time_hopper_from_cheetah "hopper from cheetah, 1M env steps, seeds 0-5 (the recipe + D sees the time)" "$distance" \
-  "UDIL (the recipe + D sees the time, 64 wide)=docs/runs/walker_1m_time/hopper_from_cheetah_udil_s[0-9]*.csv"
+  "UDIL (the recipe + D sees the time, 64 wide)=docs/runs/walker_1m_time/hopper_from_cheetah_udil_s[0-9]*.csv" \
+  "g frozen=docs/runs/walker_1m_time/hopper_from_cheetah_frozen_s[0-9]*.csv"
+figure walker_1m_time_cheetah_from_hopper "cheetah from hopper, 1M env steps (the recipe + D sees the time)" "$distance" \
+  "UDIL (64 wide)=docs/runs/walker_1m_time/cheetah_from_hopper_udil_s[0-9]*.csv"
 figure toy_rotated_decorrelation "rotated point-mass toy, seeds 0-5 (30k env steps)" "task metric (expert 1.00)" \
   "learned g, price on its outputs' correlation (the toy's default)=docs/runs/toy_rotated/rotated_decorrelation1_s[0-9]*.csv" \
   "learned g, no price=docs/runs/toy_rotated/rotated_nodecorrelation_s[0-9]*.csv" \
