@@ -58,8 +58,6 @@ figure rung3_150k_embedding_and_reverse "rung 3 with g on standardised states: 1
   "hopper from cheetah, (torso_x, fthigh_angle)=docs/runs/rung3_150k/hopper_from_cheetah_udil_stddiff_nonneg_every10_stdg_s[0-9]*.csv" \
   "hopper from cheetah, torso_x only=docs/runs/rung3_150k/hopper_from_cheetah_udil_stddiff_nonneg_every10_stdg_e1_s[0-9]*.csv" \
   "cheetah from hopper=docs/runs/rung3_150k/cheetah_from_hopper_udil_stddiff_nonneg_every10_stdg_s[0-9]*.csv"
-figure rung3_hopper_from_cheetah_long "rung 3: hopper from cheetah, g on standardised states, seed 100" "$distance" \
-  "nonnegative g, every 10, standardised g inputs=docs/runs/rung3_long/hopper_from_cheetah_udil_stddiff_nonneg_every10_stdg_s[0-9]*.csv"
 figure sweep_goal_weighting_longstick "Longstick from Gripper: goal distance in f, XIRL's and spread-weighted" "score (fraction of blocks in the zone)" \
   "goal distance in f (XIRL's)=docs/runs/sweep_ceiling/longstick_from_gripper_goal_s[0-9]*.csv" \
   "goal distance in f, final-spread weighting=docs/runs/sweep_spread/longstick_from_gripper_goal_spread_s[0-9]*.csv" \

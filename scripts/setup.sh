@@ -17,10 +17,10 @@ if [ ${#missing[@]} -gt 0 ]; then
   sudo_if_needed env DEBIAN_FRONTEND=noninteractive apt-get install -y -q "${missing[@]}"
 fi
 
-# UDIL_WARNINGS_AS_ERRORS=1 in the environment makes any warning in udil's own code fail the
+# UDIL_WARNINGS_AS_ERRORS=ON in the environment makes any warning in udil's own code fail the
 # build (CI does this).
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release \
-  -DUDIL_WARNINGS_AS_ERRORS="$([[ -n "${UDIL_WARNINGS_AS_ERRORS:-}" ]] && echo ON || echo OFF)"
+  -DUDIL_WARNINGS_AS_ERRORS="${UDIL_WARNINGS_AS_ERRORS:-OFF}"
 cmake --build build
 
 # The main example on a small default: the Longstick learns SweepToTop from the Gripper's

@@ -82,8 +82,9 @@ namespace {
 // through R(-30 deg)): no permutation or axis scaling undoes it, so g must learn a rotation. The
 // learner reaches >= 70% of the expert, and g composed with the view is the identity or the
 // mirror x <-> y (equally valid: the goal (1, 1) lies on the mirror's axis), within 0.3. Seed 104
-// folds g onto one direction without the price on its outputs' correlation (-0.81 of the expert
-// with `encoder_decorrelation = 0`; 0.83 with it). Over seeds:
+// folds g onto one direction without the price on its outputs' correlation: with
+// `encoder_decorrelation = 0` this test fails, the last evaluations near -0.85 of the expert
+// (0.87 with it). Over seeds:
 // docs/notes/2026-12-18-session13.md.
 TEST(DacLearning, CrossDomainLearnsAMixingMap) {
   const auto task = udil::toy::CrossDomainPointMass::rotated_view();

@@ -30,8 +30,8 @@ double correlation_log_det_price(
                           std::to_string(n));
   gradient.setZero(d, n);
   if (d < 2) return 0.0;
-  const Eigen::MatrixXd centred =
-      z.template cast<double>().colwise() - z.template cast<double>().rowwise().mean();
+  const Eigen::MatrixXd zd = z.template cast<double>();
+  const Eigen::MatrixXd centred = zd.colwise() - zd.rowwise().mean();
   Eigen::MatrixXd c = centred * centred.transpose() / static_cast<double>(n - 1);
   c.diagonal() = c.diagonal() * (1.0 + ridge) + Eigen::VectorXd::Constant(d, 1e-30);
   const Eigen::LDLT<Eigen::MatrixXd> ldlt(c);
