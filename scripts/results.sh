@@ -112,7 +112,12 @@ figure rung3_hopper_from_cheetah_encoder_start_1m "rung 3: hopper from cheetah, 
   "same, g waits 100k env steps=docs/runs/rung3_long/hopper_from_cheetah_udil_stddiff_nonneg_every5_stdg_init025_time_encstart100k_s[0-9]*.csv"
 figure rung3_hopper_from_cheetah_decorrelation_1m "rung 3: hopper from cheetah, a price on g's output correlation, 1M (tuning seeds)" "$distance" \
   "the recipe + D sees the time=docs/runs/rung3_long/hopper_from_cheetah_udil_stddiff_nonneg_every5_stdg_init025_time_s[0-9]*.csv" \
-  "same + decorrelation 1=docs/runs/rung3_long/hopper_from_cheetah_udil_stddiff_nonneg_every5_stdg_init025_time_dec1_s[0-9]*.csv"
+  "same + decorrelation 1=docs/runs/rung3_long/hopper_from_cheetah_udil_stddiff_nonneg_every5_stdg_init025_time_dec1_s[0-9]*.csv" \
+  "same + decorrelation 1, g every D step=docs/runs/rung3_long/hopper_from_cheetah_udil_stddiff_nonneg_every1_stdg_init025_time_dec1_s[0-9]*.csv"
+figure rung3_cheetah_from_hopper_200k_bias "rung 3: cheetah from hopper without g's bias, 200k (tuning seeds)" "$distance" \
+  "the recipe + D sees the time, no bias=docs/runs/cheetah_200k/cheetah_from_hopper_udil_time_nobias_s[0-9]*.csv" \
+  "same, embedding 2=docs/runs/cheetah_200k/cheetah_from_hopper_udil_time_nobias_e2_s[0-9]*.csv" \
+  "same as first, uncentred g inputs=docs/runs/cheetah_200k/cheetah_from_hopper_udil_time_nobias_uncentred_s[0-9]*.csv"
 figure walker_1m_time_hopper_from_cheetah "hopper from cheetah, 1M env steps, seeds 0-5 (the recipe + D sees the time)" "$distance" \
   "UDIL (the recipe + D sees the time, 64 wide)=docs/runs/walker_1m_time/hopper_from_cheetah_udil_s[0-9]*.csv" \
   "g frozen=docs/runs/walker_1m_time/hopper_from_cheetah_frozen_s[0-9]*.csv"

@@ -305,7 +305,8 @@ Columns adversarial_columns(Learner& learner, const std::vector<std::string>& st
             {"gradient_penalty", s.gradient_penalty},
             {"critic_loss", s.critic_loss},
             {"mean_reward", s.mean_reward},
-            {"reward_spread", s.reward_spread}};
+            {"reward_spread", s.reward_spread},
+            {"encoder_dependence", s.encoder_dependence}};
   const auto name = [](const std::vector<std::string>& names, Eigen::Index i) {
     return static_cast<std::size_t>(i) < names.size() ? names[static_cast<std::size_t>(i)]
                                                       : std::to_string(i);

@@ -319,7 +319,63 @@ TEST(DacLearner, EncoderFitsChangeOnlyTrainsGOnAnotherGradient) {
 
 std::vector<double> fields(const udil::DacStatistics& s) {
   return {s.discriminator_loss, s.discriminator_accuracy, s.gradient_penalty, s.critic_loss,
-          s.mean_reward};
+          s.mean_reward,        s.reward_spread,          s.encoder_dependence};
+}
+
+// g fixed to W = a I + b (1 1^T - I) on the point mass's two coordinates (symmetric range, no bias).
+Learner fixed_g_learner(const Demonstrations& demos, float diagonal, float off_diagonal) {
+  auto c = tiny_config();
+  c.train_encoder = false;
+  c.encoder_decorrelation = 0.0;
+  c.encoder_range = udil::WeightRange::symmetric;
+  c.encoder_bias = false;
+  Learner learner(udil::toy::PointMass{}, demos, c, 5);
+  // theta such that M (2 sigmoid(theta) - 1) = w, column-major.
+  const auto raw = [](float w) { return std::log((5.0f + w) / (5.0f - w)); };
+  learner.encoder().parameters() << raw(diagonal), raw(off_diagonal), raw(off_diagonal),
+      raw(diagonal);
+  return learner;
+}
+
+TEST(DacLearner, EncoderDependenceIsLargeOnlyWhenGFoldsTheStates) {
+  const auto demos = udil::toy::expert_trajectories(5);
+  Learner copies = fixed_g_learner(demos, 1.0f, 0.0f);  // z = s: two loosely related coordinates
+  Learner folds = fixed_g_learner(demos, 1.0f, 1.0f);   // both outputs x + y
+  copies.train(300);
+  folds.train(300);
+  EXPECT_GE(copies.statistics().encoder_dependence, 0.0);
+  EXPECT_LT(copies.statistics().encoder_dependence, 1.0);
+  EXPECT_GT(folds.statistics().encoder_dependence, 10.0);  // about -log(2e-6) with the ridge
+}
+
+// A checkpoint written before a statistic was added resumes with that statistic empty until the
+// next evaluation and everything else as it was; one holding more statistics than this build
+// knows is rejected.
+TEST(DacLearner, ResumesACheckpointWithFewerStatistics) {
+  const auto demos = udil::toy::expert_trajectories(5);
+  const auto c = tiny_config();
+  Learner a(udil::toy::PointMass{}, demos, c, 3), b(udil::toy::PointMass{}, demos, c, 3);
+  a.train(300);
+  b.train(240);
+  const auto path = temp_path("older.ckpt");
+  b.save_checkpoint(path);
+  udil::Checkpoint file = udil::Checkpoint::load(path);
+  const Eigen::MatrixXd all = file.matrix<double>("statistics");
+  file.put("statistics", Eigen::MatrixXd(all.leftCols(all.cols() - 1)));
+  file.save(path);
+  Learner resumed(udil::toy::PointMass{}, demos, c, 99);
+  resumed.load_checkpoint(path);
+  EXPECT_TRUE(std::isnan(resumed.statistics().encoder_dependence));
+  EXPECT_EQ(resumed.statistics().critic_loss, b.statistics().critic_loss);
+  resumed.train(60);
+  EXPECT_EQ(a.learning_curve(), resumed.learning_curve());
+  EXPECT_FALSE(std::isnan(resumed.statistics().encoder_dependence));
+  Eigen::MatrixXd more(3, all.cols() + 1);
+  more << all, Eigen::Vector3d::Zero();
+  file.put("statistics", more);
+  file.save(path);
+  EXPECT_THROW(resumed.load_checkpoint(path), udil::FileError);
+  std::filesystem::remove(path);
 }
 
 TEST(DacLearner, ResumeBetweenEvaluationsKeepsTheTrainingStatistics) {

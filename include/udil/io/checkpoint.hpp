@@ -69,6 +69,9 @@ class Checkpoint {
                   std::bit_cast<std::uint64_t>(s.spare_normal), s.has_spare_normal ? 1u : 0u});
   }
 
+  /// What error messages call this checkpoint: its file, or "<checkpoint in memory>".
+  const std::string& source() const { return source_; }
+
   /// Whether an entry called `name` exists.
   bool contains(const std::string& name) const { return arrays_.count(name) != 0; }
 

@@ -162,6 +162,10 @@ struct DacStatistics {
   double mean_reward = std::nan("");       ///< Mean imitation reward of the TD3 minibatches.
   double reward_spread =
       std::nan("");  ///< Mean over TD3 minibatches of the rewards' standard deviation in each.
+  /// -log det of the correlation matrix of g's outputs over each learner batch D sees: 0 when they
+  /// are uncorrelated, growing as g folds the learner's states onto fewer directions (the price
+  /// `encoder_decorrelation` weighs; measured whatever its weight).
+  double encoder_dependence = std::nan("");
 };
 
 /// The cross-domain learner (see the file comment). `Env` is the learner's environment;
@@ -526,6 +530,8 @@ class DacLearner {
     running_.expert_accuracy.add(stats.expert_accuracy);
     running_.learner_accuracy.add(stats.policy_accuracy);
     running_.gradient_penalty.add(stats.penalty);
+    // On g(s) of this batch (in z_), which g's step below also prices.
+    running_.encoder_dependence.add(correlation_log_det_price<Scalar>(z_, decorrelation_gradient_));
     ++discriminator_updates_;
     if (config_.train_encoder && encoder_.trainable() &&
         env_steps_ >= config_.encoder_start_steps &&
@@ -541,11 +547,9 @@ class DacLearner {
       }
       const Eigen::Index d = encoder_.output_dim(), e = discriminator_.embedding_dim();
       if (config_.encoder_fits_change_only) keep_change_path(encoder_gradient_, e);
-      if (config_.encoder_decorrelation > 0) {
-        correlation_log_det_price<Scalar>(z_, decorrelation_gradient_);
+      if (config_.encoder_decorrelation > 0)
         encoder_gradient_.topRows(d) +=
             static_cast<Scalar>(config_.encoder_decorrelation) * decorrelation_gradient_;
-      }
       encoder_.backward(learner_batch_.observations, encoder_gradient_.topRows(d));
       if (config_.discriminator.transitions)
         encoder_.backward(learner_batch_.next_observations, encoder_gradient_.middleRows(e, d));
@@ -611,7 +615,8 @@ class DacLearner {
   DacStatistics statistics_;
   struct {
     detail::RunningMean discriminator_loss, discriminator_accuracy, expert_accuracy,
-        learner_accuracy, gradient_penalty, critic_loss, mean_reward, reward_spread;
+        learner_accuracy, gradient_penalty, critic_loss, mean_reward, reward_spread,
+        encoder_dependence;
   } running_;  // since the last evaluation
   // Each running mean with the statistic it is taken into (const for a const learner).
   template <class Self>
@@ -625,7 +630,8 @@ class DacLearner {
                       std::pair{&r.gradient_penalty, &s.gradient_penalty},
                       std::pair{&r.critic_loss, &s.critic_loss},
                       std::pair{&r.mean_reward, &s.mean_reward},
-                      std::pair{&r.reward_spread, &s.reward_spread}};
+                      std::pair{&r.reward_spread, &s.reward_spread},
+                      std::pair{&r.encoder_dependence, &s.encoder_dependence}};
   }
   // Workspace.
   TransitionBatch<Scalar> learner_batch_, policy_batch_, timed_batch_;

@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -46,14 +47,26 @@ void put_statistics(Checkpoint& c, const std::string& name, const Fields& fields
 }
 
 /// Restore the statistics stored by `put_statistics` into `fields` (the same fields, in order).
+/// A checkpoint from a build that kept fewer statistics (new ones are appended) restores those it
+/// has and leaves the rest empty until the next evaluation; one with more is rejected.
 template <class Fields>
 void get_statistics(const Checkpoint& c, const std::string& name, const Fields& fields) {
-  Eigen::MatrixXd m(3, static_cast<Eigen::Index>(fields.size()));
-  c.get(name, m);
+  const Eigen::MatrixXd m = c.matrix<double>(name);
+  const auto expected = static_cast<Eigen::Index>(fields.size());
+  if (m.rows() != 3 || m.cols() > expected)
+    throw FileError(c.source(), "checkpoint entry '" + name + "' is " + std::to_string(m.rows()) +
+                                    "x" + std::to_string(m.cols()) + ", expected 3 rows and at most " +
+                                    std::to_string(expected) + " statistics");
   Eigen::Index col = 0;
   for (const auto& [running, value] : fields) {
-    running->restore(m(0, col), static_cast<std::uint64_t>(m(1, col)));
-    *value = m(2, col++);
+    if (col < m.cols()) {
+      running->restore(m(0, col), static_cast<std::uint64_t>(m(1, col)));
+      *value = m(2, col);
+    } else {
+      running->restore(0.0, 0);
+      *value = std::nan("");
+    }
+    ++col;
   }
 }
 
