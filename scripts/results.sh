@@ -118,6 +118,9 @@ figure rung3_cheetah_from_hopper_200k_bias "rung 3: cheetah from hopper without 
   "the recipe + D sees the time, no bias=docs/runs/cheetah_200k/cheetah_from_hopper_udil_time_nobias_s[0-9]*.csv" \
   "same, embedding 2=docs/runs/cheetah_200k/cheetah_from_hopper_udil_time_nobias_e2_s[0-9]*.csv" \
   "same as first, uncentred g inputs=docs/runs/cheetah_200k/cheetah_from_hopper_udil_time_nobias_uncentred_s[0-9]*.csv"
+figure rung3_walker_pairs_1m "rung 3: the walker pairs with the recipe + D sees the time, 1M (tuning seed)" "$distance" \
+  "walker from hopper=docs/runs/rung3_long/walker_from_hopper_udil_stddiff_nonneg_every5_stdg_init025_time_s[0-9]*.csv" \
+  "hopper from walker=docs/runs/rung3_long/hopper_from_walker_udil_stddiff_nonneg_every5_stdg_init025_time_s[0-9]*.csv"
 figure walker_1m_time_hopper_from_cheetah "hopper from cheetah, 1M env steps, seeds 0-5 (the recipe + D sees the time)" "$distance" \
   "UDIL (the recipe + D sees the time, 64 wide)=docs/runs/walker_1m_time/hopper_from_cheetah_udil_s[0-9]*.csv" \
   "g frozen=docs/runs/walker_1m_time/hopper_from_cheetah_frozen_s[0-9]*.csv"

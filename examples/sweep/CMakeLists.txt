@@ -18,6 +18,14 @@ if(UDIL_BUILD_TESTS)
   add_test(NAME sweep_imitate_smoke
            COMMAND udil-sweep-imitate --expert gripper --learner longstick --method goal --steps 1500
                    --eval-interval 500 --eval-episodes 2 --hidden 32)
+  # The adversarial UDIL with the shared D and g options (common/adversarial_options.hpp).
+  add_test(NAME sweep_imitate_udil_smoke
+           COMMAND udil-sweep-imitate --expert gripper --learner longstick --method udil --steps 1500
+                   --eval-interval 500 --eval-episodes 2 --hidden 16
+                   --discriminator-input standardized-difference --time-in-embedding
+                   --encoder-every 1 --decorrelation 1 --expert-subsampling 1)
+  set_tests_properties(sweep_imitate_udil_smoke PROPERTIES
+    PASS_REGULAR_EXPRESSION "method udil.*steps +1500 +score")
   add_test(NAME sweep_imitate_gwil_smoke
            COMMAND udil-sweep-imitate --expert gripper --learner longstick --method gwil --steps 600
                    --eval-interval 300 --eval-episodes 2 --hidden 16)

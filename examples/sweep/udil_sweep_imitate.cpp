@@ -4,6 +4,7 @@
 // episode's end).
 #include <CLI/CLI.hpp>
 
+#include "common/adversarial_options.hpp"
 #include "common/allocator.hpp"
 #include "common/body_option.hpp"
 #include "common/embedding_option.hpp"
@@ -44,6 +45,7 @@ struct Options {
   udil::examples::ImitationRun run;
   udil::GoalDistanceOptions goal;
   udil::EmbeddingOptions embedding;  // its size (the seed is the run's)
+  udil::examples::AdversarialOptions adversarial;  // D and g of the udil methods (DAC's defaults)
 };
 
 // `Agent` (TD3 or SAC) on `env`'s reward, evaluated on the task score of a fresh arena of the
@@ -119,8 +121,9 @@ int run(const Options& o) {
   } else if (run.method == Method::gwil) {
     udil::examples::run_gwil<Env>(demos.trajectories.front().states, Env::horizon, run, "score");
   } else {
-    const udil::DacConfig defaults;  // named: GCC 12 misreads a temporary's string as uninitialised
-    udil::examples::run_adversarial<Env>(expert.embedded, defaults, run, "score");
+    udil::DacConfig config = o.adversarial.resolve();
+    config.learner_horizon = static_cast<std::uint64_t>(Env::horizon);  // Longstick 50, others 100
+    udil::examples::run_adversarial<Env>(expert.embedded, config, run, "score");
   }
   return 0;
 }
@@ -146,6 +149,7 @@ int main(int argc, char** argv) {
                  "expert demonstrations (default: the shipped set of --expert)");
   udil::examples::add_embedding_option(app, o.embedding);
   udil::examples::add_run_options(app, o.run);
+  udil::examples::add_adversarial_options(app, o.adversarial);
   app.add_option("--agent", o.agent,
                  "policy learner of the goal and reward methods: td3 (DAC's settings) or sac "
                  "(XIRL's learner; batch 256, Adam 3e-4)")

@@ -4,16 +4,16 @@
 // g's weights (columns: the two views of the position
 // interleaved with the two distractors).
 //
-//   udil-toy-cross-domain [--steps 12000] [--seed 1] [--gradient-penalty 10] [--encoder-lr 1e-3]
-//                         [--encoder-every 1] [--encoder-start 0] [--reward airl|gail]
-//                         [--encoder-bias] [--decorrelation 1] [--frozen] [--oracle] [--rotated]
-//                         [--no-time-in-embedding] [--time-in-policy] [--csv run.csv]
+//   udil-toy-cross-domain [--steps 12000] [--seed 1] [--reward airl|gail] [--frozen] [--oracle]
+//                         [--rotated] [--csv run.csv] [the UDIL options of
+//                         common/adversarial_options.hpp, e.g. --decorrelation 0]
 #include <toy/cross_domain_point_mass.hpp>
 #include <toy/imitation_setup.hpp>
 
 #include <CLI/CLI.hpp>
 #include <Eigen/LU>
 
+#include "common/adversarial_options.hpp"
 #include "common/allocator.hpp"
 #include "common/imitation.hpp"
 
@@ -49,45 +49,23 @@ int main(int argc, char** argv) {
   std::uint64_t steps = 12000, seed = 1;
   std::string csv;
   bool frozen = false, oracle = false, rotated = false;
-  udil::DacConfig config = udil::toy::small_dac_config();
+  udil::examples::AdversarialOptions adversarial;
+  adversarial.config = udil::toy::small_dac_config();
   app.add_option("--steps", steps, "learner env steps")->capture_default_str();
   app.add_option("--seed", seed, "seed of everything stochastic")->capture_default_str();
-  app.add_option("--gradient-penalty", config.discriminator.gradient_penalty,
-                 "WGAN-GP coefficient of D")
-      ->check(CLI::NonNegativeNumber)
-      ->capture_default_str();
-  app.add_option("--encoder-lr", config.encoder_learning_rate, "Adam step size of g")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  app.add_option("--encoder-every", config.encoder_every, "discriminator steps per encoder step")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
+  udil::examples::add_adversarial_options(app, adversarial);
   const std::map<std::string, udil::RewardForm> rewards{{"airl", udil::RewardForm::airl},
                                                         {"gail", udil::RewardForm::gail}};
-  app.add_option("--reward", config.reward, "reward from D's logit: airl (r = D) or gail")
+  app.add_option("--reward", adversarial.config.reward, "reward from D's logit: airl (r = D) or gail")
       ->transform(CLI::CheckedTransformer(rewards));
-  app.add_option("--encoder-start", config.encoder_start_steps,
-                 "env steps before g's first step (the paper: 0)")
-      ->capture_default_str();
-  app.add_flag("--encoder-bias", config.encoder_bias, "learn a bias in g");
-  app.add_option("--decorrelation", config.encoder_decorrelation,
-                 "weight of -log det of the correlation of g's outputs in g's loss (the paper: 0)")
-      ->check(CLI::NonNegativeNumber)
-      ->capture_default_str();
-  app.add_flag("--time-in-embedding,!--no-time-in-embedding", config.time_in_embedding,
-               "D sees each transition's time in its episode (t / T) beside z (default: yes; "
-               "the paper: no)");
-  app.add_flag("--time-in-policy", config.time_in_policy,
-               "the policy and its critics see t / T after the state (the paper: no)");
   app.add_flag("--frozen", frozen, "never train g (the ablation)");
   app.add_flag("--oracle", oracle, "start g at the exact map back to the expert's coordinates");
   app.add_flag("--rotated", rotated,
                "the view that mixes coordinates (R(50 deg) diag(1.5, 0.75); actions through "
                "R(-30 deg)) instead of (-2y, 0.5x)");
-  udil::examples::add_discriminator_input_option(app, config.discriminator);
-  udil::examples::add_encoder_loss_option(app, config.encoder_loss);
   app.add_option("--csv", csv, "learning curve, D's statistics and g's weights as CSV (udil-curves plots it)");
   CLI11_PARSE(app, argc, argv);
+  udil::DacConfig config = adversarial.resolve();
   config.train_encoder = !frozen;
 
   try {

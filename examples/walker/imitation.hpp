@@ -20,6 +20,7 @@
 #include <udil/io/demonstrations.hpp>
 #include <udil/rl/dac_learner.hpp>
 
+#include "common/adversarial_options.hpp"
 #include "common/imitation.hpp"
 #include "walker/bodies.hpp"
 #include "walker/observation.hpp"
@@ -34,54 +35,16 @@ struct ImitationOptions {
   int demo_count = 0;  ///< Use only the first N demonstrations (0: all).
   EmbeddingOptions embedding;       ///< Its size (the seed is the run's).
   examples::ImitationRun run;       ///< Steps, seed, evaluation, widths, logs.
-  // g's settings; unset means the paper's value for the learner body (appendix, table 3).
-  std::optional<double> encoder_lr;  ///< Adam step size of g.
-  std::optional<int> encoder_every;  ///< D steps per g step.
-  std::uint64_t encoder_start = 0;   ///< Env steps before g's first step.
-  std::optional<bool> encoder_bias;  ///< Learn a bias in g.
-  double encoder_bound = 5.0;        ///< Bound on |W_ij| and |b_i| of g (paper: 5).
-  WeightRange encoder_range = WeightRange::symmetric;  ///< Interval of g's entries.
-  std::optional<double> encoder_initial_weight{};        ///< Where g's weights start.
-  std::optional<double> encoder_logit_bound{};           ///< Bound on g's raw parameters.
-  bool uncentered_encoder_inputs = false;                ///< Standardise g's inputs by sd only.
-  bool step_scaled_encoder_inputs = false;  ///< Scale g's inputs by the sd of their steps.
-  bool standardize_encoder_inputs = false;  ///< g on standardised learner states (paper: raw).
-  double gradient_penalty = 10.0;           ///< WGAN-GP coefficient of D (DAC: 10).
-  DiscriminatorConfig discriminator;        ///< Only its input options are used.
-  EncoderLoss encoder_loss = EncoderLoss::minimax;  ///< g's objective (paper: minimax).
-  bool encoder_fits_change_only = false;  ///< g fools D through z' - z alone.
-  double encoder_decorrelation = 0.0;      ///< Weight of the price on g's output correlation.
-  bool time_in_embedding = false;          ///< D sees each transition's time in its episode.
-  bool time_in_policy = false;             ///< The policy and critics see the time.
-  int expert_subsampling = 20;  ///< Keep every k-th expert transition (DAC: 20).
+  /// D's and g's settings; g's step size, schedule and bias default to the paper's for the
+  /// learner body (appendix, table 3; see `paper_config`).
+  examples::AdversarialOptions adversarial;
 };
 
-/// The paper's g settings per learner body: Adam step 1e-3 (walker 1e-4), one g step per 100 D
-/// steps (walker 10), a bias for the cheetah only; D and the expert data as chosen.
+/// The paper's g settings per learner body where the options leave them: Adam step 1e-3 (walker
+/// 1e-4), one g step per 100 D steps (walker 10), a bias for the cheetah only.
 inline DacConfig paper_config(const ImitationOptions& o) {
-  DacConfig c;
-  c.expert_subsampling = o.expert_subsampling;
-  c.encoder_loss = o.encoder_loss;
-  c.encoder_fits_change_only = o.encoder_fits_change_only;
-  c.encoder_decorrelation = o.encoder_decorrelation;
-  c.time_in_embedding = o.time_in_embedding;
-  c.time_in_policy = o.time_in_policy;
-  c.encoder_bound = o.encoder_bound;
-  c.encoder_range = o.encoder_range;
-  c.encoder_initial_weight = o.encoder_initial_weight;
-  c.encoder_logit_bound = o.encoder_logit_bound;
-  c.center_encoder_inputs = !o.uncentered_encoder_inputs;
-  c.scale_encoder_inputs_by_step = o.step_scaled_encoder_inputs;
-  c.standardize_encoder_inputs = o.standardize_encoder_inputs;
-  c.discriminator.features = o.discriminator.features;
-  c.discriminator.standardize_inputs = o.discriminator.standardize_inputs;
   const bool walker = o.learner == "walker";
-  c.encoder_learning_rate = o.encoder_lr.value_or(walker ? 1e-4 : 1e-3);
-  c.encoder_every = o.encoder_every.value_or(walker ? 10 : 100);
-  c.encoder_start_steps = o.encoder_start;
-  c.encoder_bias = o.encoder_bias.value_or(o.learner == "cheetah");
-  c.discriminator.gradient_penalty = o.gradient_penalty;
-  return c;
+  return o.adversarial.resolve(walker ? 1e-4 : 1e-3, walker ? 10 : 100, o.learner == "cheetah");
 }
 
 /// The spec of a body named hopper, walker or cheetah (for dimension checks and entry names).

@@ -4,6 +4,7 @@
 // +x over the fixed horizon.
 #include <CLI/CLI.hpp>
 
+#include "common/adversarial_options.hpp"
 #include "common/allocator.hpp"
 #include "common/body_option.hpp"
 #include "common/embedding_option.hpp"
@@ -50,8 +51,10 @@ void run(const Options& o) {
   std::printf("\n");
   std::optional<udil::AffineEncoder<Eigen::Dynamic, float>> oracle;
   if (run.method == Method::udil_oracle) oracle = oracle_encoder(entries.state, entries.embedding);
-  udil::examples::run_adversarial<LearnerEnv>(expert.embedded, paper_config(o), run, "distance",
-                                              entries, std::move(oracle));
+  udil::DacConfig config = paper_config(o);
+  config.learner_horizon = static_cast<std::uint64_t>(learner_env.spec().horizon);
+  udil::examples::run_adversarial<LearnerEnv>(expert.embedded, config, run, "distance", entries,
+                                              std::move(oracle));
 }
 
 }  // namespace
@@ -81,63 +84,10 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   udil::examples::add_run_options(app, o.run);
-  app.add_option("--encoder-lr", o.encoder_lr,
-                 "Adam step size of g (default: 1e-3, walker learner 1e-4)");
-  app.add_option("--encoder-every", o.encoder_every,
-                 "D steps per g step (default: 100, walker learner 10)")
-      ->check(CLI::PositiveNumber);
-  app.add_option("--encoder-start", o.encoder_start,
-                 "env steps before g's first step; until then D and the policy learn with g at "
-                 "its initialisation (the paper: 0)")
-      ->capture_default_str();
-  app.add_option("--encoder-bias", o.encoder_bias,
-                 "learn a bias in g (default: true for a cheetah learner only)");
-  app.add_option("--encoder-bound", o.encoder_bound,
-                 "bound on |W_ij| and |b_i| of g (the paper: 5)")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  app.add_option("--gradient-penalty", o.gradient_penalty, "WGAN-GP coefficient of D (DAC: 10)")
-      ->check(CLI::NonNegativeNumber)
-      ->capture_default_str();
-  udil::examples::add_discriminator_input_option(app, o.discriminator);
-  udil::examples::add_encoder_loss_option(app, o.encoder_loss);
-  app.add_flag("--encoder-fits-change-only", o.encoder_fits_change_only,
-               "g fools D through the change z' - z alone (D and the reward still see the level "
-               "z); needs --discriminator-input difference or standardized-difference");
-  app.add_option("--decorrelation", o.encoder_decorrelation,
-                 "weight of -log det of the correlation of g's outputs over each batch in g's "
-                 "loss: keeps g's outputs from folding onto one direction (the paper: 0)")
-      ->check(CLI::NonNegativeNumber)
-      ->capture_default_str();
-  app.add_flag("--time-in-embedding", o.time_in_embedding,
-               "D sees each transition's time in its episode (t / T, T the demonstrations' "
-               "length) beside z, from the demonstration's row and the learner's step count, "
-               "never from g (the paper: no)");
-  app.add_flag("--time-in-policy", o.time_in_policy,
-               "the policy and its critics see the time t / T after the state (with "
-               "--time-in-embedding the reward depends on it; the paper: no)");
-  udil::examples::add_encoder_range_option(app, o.encoder_range);
-  app.add_option("--encoder-initial-weight", o.encoder_initial_weight,
-                 "where g's weights start, strictly inside --encoder-range (default: its centre, "
-                 "0 or bound / 2)");
-  app.add_option("--encoder-logit-bound", o.encoder_logit_bound,
-                 "keep g's raw parameters theta within +- this (W = squash(theta)), so an entry "
-                 "driven to an end of its range can come back (default: unbounded, the paper)")
-      ->check(CLI::PositiveNumber);
-  app.add_flag("--standardize-encoder-inputs", o.standardize_encoder_inputs,
-               "g acts on the learner's states standardised by the warm-up's mean and sd (the "
-               "paper: raw states)");
-  app.add_flag("--uncentered-encoder-inputs", o.uncentered_encoder_inputs,
-               "with --standardize-encoder-inputs: divide by the warm-up's sd only, keeping each "
-               "entry's zero (a learner ahead of its start has a positive torso_x)");
-  app.add_flag("--step-scaled-encoder-inputs", o.step_scaled_encoder_inputs,
-               "with --standardize-encoder-inputs: divide each entry by the sd of its change per "
-               "step on the warm-up, not of its value (a steadily drifting torso_x then weighs "
-               "as much per step as a jumping velocity)");
-  app.add_option("--expert-subsampling", o.expert_subsampling,
-                 "keep every k-th expert transition (DAC: 20; 1 keeps all)")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
+  udil::examples::add_adversarial_options(
+      app, o.adversarial,
+      "the paper's for the learner: 1e-3, 100, false for the hopper; 1e-3, 100, true for the "
+      "cheetah; 1e-4, 10, false for the walker");
   CLI11_PARSE(app, argc, argv);
   if (o.demos.empty()) o.demos = std::string(UDIL_WALKER_DATA_DIR) + "/" + o.expert + "_demos.npz";
   try {

@@ -204,6 +204,27 @@ TEST(DacLearner, TimeInEmbeddingGivesDEachTransitionsTimeAndResumes) {
   EXPECT_NE(Eigen::VectorXf(a.encoder().parameters()), Eigen::VectorXf(timeless.encoder().parameters()));
 }
 
+// The learner's time is t / learner_horizon: the demonstrations' length changes nothing, another
+// length makes another run.
+TEST(DacLearner, LearnerHorizonScalesTheLearnersTime) {
+  const auto demos = udil::toy::expert_trajectories(5);  // 15 transitions each, as the episodes
+  auto c = tiny_config();
+  c.time_in_embedding = true;
+  Learner by_demonstrations(udil::toy::PointMass{}, demos, c, 7);
+  c.learner_horizon = 15;
+  Learner same(udil::toy::PointMass{}, demos, c, 7);
+  c.learner_horizon = 30;
+  Learner longer(udil::toy::PointMass{}, demos, c, 7);
+  by_demonstrations.train(600);
+  same.train(600);
+  longer.train(600);
+  EXPECT_EQ(by_demonstrations.learning_curve(), same.learning_curve());
+  EXPECT_EQ(Eigen::VectorXf(by_demonstrations.encoder().parameters()),
+            Eigen::VectorXf(same.encoder().parameters()));
+  EXPECT_NE(Eigen::VectorXf(by_demonstrations.encoder().parameters()),
+            Eigen::VectorXf(longer.encoder().parameters()));
+}
+
 TEST(DacLearner, TimeInPolicyGivesThePolicyTheStepAndResumes) {
   const auto demos = udil::toy::expert_trajectories(5);
   auto c = tiny_config();

@@ -124,6 +124,11 @@ struct DacConfig : RunSchedule {
   /// cannot tell apart (Pardo et al. 2018, time limits in RL). g and D never see it through this
   /// setting; `act` then needs the step (paper: off).
   bool time_in_policy = false;
+  /// The learner's episode length T_L for `time_in_embedding` and `time_in_policy`: the learner's
+  /// time is t / T_L, the expert's its row / T, so both run from 0 to 1 when the bodies' episodes
+  /// differ in length (the sweep arena's Longstick has 50 steps, its Gripper 100). 0: the
+  /// demonstrations' T.
+  std::uint64_t learner_horizon = 0;
   /// Keep every k-th expert transition from a random offset per trajectory (DAC: 20; 1 keeps all).
   int expert_subsampling = 20;
   UpdateSchedule schedule = UpdateSchedule::per_episode;  ///< Update schedule (DAC: per episode).
@@ -339,7 +344,9 @@ class DacLearner {
              config_.td3, rng_),
         buffer_(env_.observation_dim(), env_.action_dim(), config_.td3.buffer_capacity,
                 keeps_time() ? 1 : 0),
-        time_scale_(1.0 / static_cast<double>(longest_transitions(expert_embedded))),
+        time_scale_(1.0 / (config_.learner_horizon > 0
+                               ? static_cast<double>(config_.learner_horizon)
+                               : static_cast<double>(longest_transitions(expert_embedded)))),
         next_evaluation_(config_.evaluation_interval),
         next_checkpoint_(config_.checkpoint_interval) {
     if (encoder_.input_dim() != env_.observation_dim() ||
@@ -608,7 +615,7 @@ class DacLearner {
   Discriminator<Eigen::Dynamic, Scalar> discriminator_;
   Td3<Scalar> td3_;
   ReplayBuffer<Scalar> buffer_;
-  double time_scale_;  // 1 / T of time_in_embedding and time_in_policy
+  double time_scale_;  // 1 / T_L of the learner's time (time_in_embedding, time_in_policy)
   std::uint64_t env_steps_ = 0, discriminator_updates_ = 0, episodes_ = 0;
   std::uint64_t next_evaluation_ = 0, next_checkpoint_ = 0;
   std::vector<EvaluationPoint> curve_;
