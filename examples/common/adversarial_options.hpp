@@ -103,6 +103,11 @@ inline void add_adversarial_options(CLI::App& app, AdversarialOptions& o,
                  "WGAN-GP coefficient of D (DAC: 10)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  app.add_option("--discriminator-hidden", c.discriminator.hidden,
+                 "widths of D's hidden layers, e.g. 64 64 (DAC: 256 256)")
+      ->expected(1, -1)
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   DiscriminatorConfig& d = c.discriminator;
   app.add_option_function<std::string>(
          "--discriminator-input",

@@ -123,7 +123,13 @@ int run(const Options& o) {
   } else {
     udil::DacConfig config = o.adversarial.resolve();
     config.learner_horizon = static_cast<std::uint64_t>(Env::horizon);  // Longstick 50, others 100
-    udil::examples::run_adversarial<Env>(expert.embedded, config, run, "score");
+    // The oracle g: the learner's own entries at f's (the bodies share the blocks' layout).
+    std::optional<udil::AffineEncoder<Eigen::Dynamic, float>> oracle;
+    if (run.method == Method::udil_oracle)
+      oracle = udil::AffineEncoder<Eigen::Dynamic, float>::selection(
+          learner_dim, shared_layout_encoder(learner_dim, f).dims());
+    udil::examples::run_adversarial<Env>(expert.embedded, config, run, "score", {},
+                                         std::move(oracle));
   }
   return 0;
 }
@@ -139,9 +145,10 @@ int main(int argc, char** argv) {
   udil::examples::add_body_option(app, "--learner", o.learner, body_names, "body that learns");
   udil::examples::add_method_option(
       app, o.run.method,
-      {"udil", "udil-frozen-g", "udil-states", "goal", "goal-full", "gwil", "reward",
-       "reward-dense"},
-      "udil (learned g), udil-frozen-g, udil-states (D on single states), goal (simplified UDIL: "
+      {"udil", "udil-frozen-g", "udil-states", "udil-oracle", "goal", "goal-full", "gwil",
+       "reward", "reward-dense"},
+      "udil (learned g), udil-frozen-g, udil-states (D on single states), udil-oracle (g fixed to "
+      "the learner's own entries at f's: the bodies share the blocks' layout), goal (simplified UDIL: "
       "goal distance in f), goal-full (goal distance in the full shared state), gwil "
       "(Gromov-Wasserstein imitation from the first demonstration, full states); reward and "
       "reward-dense train on the arena's own sparse or dense reward (no imitation: the ceiling)");
