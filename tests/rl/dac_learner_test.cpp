@@ -225,6 +225,32 @@ TEST(DacLearner, LearnerHorizonScalesTheLearnersTime) {
             Eigen::VectorXf(longer.encoder().parameters()));
 }
 
+// A learner with twice the demonstrations' horizon moves half as far per step: D sees its
+// transition (s, s') as the demonstrations' length would see (s, s + 2 (s' - s)).
+TEST(DacLearner, LearnerHorizonComparesTransitionsOverOneExpertStep) {
+  const auto demos = udil::toy::expert_trajectories(5);  // 15 transitions each
+  auto c = tiny_config();
+  c.time_in_embedding = true;
+  c.discriminator.features = udil::TransitionFeatures::difference;
+  Learner same(udil::toy::PointMass{}, demos, c, 7);
+  c.learner_horizon = 30;
+  Learner longer(udil::toy::PointMass{}, demos, c, 7);
+  udil::TransitionBatch<float> batch, stretched;
+  batch.observations = Eigen::MatrixXf::Random(2, 6);
+  batch.next_observations = batch.observations + 0.1f * Eigen::MatrixXf::Random(2, 6);
+  batch.contexts = Eigen::MatrixXf::Constant(1, 6, 0.25f);
+  stretched = batch;
+  stretched.next_observations = batch.observations + 2.0f * (batch.next_observations - batch.observations);
+  Eigen::MatrixXf r_longer, r_same, r_unstretched;
+  longer.rewards(batch, r_longer);
+  same.rewards(stretched, r_same);
+  same.rewards(batch, r_unstretched);
+  EXPECT_LT((r_longer - r_same).cwiseAbs().maxCoeff(), 1e-4f);
+  EXPECT_GT((r_longer - r_unstretched).cwiseAbs().maxCoeff(), 1e-3f);
+  longer.train(600);  // g's step through the rescaled z' runs (and stays finite)
+  EXPECT_TRUE(Eigen::VectorXf(longer.encoder().parameters()).allFinite());
+}
+
 TEST(DacLearner, TimeInPolicyGivesThePolicyTheStepAndResumes) {
   const auto demos = udil::toy::expert_trajectories(5);
   auto c = tiny_config();

@@ -124,10 +124,12 @@ struct DacConfig : RunSchedule {
   /// cannot tell apart (Pardo et al. 2018, time limits in RL). g and D never see it through this
   /// setting; `act` then needs the step (paper: off).
   bool time_in_policy = false;
-  /// The learner's episode length T_L for `time_in_embedding` and `time_in_policy`: the learner's
-  /// time is t / T_L, the expert's its row / T, so both run from 0 to 1 when the bodies' episodes
-  /// differ in length (the sweep arena's Longstick has 50 steps, its Gripper 100). 0: the
-  /// demonstrations' T.
+  /// The learner's episode length T_L: the learner's time is t / T_L, the expert's its row / T, so
+  /// both run from 0 to 1 when the bodies' episodes differ in length (the sweep arena's Longstick
+  /// has 50 steps, its Gripper 100), and D sees each learner transition over the span of one
+  /// expert step, [g(s); g(s) + (T_L / T)(g(s') - g(s))] (with the time: t / T_L and
+  /// t / T_L + 1 / T), as a body that does the task in half the steps moves twice as far per step.
+  /// 0: the demonstrations' T (nothing rescaled).
   std::uint64_t learner_horizon = 0;
   /// Keep every k-th expert transition from a random offset per trajectory (DAC: 20; 1 keeps all).
   int expert_subsampling = 20;
@@ -347,6 +349,8 @@ class DacLearner {
         time_scale_(1.0 / (config_.learner_horizon > 0
                                ? static_cast<double>(config_.learner_horizon)
                                : static_cast<double>(longest_transitions(expert_embedded)))),
+        expert_time_step_(1.0 / static_cast<double>(longest_transitions(expert_embedded))),
+        change_scale_(expert_time_step_ / time_scale_),
         next_evaluation_(config_.evaluation_interval),
         next_checkpoint_(config_.checkpoint_interval) {
     if (encoder_.input_dim() != env_.observation_dim() ||
@@ -451,7 +455,14 @@ class DacLearner {
       return;
     }
     const Matrix& z_next =
-        with_time(s_next, times, static_cast<Scalar>(time_scale_), z_next_, z_next_timed_);
+        with_time(s_next, times, static_cast<Scalar>(expert_time_step_), z_next_, z_next_timed_);
+    if (change_scale_ != 1.0) {
+      // Over the span of one expert step: g at t / T_L + 1 / T, interpolated along the learner's.
+      Matrix& next = config_.time_in_embedding ? z_next_timed_ : z_next_;
+      const Eigen::Index d = encoder_.output_dim();
+      const auto r = static_cast<Scalar>(change_scale_);
+      next.topRows(d) = z_.topRows(d) + r * (next.topRows(d) - z_.topRows(d));
+    }
     stack_transitions(z, z_next, out);
   }
 
@@ -554,6 +565,12 @@ class DacLearner {
       }
       const Eigen::Index d = encoder_.output_dim(), e = discriminator_.embedding_dim();
       if (config_.encoder_fits_change_only) keep_change_path(encoder_gradient_, e);
+      if (config_.discriminator.transitions && change_scale_ != 1.0) {
+        // Through D's z' = (1 - r) g(s) + r g(s'), r = T_L / T (see embed).
+        const auto r = static_cast<Scalar>(change_scale_);
+        encoder_gradient_.topRows(d) += (Scalar(1) - r) * encoder_gradient_.middleRows(e, d);
+        encoder_gradient_.middleRows(e, d) *= r;
+      }
       if (config_.encoder_decorrelation > 0)
         encoder_gradient_.topRows(d) +=
             static_cast<Scalar>(config_.encoder_decorrelation) * decorrelation_gradient_;
@@ -616,6 +633,8 @@ class DacLearner {
   Td3<Scalar> td3_;
   ReplayBuffer<Scalar> buffer_;
   double time_scale_;  // 1 / T_L of the learner's time (time_in_embedding, time_in_policy)
+  double expert_time_step_;  // 1 / T, one expert step in normalised time
+  double change_scale_;      // T_L / T: a learner step as a share of the span of an expert step
   std::uint64_t env_steps_ = 0, discriminator_updates_ = 0, episodes_ = 0;
   std::uint64_t next_evaluation_ = 0, next_checkpoint_ = 0;
   std::vector<EvaluationPoint> curve_;
