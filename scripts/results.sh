@@ -124,7 +124,8 @@ figure rung3_walker_pairs_1m "rung 3: the walker pairs with the recipe + D sees 
 figure sweep_adversarial_longstick_from_gripper "Longstick from Gripper: the adversarial UDIL (tuning seeds)" "score (fraction of blocks in the zone)" \
   "UDIL, the toy's D and g=docs/runs/sweep_adversarial/longstick_from_gripper_udil_toyd_s[0-9]*.csv" \
   "same, oracle g (the Longstick's block entries)=docs/runs/sweep_adversarial/longstick_from_gripper_udil-oracle_toyd_s[0-9]*.csv" \
-  "oracle g, transitions over one expert step's span=docs/runs/sweep_adversarial/longstick_from_gripper_udil-oracle_toyd_rescaled_s[0-9]*.csv"
+  "oracle g, transitions over one expert step's span=docs/runs/sweep_adversarial/longstick_from_gripper_udil-oracle_toyd_rescaled_s[0-9]*.csv" \
+  "learned g, transitions over one expert step's span=docs/runs/sweep_adversarial/longstick_from_gripper_udil_toyd_rescaled_s[0-9]*.csv"
 figure walker_1m_time_hopper_from_cheetah "hopper from cheetah, 1M env steps, seeds 0-5 (the recipe + D sees the time)" "$distance" \
   "UDIL (the recipe + D sees the time, 64 wide)=docs/runs/walker_1m_time/hopper_from_cheetah_udil_s[0-9]*.csv" \
   "g frozen=docs/runs/walker_1m_time/hopper_from_cheetah_frozen_s[0-9]*.csv"
