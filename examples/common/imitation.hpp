@@ -330,34 +330,39 @@ void dump_embeddings(DacLearner<Env>& learner, const std::vector<Eigen::MatrixXd
   std::printf("embeddings written to %s\n", run.embedding_dump.c_str());
 }
 
-/// The learner of run_adversarial, untrained: on fresh `Env`s (training and evaluation), with
-/// `config` completed by adversarial_config and the run's checkpoint settings; g is learned, or
-/// fixed to `encoder` if one is given (the oracle).
+/// The learner of run_adversarial, untrained: on `training` and `evaluation` (fresh `Env`s
+/// unless given), with `config` completed by adversarial_config and the run's checkpoint
+/// settings; g is learned, or fixed to `encoder` if one is given (the oracle).
 template <Environment Env>
 DacLearner<Env> make_adversarial_learner(
     const std::vector<Eigen::MatrixXd>& expert_embedded, const DacConfig& config,
     const ImitationRun& run,
-    std::optional<AffineEncoder<Eigen::Dynamic, float>> encoder = std::nullopt) {
+    std::optional<AffineEncoder<Eigen::Dynamic, float>> encoder = std::nullopt,
+    Env training = Env{}, Env evaluation = Env{}) {
   DacConfig c = adversarial_config(config, run);
   if (!run.checkpoint.empty()) {
     c.checkpoint_path = run.checkpoint;
     c.checkpoint_interval = run.checkpoint_interval;
   }
-  return encoder ? DacLearner<Env>(Env{}, Env{}, expert_embedded, c, run.seed, std::move(*encoder))
-                 : DacLearner<Env>(Env{}, Env{}, expert_embedded, c, run.seed);
+  return encoder ? DacLearner<Env>(std::move(training), std::move(evaluation), expert_embedded, c,
+                                   run.seed, std::move(*encoder))
+                 : DacLearner<Env>(std::move(training), std::move(evaluation), expert_embedded, c,
+                                   run.seed);
 }
 
 /// UDIL (or an ablation, see adversarial_config) on `Env`: learns the policy, g and D from the
 /// expert's embedded trajectories, or the policy and D with g fixed to `encoder` if one is given
 /// (the oracle); reports the training statistics and g beside each evaluation and prints D's
-/// accuracy and the size of g at the end.
+/// accuracy and the size of g at the end. Training and evaluation run on `training` and
+/// `evaluation` (fresh `Env`s unless given).
 template <Environment Env>
 void run_adversarial(const std::vector<Eigen::MatrixXd>& expert_embedded, const DacConfig& config,
                      const ImitationRun& run, const std::string& metric,
                      const EntryNames& names = {},
-                     std::optional<AffineEncoder<Eigen::Dynamic, float>> encoder = std::nullopt) {
-  DacLearner<Env> learner =
-      make_adversarial_learner<Env>(expert_embedded, config, run, std::move(encoder));
+                     std::optional<AffineEncoder<Eigen::Dynamic, float>> encoder = std::nullopt,
+                     Env training = Env{}, Env evaluation = Env{}) {
+  DacLearner<Env> learner = make_adversarial_learner<Env>(
+      expert_embedded, config, run, std::move(encoder), std::move(training), std::move(evaluation));
   CurveReport report(run.csv, metric, resume_from_checkpoint(learner, run.checkpoint));
   train_and_report(learner, run, report, [&](DacLearner<Env>& l) {
     return adversarial_columns(l, names.state, names.embedding);

@@ -38,6 +38,9 @@ struct ImitationOptions {
   /// D's and g's settings; g's step size, schedule and bias default to the paper's for the
   /// learner body (appendix, table 3; see `paper_config`).
   examples::AdversarialOptions adversarial;
+  /// Training episodes of an adversarial learner end when the body falls (Gym's termination for
+  /// the hopper and the walker), into DAC's absorbing state; evaluations still run the horizon.
+  bool end_when_fallen = false;
 };
 
 /// The paper's g settings per learner body where the options leave them: Adam step 1e-3 (walker

@@ -30,14 +30,15 @@ inline Td3Config expert_td3_config(const std::vector<Eigen::Index>& hidden, Eige
 }
 
 /// `Env` with episodes that end (terminated) when the torso leaves the upright range of the
-/// healthy bonus. Bodies without a healthy bonus (the cheetah) never end early.
+/// healthy bonus. Bodies without a healthy bonus (the cheetah) never end early, nor does any body
+/// when built with `ends = false` (the same type, for evaluations over the whole horizon).
 template <class Env>
 class EndWhenFallen {
  public:
   using Observation = typename Env::Observation;
   using Action = typename Env::Action;
 
-  explicit EndWhenFallen(Env env = Env()) : env_(std::move(env)) {}
+  explicit EndWhenFallen(Env env = Env(), bool ends = true) : env_(std::move(env)), ends_(ends) {}
 
   Eigen::Index observation_dim() const { return env_.observation_dim(); }
   Eigen::Index action_dim() const { return env_.action_dim(); }
@@ -47,7 +48,7 @@ class EndWhenFallen {
   Step<Observation> step(const Action& action) {
     Step<Observation> s = env_.step(action);
     const BodySpec& spec = env_.spec();
-    if (spec.healthy_bonus > 0 &&
+    if (ends_ && spec.healthy_bonus > 0 &&
         !is_upright(spec.healthy, s.observation(ObservationLayout::torso_height),
                     s.observation(ObservationLayout::torso_angle)))
       s.terminated = true;
@@ -61,6 +62,7 @@ class EndWhenFallen {
 
  private:
   Env env_;
+  bool ends_;
 };
 
 static_assert(check_environment<EndWhenFallen<HopperEnvironment>>());

@@ -19,6 +19,7 @@
 #include "walker/environment.hpp"
 #include "walker/imitation.hpp"
 #include "walker/observation.hpp"
+#include "walker/training.hpp"
 
 namespace {
 
@@ -53,8 +54,16 @@ void run(const Options& o) {
   if (run.method == Method::udil_oracle) oracle = oracle_encoder(entries.state, entries.embedding);
   udil::DacConfig config = paper_config(o);
   config.learner_horizon = static_cast<std::uint64_t>(learner_env.spec().horizon);
-  udil::examples::run_adversarial<LearnerEnv>(expert.embedded, config, run, "distance", entries,
-                                              std::move(oracle));
+  if (!o.end_when_fallen) {
+    udil::examples::run_adversarial<LearnerEnv>(expert.embedded, config, run, "distance", entries,
+                                                std::move(oracle));
+    return;
+  }
+  config.absorbing_terminals = true;
+  using Ending = EndWhenFallen<LearnerEnv>;
+  udil::examples::run_adversarial<Ending>(expert.embedded, config, run, "distance", entries,
+                                          std::move(oracle), Ending(LearnerEnv{}, true),
+                                          Ending(LearnerEnv{}, false));
 }
 
 }  // namespace
@@ -84,11 +93,19 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   udil::examples::add_run_options(app, o.run);
+  app.add_flag("--end-when-fallen", o.end_when_fallen,
+               "udil methods: training episodes end when the hopper or walker is not upright (Gym's "
+               "termination), into DAC's absorbing state; evaluations run the whole horizon "
+               "(default: fixed horizon)");
   udil::examples::add_adversarial_options(
       app, o.adversarial,
       "the paper's for the learner: 1e-3, 100, false for the hopper; 1e-3, 100, true for the "
       "cheetah; 1e-4, 10, false for the walker");
   CLI11_PARSE(app, argc, argv);
+  if (o.end_when_fallen && o.run.method == Method::gwil) {
+    std::fprintf(stderr, "udil-walker-imitate: --end-when-fallen: gwil has no absorbing state\n");
+    return 1;
+  }
   if (o.demos.empty()) o.demos = std::string(UDIL_WALKER_DATA_DIR) + "/" + o.expert + "_demos.npz";
   try {
     with_body(o.learner, [&]<class Body>() { run<PlanarEnvironment<Body>>(o); });

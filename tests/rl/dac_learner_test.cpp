@@ -251,6 +251,49 @@ TEST(DacLearner, LearnerHorizonComparesTransitionsOverOneExpertStep) {
   EXPECT_TRUE(Eigen::VectorXf(longer.encoder().parameters()).allFinite());
 }
 
+// DAC's absorbing state: D's embedding gains an indicator (0 in every expert transition); a
+// terminal transition's s' is the absorbing state, and its reward adds the value of staying there,
+// gamma / (1 - gamma) times D's reward for the absorbing self-loop.
+TEST(DacLearner, AbsorbingTerminalsGiveATerminalTransitionTheAbsorbingStatesValue) {
+  const auto demos = udil::toy::expert_trajectories(5);
+  auto c = tiny_config();
+  c.absorbing_terminals = true;
+  Learner learner(udil::toy::PointMass{}, demos, c, 7);
+  learner.train(300);  // D away from its initialisation
+  ASSERT_EQ(learner.discriminator().embedding_dim(), 3);  // g's 2, then the indicator
+  const auto& x = learner.expert_inputs();
+  ASSERT_EQ(x.rows(), 6);
+  EXPECT_EQ(x.row(2).cwiseAbs().maxCoeff(), 0.0f);
+  EXPECT_EQ(x.row(5).cwiseAbs().maxCoeff(), 0.0f);
+
+  udil::TransitionBatch<float> batch;
+  batch.observations = Eigen::MatrixXf::Random(2, 3);
+  batch.next_observations = Eigen::MatrixXf::Random(2, 3);
+  batch.not_terminal = Eigen::MatrixXf::Ones(1, 3);
+  batch.not_terminal(0, 1) = 0;
+  Eigen::MatrixXf rewards;
+  learner.rewards(batch, rewards);
+
+  Eigen::MatrixXf z, z_next;
+  learner.encoder().forward(batch.observations, z);
+  learner.encoder().forward(batch.next_observations, z_next);
+  Eigen::MatrixXf inputs = Eigen::MatrixXf::Zero(6, 4);  // the batch's, then the self-loop
+  inputs.topRows(2).leftCols(3) = z;
+  inputs.middleRows(3, 2).leftCols(3) = z_next;
+  inputs.block(3, 1, 2, 1).setZero();  // the terminal transition ends absorbed
+  inputs(5, 1) = 1;
+  inputs(2, 3) = inputs(5, 3) = 1;
+  Eigen::MatrixXf expected;
+  learner.discriminator().rewards(inputs, c.reward, expected);
+  const double gamma = c.td3.discount;
+  EXPECT_NEAR(rewards(0, 0), expected(0, 0), 1e-5);
+  EXPECT_NEAR(rewards(0, 2), expected(0, 2), 1e-5);
+  EXPECT_NEAR(rewards(0, 1), expected(0, 1) + gamma / (1 - gamma) * expected(0, 3), 1e-3);
+
+  c.td3.discount = 1.0;
+  EXPECT_THROW(Learner(udil::toy::PointMass{}, demos, c, 7), udil::InvalidArgument);
+}
+
 TEST(DacLearner, TimeInPolicyGivesThePolicyTheStepAndResumes) {
   const auto demos = udil::toy::expert_trajectories(5);
   auto c = tiny_config();

@@ -131,6 +131,15 @@ struct DacConfig : RunSchedule {
   /// t / T_L + 1 / T), as a body that does the task in half the steps moves twice as far per step.
   /// 0: the demonstrations' T (nothing rescaled).
   std::uint64_t learner_horizon = 0;
+  /// DAC's absorbing state for a learner environment that terminates (a hopper that falls): the
+  /// terminal transition leads to an absorbing state in which the learner then stays for ever,
+  /// earning D's reward for the absorbing self-loop at every step, so ending an episode is worth
+  /// what D makes of it, not a silent zero. D sees it as one more embedding entry, 1 there and 0
+  /// for real states, with every other entry 0 (never from g); D's learner batches hold one
+  /// self-loop per terminal transition they hold (DAC adds one per terminal to its buffer). The
+  /// expert's demonstrations never terminate. Needs td3.discount < 1 (DAC: on; off here, as an
+  /// environment that never terminates gains nothing from it but D's extra input).
+  bool absorbing_terminals = false;
   /// Keep every k-th expert transition from a random offset per trajectory (DAC: 20; 1 keeps all).
   int expert_subsampling = 20;
   UpdateSchedule schedule = UpdateSchedule::per_episode;  ///< Update schedule (DAC: per episode).
@@ -154,6 +163,11 @@ struct DacConfig : RunSchedule {
            "features [z; z' - z]");
     if (encoder_fits_change_only && time_in_embedding)
       fail("encoder_fits_change_only: not with time_in_embedding");
+    if (absorbing_terminals && !(td3.discount < 1))
+      fail("absorbing_terminals: needs td3.discount < 1 (the absorbing state's value is its "
+           "reward / (1 - discount))");
+    if (absorbing_terminals && encoder_fits_change_only)
+      fail("encoder_fits_change_only: not with absorbing_terminals");
   }
 };
 
@@ -324,8 +338,18 @@ class DacLearner {
                             "be 1 x B (each transition's time), got " +
                             std::to_string(batch.contexts.rows()) + " x " +
                             std::to_string(batch.contexts.cols()));
-    embed(batch.observations, batch.next_observations, batch.contexts, learner_inputs_);
+    embed(batch, 0, learner_inputs_);
     discriminator_.rewards(learner_inputs_, config_.reward, out);
+    if (!config_.absorbing_terminals) return;
+    // A terminal transition's reward carries the absorbing state's value, gamma r_a / (1 - gamma):
+    // TD3 does not bootstrap there, and staying absorbed earns r_a at every step whatever it does.
+    absorbing_input_.setZero(learner_inputs_.rows(), 1);
+    absorb(absorbing_input_, 0, true);
+    discriminator_.rewards(absorbing_input_, config_.reward, absorbing_reward_);
+    const double gamma = config_.td3.discount;
+    const auto tail = static_cast<Scalar>(gamma / (1 - gamma) * absorbing_reward_(0, 0));
+    for (Eigen::Index j = 0; j < out.cols(); ++j)
+      if (batch.not_terminal(0, j) == 0) out(0, j) += tail;
   }
 
  private:
@@ -339,8 +363,8 @@ class DacLearner {
         encoder_(encoder ? std::move(*encoder)
                          : make_encoder(env_, embedding_dim(expert_embedded), config_, rng_)),
         encoder_adam_({.learning_rate = config_.encoder_learning_rate}, encoder_.parameter_count()),
-        discriminator_(discriminator_config(embedding_dim(expert_embedded) + (config_.time_in_embedding ? 1 : 0),
-                                            config_),
+        discriminator_(discriminator_config(
+                           embedding_dim(expert_embedded) + extra_entries(config_), config_),
                        rng_),
         td3_(env_.observation_dim() + (config_.time_in_policy ? 1 : 0), env_.action_dim(),
              config_.td3, rng_),
@@ -364,6 +388,11 @@ class DacLearner {
   }
 
   bool keeps_time() const { return config_.time_in_embedding || config_.time_in_policy; }
+
+  // Entries of D's embedding after g's outputs: the time, then the absorbing indicator.
+  static Eigen::Index extra_entries(const DacConfig& config) {
+    return (config.time_in_embedding ? 1 : 0) + (config.absorbing_terminals ? 1 : 0);
+  }
 
   // The policy's input: the observation, then its time t / T with `time_in_policy`.
   Eigen::VectorXd policy_input(const typename Env::Observation& observation, std::int64_t t) const {
@@ -411,9 +440,9 @@ class DacLearner {
         kept.emplace_back(&t, static_cast<Eigen::Index>(s));
     }
     const bool transitions = config.discriminator.transitions;
-    const Eigen::Index e = config.time_in_embedding ? d + 1 : d;  // D's embedding
+    const Eigen::Index e = d + extra_entries(config);  // D's embedding (an indicator stays 0)
     const double time_scale = 1.0 / static_cast<double>(longest_transitions(expert));
-    Matrix out(transitions ? 2 * e : e, static_cast<Eigen::Index>(kept.size()));
+    Matrix out = Matrix::Zero(transitions ? 2 * e : e, static_cast<Eigen::Index>(kept.size()));
     for (std::size_t j = 0; j < kept.size(); ++j) {
       const auto& [t, s] = kept[j];
       const auto col = static_cast<Eigen::Index>(j);
@@ -445,37 +474,70 @@ class DacLearner {
     return c;
   }
 
-  // D's input for learner transitions: [g(s); g(s')] or g(s), each with its time after it when
-  // `time_in_embedding` (`times`: 1 x B, the time of s; s' is one step later).
-  void embed(const Eigen::Ref<const Matrix>& s, const Eigen::Ref<const Matrix>& s_next,
-             const Matrix& times, Matrix& out) {
-    const Matrix& z = with_time(s, times, Scalar(0), z_, z_timed_);
+  // D's input for a batch of learner transitions: [g(s); g(s')] or g(s), each with its time after
+  // it when `time_in_embedding` (the batch's contexts: 1 x B, the time of s; s' is one step later)
+  // and the absorbing indicator after that with `absorbing_terminals`, where a terminal
+  // transition's s' is the absorbing state, and so are both states of the first `self_loops`
+  // columns that are not terminal.
+  void embed(const TransitionBatch<Scalar>& batch, Eigen::Index self_loops, Matrix& out) {
+    const Matrix& z = embed_states(batch.observations, batch.contexts, Scalar(0), z_, z_extended_);
     if (!config_.discriminator.transitions) {
       out = z;
-      return;
+    } else {
+      const Matrix& z_next = embed_states(batch.next_observations, batch.contexts,
+                                          static_cast<Scalar>(expert_time_step_), z_next_,
+                                          z_next_extended_);
+      if (change_scale_ != 1.0) {
+        // Over the span of one expert step: g at t / T_L + 1 / T, interpolated along the learner's.
+        Matrix& next = extra_entries(config_) > 0 ? z_next_extended_ : z_next_;
+        const Eigen::Index d = encoder_.output_dim();
+        const auto r = static_cast<Scalar>(change_scale_);
+        next.topRows(d) = z_.topRows(d) + r * (next.topRows(d) - z_.topRows(d));
+      }
+      stack_transitions(z, z_next, out);
     }
-    const Matrix& z_next =
-        with_time(s_next, times, static_cast<Scalar>(expert_time_step_), z_next_, z_next_timed_);
-    if (change_scale_ != 1.0) {
-      // Over the span of one expert step: g at t / T_L + 1 / T, interpolated along the learner's.
-      Matrix& next = config_.time_in_embedding ? z_next_timed_ : z_next_;
-      const Eigen::Index d = encoder_.output_dim();
-      const auto r = static_cast<Scalar>(change_scale_);
-      next.topRows(d) = z_.topRows(d) + r * (next.topRows(d) - z_.topRows(d));
-    }
-    stack_transitions(z, z_next, out);
+    if (!config_.absorbing_terminals) return;
+    const bool transitions = config_.discriminator.transitions;
+    for (Eigen::Index j = 0; j < out.cols(); ++j)
+      if (transitions && batch.not_terminal(0, j) == 0) absorb(out, j, false);
+    for (Eigen::Index j = 0; j < out.cols() && self_loops > 0; ++j)
+      if (!transitions || batch.not_terminal(0, j) != 0) absorb(out, j, true), --self_loops;
   }
 
-  // g(states) into `z`, or, with `time_in_embedding`, [g(states); times + later] into `timed`
-  // (both workspaces keep their size, so no allocation after the first batch).
-  const Matrix& with_time(const Eigen::Ref<const Matrix>& states, const Matrix& times, Scalar later,
-                          Matrix& z, Matrix& timed) {
+  // Column j of D's learner inputs: its s' becomes the absorbing state, or, with `self_loop`,
+  // the whole column becomes the absorbing self-loop (the absorbing state alone for a D on states).
+  void absorb(Matrix& inputs, Eigen::Index j, bool self_loop) const {
+    const Eigen::Index e = discriminator_.embedding_dim();
+    const auto set = [&](Eigen::Index start) {
+      inputs.col(j).segment(start, e).setZero();
+      inputs(start + e - 1, j) = Scalar(1);
+    };
+    if (config_.discriminator.transitions) set(e);
+    if (self_loop) set(0);
+  }
+
+  // With `absorbing_terminals`: zero g's loss gradient where D's inputs are the absorbing state
+  // (its indicator is 1 there and 0 wherever g produced the entries).
+  void drop_absorbed_gradient(Matrix& gradient) const {
+    const Eigen::Index e = discriminator_.embedding_dim();
+    for (Eigen::Index start = 0; start < learner_inputs_.rows(); start += e)
+      for (Eigen::Index j = 0; j < learner_inputs_.cols(); ++j)
+        if (learner_inputs_(start + e - 1, j) == Scalar(1))
+          gradient.col(j).segment(start, e).setZero();
+  }
+
+  // g(states) into `z`, or, when D's embedding has entries after g's, [g(states); times + later;
+  // indicator 0] (as far as they are kept) into `extended` (both workspaces keep their size, so no
+  // allocation after the first batch).
+  const Matrix& embed_states(const Eigen::Ref<const Matrix>& states, const Matrix& times,
+                             Scalar later, Matrix& z, Matrix& extended) {
     encoder_.forward(states, z);
-    if (!config_.time_in_embedding) return z;
-    timed.resize(z.rows() + 1, z.cols());
-    timed.topRows(z.rows()) = z;
-    timed.row(z.rows()) = times.row(0).array() + later;
-    return timed;
+    if (extra_entries(config_) == 0) return z;
+    extended.resize(z.rows() + extra_entries(config_), z.cols());
+    extended.topRows(z.rows()) = z;
+    if (config_.time_in_embedding) extended.row(z.rows()) = times.row(0).array() + later;
+    if (config_.absorbing_terminals) extended.bottomRows(1).setZero();
+    return extended;
   }
 
   void run_episode() {
@@ -536,8 +598,12 @@ class DacLearner {
     for (Eigen::Index j = 0; j < b; ++j)
       expert_batch_.col(j) = expert_.col(static_cast<Eigen::Index>(
           rng_.uniform_index(static_cast<std::uint64_t>(expert_.cols()))));
-    embed(learner_batch_.observations, learner_batch_.next_observations, learner_batch_.contexts,
-          learner_inputs_);
+    // As many absorbing self-loops as terminal transitions (see absorbing_terminals).
+    const auto terminals = config_.absorbing_terminals
+                               ? static_cast<Eigen::Index>((learner_batch_.not_terminal.array() ==
+                                                            Scalar(0)).count())
+                               : Eigen::Index(0);
+    embed(learner_batch_, terminals, learner_inputs_);
     const DiscriminatorStats stats = discriminator_.update(expert_batch_, learner_inputs_, rng_);
     if (!std::isfinite(stats.loss))
       throw NumericalError("DacLearner: the discriminator loss is not finite (" +
@@ -565,6 +631,7 @@ class DacLearner {
       }
       const Eigen::Index d = encoder_.output_dim(), e = discriminator_.embedding_dim();
       if (config_.encoder_fits_change_only) keep_change_path(encoder_gradient_, e);
+      if (config_.absorbing_terminals) drop_absorbed_gradient(encoder_gradient_);
       if (config_.discriminator.transitions && change_scale_ != 1.0) {
         // Through D's z' = (1 - r) g(s) + r g(s'), r = T_L / T (see embed).
         const auto r = static_cast<Scalar>(change_scale_);
@@ -661,8 +728,8 @@ class DacLearner {
   }
   // Workspace.
   TransitionBatch<Scalar> learner_batch_, policy_batch_, timed_batch_;
-  Matrix expert_batch_, learner_inputs_, z_, z_next_, z_timed_, z_next_timed_, reward_row_,
-      encoder_gradient_, decorrelation_gradient_;
+  Matrix expert_batch_, learner_inputs_, z_, z_next_, z_extended_, z_next_extended_, reward_row_,
+      encoder_gradient_, decorrelation_gradient_, absorbing_input_, absorbing_reward_;
 };
 
 }  // namespace udil
