@@ -114,6 +114,9 @@ figure rung3_hopper_from_cheetah_decorrelation_1m "rung 3: hopper from cheetah, 
   "the recipe + D sees the time=docs/runs/rung3_long/hopper_from_cheetah_udil_stddiff_nonneg_every5_stdg_init025_time_s[0-9]*.csv" \
   "same + decorrelation 1=docs/runs/rung3_long/hopper_from_cheetah_udil_stddiff_nonneg_every5_stdg_init025_time_dec1_s[0-9]*.csv" \
   "same + decorrelation 1, g every D step=docs/runs/rung3_long/hopper_from_cheetah_udil_stddiff_nonneg_every1_stdg_init025_time_dec1_s[0-9]*.csv"
+figure rung3_hopper_from_cheetah_uncentred_1m "rung 3: hopper from cheetah, uncentred g inputs, 1M (tuning seeds)" "$distance" \
+  "the recipe + D sees the time=docs/runs/rung3_long/hopper_from_cheetah_udil_stddiff_nonneg_every5_stdg_init025_time_s10[01].csv" \
+  "same, uncentred g inputs=docs/runs/rung3_long/hopper_from_cheetah_udil_stddiff_nonneg_every5_stdg_init025_time_uncentred_s[0-9]*.csv"
 figure rung3_cheetah_from_hopper_200k_bias "rung 3: cheetah from hopper without g's bias, 200k (tuning seeds)" "$distance" \
   "the recipe + D sees the time, no bias=docs/runs/cheetah_200k/cheetah_from_hopper_udil_time_nobias_s[0-9]*.csv" \
   "same, embedding 2=docs/runs/cheetah_200k/cheetah_from_hopper_udil_time_nobias_e2_s[0-9]*.csv" \
@@ -126,6 +129,14 @@ figure sweep_adversarial_longstick_from_gripper "Longstick from Gripper: the adv
   "same, oracle g (the Longstick's block entries)=docs/runs/sweep_adversarial/longstick_from_gripper_udil-oracle_toyd_s[0-9]*.csv" \
   "oracle g, transitions over one expert step's span=docs/runs/sweep_adversarial/longstick_from_gripper_udil-oracle_toyd_rescaled_s[0-9]*.csv" \
   "learned g, transitions over one expert step's span=docs/runs/sweep_adversarial/longstick_from_gripper_udil_toyd_rescaled_s[0-9]*.csv"
+figure sweep_adversarial_learned_g "Longstick from Gripper: the learned g, one change at a time (tuning seeds)" "score (fraction of blocks in the zone)" \
+  "learned g (session 14)=docs/runs/sweep_adversarial/longstick_from_gripper_udil_toyd_rescaled_s[0-9]*.csv" \
+  "non-saturating g loss=docs/runs/sweep_adversarial/longstick_from_gripper_udil_toyd_rescaled_nonsat_s[0-9]*.csv" \
+  "no decorrelation price=docs/runs/sweep_adversarial/longstick_from_gripper_udil_toyd_rescaled_nodec_s[0-9]*.csv" \
+  "no price, the walkers' g=docs/runs/sweep_adversarial/longstick_from_gripper_udil_toyd_rescaled_nodec_walkerg_s[0-9]*.csv" \
+  "no price, g step 1e-2=docs/runs/sweep_adversarial/longstick_from_gripper_udil_toyd_rescaled_nodec_lr01_s[0-9]*.csv" \
+  "no price, raw difference D=docs/runs/sweep_adversarial/longstick_from_gripper_udil_toyd_rescaled_nodec_rawdiff_s[0-9]*.csv" \
+  "oracle g=docs/runs/sweep_adversarial/longstick_from_gripper_udil-oracle_toyd_rescaled_s[0-9]*.csv"
 figure walker_1m_time_hopper_from_cheetah "hopper from cheetah, 1M env steps, seeds 0-5 (the recipe + D sees the time)" "$distance" \
   "UDIL (the recipe + D sees the time, 64 wide)=docs/runs/walker_1m_time/hopper_from_cheetah_udil_s[0-9]*.csv" \
   "g frozen=docs/runs/walker_1m_time/hopper_from_cheetah_frozen_s[0-9]*.csv"
