@@ -50,6 +50,17 @@ if(UDIL_BUILD_TESTS)
                    "-DARGS=train-expert;--body;hopper;--hidden;16;16;--batch;32;--random-steps;500;--eval-episodes;1"
                    -DCSV_OPTION=--log -DPART_STEPS=1500 -DINTERVAL=500
                    -P ${PROJECT_SOURCE_DIR}/tests/run_resume.cmake)
+  # Training episodes that end at a fall, into D's absorbing state: resumed = uninterrupted too
+  # (the checkpoint falls at the first episode end after 1000 env steps).
+  add_test(NAME walker_imitate_end_when_fallen_resume
+           COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:udil-walker-imitate>
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/resume_fallen_test -DRESUMED_AT=10[0-9][0-9]
+                   "-DARGS=--expert;cheetah;--learner;hopper;--end-when-fallen;--hidden;16;--eval-interval;1000;--eval-episodes;1;--discriminator-input;standardized-difference;--time-in-embedding"
+                   -P ${PROJECT_SOURCE_DIR}/tests/run_resume.cmake)
+  add_test(NAME walker_imitate_end_when_fallen_not_gwil
+           COMMAND udil-walker-imitate --method gwil --end-when-fallen --steps 10)
+  set_tests_properties(walker_imitate_end_when_fallen_not_gwil PROPERTIES
+    PASS_REGULAR_EXPRESSION "--end-when-fallen: gwil has no absorbing state")
   add_test(NAME walker_imitate_bad_embedding
            COMMAND udil-walker-imitate --embedding 2x --steps 10)
   set_tests_properties(walker_imitate_bad_embedding PROPERTIES
