@@ -124,6 +124,9 @@ figure rung3_cheetah_from_hopper_200k_bias "rung 3: cheetah from hopper without 
 figure rung3_walker_pairs_1m "rung 3: the walker pairs with the recipe + D sees the time, 1M (tuning seed)" "$distance" \
   "walker from hopper=docs/runs/rung3_long/walker_from_hopper_udil_stddiff_nonneg_every5_stdg_init025_time_s[0-9]*.csv" \
   "hopper from walker=docs/runs/rung3_long/hopper_from_walker_udil_stddiff_nonneg_every5_stdg_init025_time_s[0-9]*.csv"
+figure rung3_walker_from_hopper_fallen_1m "rung 3: walker from hopper, training episodes end at a fall, 1M (tuning seed)" "$distance" \
+  "the recipe + D sees the time=docs/runs/rung3_long/walker_from_hopper_udil_stddiff_nonneg_every5_stdg_init025_time_s[0-9]*.csv" \
+  "same, episodes end at a fall (absorbing state)=docs/runs/rung3_long/walker_from_hopper_udil_stddiff_nonneg_every5_stdg_init025_time_fallen_s[0-9]*.csv"
 figure sweep_adversarial_longstick_from_gripper "Longstick from Gripper: the adversarial UDIL (tuning seeds)" "score (fraction of blocks in the zone)" \
   "UDIL, the toy's D and g=docs/runs/sweep_adversarial/longstick_from_gripper_udil_toyd_s[0-9]*.csv" \
   "same, oracle g (the Longstick's block entries)=docs/runs/sweep_adversarial/longstick_from_gripper_udil-oracle_toyd_s[0-9]*.csv" \
