@@ -26,6 +26,17 @@ if(UDIL_BUILD_TESTS)
                    --encoder-every 1 --decorrelation 1 --expert-subsampling 1)
   set_tests_properties(sweep_imitate_udil_smoke PROPERTIES
     PASS_REGULAR_EXPRESSION "method udil.*steps +1500 +score")
+  # g started at the oracle's map: before its first update (the warm-up is 1000 env steps) W is the
+  # 9 x 16 selection, |W| = 3; with standardised g inputs the start is refused.
+  add_test(NAME sweep_imitate_encoder_from_oracle
+           COMMAND udil-sweep-imitate --method udil --encoder-from-oracle --steps 300
+                   --eval-interval 300 --eval-episodes 1 --hidden 16 --discriminator-hidden 16)
+  set_tests_properties(sweep_imitate_encoder_from_oracle PROPERTIES
+    PASS_REGULAR_EXPRESSION "\\|W\\| of g 3\\.000")
+  add_test(NAME sweep_imitate_encoder_from_oracle_needs_raw_inputs
+           COMMAND udil-sweep-imitate --encoder-from-oracle --standardize-encoder-inputs --steps 10)
+  set_tests_properties(sweep_imitate_encoder_from_oracle_needs_raw_inputs PROPERTIES
+    PASS_REGULAR_EXPRESSION "--encoder-from-oracle: only with --method udil and raw g inputs")
   add_test(NAME sweep_imitate_gwil_smoke
            COMMAND udil-sweep-imitate --expert gripper --learner longstick --method gwil --steps 600
                    --eval-interval 300 --eval-episodes 2 --hidden 16)

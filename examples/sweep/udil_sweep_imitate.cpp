@@ -46,6 +46,7 @@ struct Options {
   udil::GoalDistanceOptions goal;
   udil::EmbeddingOptions embedding;  // its size (the seed is the run's)
   udil::examples::AdversarialOptions adversarial;  // D and g of the udil methods (DAC's defaults)
+  bool encoder_from_oracle = false;  // --method udil: g trainable, started at the oracle's map
 };
 
 // `Agent` (TD3 or SAC) on `env`'s reward, evaluated on the task score of a fresh arena of the
@@ -124,12 +125,18 @@ int run(const Options& o) {
     udil::DacConfig config = o.adversarial.resolve();
     config.learner_horizon = static_cast<std::uint64_t>(Env::horizon);  // Longstick 50, others 100
     // The oracle g: the learner's own entries at f's (the bodies share the blocks' layout).
-    std::optional<udil::AffineEncoder<Eigen::Dynamic, float>> oracle;
-    if (run.method == Method::udil_oracle)
-      oracle = udil::AffineEncoder<Eigen::Dynamic, float>::selection(
-          learner_dim, shared_layout_encoder(learner_dim, f).dims());
-    udil::examples::run_adversarial<Env>(expert.embedded, config, run, "score", {},
-                                         std::move(oracle));
+    using Encoder = udil::AffineEncoder<Eigen::Dynamic, float>;
+    std::optional<Encoder> g;
+    if (run.method == Method::udil_oracle || o.encoder_from_oracle)
+      g = Encoder::selection(learner_dim, shared_layout_encoder(learner_dim, f).dims());
+    if (o.encoder_from_oracle) {
+      // Does training keep g at the true map, or leave it for another that fools D as well?
+      udil::Rng rng(run.seed);
+      Encoder trainable(udil::encoder_config(config, learner_dim, f.output_dim()), rng);
+      trainable.set_weights(g->weights());
+      g = std::move(trainable);
+    }
+    udil::examples::run_adversarial<Env>(expert.embedded, config, run, "score", {}, std::move(g));
   }
   return 0;
 }
@@ -157,6 +164,10 @@ int main(int argc, char** argv) {
   udil::examples::add_embedding_option(app, o.embedding);
   udil::examples::add_run_options(app, o.run);
   udil::examples::add_adversarial_options(app, o.adversarial);
+  app.add_flag("--encoder-from-oracle", o.encoder_from_oracle,
+               "--method udil: g is learned but starts at the oracle's map (the Longstick's own "
+               "entries at f's dimensions), to see whether training keeps it; needs raw g inputs "
+               "and a range that holds 0 and 1 inside (symmetric)");
   app.add_option("--agent", o.agent,
                  "policy learner of the goal and reward methods: td3 (DAC's settings) or sac "
                  "(XIRL's learner; batch 256, Adam 3e-4)")
@@ -183,6 +194,13 @@ int main(int argc, char** argv) {
     std::fprintf(stderr,
                  "udil-sweep-imitate: --agent sac: only the goal and reward methods take another "
                  "policy learner (the adversarial learners and GWIL are built on TD3)\n");
+    return 2;
+  }
+  if (o.encoder_from_oracle &&
+      (m != Method::udil || o.adversarial.config.standardize_encoder_inputs)) {
+    std::fprintf(stderr,
+                 "udil-sweep-imitate: --encoder-from-oracle: only with --method udil and raw g "
+                 "inputs (the oracle's weights act on raw states)\n");
     return 2;
   }
   if (o.demos.empty()) o.demos = std::string(UDIL_SWEEP_DATA_DIR) + "/" + o.expert + "_demos.npz";

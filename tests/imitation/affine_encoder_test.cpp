@@ -221,6 +221,26 @@ TEST(AffineEncoder, SelectionFormCopiesDimensions) {
   EXPECT_THROW((AffineEncoder<2, float>::selection(4, {0})), udil::InvalidArgument);
 }
 
+// A trainable g started at a given map: W is that map (the oracle's selection here), and the
+// gradient flows through it as through any other start.
+TEST(AffineEncoder, SetWeightsStartsATrainableEncoderAtAGivenMap) {
+  udil::Rng rng(3);
+  AffineEncoder<2, double> g({.input_dim = 4}, rng);
+  const auto oracle = AffineEncoder<2, double>::selection(4, {3, 1});
+  Matrix<double> w = AffineEncoder<2, double>::selection(4, {3, 1}).weights();
+  g.set_weights(w);
+  EXPECT_LT((g.weights() - w).cwiseAbs().maxCoeff(), 1e-12);
+  check_gradient(g, rng);
+  // The selection form has nothing to set; a wrong shape or an entry outside (-5, 5) is rejected.
+  auto fixed = oracle;
+  EXPECT_THROW(fixed.set_weights(w), udil::InvalidArgument);
+  EXPECT_THROW(g.set_weights(Matrix<double>::Zero(3, 4)), udil::InvalidArgument);
+  w(0, 0) = 5.0;
+  EXPECT_THROW(g.set_weights(w), udil::InvalidArgument);
+  AffineEncoder<2, double> nonnegative({.input_dim = 4, .range = udil::WeightRange::nonnegative}, rng);
+  EXPECT_THROW(nonnegative.set_weights(Matrix<double>::Zero(2, 4)), udil::InvalidArgument);
+}
+
 TEST(AffineEncoder, RejectsBadConfigAndInputs) {
   udil::Rng rng(1);
   EXPECT_THROW((AffineEncoder<3>({.input_dim = 0}, rng)), udil::InvalidArgument);

@@ -226,6 +226,33 @@ class AffineEncoder {
     return bias_;
   }
 
+  /// Sets the raw parameters so that W equals `weights` (output_dim x input_dim, every entry
+  /// strictly inside the range; e.g. a trainable g started at a known map, to test whether
+  /// training keeps it); the bias, if any, is left as it is. Throws InvalidArgument for the
+  /// selection form, another shape or an entry outside the open range.
+  void set_weights(const Eigen::Ref<const nn::Matrix<Scalar>>& weights) {
+    if (selection_)
+      throw InvalidArgument("udil::AffineEncoder::set_weights: the selection form is fixed");
+    if (weights.rows() != output_dim() || weights.cols() != input_dim())
+      throw InvalidArgument("udil::AffineEncoder::set_weights: weights are " +
+                            std::to_string(weights.rows()) + " x " + std::to_string(weights.cols()) +
+                            ", expected " + std::to_string(output_dim()) + " x " +
+                            std::to_string(input_dim()));
+    const double c0 = static_cast<double>(squash_offset()), c1 = static_cast<double>(squash_scale());
+    Eigen::Map<nn::Matrix<Scalar>> theta_w(parameters_.data(), output_dim(), input_dim());
+    for (Eigen::Index j = 0; j < weights.cols(); ++j)
+      for (Eigen::Index i = 0; i < weights.rows(); ++i) {
+        const double u = (static_cast<double>(weights(i, j)) - c0) / c1;  // tanh(theta / 2)
+        if (!(std::abs(u) < 1))
+          throw InvalidArgument("udil::AffineEncoder::set_weights: entry (" + std::to_string(i) +
+                                ", " + std::to_string(j) + ") = " +
+                                std::to_string(static_cast<double>(weights(i, j))) +
+                                " is outside the open range of g's weights");
+        theta_w(i, j) = static_cast<Scalar>(2.0 * std::atanh(u));
+      }
+    update_effective();
+  }
+
   /// Clamps the raw parameters to +- AffineEncoderConfig::logit_bound (no-op when unset); call it
   /// after each optimiser step.
   void clamp_to_logit_bound() {

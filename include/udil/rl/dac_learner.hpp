@@ -171,6 +171,22 @@ struct DacConfig : RunSchedule {
   }
 };
 
+/// The configuration of the trainable g a `DacLearner` with `config` builds, from `input_dim`
+/// learner entries to `output_dim` embedding entries (e.g. to build that g outside, start it at a
+/// known map with `AffineEncoder::set_weights` and hand it to the learner).
+inline AffineEncoderConfig encoder_config(const DacConfig& config, Eigen::Index input_dim,
+                                          Eigen::Index output_dim) {
+  AffineEncoderConfig c;
+  c.input_dim = input_dim;
+  c.output_dim = output_dim;
+  c.use_bias = config.encoder_bias;
+  c.max_magnitude = config.encoder_bound;
+  c.range = config.encoder_range;
+  c.initial_weight = config.encoder_initial_weight;
+  c.logit_bound = config.encoder_logit_bound;
+  return c;
+}
+
 /// Means of the learner's training statistics since the last log row.
 struct DacStatistics {
   double discriminator_loss = std::nan("");  ///< Cross-entropy + gradient penalty.
@@ -457,15 +473,7 @@ class DacLearner {
   }
 
   static Encoder make_encoder(const Env& env, Eigen::Index d, const DacConfig& config, Rng& rng) {
-    AffineEncoderConfig c;
-    c.input_dim = env.observation_dim();
-    c.output_dim = d;
-    c.use_bias = config.encoder_bias;
-    c.max_magnitude = config.encoder_bound;
-    c.range = config.encoder_range;
-    c.initial_weight = config.encoder_initial_weight;
-    c.logit_bound = config.encoder_logit_bound;
-    return Encoder(c, rng);
+    return Encoder(encoder_config(config, env.observation_dim(), d), rng);
   }
 
   static DiscriminatorConfig discriminator_config(Eigen::Index d, const DacConfig& config) {
