@@ -140,9 +140,15 @@ figure sweep_adversarial_learned_g "Longstick from Gripper: the learned g, one c
   "no price, g step 1e-2=docs/runs/sweep_adversarial/longstick_from_gripper_udil_toyd_rescaled_nodec_lr01_s[0-9]*.csv" \
   "no price, raw difference D=docs/runs/sweep_adversarial/longstick_from_gripper_udil_toyd_rescaled_nodec_rawdiff_s[0-9]*.csv" \
   "oracle g=docs/runs/sweep_adversarial/longstick_from_gripper_udil-oracle_toyd_rescaled_s[0-9]*.csv"
+figure sweep_adversarial_encoder_from_oracle "Longstick from Gripper: g started at the true map (tuning seeds)" "score (fraction of blocks in the zone)" \
+  "oracle g, fixed=docs/runs/sweep_adversarial/longstick_from_gripper_udil-oracle_toyd_rescaled_s[0-9]*.csv" \
+  "g from the oracle, a g step per D step=docs/runs/sweep_adversarial/longstick_from_gripper_udil_toyd_rescaled_fromoracle_s[0-9]*.csv" \
+  "g from the oracle, a g step per 100 D steps=docs/runs/sweep_adversarial/longstick_from_gripper_udil_toyd_rescaled_fromoracle_every100_s[0-9]*.csv" \
+  "g from a random start, a g step per 100 D steps=docs/runs/sweep_adversarial/longstick_from_gripper_udil_toyd_rescaled_every100_s[0-9]*.csv"
 figure walker_1m_time_hopper_from_cheetah "hopper from cheetah, 1M env steps, seeds 0-5 (the recipe + D sees the time)" "$distance" \
   "UDIL (the recipe + D sees the time, 64 wide)=docs/runs/walker_1m_time/hopper_from_cheetah_udil_s[0-9]*.csv" \
-  "g frozen=docs/runs/walker_1m_time/hopper_from_cheetah_frozen_s[0-9]*.csv"
+  "g frozen=docs/runs/walker_1m_time/hopper_from_cheetah_frozen_s[0-9]*.csv" \
+  "D on single states=docs/runs/walker_1m_time/hopper_from_cheetah_states_s[0-9]*.csv"
 figure walker_1m_time_cheetah_from_hopper "cheetah from hopper, 1M env steps (the recipe + D sees the time)" "$distance" \
   "UDIL (64 wide)=docs/runs/walker_1m_time/cheetah_from_hopper_udil_s[0-9]*.csv"
 figure toy_rotated_decorrelation "rotated point-mass toy, seeds 0-5 (30k env steps)" "task metric (expert 1.00)" \
