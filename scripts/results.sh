@@ -143,7 +143,9 @@ figure sweep_adversarial_learned_g "Longstick from Gripper: the learned g, one c
 figure sweep_adversarial_encoder_from_oracle "Longstick from Gripper: g started at the true map (tuning seeds)" "score (fraction of blocks in the zone)" \
   "oracle g, fixed=docs/runs/sweep_adversarial/longstick_from_gripper_udil-oracle_toyd_rescaled_s[0-9]*.csv" \
   "g from the oracle, a g step per D step=docs/runs/sweep_adversarial/longstick_from_gripper_udil_toyd_rescaled_fromoracle_s[0-9]*.csv" \
+  "g from the oracle, a g step per 10 D steps=docs/runs/sweep_adversarial/longstick_from_gripper_udil_toyd_rescaled_fromoracle_every10_s[0-9]*.csv" \
   "g from the oracle, a g step per 100 D steps=docs/runs/sweep_adversarial/longstick_from_gripper_udil_toyd_rescaled_fromoracle_every100_s[0-9]*.csv" \
+  "g from a random start, a g step per 10 D steps=docs/runs/sweep_adversarial/longstick_from_gripper_udil_toyd_rescaled_every10_s[0-9]*.csv" \
   "g from a random start, a g step per 100 D steps=docs/runs/sweep_adversarial/longstick_from_gripper_udil_toyd_rescaled_every100_s[0-9]*.csv"
 figure walker_1m_time_hopper_from_cheetah "hopper from cheetah, 1M env steps, seeds 0-5 (the recipe + D sees the time)" "$distance" \
   "UDIL (the recipe + D sees the time, 64 wide)=docs/runs/walker_1m_time/hopper_from_cheetah_udil_s[0-9]*.csv" \
