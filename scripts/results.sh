@@ -139,6 +139,7 @@ figure sweep_adversarial_learned_g "Longstick from Gripper: the learned g, one c
   "no price, the walkers' g=docs/runs/sweep_adversarial/longstick_from_gripper_udil_toyd_rescaled_nodec_walkerg_s[0-9]*.csv" \
   "no price, g step 1e-2=docs/runs/sweep_adversarial/longstick_from_gripper_udil_toyd_rescaled_nodec_lr01_s[0-9]*.csv" \
   "no price, raw difference D=docs/runs/sweep_adversarial/longstick_from_gripper_udil_toyd_rescaled_nodec_rawdiff_s[0-9]*.csv" \
+  "no price, g step 1e-2, g waits 50k=docs/runs/sweep_adversarial/longstick_from_gripper_udil_toyd_rescaled_nodec_lr01_wait50k_s[0-9]*.csv" \
   "oracle g=docs/runs/sweep_adversarial/longstick_from_gripper_udil-oracle_toyd_rescaled_s[0-9]*.csv"
 figure sweep_adversarial_encoder_from_oracle "Longstick from Gripper: g started at the true map (tuning seeds)" "score (fraction of blocks in the zone)" \
   "oracle g, fixed=docs/runs/sweep_adversarial/longstick_from_gripper_udil-oracle_toyd_rescaled_s[0-9]*.csv" \
