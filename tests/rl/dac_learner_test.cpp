@@ -290,6 +290,8 @@ TEST(DacLearner, AbsorbingTerminalsGiveATerminalTransitionTheAbsorbingStatesValu
   EXPECT_NEAR(rewards(0, 2), expected(0, 2), 1e-5);
   EXPECT_NEAR(rewards(0, 1), expected(0, 1) + gamma / (1 - gamma) * expected(0, 3), 1e-3);
 
+  batch.not_terminal.resize(0, 0);  // a batch that does not say where episodes ended
+  EXPECT_THROW(learner.rewards(batch, rewards), udil::InvalidArgument);
   c.td3.discount = 1.0;
   EXPECT_THROW(Learner(udil::toy::PointMass{}, demos, c, 7), udil::InvalidArgument);
 }

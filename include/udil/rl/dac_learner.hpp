@@ -354,9 +354,14 @@ class DacLearner {
                             "be 1 x B (each transition's time), got " +
                             std::to_string(batch.contexts.rows()) + " x " +
                             std::to_string(batch.contexts.cols()));
+    if (config_.absorbing_terminals &&
+        (batch.not_terminal.rows() != 1 || batch.not_terminal.cols() != batch.observations.cols()))
+      throw InvalidArgument("DacLearner::rewards: with absorbing_terminals the batch's not_terminal "
+                            "must be 1 x B, got " + std::to_string(batch.not_terminal.rows()) +
+                            " x " + std::to_string(batch.not_terminal.cols()));
     embed(batch, 0, learner_inputs_);
     discriminator_.rewards(learner_inputs_, config_.reward, out);
-    if (!config_.absorbing_terminals) return;
+    if (!config_.absorbing_terminals || (batch.not_terminal.array() != Scalar(0)).all()) return;
     // A terminal transition's reward carries the absorbing state's value, gamma r_a / (1 - gamma):
     // TD3 does not bootstrap there, and staying absorbed earns r_a at every step whatever it does.
     absorbing_input_.setZero(learner_inputs_.rows(), 1);
