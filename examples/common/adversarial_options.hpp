@@ -143,6 +143,12 @@ inline void add_adversarial_options(CLI::App& app, AdversarialOptions& o,
                  "loss: keeps g's outputs from folding onto one direction (the paper: 0)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  app.add_option("--encoder-time-window", c.encoder_time_window,
+                 "g fools D only on learner transitions with t / T below this share of the "
+                 "episode, where the true map holds whatever the policy does; needs "
+                 "--time-in-embedding (the paper: 1, every transition)")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
   app.add_flag("--time-in-embedding,!--no-time-in-embedding", c.time_in_embedding,
                std::string("D sees each transition's time in its episode (t / T, T the "
                            "demonstrations' length) beside z, from the demonstration's row and the "

@@ -113,6 +113,14 @@ struct DacConfig : RunSchedule {
   /// coordinates onto one direction of the embedding, which fools D about as well early on
   /// (paper: 0, none).
   double encoder_decorrelation = 0.0;
+  /// g fools D only on learner transitions from the start of their episodes, t / T_L below this
+  /// share of the horizon (D and the reward still see every time). There the true map is a fixed
+  /// point of g's game whatever the policy does: no body has changed the task's objects yet, so
+  /// the learner's true embedding is distributed as the expert's; later, a learner that does not
+  /// do the task yet pulls g toward any entry that shifts the embedding's level toward the
+  /// expert's (an offset entry, e.g. a goal distance, acting as a bias). Needs time_in_embedding;
+  /// 1 keeps every transition (paper: 1).
+  double encoder_time_window = 1.0;
   /// D sees each transition's time in its episode beside z: the embedding D reads gets one more
   /// entry, t / T (T: the longest demonstration's transitions), from the demonstration's row for
   /// the expert and from the step count for the learner, never from g. The expert's level moves
@@ -154,6 +162,10 @@ struct DacConfig : RunSchedule {
     if (encoder_every < 1) fail("encoder_every: must be >= 1");
     if (expert_subsampling < 1) fail("expert_subsampling: must be >= 1");
     if (!(encoder_decorrelation >= 0)) fail("encoder_decorrelation: must be >= 0");
+    if (!(encoder_time_window > 0 && encoder_time_window <= 1))
+      fail("encoder_time_window: must be in (0, 1]");
+    if (encoder_time_window < 1 && !time_in_embedding)
+      fail("encoder_time_window: needs time_in_embedding (the learner's time in D's embedding)");
     validate_schedule("DacConfig");
     if (scale_encoder_inputs_by_step && !standardize_encoder_inputs)
       fail("scale_encoder_inputs_by_step: needs standardize_encoder_inputs");
@@ -539,6 +551,14 @@ class DacLearner {
           gradient.col(j).segment(start, e).setZero();
   }
 
+  // With `encoder_time_window` < 1: zero g's loss gradient of the learner transitions from later in
+  // their episodes.
+  void keep_time_window(Matrix& gradient) const {
+    const auto window = static_cast<Scalar>(config_.encoder_time_window);
+    for (Eigen::Index j = 0; j < gradient.cols(); ++j)
+      if (learner_batch_.contexts(0, j) >= window) gradient.col(j).setZero();
+  }
+
   // g(states) into `z`, or, when D's embedding has entries after g's, [g(states); times + later;
   // indicator 0] (as far as they are kept) into `extended` (both workspaces keep their size, so no
   // allocation after the first batch).
@@ -645,6 +665,7 @@ class DacLearner {
       const Eigen::Index d = encoder_.output_dim(), e = discriminator_.embedding_dim();
       if (config_.encoder_fits_change_only) keep_change_path(encoder_gradient_, e);
       if (config_.absorbing_terminals) drop_absorbed_gradient(encoder_gradient_);
+      if (config_.encoder_time_window < 1) keep_time_window(encoder_gradient_);
       if (config_.discriminator.transitions && change_scale_ != 1.0) {
         // Through D's z' = (1 - r) g(s) + r g(s'), r = T_L / T (see embed).
         const auto r = static_cast<Scalar>(change_scale_);
