@@ -409,29 +409,30 @@ TEST(DacLearner, EncoderFitsChangeOnlyTrainsGOnAnotherGradient) {
   EXPECT_EQ(Eigen::MatrixXf(change.encoder().weights()), Eigen::MatrixXf(again.encoder().weights()));
 }
 
-TEST(DacLearner, EncoderTimeWindowTrainsGOnTheEpisodesStartsOnly) {
+TEST(DacLearner, EncoderTimeWindowTrainsGAgainstADiscriminatorOfTheEpisodesStarts) {
   const auto demos = udil::toy::expert_trajectories(5);
   auto c = tiny_config();
   c.time_in_embedding = true;
   c.encoder_every = 1;
   c.encoder_decorrelation = 0.0;  // g moves through D alone
   Learner all(udil::toy::PointMass{}, demos, c, 7);
+  c.encoder_time_window = 0.5;
+  Learner half(udil::toy::PointMass{}, demos, c, 7);
   c.encoder_time_window = 0.2;
-  Learner early(udil::toy::PointMass{}, demos, c, 7);
-  c.encoder_time_window = 1e-6;  // t = 0 alone
-  Learner first(udil::toy::PointMass{}, demos, c, 7);
+  Learner early(udil::toy::PointMass{}, demos, c, 7), b(udil::toy::PointMass{}, demos, c, 7);
   const Eigen::MatrixXf start = early.encoder().weights();
   all.train(300);
-  early.train(300);
-  first.train(300);
-  const auto moved = [&](Learner& l) {
-    return (Eigen::MatrixXf(l.encoder().weights()) - start).norm();
-  };
-  EXPECT_GT(moved(first), 1e-4);
-  EXPECT_GT((Eigen::MatrixXf(early.encoder().weights()) -
-             Eigen::MatrixXf(all.encoder().weights())).norm(), 1e-4);
-  EXPECT_GT((Eigen::MatrixXf(early.encoder().weights()) -
-             Eigen::MatrixXf(first.encoder().weights())).norm(), 1e-4);
+  half.train(300);
+  early.train(600);
+  const auto weights = [](Learner& l) { return Eigen::MatrixXf(l.encoder().weights()); };
+  EXPECT_GT((weights(early) - start).norm(), 1e-3);
+  EXPECT_GT((weights(half) - weights(all)).norm(), 1e-4);
+  // Resumed = uninterrupted: the checkpoint holds g's discriminator.
+  b.train(300);
+  const auto resumed = restored(b, demos, c);
+  resumed->train(300);
+  EXPECT_EQ(early.learning_curve(), resumed->learning_curve());
+  EXPECT_EQ(weights(early), weights(*resumed));
   for (const double bad : {0.0, -0.1, 1.5}) {
     c.encoder_time_window = bad;
     EXPECT_THROW(Learner(udil::toy::PointMass{}, demos, c, 7), udil::InvalidArgument) << bad;

@@ -113,13 +113,15 @@ struct DacConfig : RunSchedule {
   /// coordinates onto one direction of the embedding, which fools D about as well early on
   /// (paper: 0, none).
   double encoder_decorrelation = 0.0;
-  /// g fools D only on learner transitions from the start of their episodes, t / T_L below this
-  /// share of the horizon (D and the reward still see every time). There the true map is a fixed
-  /// point of g's game whatever the policy does: no body has changed the task's objects yet, so
-  /// the learner's true embedding is distributed as the expert's; later, a learner that does not
-  /// do the task yet pulls g toward any entry that shifts the embedding's level toward the
-  /// expert's (an offset entry, e.g. a goal distance, acting as a bias). Needs time_in_embedding;
-  /// 1 keeps every transition (paper: 1).
+  /// g is trained against a discriminator of its own that sees only transitions from the start of
+  /// the episodes, t / T below this share of the horizon, expert's and learner's alike (D and the
+  /// policy's reward still see every time). There the true map is a fixed point of g's game
+  /// whatever the policy does: no body has moved the task's objects yet, so the learner's true
+  /// embedding is distributed as the expert's; over the whole episode a learner that does not do
+  /// the task yet pulls g toward any entry that shifts the embedding's level toward the expert's
+  /// (an offset entry, e.g. a goal distance, acting as a bias). A second D of the main D's
+  /// settings, one step per D step on learner transitions drawn from the window. Needs
+  /// time_in_embedding; 1: g fools the main D on every transition (paper: 1).
   double encoder_time_window = 1.0;
   /// D sees each transition's time in its episode beside z: the embedding D reads gets one more
   /// entry, t / T (T: the longest demonstration's transitions), from the demonstration's row for
@@ -166,6 +168,8 @@ struct DacConfig : RunSchedule {
       fail("encoder_time_window: must be in (0, 1]");
     if (encoder_time_window < 1 && !time_in_embedding)
       fail("encoder_time_window: needs time_in_embedding (the learner's time in D's embedding)");
+    if (encoder_time_window < 1 && (absorbing_terminals || encoder_fits_change_only))
+      fail("encoder_time_window: not with absorbing_terminals or encoder_fits_change_only");
     validate_schedule("DacConfig");
     if (scale_encoder_inputs_by_step && !standardize_encoder_inputs)
       fail("scale_encoder_inputs_by_step: needs standardize_encoder_inputs");
@@ -293,6 +297,10 @@ class DacLearner {
     buffer_.save(c, "buffer/");
     c.put("discriminator/parameters", discriminator_.network().parameters());
     nn::save_adam_state(c, "discriminator/adam", discriminator_.optimizer());
+    if (early_discriminator_) {
+      c.put("early_discriminator/parameters", early_discriminator_->network().parameters());
+      nn::save_adam_state(c, "early_discriminator/adam", early_discriminator_->optimizer());
+    }
     c.put("encoder/parameters", encoder_.parameters());
     if (encoder_.standardizes_inputs()) {
       c.put("encoder/input_shift", encoder_.input_shift());
@@ -315,6 +323,10 @@ class DacLearner {
     buffer_.load(c, "buffer/");
     c.get("discriminator/parameters", discriminator_.network().parameters());
     nn::load_adam_state(c, "discriminator/adam", discriminator_.optimizer());
+    if (early_discriminator_) {
+      c.get("early_discriminator/parameters", early_discriminator_->network().parameters());
+      nn::load_adam_state(c, "early_discriminator/adam", early_discriminator_->optimizer());
+    }
     c.get("encoder/parameters", encoder_.parameters());
     if (c.contains("encoder/input_shift")) {
       nn::Vector<Scalar> shift(encoder_.input_dim()), inverse_scale(encoder_.input_dim());
@@ -324,6 +336,7 @@ class DacLearner {
     }
     nn::load_adam_state(c, "encoder/adam", encoder_adam_);
     c.get("expert", expert_);
+    if (early_discriminator_) select_early_expert();
     c.get_rng("rng", rng_);
     const auto counters = c.integers("counters");
     if (counters.size() != 5)
@@ -418,6 +431,13 @@ class DacLearner {
                             " and the expert embedding " +
                             std::to_string(embedding_dim(expert_embedded)) + " dimensions");
     if (config_.discriminator.standardize_inputs) discriminator_.standardize(expert_);
+    if (config_.encoder_time_window < 1) {
+      select_early_expert();
+      early_discriminator_.emplace(discriminator_config(discriminator_.embedding_dim(), config_),
+                                   rng_);
+      // The main D's scales: the window's own would blow up entries that barely move there.
+      if (config_.discriminator.standardize_inputs) early_discriminator_->standardize(expert_);
+    }
   }
 
   bool keeps_time() const { return config_.time_in_embedding || config_.time_in_policy; }
@@ -551,14 +571,6 @@ class DacLearner {
           gradient.col(j).segment(start, e).setZero();
   }
 
-  // With `encoder_time_window` < 1: zero g's loss gradient of the learner transitions from later in
-  // their episodes.
-  void keep_time_window(Matrix& gradient) const {
-    const auto window = static_cast<Scalar>(config_.encoder_time_window);
-    for (Eigen::Index j = 0; j < gradient.cols(); ++j)
-      if (learner_batch_.contexts(0, j) >= window) gradient.col(j).setZero();
-  }
-
   // g(states) into `z`, or, when D's embedding has entries after g's, [g(states); times + later;
   // indicator 0] (as far as they are kept) into `extended` (both workspaces keep their size, so no
   // allocation after the first batch).
@@ -649,41 +661,114 @@ class DacLearner {
     running_.gradient_penalty.add(stats.penalty);
     // On g(s) of this batch (in z_), which g's step below also prices.
     running_.encoder_dependence.add(correlation_log_det_price<Scalar>(z_, decorrelation_gradient_));
+    if (early_discriminator_) early_discriminator_step();
     ++discriminator_updates_;
     if (config_.train_encoder && encoder_.trainable() &&
         env_steps_ >= config_.encoder_start_steps &&
         discriminator_updates_ % config_.encoder_every == 0) {
       encoder_.zero_gradients();
-      // g's loss gradient with respect to D's inputs [z; z'] (or z), each z of D's embedding size
-      // (g's outputs, then the time when `time_in_embedding`).
-      if (config_.encoder_loss == EncoderLoss::minimax) {
-        encoder_gradient_ = -discriminator_.policy_input_gradient();
+      if (early_discriminator_) {
+        if (early_inputs_.cols() > 0)  // its last step had a batch
+          add_fooling_gradient(*early_discriminator_, early_inputs_, early_batch_, false);
+        if (config_.encoder_decorrelation > 0) {
+          decorrelation_gradient_ *= static_cast<Scalar>(config_.encoder_decorrelation);
+          encoder_.backward(learner_batch_.observations, decorrelation_gradient_);
+        }
       } else {
-        // On D after its step: the loss differs from D's, so its gradient needs a pass of its own.
-        encoder_gradient_ = discriminator_.non_saturating_input_gradient(learner_inputs_);
+        add_fooling_gradient(discriminator_, learner_inputs_, learner_batch_,
+                             config_.encoder_decorrelation > 0);
       }
-      const Eigen::Index d = encoder_.output_dim(), e = discriminator_.embedding_dim();
-      if (config_.encoder_fits_change_only) keep_change_path(encoder_gradient_, e);
-      if (config_.absorbing_terminals) drop_absorbed_gradient(encoder_gradient_);
-      if (config_.encoder_time_window < 1) keep_time_window(encoder_gradient_);
-      if (config_.discriminator.transitions && change_scale_ != 1.0) {
-        // Through D's z' = (1 - r) g(s) + r g(s'), r = T_L / T (see embed).
-        const auto r = static_cast<Scalar>(change_scale_);
-        encoder_gradient_.topRows(d) += (Scalar(1) - r) * encoder_gradient_.middleRows(e, d);
-        encoder_gradient_.middleRows(e, d) *= r;
-      }
-      if (config_.encoder_decorrelation > 0)
-        encoder_gradient_.topRows(d) +=
-            static_cast<Scalar>(config_.encoder_decorrelation) * decorrelation_gradient_;
-      encoder_.backward(learner_batch_.observations, encoder_gradient_.topRows(d));
-      if (config_.discriminator.transitions)
-        encoder_.backward(learner_batch_.next_observations, encoder_gradient_.middleRows(e, d));
       if (!encoder_.gradients().allFinite())
         throw NumericalError("DacLearner: the encoder gradient is not finite at env step " +
                              std::to_string(env_steps_) + "; training stopped");
       encoder_adam_.step(encoder_.parameters(), encoder_.gradients());
       encoder_.clamp_to_logit_bound();
     }
+  }
+
+  // Adds to g's gradients those of its loss for fooling `d` on the learner `batch`, whose D inputs
+  // `inputs` d saw in its last update; with `price`, plus the price on g's outputs over that batch.
+  void add_fooling_gradient(Discriminator<Eigen::Dynamic, Scalar>& d, const Matrix& inputs,
+                            const TransitionBatch<Scalar>& batch, bool price) {
+    // g's loss gradient with respect to D's inputs [z; z'] (or z), each z of D's embedding size
+    // (g's outputs, then the time when `time_in_embedding`).
+    if (config_.encoder_loss == EncoderLoss::minimax) {
+      encoder_gradient_ = -d.policy_input_gradient();
+    } else {
+      // On D after its step: the loss differs from D's, so its gradient needs a pass of its own.
+      encoder_gradient_ = d.non_saturating_input_gradient(inputs);
+    }
+    const Eigen::Index n = encoder_.output_dim(), e = d.embedding_dim();
+    if (config_.encoder_fits_change_only) keep_change_path(encoder_gradient_, e);
+    if (config_.absorbing_terminals) drop_absorbed_gradient(encoder_gradient_);
+    if (config_.discriminator.transitions && change_scale_ != 1.0) {
+      // Through D's z' = (1 - r) g(s) + r g(s'), r = T_L / T (see embed).
+      const auto r = static_cast<Scalar>(change_scale_);
+      encoder_gradient_.topRows(n) += (Scalar(1) - r) * encoder_gradient_.middleRows(e, n);
+      encoder_gradient_.middleRows(e, n) *= r;
+    }
+    if (price)
+      encoder_gradient_.topRows(n) +=
+          static_cast<Scalar>(config_.encoder_decorrelation) * decorrelation_gradient_;
+    encoder_.backward(batch.observations, encoder_gradient_.topRows(n));
+    if (config_.discriminator.transitions)
+      encoder_.backward(batch.next_observations, encoder_gradient_.middleRows(e, n));
+  }
+
+  // With `encoder_time_window` < 1: one step of g's own D on transitions from the window. The
+  // learner's are drawn from the buffer, which holds whole episodes, so about batch / window draws
+  // give a batch (a shorter one when fewer fall inside; none below 2).
+  void early_discriminator_step() {
+    const Eigen::Index b = config_.discriminator_batch;
+    const auto window = static_cast<Scalar>(config_.encoder_time_window);
+    const auto draws = static_cast<Eigen::Index>(
+        std::ceil(1.25 * static_cast<double>(b) / config_.encoder_time_window));
+    buffer_.sample(std::min<Eigen::Index>(draws, buffer_.size()), rng_, wide_batch_);
+    std::vector<Eigen::Index> kept;
+    for (Eigen::Index j = 0; j < wide_batch_.contexts.cols() && std::ssize(kept) < b; ++j)
+      if (wide_batch_.contexts(0, j) < window) kept.push_back(j);
+    const auto k = std::ssize(kept);
+    early_inputs_.resize(0, 0);
+    if (k < 2) return;
+    auto& e = early_batch_;
+    e.observations.resize(wide_batch_.observations.rows(), k);
+    e.next_observations.resize(wide_batch_.next_observations.rows(), k);
+    e.contexts.resize(1, k);
+    e.not_terminal.resize(1, k);
+    for (Eigen::Index i = 0; i < k; ++i) {
+      e.observations.col(i) = wide_batch_.observations.col(kept[i]);
+      e.next_observations.col(i) = wide_batch_.next_observations.col(kept[i]);
+      e.contexts.col(i) = wide_batch_.contexts.col(kept[i]);
+      e.not_terminal.col(i) = wide_batch_.not_terminal.col(kept[i]);
+    }
+    early_expert_batch_.resize(expert_early_.rows(), k);
+    for (Eigen::Index i = 0; i < k; ++i)
+      early_expert_batch_.col(i) = expert_early_.col(static_cast<Eigen::Index>(
+          rng_.uniform_index(static_cast<std::uint64_t>(expert_early_.cols()))));
+    embed(early_batch_, 0, early_inputs_);
+    const DiscriminatorStats stats =
+        early_discriminator_->update(early_expert_batch_, early_inputs_, rng_);
+    if (!std::isfinite(stats.loss))
+      throw NumericalError("DacLearner: g's discriminator's loss is not finite (" +
+                           std::to_string(stats.loss) + ") at env step " +
+                           std::to_string(env_steps_) + "; training stopped");
+  }
+
+  // The expert's transitions inside `encoder_time_window` (their time entry, right after g's d
+  // outputs in D's [z; t; z'; t'] or [z; t]).
+  void select_early_expert() {
+    const auto window = static_cast<Scalar>(config_.encoder_time_window);
+    const Eigen::Index t = encoder_.output_dim();
+    std::vector<Eigen::Index> kept;
+    for (Eigen::Index j = 0; j < expert_.cols(); ++j)
+      if (expert_(t, j) < window) kept.push_back(j);
+    if (kept.size() < 2)
+      throw InvalidArgument("DacConfig::encoder_time_window: " + std::to_string(kept.size()) +
+                            " expert transitions lie within the first " +
+                            std::to_string(config_.encoder_time_window) +
+                            " of the episodes; g's discriminator needs at least 2");
+    expert_early_.resize(expert_.rows(), std::ssize(kept));
+    for (Eigen::Index i = 0; i < std::ssize(kept); ++i) expert_early_.col(i) = expert_.col(kept[i]);
   }
 
   void policy_step() {
@@ -731,6 +816,8 @@ class DacLearner {
   Encoder encoder_;
   nn::Adam<Scalar> encoder_adam_;
   Discriminator<Eigen::Dynamic, Scalar> discriminator_;
+  std::optional<Discriminator<Eigen::Dynamic, Scalar>> early_discriminator_;  // encoder_time_window
+  Matrix expert_early_;  // expert_'s columns inside encoder_time_window
   Td3<Scalar> td3_;
   ReplayBuffer<Scalar> buffer_;
   double time_scale_;  // 1 / T_L of the learner's time (time_in_embedding, time_in_policy)
@@ -761,9 +848,10 @@ class DacLearner {
                       std::pair{&r.encoder_dependence, &s.encoder_dependence}};
   }
   // Workspace.
-  TransitionBatch<Scalar> learner_batch_, policy_batch_, timed_batch_;
+  TransitionBatch<Scalar> learner_batch_, policy_batch_, timed_batch_, wide_batch_, early_batch_;
   Matrix expert_batch_, learner_inputs_, z_, z_next_, z_extended_, z_next_extended_, reward_row_,
-      encoder_gradient_, decorrelation_gradient_, absorbing_input_, absorbing_reward_;
+      encoder_gradient_, decorrelation_gradient_, absorbing_input_, absorbing_reward_,
+      early_expert_batch_, early_inputs_;
 };
 
 }  // namespace udil
