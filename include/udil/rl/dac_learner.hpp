@@ -669,13 +669,13 @@ class DacLearner {
       encoder_.zero_gradients();
       if (early_discriminator_) {
         if (early_inputs_.cols() > 0)  // its last step had a batch
-          add_fooling_gradient(*early_discriminator_, early_inputs_, early_batch_, false);
+          add_encoder_gradient(*early_discriminator_, early_inputs_, early_batch_, false);
         if (config_.encoder_decorrelation > 0) {
           decorrelation_gradient_ *= static_cast<Scalar>(config_.encoder_decorrelation);
           encoder_.backward(learner_batch_.observations, decorrelation_gradient_);
         }
       } else {
-        add_fooling_gradient(discriminator_, learner_inputs_, learner_batch_,
+        add_encoder_gradient(discriminator_, learner_inputs_, learner_batch_,
                              config_.encoder_decorrelation > 0);
       }
       if (!encoder_.gradients().allFinite())
@@ -688,7 +688,7 @@ class DacLearner {
 
   // Adds to g's gradients those of its loss for fooling `d` on the learner `batch`, whose D inputs
   // `inputs` d saw in its last update; with `price`, plus the price on g's outputs over that batch.
-  void add_fooling_gradient(Discriminator<Eigen::Dynamic, Scalar>& d, const Matrix& inputs,
+  void add_encoder_gradient(Discriminator<Eigen::Dynamic, Scalar>& d, const Matrix& inputs,
                             const TransitionBatch<Scalar>& batch, bool price) {
     // g's loss gradient with respect to D's inputs [z; z'] (or z), each z of D's embedding size
     // (g's outputs, then the time when `time_in_embedding`).
