@@ -148,6 +148,17 @@ figure sweep_adversarial_encoder_from_oracle "Longstick from Gripper: g started 
   "g from the oracle, a g step per 100 D steps=docs/runs/sweep_adversarial/longstick_from_gripper_udil_toyd_rescaled_fromoracle_every100_s[0-9]*.csv" \
   "g from a random start, a g step per 10 D steps=docs/runs/sweep_adversarial/longstick_from_gripper_udil_toyd_rescaled_every10_s[0-9]*.csv" \
   "g from a random start, a g step per 100 D steps=docs/runs/sweep_adversarial/longstick_from_gripper_udil_toyd_rescaled_every100_s[0-9]*.csv"
+g_from=docs/runs/sweep_adversarial/longstick_from_gripper_udil_toyd_rescaled
+figure sweep_adversarial_g_held "Longstick from Gripper: what moves g off the true map (seed 100)" "score (fraction of blocks in the zone)" \
+  "g from the oracle, a g step per 100 D steps=${g_from}_fromoracle_every100_s100.csv" \
+  "same, D 64-64=${g_from}_fromoracle_every100_d64_s[0-9]*.csv" \
+  "g from a random start, every 100, D 64-64=${g_from}_every100_d64_s[0-9]*.csv" \
+  "g from the oracle, a g step per D step=${g_from}_fromoracle_s100.csv" \
+  "same, 200 demonstrations=${g_from}_fromoracle_demos200_s[0-9]*.csv" \
+  "same, 200 demonstrations, g's gradient masked to t/T < 0.1=${g_from}_fromoracle_demos200_masked0.1_s[0-9]*.csv" \
+  "g against its own D of t/T < 0.1, g step 1e-4=${g_from}_fromoracle_window0.1_lr1e-4_s[0-9]*.csv" \
+  "no price, g against its own D of t/T < 0.1=${g_from}_fromoracle_nodec_window0.1_s[0-9]*.csv" \
+  "no price=${g_from}_fromoracle_nodec_s[0-9]*.csv"
 figure walker_1m_time_hopper_from_cheetah "hopper from cheetah, 1M env steps, seeds 0-5 (the recipe + D sees the time)" "$distance" \
   "UDIL (the recipe + D sees the time, 64 wide)=docs/runs/walker_1m_time/hopper_from_cheetah_udil_s[0-9]*.csv" \
   "g frozen=docs/runs/walker_1m_time/hopper_from_cheetah_frozen_s[0-9]*.csv" \
