@@ -61,6 +61,12 @@ inline void add_adversarial_options(CLI::App& app, AdversarialOptions& o,
   app.add_option("--encoder-lr", o.encoder_lr,
                  "Adam step size of g" + default_of(c.encoder_learning_rate))
       ->check(CLI::PositiveNumber);
+  app.add_option("--encoder-epsilon", c.encoder_epsilon,
+                 "Adam's epsilon for g; well above g's gradient, its step scales with the gradient "
+                 "(momentum SGD with step lr / epsilon) instead of being about lr for every entry "
+                 "(the paper: Adam's 1e-8)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   app.add_option("--encoder-every", o.encoder_every,
                  "D steps per g step" + default_of(c.encoder_every))
       ->check(CLI::PositiveNumber);

@@ -442,6 +442,28 @@ TEST(DacLearner, EncoderTimeWindowTrainsGAgainstADiscriminatorOfTheEpisodesStart
   EXPECT_THROW(Learner(udil::toy::PointMass{}, demos, c, 7), udil::InvalidArgument);
 }
 
+// Adam's epsilon far above g's gradient: steps proportional to the gradient, so g moves far less
+// than with Adam's default, whose steps are about the learning rate whatever the gradient.
+TEST(DacLearner, LargeEncoderEpsilonScalesGsStepWithItsGradient) {
+  const auto demos = udil::toy::expert_trajectories(5);
+  auto c = tiny_config();
+  c.encoder_every = 1;
+  Learner adam(udil::toy::PointMass{}, demos, c, 7);
+  c.encoder_epsilon = 1e3;
+  Learner proportional(udil::toy::PointMass{}, demos, c, 7);
+  const Eigen::MatrixXf start = adam.encoder().weights();
+  adam.train(300);
+  proportional.train(300);
+  const auto moved = [&](Learner& l) {
+    return (Eigen::MatrixXf(l.encoder().weights()) - start).norm();
+  };
+  EXPECT_GT(moved(adam), 1e-2);
+  EXPECT_GT(moved(proportional), 0.0);
+  EXPECT_LT(moved(proportional), 0.1 * moved(adam));
+  c.encoder_epsilon = 0.0;
+  EXPECT_THROW(Learner(udil::toy::PointMass{}, demos, c, 7), udil::InvalidArgument);
+}
+
 std::vector<double> fields(const udil::DacStatistics& s) {
   return {s.discriminator_loss, s.discriminator_accuracy, s.gradient_penalty, s.critic_loss,
           s.mean_reward,        s.reward_spread,          s.encoder_dependence};

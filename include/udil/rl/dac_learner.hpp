@@ -93,6 +93,12 @@ struct DacConfig : RunSchedule {
   bool scale_encoder_inputs_by_step = false;
   double encoder_learning_rate =
       1e-3;  ///< Adam step size of g (paper, alpha-enc: 1e-3 Hopper/HalfCheetah, 1e-4 Walker).
+  /// Adam's epsilon for g. Adam steps every entry by about the learning rate whatever its
+  /// gradient's size, so where g's gradient is only noise (at the true map, against a D at chance)
+  /// its entries still random-walk; an epsilon well above the gradient's size makes the step
+  /// proportional to the gradient (momentum SGD with step learning_rate / epsilon), and such
+  /// an entry stays (paper: Adam's default, 1e-8).
+  double encoder_epsilon = 1e-8;
   /// Discriminator updates per encoder update. The paper's table gives n-enc = 0.01 (Hopper,
   /// HalfCheetah) and 0.1 (Walker), read here as a rate: one encoder step per 100 (or 10) D steps.
   int encoder_every = 100;
@@ -161,6 +167,7 @@ struct DacConfig : RunSchedule {
     if (discriminator_batch < 1) fail("discriminator_batch: must be >= 1");
     if (!(encoder_bound > 0)) fail("encoder_bound: must be > 0");
     if (!(encoder_learning_rate > 0)) fail("encoder_learning_rate: must be > 0");
+    if (!(encoder_epsilon > 0)) fail("encoder_epsilon: must be > 0");
     if (encoder_every < 1) fail("encoder_every: must be >= 1");
     if (expert_subsampling < 1) fail("expert_subsampling: must be >= 1");
     if (!(encoder_decorrelation >= 0)) fail("encoder_decorrelation: must be >= 0");
@@ -408,7 +415,9 @@ class DacLearner {
         expert_(expert_inputs(expert_embedded, config_, rng_)),
         encoder_(encoder ? std::move(*encoder)
                          : make_encoder(env_, embedding_dim(expert_embedded), config_, rng_)),
-        encoder_adam_({.learning_rate = config_.encoder_learning_rate}, encoder_.parameter_count()),
+        encoder_adam_({.learning_rate = config_.encoder_learning_rate,
+                       .epsilon = config_.encoder_epsilon},
+                      encoder_.parameter_count()),
         discriminator_(discriminator_config(
                            embedding_dim(expert_embedded) + extra_entries(config_), config_),
                        rng_),
