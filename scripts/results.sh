@@ -77,7 +77,9 @@ figure rung3_hopper_from_cheetah_150k_init "rung 3: hopper from cheetah, D on th
 figure sweep_final_longstick_from_gripper "Longstick from Gripper, seeds 0-5" "score (fraction of blocks in the zone)" \
   "simplified UDIL (median goal, final-spread weighting)=docs/runs/sweep_final/longstick_from_gripper_goal_median_spread_s[0-9]*.csv" \
   "XIRL-style full-state baseline=docs/runs/sweep_final/longstick_from_gripper_goal-full_s[0-9]*.csv" \
-  "sparse reward (ceiling)=docs/runs/sweep_final/longstick_from_gripper_reward_s[0-9]*.csv"
+  "sparse reward (ceiling)=docs/runs/sweep_final/longstick_from_gripper_reward_s[0-9]*.csv" \
+  "adversarial UDIL, learned g (the toy's D and g)=docs/runs/sweep_final/longstick_from_gripper_udil_toyd_s[0-9]*.csv" \
+  "adversarial UDIL, oracle g (the Longstick's block entries)=docs/runs/sweep_final/longstick_from_gripper_udil-oracle_toyd_s[0-9]*.csv"
 figure sweep_gripper_ceiling "Gripper on its own dense reward: TD3 and SAC, 64 and 256 wide" "score (fraction of blocks in the zone)" \
   "TD3 (DAC's settings)=docs/runs/sweep_gripper_ceiling/gripper_reward-dense_td3_s[0-9]*.csv" \
   "SAC (batch 256, Adam 3e-4)=docs/runs/sweep_gripper_ceiling/gripper_reward-dense_sac_s[0-9]*.csv" \
