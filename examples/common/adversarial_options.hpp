@@ -150,9 +150,10 @@ inline void add_adversarial_options(CLI::App& app, AdversarialOptions& o,
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   app.add_option("--encoder-time-window", c.encoder_time_window,
-                 "g fools D only on learner transitions with t / T below this share of the "
-                 "episode, where the true map holds whatever the policy does; needs "
-                 "--time-in-embedding (the paper: 1, every transition)")
+                 "g plays against a discriminator of its own that sees only transitions with "
+                 "t / T below this share of the episode, before the task's objects move (D and "
+                 "the reward see every time); needs --time-in-embedding (the paper: 1, g fools "
+                 "D on every transition)")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
   app.add_flag("--time-in-embedding,!--no-time-in-embedding", c.time_in_embedding,

@@ -121,8 +121,8 @@ struct DacConfig : RunSchedule {
   double encoder_decorrelation = 0.0;
   /// g is trained against a discriminator of its own that sees only transitions from the start of
   /// the episodes, t / T below this share of the horizon, expert's and learner's alike (D and the
-  /// policy's reward still see every time). There the true map is a fixed point of g's game
-  /// whatever the policy does: no body has moved the task's objects yet, so the learner's true
+  /// policy's reward still see every time). There the true map should be a fixed point of g's
+  /// game whatever the policy does: no body has moved the task's objects yet, so the learner's true
   /// embedding is distributed as the expert's; over the whole episode a learner that does not do
   /// the task yet pulls g toward any entry that shifts the embedding's level toward the expert's
   /// (an offset entry, e.g. a goal distance, acting as a bias). A second D of the main D's
@@ -677,7 +677,7 @@ class DacLearner {
         discriminator_updates_ % config_.encoder_every == 0) {
       encoder_.zero_gradients();
       if (early_discriminator_) {
-        if (early_inputs_.cols() > 0)  // its last step had a batch
+        if (early_batch_ready_)
           add_encoder_gradient(*early_discriminator_, early_inputs_, early_batch_, false);
         if (config_.encoder_decorrelation > 0) {
           decorrelation_gradient_ *= static_cast<Scalar>(config_.encoder_decorrelation);
@@ -733,12 +733,13 @@ class DacLearner {
     const auto draws = static_cast<Eigen::Index>(
         std::ceil(1.25 * static_cast<double>(b) / config_.encoder_time_window));
     buffer_.sample(std::min<Eigen::Index>(draws, buffer_.size()), rng_, wide_batch_);
-    std::vector<Eigen::Index> kept;
+    auto& kept = window_columns_;
+    kept.clear();
     for (Eigen::Index j = 0; j < wide_batch_.contexts.cols() && std::ssize(kept) < b; ++j)
       if (wide_batch_.contexts(0, j) < window) kept.push_back(j);
     const auto k = std::ssize(kept);
-    early_inputs_.resize(0, 0);
-    if (k < 2) return;
+    early_batch_ready_ = k >= 2;
+    if (!early_batch_ready_) return;
     auto& e = early_batch_;
     e.observations.resize(wide_batch_.observations.rows(), k);
     e.next_observations.resize(wide_batch_.next_observations.rows(), k);
@@ -827,6 +828,7 @@ class DacLearner {
   Discriminator<Eigen::Dynamic, Scalar> discriminator_;
   std::optional<Discriminator<Eigen::Dynamic, Scalar>> early_discriminator_;  // encoder_time_window
   Matrix expert_early_;  // expert_'s columns inside encoder_time_window
+  bool early_batch_ready_ = false;  // g's D took its last step on a batch (early_inputs_)
   Td3<Scalar> td3_;
   ReplayBuffer<Scalar> buffer_;
   double time_scale_;  // 1 / T_L of the learner's time (time_in_embedding, time_in_policy)
@@ -861,6 +863,7 @@ class DacLearner {
   Matrix expert_batch_, learner_inputs_, z_, z_next_, z_extended_, z_next_extended_, reward_row_,
       encoder_gradient_, decorrelation_gradient_, absorbing_input_, absorbing_reward_,
       early_expert_batch_, early_inputs_;
+  std::vector<Eigen::Index> window_columns_;
 };
 
 }  // namespace udil
