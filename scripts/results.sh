@@ -169,12 +169,13 @@ figure sweep_adversarial_g_kept "Longstick from Gripper: g's step proportional t
   "g from the oracle, no price, epsilon 1=${g_from}_fromoracle_nodec_eps1_s[0-9]*.csv" \
   "g from a random start, no price, its own D of t/T < 0.1, epsilon 1=${g_from}_nodec_window0.1_eps1_s[0-9]*.csv"
 figure rung3_hopper_from_cheetah_epsilon_1m "hopper from cheetah, 1M: Adam's epsilon 1 for g (tuning seeds)" "$distance" \
-  "the recipe + D sees the time=docs/runs/rung3_long/hopper_from_cheetah_udil_stddiff_nonneg_every5_stdg_init025_time_s100.csv" \
+  "the recipe + D sees the time=docs/runs/rung3_long/hopper_from_cheetah_udil_stddiff_nonneg_every5_stdg_init025_time_s10[01].csv" \
   "same, Adam's epsilon 1 for g=docs/runs/rung3_long/hopper_from_cheetah_udil_stddiff_nonneg_every5_stdg_init025_time_eps1_s[0-9]*.csv"
 figure walker_1m_time_hopper_from_cheetah "hopper from cheetah, 1M env steps, seeds 0-5 (the recipe + D sees the time)" "$distance" \
   "UDIL (the recipe + D sees the time, 64 wide)=docs/runs/walker_1m_time/hopper_from_cheetah_udil_s[0-9]*.csv" \
   "g frozen=docs/runs/walker_1m_time/hopper_from_cheetah_frozen_s[0-9]*.csv" \
-  "D on single states=docs/runs/walker_1m_time/hopper_from_cheetah_states_s[0-9]*.csv"
+  "D on single states=docs/runs/walker_1m_time/hopper_from_cheetah_states_s[0-9]*.csv" \
+  "GWIL (64 wide)=docs/runs/walker_1m_time/hopper_from_cheetah_gwil_s[0-9]*.csv"
 figure walker_1m_time_cheetah_from_hopper "cheetah from hopper, 1M env steps (the recipe + D sees the time)" "$distance" \
   "UDIL (64 wide)=docs/runs/walker_1m_time/cheetah_from_hopper_udil_s[0-9]*.csv"
 figure toy_rotated_decorrelation "rotated point-mass toy, seeds 0-5 (30k env steps)" "task metric (expert 1.00)" \
