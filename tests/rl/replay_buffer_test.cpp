@@ -78,6 +78,35 @@ TEST(ReplayBuffer, CheckpointRoundTrip) {
   EXPECT_EQ(buffer.observations(), restored.observations());
 }
 
+// sample_if keeps only transitions whose context passes, in draw order, and draws the same
+// indices as plain sampling would, whatever it keeps.
+TEST(ReplayBuffer, SampleIfKeepsAcceptedContextsAndDrawsAFixedNumber) {
+  udil::ReplayBuffer<float> buffer(1, 1, 10, 1);
+  for (int i = 0; i < 10; ++i)
+    buffer.add(Eigen::VectorXd::Constant(1, i), Eigen::VectorXd::Zero(1), 0,
+               Eigen::VectorXd::Constant(1, i + 1), false, Eigen::VectorXd::Constant(1, 0.1 * i));
+  udil::Rng a(3), b(3);
+  udil::TransitionBatch<float> kept, all;
+  const Eigen::Index k =
+      buffer.sample_if(5, 40, a, kept, [](const float* context) { return context[0] < 0.35f; });
+  buffer.sample(40, b, all);
+  EXPECT_EQ(a.uniform_index(1000), b.uniform_index(1000));  // both drew 40 indices
+  ASSERT_EQ(k, 5);
+  ASSERT_EQ(kept.observations.cols(), 5);
+  Eigen::Index next = 0;
+  for (Eigen::Index j = 0; j < all.observations.cols() && next < k; ++j)
+    if (all.contexts(0, j) < 0.35f) {
+      EXPECT_EQ(kept.observations(0, next), all.observations(0, j));
+      EXPECT_EQ(kept.next_observations(0, next), all.next_observations(0, j));
+      EXPECT_EQ(kept.contexts(0, next), all.contexts(0, j));
+      ++next;
+    }
+  EXPECT_EQ(next, 5);
+  // None accepted: an empty batch.
+  EXPECT_EQ(buffer.sample_if(5, 20, a, kept, [](const float*) { return false; }), 0);
+  EXPECT_EQ(kept.observations.cols(), 0);
+}
+
 TEST(ReplayBuffer, KeepsAContextPerTransition) {
   udil::ReplayBuffer<float> buffer(1, 1, 3, 2), restored(1, 1, 3, 2);
   for (int i = 0; i < 5; ++i)

@@ -726,31 +726,17 @@ class DacLearner {
 
   // With `encoder_time_window` < 1: one step of g's own D on transitions from the window. The
   // learner's are drawn from the buffer, which holds whole episodes, so about batch / window draws
-  // give a batch (a shorter one when fewer fall inside; none below 2).
+  // give a batch (a shorter one when fewer fall inside; no step below 2).
   void early_discriminator_step() {
     const Eigen::Index b = config_.discriminator_batch;
     const auto window = static_cast<Scalar>(config_.encoder_time_window);
     const auto draws = static_cast<Eigen::Index>(
         std::ceil(1.25 * static_cast<double>(b) / config_.encoder_time_window));
-    buffer_.sample(std::min<Eigen::Index>(draws, buffer_.size()), rng_, wide_batch_);
-    auto& kept = window_columns_;
-    kept.clear();
-    for (Eigen::Index j = 0; j < wide_batch_.contexts.cols() && std::ssize(kept) < b; ++j)
-      if (wide_batch_.contexts(0, j) < window) kept.push_back(j);
-    const auto k = std::ssize(kept);
+    const Eigen::Index k = buffer_.sample_if(
+        b, std::min<Eigen::Index>(draws, buffer_.size()), rng_, early_batch_,
+        [window](const Scalar* context) { return context[0] < window; });
     early_batch_ready_ = k >= 2;
     if (!early_batch_ready_) return;
-    auto& e = early_batch_;
-    e.observations.resize(wide_batch_.observations.rows(), k);
-    e.next_observations.resize(wide_batch_.next_observations.rows(), k);
-    e.contexts.resize(1, k);
-    e.not_terminal.resize(1, k);
-    for (Eigen::Index i = 0; i < k; ++i) {
-      e.observations.col(i) = wide_batch_.observations.col(kept[i]);
-      e.next_observations.col(i) = wide_batch_.next_observations.col(kept[i]);
-      e.contexts.col(i) = wide_batch_.contexts.col(kept[i]);
-      e.not_terminal.col(i) = wide_batch_.not_terminal.col(kept[i]);
-    }
     early_expert_batch_.resize(expert_early_.rows(), k);
     for (Eigen::Index i = 0; i < k; ++i)
       early_expert_batch_.col(i) = expert_early_.col(static_cast<Eigen::Index>(
@@ -859,11 +845,10 @@ class DacLearner {
                       std::pair{&r.encoder_dependence, &s.encoder_dependence}};
   }
   // Workspace.
-  TransitionBatch<Scalar> learner_batch_, policy_batch_, timed_batch_, wide_batch_, early_batch_;
+  TransitionBatch<Scalar> learner_batch_, policy_batch_, timed_batch_, early_batch_;
   Matrix expert_batch_, learner_inputs_, z_, z_next_, z_extended_, z_next_extended_, reward_row_,
       encoder_gradient_, decorrelation_gradient_, absorbing_input_, absorbing_reward_,
       early_expert_batch_, early_inputs_;
-  std::vector<Eigen::Index> window_columns_;
 };
 
 }  // namespace udil

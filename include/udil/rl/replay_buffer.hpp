@@ -91,27 +91,27 @@ class ReplayBuffer {
   /// Draw `batch_size` transitions uniformly with replacement into `out` (resized as needed).
   void sample(Eigen::Index batch_size, Rng& rng, TransitionBatch<Scalar>& out) const {
     if (size_ == 0) throw InvalidArgument("ReplayBuffer::sample: the buffer is empty");
-    out.observations.resize(observation_dim(), batch_size);
-    out.actions.resize(action_dim(), batch_size);
-    out.rewards.resize(1, batch_size);
-    out.next_observations.resize(observation_dim(), batch_size);
-    out.not_terminal.resize(1, batch_size);
-    out.contexts.resize(context_dim_, batch_size);
-    // One transition is one contiguous column here (a few cache lines, where separate matrices
-    // per field would touch five scattered places).
-    const Eigen::Index o = observation_dim_, a = action_dim_;
-    for (Eigen::Index j = 0; j < batch_size; ++j) {
-      const auto i =
-          static_cast<Eigen::Index>(rng.uniform_index(static_cast<std::uint64_t>(size_)));
-      const Scalar* column = storage_.data() + i * storage_.rows();
-      std::copy_n(column, o, out.observations.data() + j * o);
-      std::copy_n(column + action_row(), a, out.actions.data() + j * a);
-      out.rewards(0, j) = column[reward_row()];
-      std::copy_n(column + next_observation_row(), o, out.next_observations.data() + j * o);
-      out.not_terminal(0, j) = column[not_terminal_row()];
-      if (context_dim_ > 0)
-        std::copy_n(column + context_row(), context_dim_, out.contexts.data() + j * context_dim_);
+    resize(out, batch_size);
+    for (Eigen::Index j = 0; j < batch_size; ++j) copy(draw(rng), j, out);
+  }
+
+  /// Draw `draws` transitions uniformly with replacement and keep in `out`, in order, the first
+  /// up to `batch_size` whose context `keep(const Scalar* context)` accepts, copying no other;
+  /// returns how many were kept (`out` holds that many columns). Always draws `draws` times, so
+  /// the random stream does not depend on what is kept.
+  template <class Keep>
+  Eigen::Index sample_if(Eigen::Index batch_size, Eigen::Index draws, Rng& rng,
+                         TransitionBatch<Scalar>& out, Keep keep) const {
+    if (size_ == 0) throw InvalidArgument("ReplayBuffer::sample_if: the buffer is empty");
+    resize(out, batch_size);
+    Eigen::Index kept = 0;
+    for (Eigen::Index d = 0; d < draws; ++d) {
+      const Eigen::Index i = draw(rng);
+      if (kept < batch_size && keep(storage_.data() + i * storage_.rows() + context_row()))
+        copy(i, kept++, out);
     }
+    resize(out, kept);
+    return kept;
   }
 
   /// Number of stored transitions.
@@ -170,6 +170,33 @@ class ReplayBuffer {
   }
 
  private:
+  Eigen::Index draw(Rng& rng) const {
+    return static_cast<Eigen::Index>(rng.uniform_index(static_cast<std::uint64_t>(size_)));
+  }
+
+  void resize(TransitionBatch<Scalar>& out, Eigen::Index batch_size) const {
+    out.observations.conservativeResize(observation_dim(), batch_size);
+    out.actions.conservativeResize(action_dim(), batch_size);
+    out.rewards.conservativeResize(1, batch_size);
+    out.next_observations.conservativeResize(observation_dim(), batch_size);
+    out.not_terminal.conservativeResize(1, batch_size);
+    out.contexts.conservativeResize(context_dim_, batch_size);
+  }
+
+  // Stored transition i into column j of `out`. One transition is one contiguous column here (a
+  // few cache lines, where separate matrices per field would touch five scattered places).
+  void copy(Eigen::Index i, Eigen::Index j, TransitionBatch<Scalar>& out) const {
+    const Eigen::Index o = observation_dim_, a = action_dim_;
+    const Scalar* column = storage_.data() + i * storage_.rows();
+    std::copy_n(column, o, out.observations.data() + j * o);
+    std::copy_n(column + action_row(), a, out.actions.data() + j * a);
+    out.rewards(0, j) = column[reward_row()];
+    std::copy_n(column + next_observation_row(), o, out.next_observations.data() + j * o);
+    out.not_terminal(0, j) = column[not_terminal_row()];
+    if (context_dim_ > 0)
+      std::copy_n(column + context_row(), context_dim_, out.contexts.data() + j * context_dim_);
+  }
+
   template <class O, class A, class N>
   void put(const Eigen::MatrixBase<O>& observation, const Eigen::MatrixBase<A>& action,
            double reward, const Eigen::MatrixBase<N>& next_observation, bool terminated) {
