@@ -47,6 +47,7 @@ struct Options {
   udil::EmbeddingOptions embedding;  // its size (the seed is the run's)
   udil::examples::AdversarialOptions adversarial;  // D and g of the udil methods (DAC's defaults)
   bool encoder_from_oracle = false;  // --method udil: g trainable, started at the oracle's map
+  bool encoder_shared_layout = false;  // --method udil: g may only scale each entry's counterpart
 };
 
 // `Agent` (TD3 or SAC) on `env`'s reward, evaluated on the task score of a fresh arena of the
@@ -126,14 +127,24 @@ int run(const Options& o) {
     config.learner_horizon = static_cast<std::uint64_t>(Env::horizon);  // Longstick 50, others 100
     // The oracle g: the learner's own entries at f's (the bodies share the blocks' layout).
     using Encoder = udil::AffineEncoder<Eigen::Dynamic, float>;
+    const std::vector<Eigen::Index> counterparts = shared_layout_encoder(learner_dim, f).dims();
     std::optional<Encoder> g;
     if (run.method == Method::udil_oracle || o.encoder_from_oracle)
-      g = Encoder::selection(learner_dim, shared_layout_encoder(learner_dim, f).dims());
-    if (o.encoder_from_oracle) {
-      // Does training keep g at the true map, or leave it for another that fools D as well?
+      g = Encoder::selection(learner_dim, counterparts);
+    if (o.encoder_from_oracle || o.encoder_shared_layout) {
+      udil::AffineEncoderConfig g_config =
+          udil::encoder_config(config, learner_dim, f.output_dim());
+      if (o.encoder_shared_layout) {
+        // The same knowledge the goal methods use (f's indices name the learner's entries too),
+        // leaving g each entry's scale (and offset, with --encoder-bias) to learn.
+        g_config.support.setConstant(f.output_dim(), learner_dim, false);
+        for (std::size_t k = 0; k < counterparts.size(); ++k)
+          g_config.support(static_cast<Eigen::Index>(k), counterparts[k]) = true;
+      }
       udil::Rng rng(run.seed);
-      Encoder trainable(udil::encoder_config(config, learner_dim, f.output_dim()), rng);
-      trainable.set_weights(g->weights());
+      Encoder trainable(g_config, rng);
+      // Does training keep g at the true map, or leave it for another that fools D as well?
+      if (o.encoder_from_oracle) trainable.set_weights(g->weights());
       g = std::move(trainable);
     }
     udil::examples::run_adversarial<Env>(expert.embedded, config, run, "score", {}, std::move(g));
@@ -168,6 +179,10 @@ int main(int argc, char** argv) {
                "--method udil: g is learned but starts at the oracle's map (the Longstick's own "
                "entries at f's dimensions), to see whether training keeps it; needs raw g inputs "
                "and a range that holds 0 and 1 inside (symmetric)");
+  app.add_flag("--encoder-shared-layout", o.encoder_shared_layout,
+               "--method udil: g's embedding entry k may only weigh the learner's entry at f's "
+               "k-th index (its counterpart: the bodies share the blocks' layout), so g learns a "
+               "scale per entry (and an offset with --encoder-bias) instead of a full matrix");
   app.add_option("--agent", o.agent,
                  "policy learner of the goal and reward methods: td3 (DAC's settings) or sac "
                  "(XIRL's learner; batch 256, Adam 3e-4)")
@@ -201,6 +216,10 @@ int main(int argc, char** argv) {
     std::fprintf(stderr,
                  "udil-sweep-imitate: --encoder-from-oracle: only with --method udil and raw g "
                  "inputs (the oracle's weights act on raw states)\n");
+    return 2;
+  }
+  if (o.encoder_shared_layout && m != Method::udil) {
+    std::fprintf(stderr, "udil-sweep-imitate: --encoder-shared-layout: only with --method udil\n");
     return 2;
   }
   if (o.demos.empty()) o.demos = std::string(UDIL_SWEEP_DATA_DIR) + "/" + o.expert + "_demos.npz";

@@ -241,6 +241,56 @@ TEST(AffineEncoder, SetWeightsStartsATrainableEncoderAtAGivenMap) {
   EXPECT_THROW(nonnegative.set_weights(Matrix<double>::Zero(2, 4)), udil::InvalidArgument);
 }
 
+// Entries outside the support are 0 and stay 0 however hard the loss pulls on them; those inside
+// train as usual, with exact gradients, in either range.
+TEST(AffineEncoder, SupportHoldsEveryOtherEntryAtZero) {
+  udil::Rng rng(8);
+  Eigen::Array<bool, Eigen::Dynamic, Eigen::Dynamic> support =
+      Eigen::Array<bool, Eigen::Dynamic, Eigen::Dynamic>::Constant(2, 4, false);
+  support(0, 3) = support(1, 1) = support(1, 2) = true;
+  for (const auto range : {udil::WeightRange::symmetric, udil::WeightRange::nonnegative}) {
+    AffineEncoder<2, double> g({.input_dim = 4, .use_bias = true, .range = range,
+                                .init_scale = 3.0, .support = support},
+                               rng);
+    check_gradient(g, rng);
+    udil::nn::Adam<double> adam({.learning_rate = 0.1}, g.parameter_count());
+    const Matrix<double> s = random_matrix(4, 8, rng);
+    const Eigen::Array<bool, Eigen::Dynamic, Eigen::Dynamic> outside = !support;
+    const Matrix<double> before = g.weights();
+    for (int step = 0; step < 20; ++step) {
+      g.zero_gradients();
+      g.backward(s, Matrix<double>::Ones(2, 8));  // pushes every weight on a positive input down
+      adam.step(g.parameters(), g.gradients());
+    }
+    const Matrix<double> after = g.weights();
+    EXPECT_EQ(outside.select(after.array(), 0.0).cwiseAbs().maxCoeff(), 0.0);
+    for (Eigen::Index j = 0; j < 4; ++j)
+      for (Eigen::Index i = 0; i < 2; ++i)
+        if (support(i, j)) {
+          EXPECT_GT(std::abs(after(i, j) - before(i, j)), 0.05) << i << ", " << j;
+        }
+    Matrix<double> z;
+    g.forward(s, z);
+    EXPECT_LT((z.row(0).array() - after(0, 3) * s.row(3).array() - g.bias()(0)).abs().maxCoeff(),
+              1e-12);
+  }
+  // The support's shape must be g's, every row must allow an entry, and a map set on g must keep
+  // the others at 0.
+  using Config = udil::AffineEncoderConfig;
+  EXPECT_THROW(AffineEncoder<2>(Config{.input_dim = 3, .support = support}, rng), udil::InvalidArgument);
+  auto empty_row = support;
+  empty_row.row(1).setConstant(false);
+  EXPECT_THROW(AffineEncoder<2>(Config{.input_dim = 4, .support = empty_row}, rng),
+               udil::InvalidArgument);
+  AffineEncoder<2, double> g({.input_dim = 4, .support = support}, rng);
+  Matrix<double> w = Matrix<double>::Zero(2, 4);
+  w(0, 3) = 1.0;
+  g.set_weights(w);
+  EXPECT_DOUBLE_EQ(g.weights()(0, 3), 1.0);
+  w(0, 0) = 0.5;
+  EXPECT_THROW(g.set_weights(w), udil::InvalidArgument);
+}
+
 TEST(AffineEncoder, RejectsBadConfigAndInputs) {
   udil::Rng rng(1);
   EXPECT_THROW((AffineEncoder<3>({.input_dim = 0}, rng)), udil::InvalidArgument);

@@ -44,6 +44,11 @@ struct AffineEncoderConfig {
   /// range does not drift deep into the flat part of the squashing and returns sooner when the
   /// gradient turns. Unset: unbounded (the paper).
   std::optional<double> logit_bound{};
+  /// Which entries of W may be nonzero (output_dim x input_dim; every row with at least one): the
+  /// others are held at 0 and never trained, so embedding entry k mixes only the learner entries
+  /// its row allows (e.g. its own counterpart, when the bodies share a state layout). Empty: every
+  /// entry (the paper).
+  Eigen::Array<bool, Eigen::Dynamic, Eigen::Dynamic> support{};
 };
 
 /// z = W s + b per column, W = M (2 sigmoid(theta_W) - 1), b = M (2 sigmoid(theta_b) - 1), so
@@ -207,7 +212,11 @@ class AffineEncoder {
     Eigen::Map<nn::Matrix<Scalar>> grad_w(gradients_.data(), out, in);
     weight_gradient_.resize(out, in);
     weight_gradient_.noalias() = grad_z * standardized(states).transpose();
-    grad_w.array() += weight_gradient_.array() * squash_derivative(theta_w.array());
+    if (config_.support.size())
+      grad_w.array() += config_.support.select(
+          weight_gradient_.array() * squash_derivative(theta_w.array()), Scalar(0));
+    else
+      grad_w.array() += weight_gradient_.array() * squash_derivative(theta_w.array());
     if (config_.use_bias) {
       Eigen::Map<const nn::Vector<Scalar>> theta_b(parameters_.data() + out * in, out);
       Eigen::Map<nn::Vector<Scalar>> grad_b(gradients_.data() + out * in, out);
@@ -226,8 +235,8 @@ class AffineEncoder {
     return bias_;
   }
 
-  /// Sets the raw parameters so that W equals `weights` (output_dim x input_dim, every entry
-  /// strictly inside the range; e.g. a trainable g started at a known map, to test whether
+  /// Sets the raw parameters so that W equals `weights` (output_dim x input_dim, every entry of
+  /// the support strictly inside the range and every other 0; e.g. a trainable g started at a known map, to test whether
   /// training keeps it); the bias, if any, is left as it is. Throws InvalidArgument for the
   /// selection form, another shape or an entry outside the open range.
   void set_weights(const Eigen::Ref<const nn::Matrix<Scalar>>& weights) {
@@ -242,6 +251,13 @@ class AffineEncoder {
     Eigen::Map<nn::Matrix<Scalar>> theta_w(parameters_.data(), output_dim(), input_dim());
     for (Eigen::Index j = 0; j < weights.cols(); ++j)
       for (Eigen::Index i = 0; i < weights.rows(); ++i) {
+        if (config_.support.size() && !config_.support(i, j)) {
+          if (weights(i, j) != Scalar(0))
+            throw InvalidArgument("udil::AffineEncoder::set_weights: entry (" + std::to_string(i) +
+                                  ", " + std::to_string(j) + ") lies outside g's support but is " +
+                                  std::to_string(static_cast<double>(weights(i, j))));
+          continue;
+        }
         const double u = (static_cast<double>(weights(i, j)) - c0) / c1;  // tanh(theta / 2)
         if (!(std::abs(u) < 1))
           throw InvalidArgument("udil::AffineEncoder::set_weights: entry (" + std::to_string(i) +
@@ -313,6 +329,19 @@ class AffineEncoder {
     if (config_.logit_bound && !(*config_.logit_bound > 0.0 && std::isfinite(*config_.logit_bound)))
       throw InvalidArgument("udil::AffineEncoderConfig::logit_bound: must be a finite number > 0, got " +
                             std::to_string(*config_.logit_bound));
+    if (config_.support.size()) {
+      if (config_.support.rows() != config_.output_dim || config_.support.cols() != config_.input_dim)
+        throw InvalidArgument("udil::AffineEncoderConfig::support: is " +
+                              std::to_string(config_.support.rows()) + " x " +
+                              std::to_string(config_.support.cols()) + ", expected " +
+                              std::to_string(config_.output_dim) + " x " +
+                              std::to_string(config_.input_dim));
+      for (Eigen::Index i = 0; i < config_.support.rows(); ++i)
+        if (!config_.support.row(i).any())
+          throw InvalidArgument("udil::AffineEncoderConfig::support: row " + std::to_string(i) +
+                                " allows no learner entry (embedding entry " + std::to_string(i) +
+                                " would be constant)");
+    }
     if (config_.initial_weight) {
       const double w = *config_.initial_weight, m = config_.max_magnitude;
       const double low = config_.range == WeightRange::nonnegative ? 0.0 : -m;
@@ -365,7 +394,10 @@ class AffineEncoder {
     if (selection_) return;
     const Eigen::Index out = output_dim(), in = input_dim();
     Eigen::Map<const nn::Matrix<Scalar>> theta_w(parameters_.data(), out, in);
-    weights_.array() = squash(theta_w.array());
+    if (config_.support.size())
+      weights_.array() = config_.support.select(squash(theta_w.array()), Scalar(0));
+    else
+      weights_.array() = squash(theta_w.array());
     if (config_.use_bias) {
       Eigen::Map<const nn::Vector<Scalar>> theta_b(parameters_.data() + out * in, out);
       bias_.array() = squash(theta_b.array());
