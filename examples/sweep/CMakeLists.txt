@@ -37,18 +37,18 @@ if(UDIL_BUILD_TESTS)
            COMMAND udil-sweep-imitate --encoder-from-oracle --standardize-encoder-inputs --steps 10)
   set_tests_properties(sweep_imitate_encoder_from_oracle_needs_raw_inputs PROPERTIES
     PASS_REGULAR_EXPRESSION "--encoder-from-oracle: only with --method udil and raw g inputs")
-  # g limited to the blocks' entries of the shared layout: started at the oracle's map it is the
-  # same 9 x 16 selection; other methods refuse the option.
-  add_test(NAME sweep_imitate_encoder_shared_layout
-           COMMAND udil-sweep-imitate --method udil --encoder-shared-layout --encoder-from-oracle
+  # g limited to each entry's counterpart in the shared layout: started at the oracle's map it is
+  # the same 9 x 16 selection; other methods refuse the option.
+  add_test(NAME sweep_imitate_encoder_support
+           COMMAND udil-sweep-imitate --method udil --encoder-support counterpart --encoder-from-oracle
                    --steps 300 --eval-interval 300 --eval-episodes 1 --hidden 16
                    --discriminator-hidden 16)
-  set_tests_properties(sweep_imitate_encoder_shared_layout PROPERTIES
+  set_tests_properties(sweep_imitate_encoder_support PROPERTIES
     PASS_REGULAR_EXPRESSION "\\|W\\| of g 3\\.000")
-  add_test(NAME sweep_imitate_encoder_shared_layout_needs_udil
-           COMMAND udil-sweep-imitate --method udil-oracle --encoder-shared-layout --steps 10)
-  set_tests_properties(sweep_imitate_encoder_shared_layout_needs_udil PROPERTIES
-    PASS_REGULAR_EXPRESSION "--encoder-shared-layout: only with --method udil")
+  add_test(NAME sweep_imitate_encoder_support_needs_udil
+           COMMAND udil-sweep-imitate --method udil-oracle --encoder-support embedded --steps 10)
+  set_tests_properties(sweep_imitate_encoder_support_needs_udil PROPERTIES
+    PASS_REGULAR_EXPRESSION "--encoder-support: only with --method udil")
   add_test(NAME sweep_imitate_gwil_smoke
            COMMAND udil-sweep-imitate --expert gripper --learner longstick --method gwil --steps 600
                    --eval-interval 300 --eval-episodes 2 --hidden 16)

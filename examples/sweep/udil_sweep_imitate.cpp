@@ -37,6 +37,13 @@ using udil::examples::Method;
 
 enum class Agent { td3, sac };
 
+// Which learner entries each of g's embedding entries may weigh (AffineEncoderConfig::support).
+enum class EncoderSupport {
+  all,          // every one (the paper)
+  embedded,     // those at f's indices: the learner's counterparts of the embedded entries
+  counterpart,  // only its own counterpart, the learner's entry at f's index for it
+};
+
 struct Options {
   std::string expert = "gripper";
   std::string learner = "longstick";
@@ -47,7 +54,7 @@ struct Options {
   udil::EmbeddingOptions embedding;  // its size (the seed is the run's)
   udil::examples::AdversarialOptions adversarial;  // D and g of the udil methods (DAC's defaults)
   bool encoder_from_oracle = false;  // --method udil: g trainable, started at the oracle's map
-  bool encoder_shared_layout = false;  // --method udil: g may only scale each entry's counterpart
+  EncoderSupport encoder_support = EncoderSupport::all;  // --method udil
 };
 
 // `Agent` (TD3 or SAC) on `env`'s reward, evaluated on the task score of a fresh arena of the
@@ -131,15 +138,17 @@ int run(const Options& o) {
     std::optional<Encoder> g;
     if (run.method == Method::udil_oracle || o.encoder_from_oracle)
       g = Encoder::selection(learner_dim, counterparts);
-    if (o.encoder_from_oracle || o.encoder_shared_layout) {
+    if (o.encoder_from_oracle || o.encoder_support != EncoderSupport::all) {
       udil::AffineEncoderConfig g_config =
           udil::encoder_config(config, learner_dim, f.output_dim());
-      if (o.encoder_shared_layout) {
-        // The same knowledge the goal methods use (f's indices name the learner's entries too),
-        // leaving g each entry's scale (and offset, with --encoder-bias) to learn.
+      // The knowledge the goal methods use (f's indices name the learner's entries too), in part
+      // or in full.
+      if (o.encoder_support != EncoderSupport::all) {
         g_config.support.setConstant(f.output_dim(), learner_dim, false);
         for (std::size_t k = 0; k < counterparts.size(); ++k)
-          g_config.support(static_cast<Eigen::Index>(k), counterparts[k]) = true;
+          for (std::size_t j = 0; j < counterparts.size(); ++j)
+            if (o.encoder_support == EncoderSupport::embedded || j == k)
+              g_config.support(static_cast<Eigen::Index>(k), counterparts[j]) = true;
       }
       udil::Rng rng(run.seed);
       Encoder trainable(g_config, rng);
@@ -179,10 +188,16 @@ int main(int argc, char** argv) {
                "--method udil: g is learned but starts at the oracle's map (the Longstick's own "
                "entries at f's dimensions), to see whether training keeps it; needs raw g inputs "
                "and a range that holds 0 and 1 inside (symmetric)");
-  app.add_flag("--encoder-shared-layout", o.encoder_shared_layout,
-               "--method udil: g's embedding entry k may only weigh the learner's entry at f's "
-               "k-th index (its counterpart: the bodies share the blocks' layout), so g learns a "
-               "scale per entry (and an offset with --encoder-bias) instead of a full matrix");
+  app.add_option("--encoder-support", o.encoder_support,
+                 "--method udil: which learner entries each embedding entry of g may weigh: all "
+                 "(the paper), embedded (the learner's entries at f's indices, which the bodies' "
+                 "shared layout makes the blocks'), counterpart (only the one at its own index: g "
+                 "learns a scale per entry, and an offset with --encoder-bias)")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, EncoderSupport>{
+          {"all", EncoderSupport::all},
+          {"embedded", EncoderSupport::embedded},
+          {"counterpart", EncoderSupport::counterpart}}))
+      ->default_str("all");
   app.add_option("--agent", o.agent,
                  "policy learner of the goal and reward methods: td3 (DAC's settings) or sac "
                  "(XIRL's learner; batch 256, Adam 3e-4)")
@@ -218,8 +233,8 @@ int main(int argc, char** argv) {
                  "inputs (the oracle's weights act on raw states)\n");
     return 2;
   }
-  if (o.encoder_shared_layout && m != Method::udil) {
-    std::fprintf(stderr, "udil-sweep-imitate: --encoder-shared-layout: only with --method udil\n");
+  if (o.encoder_support != EncoderSupport::all && m != Method::udil) {
+    std::fprintf(stderr, "udil-sweep-imitate: --encoder-support: only with --method udil\n");
     return 2;
   }
   if (o.demos.empty()) o.demos = std::string(UDIL_SWEEP_DATA_DIR) + "/" + o.expert + "_demos.npz";
