@@ -79,7 +79,8 @@ figure sweep_final_longstick_from_gripper "Longstick from Gripper, seeds 0-5" "s
   "XIRL-style full-state baseline=docs/runs/sweep_final/longstick_from_gripper_goal-full_s[0-9]*.csv" \
   "sparse reward (ceiling)=docs/runs/sweep_final/longstick_from_gripper_reward_s[0-9]*.csv" \
   "adversarial UDIL, learned g (the toy's D and g)=docs/runs/sweep_final/longstick_from_gripper_udil_toyd_s[0-9]*.csv" \
-  "adversarial UDIL, oracle g (the Longstick's block entries)=docs/runs/sweep_final/longstick_from_gripper_udil-oracle_toyd_s[0-9]*.csv"
+  "adversarial UDIL, oracle g (the Longstick's block entries)=docs/runs/sweep_final/longstick_from_gripper_udil-oracle_toyd_s[0-9]*.csv" \
+  "adversarial UDIL, g a learned scale per entry (--encoder-support counterpart)=docs/runs/sweep_final/longstick_from_gripper_udil_toyd_counterpart_s[0-9]*.csv"
 figure sweep_gripper_ceiling "Gripper on its own dense reward: TD3 and SAC, 64 and 256 wide" "score (fraction of blocks in the zone)" \
   "TD3 (DAC's settings)=docs/runs/sweep_gripper_ceiling/gripper_reward-dense_td3_s[0-9]*.csv" \
   "SAC (batch 256, Adam 3e-4)=docs/runs/sweep_gripper_ceiling/gripper_reward-dense_sac_s[0-9]*.csv" \
@@ -168,6 +169,12 @@ figure sweep_adversarial_g_kept "Longstick from Gripper: g's step proportional t
   "g from the oracle, epsilon 1 alone=${g_from}_fromoracle_eps1_s[0-9]*.csv" \
   "g from the oracle, no price, epsilon 1=${g_from}_fromoracle_nodec_eps1_s[0-9]*.csv" \
   "g from a random start, no price, its own D of t/T < 0.1, epsilon 1=${g_from}_nodec_window0.1_eps1_s[0-9]*.csv"
+figure sweep_adversarial_g_support "Longstick from Gripper: which learner entries g may weigh (tuning seeds)" "score (fraction of blocks in the zone)" \
+  "oracle g, fixed=docs/runs/sweep_adversarial/longstick_from_gripper_udil-oracle_toyd_rescaled_s[0-9]*.csv" \
+  "every entry (the paper)=${g_from}_s[0-9]*.csv" \
+  "each entry's counterpart, symmetric range=${g_from}_counterpart_s[0-9]*.csv" \
+  "each entry's counterpart, nonnegative range=${g_from}_counterpart_nonneg_s[0-9]*.csv" \
+  "the nine embedded entries=${g_from}_embedded_s[0-9]*.csv"
 figure rung3_hopper_from_cheetah_epsilon_1m "hopper from cheetah, 1M: Adam's epsilon 1 for g (tuning seeds)" "$distance" \
   "the recipe + D sees the time=docs/runs/rung3_long/hopper_from_cheetah_udil_stddiff_nonneg_every5_stdg_init025_time_s10[01].csv" \
   "same, Adam's epsilon 1 for g=docs/runs/rung3_long/hopper_from_cheetah_udil_stddiff_nonneg_every5_stdg_init025_time_eps1_s[0-9]*.csv"
