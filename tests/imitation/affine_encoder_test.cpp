@@ -259,7 +259,7 @@ TEST(AffineEncoder, SupportHoldsEveryOtherEntryAtZero) {
     const Matrix<double> before = g.weights();
     for (int step = 0; step < 20; ++step) {
       g.zero_gradients();
-      g.backward(s, Matrix<double>::Ones(2, 8));  // pushes every weight on a positive input down
+      g.backward(s, Matrix<double>::Ones(2, 8));  // a steady pull on every entry, outside too
       adam.step(g.parameters(), g.gradients());
     }
     const Matrix<double> after = g.weights();

@@ -236,9 +236,9 @@ class AffineEncoder {
   }
 
   /// Sets the raw parameters so that W equals `weights` (output_dim x input_dim, every entry of
-  /// the support strictly inside the range and every other 0; e.g. a trainable g started at a known map, to test whether
-  /// training keeps it); the bias, if any, is left as it is. Throws InvalidArgument for the
-  /// selection form, another shape or an entry outside the open range.
+  /// the support strictly inside the range and every other 0; e.g. a trainable g started at a
+  /// known map, to test whether training keeps it); the bias, if any, is left as it is. Throws
+  /// InvalidArgument for the selection form, another shape or an entry outside the open range.
   void set_weights(const Eigen::Ref<const nn::Matrix<Scalar>>& weights) {
     if (selection_)
       throw InvalidArgument("udil::AffineEncoder::set_weights: the selection form is fixed");
