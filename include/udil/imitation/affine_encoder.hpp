@@ -90,6 +90,7 @@ class AffineEncoder {
     for (Eigen::Index i = 0; i < parameters_.size(); ++i)
       parameters_(i) = static_cast<Scalar>((i < out * in ? centre : 0.0) + rng.uniform(-bound, bound));
     gradients_.setZero(parameters_.size());
+    if (config_.support.size()) support_mask_ = config_.support.template cast<Scalar>().matrix();
     weights_.setZero(out, in);
     bias_.setZero(out);
   }
@@ -212,11 +213,8 @@ class AffineEncoder {
     Eigen::Map<nn::Matrix<Scalar>> grad_w(gradients_.data(), out, in);
     weight_gradient_.resize(out, in);
     weight_gradient_.noalias() = grad_z * standardized(states).transpose();
-    if (config_.support.size())
-      grad_w.array() += config_.support.select(
-          weight_gradient_.array() * squash_derivative(theta_w.array()), Scalar(0));
-    else
-      grad_w.array() += weight_gradient_.array() * squash_derivative(theta_w.array());
+    if (support_mask_.size()) weight_gradient_.array() *= support_mask_.array();
+    grad_w.array() += weight_gradient_.array() * squash_derivative(theta_w.array());
     if (config_.use_bias) {
       Eigen::Map<const nn::Vector<Scalar>> theta_b(parameters_.data() + out * in, out);
       Eigen::Map<nn::Vector<Scalar>> grad_b(gradients_.data() + out * in, out);
@@ -394,10 +392,8 @@ class AffineEncoder {
     if (selection_) return;
     const Eigen::Index out = output_dim(), in = input_dim();
     Eigen::Map<const nn::Matrix<Scalar>> theta_w(parameters_.data(), out, in);
-    if (config_.support.size())
-      weights_.array() = config_.support.select(squash(theta_w.array()), Scalar(0));
-    else
-      weights_.array() = squash(theta_w.array());
+    weights_.array() = squash(theta_w.array());
+    if (support_mask_.size()) weights_.array() *= support_mask_.array();
     if (config_.use_bias) {
       Eigen::Map<const nn::Vector<Scalar>> theta_b(parameters_.data() + out * in, out);
       bias_.array() = squash(theta_b.array());
@@ -409,6 +405,7 @@ class AffineEncoder {
   WeightMatrix weights_;
   BiasVector bias_;
   nn::Matrix<Scalar> weight_gradient_, standardized_;
+  nn::Matrix<Scalar> support_mask_;  // config_.support as 1 / 0 (empty: every entry)
   nn::Vector<Scalar> input_shift_, input_inverse_scale_;  // empty: inputs used as given
   bool selection_ = false;
 };
