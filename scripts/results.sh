@@ -86,6 +86,11 @@ figure sweep_appendix_longstick "Longstick from the Shortstick's and the Mediums
   "from Shortstick: XIRL-style full-state baseline=docs/runs/sweep_appendix/longstick_from_shortstick_goal-full_s[0-9]*.csv" \
   "from Mediumstick: simplified UDIL (median goal, final-spread weighting)=docs/runs/sweep_appendix/longstick_from_mediumstick_goal_median_spread_s[0-9]*.csv" \
   "from Mediumstick: XIRL-style full-state baseline=docs/runs/sweep_appendix/longstick_from_mediumstick_goal-full_s[0-9]*.csv"
+figure sweep_appendix_gripper "Gripper from the Shortstick's and the Mediumstick's demonstrations, 500k, seeds 0-2" "score (fraction of blocks in the zone)" \
+  "from Shortstick: simplified UDIL (median goal, final-spread weighting)=docs/runs/sweep_appendix/gripper_from_shortstick_goal_median_spread_s[0-9]*.csv" \
+  "from Shortstick: XIRL-style full-state baseline=docs/runs/sweep_appendix/gripper_from_shortstick_goal-full_s[0-9]*.csv" \
+  "from Mediumstick: simplified UDIL (median goal, final-spread weighting)=docs/runs/sweep_appendix/gripper_from_mediumstick_goal_median_spread_s[0-9]*.csv" \
+  "from Mediumstick: XIRL-style full-state baseline=docs/runs/sweep_appendix/gripper_from_mediumstick_goal-full_s[0-9]*.csv"
 figure sweep_gripper_ceiling "Gripper on its own dense reward: TD3 and SAC, 64 and 256 wide" "score (fraction of blocks in the zone)" \
   "TD3 (DAC's settings)=docs/runs/sweep_gripper_ceiling/gripper_reward-dense_td3_s[0-9]*.csv" \
   "SAC (batch 256, Adam 3e-4)=docs/runs/sweep_gripper_ceiling/gripper_reward-dense_sac_s[0-9]*.csv" \
