@@ -187,6 +187,7 @@ figure sweep_adversarial_g_support "Longstick from Gripper: which learner entrie
   "each entry's counterpart, g every 10=${g_from}_counterpart_every10_s[0-9]*.csv" \
   "each entry's counterpart, D 64-64=${g_from}_counterpart_d64_s[0-9]*.csv" \
   "each entry's counterpart, gradient penalty 1=${g_from}_counterpart_gp1_s[0-9]*.csv" \
+  "each entry's counterpart, g against its own D of t/T < 0.1=${g_from}_counterpart_window0.1_s[0-9]*.csv" \
   "the nine embedded entries=${g_from}_embedded_s[0-9]*.csv"
 figure rung3_hopper_from_cheetah_epsilon_1m "hopper from cheetah, 1M: Adam's epsilon 1 for g (tuning seeds)" "$distance" \
   "the recipe + D sees the time=docs/runs/rung3_long/hopper_from_cheetah_udil_stddiff_nonneg_every5_stdg_init025_time_s10[01].csv" \
