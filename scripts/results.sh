@@ -81,16 +81,18 @@ figure sweep_final_longstick_from_gripper "Longstick from Gripper, seeds 0-5" "s
   "adversarial UDIL, learned g (the toy's D and g)=docs/runs/sweep_final/longstick_from_gripper_udil_toyd_s[0-9]*.csv" \
   "adversarial UDIL, oracle g (the Longstick's block entries)=docs/runs/sweep_final/longstick_from_gripper_udil-oracle_toyd_s[0-9]*.csv" \
   "adversarial UDIL, g a learned scale per entry (--encoder-support counterpart)=docs/runs/sweep_final/longstick_from_gripper_udil_toyd_counterpart_s[0-9]*.csv"
-figure sweep_appendix_longstick "Longstick from the Shortstick's and the Mediumstick's demonstrations, seeds 0-2" "score (fraction of blocks in the zone)" \
-  "from Shortstick: simplified UDIL (median goal, final-spread weighting)=docs/runs/sweep_appendix/longstick_from_shortstick_goal_median_spread_s[0-9]*.csv" \
-  "from Shortstick: XIRL-style full-state baseline=docs/runs/sweep_appendix/longstick_from_shortstick_goal-full_s[0-9]*.csv" \
-  "from Mediumstick: simplified UDIL (median goal, final-spread weighting)=docs/runs/sweep_appendix/longstick_from_mediumstick_goal_median_spread_s[0-9]*.csv" \
-  "from Mediumstick: XIRL-style full-state baseline=docs/runs/sweep_appendix/longstick_from_mediumstick_goal-full_s[0-9]*.csv"
-figure sweep_appendix_gripper "Gripper from the Shortstick's and the Mediumstick's demonstrations, 500k, seeds 0-2" "score (fraction of blocks in the zone)" \
-  "from Shortstick: simplified UDIL (median goal, final-spread weighting)=docs/runs/sweep_appendix/gripper_from_shortstick_goal_median_spread_s[0-9]*.csv" \
-  "from Shortstick: XIRL-style full-state baseline=docs/runs/sweep_appendix/gripper_from_shortstick_goal-full_s[0-9]*.csv" \
-  "from Mediumstick: simplified UDIL (median goal, final-spread weighting)=docs/runs/sweep_appendix/gripper_from_mediumstick_goal_median_spread_s[0-9]*.csv" \
-  "from Mediumstick: XIRL-style full-state baseline=docs/runs/sweep_appendix/gripper_from_mediumstick_goal-full_s[0-9]*.csv"
+# The appendix pairs: each learner from the two other sticks' demonstrations.
+for pair in "longstick|150k, seeds 0-5" "gripper|500k, seeds 0-2"; do
+  learner="${pair%%|*}"
+  series=()
+  for expert in shortstick mediumstick; do
+    run="docs/runs/sweep_appendix/${learner}_from_${expert}"
+    series+=("from ${expert^}: simplified UDIL (median goal, final-spread weighting)=${run}_goal_median_spread_s[0-9]*.csv"
+             "from ${expert^}: XIRL-style full-state baseline=${run}_goal-full_s[0-9]*.csv")
+  done
+  figure "sweep_appendix_$learner" "${learner^} from Shortstick and Mediumstick, ${pair#*|}" \
+    "score (fraction of blocks in the zone)" "${series[@]}"
+done
 figure sweep_gripper_ceiling "Gripper on its own dense reward: TD3 and SAC, 64 and 256 wide" "score (fraction of blocks in the zone)" \
   "TD3 (DAC's settings)=docs/runs/sweep_gripper_ceiling/gripper_reward-dense_td3_s[0-9]*.csv" \
   "SAC (batch 256, Adam 3e-4)=docs/runs/sweep_gripper_ceiling/gripper_reward-dense_sac_s[0-9]*.csv" \

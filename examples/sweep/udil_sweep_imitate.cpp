@@ -141,8 +141,8 @@ int run(const Options& o) {
     if (o.encoder_from_oracle || o.encoder_support != EncoderSupport::all) {
       udil::AffineEncoderConfig g_config =
           udil::encoder_config(config, learner_dim, f.output_dim());
-      // The knowledge the goal methods use (f's indices name the learner's entries too), in part
-      // or in full.
+      // The goal methods' knowledge that f's indices name the learner's entries too: embedding
+      // entry k may weigh all of those entries, or only the one at f's k-th index.
       if (o.encoder_support != EncoderSupport::all) {
         g_config.support.setConstant(f.output_dim(), learner_dim, false);
         for (std::size_t k = 0; k < counterparts.size(); ++k)
