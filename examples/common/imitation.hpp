@@ -71,6 +71,12 @@ struct ImitationRun {
   std::uint64_t eval_interval = 5'000;  ///< Env steps between evaluations.
   std::uint64_t eval_seed = 1'000'000;  ///< Evaluation episode i is reset with eval_seed + i.
   int hidden = 256;                     ///< Width of the two hidden layers of actor and critics.
+  /// Policy-learner settings that override the learner's defaults when set (TD3: DAC's; SAC:
+  /// imitation_sac_config's). The first two are TD3's only.
+  std::optional<std::uint64_t> actor_lr_halving;  ///< Env steps per halving of the actor's step (0: constant).
+  std::optional<double> exploration_noise;        ///< Std of the Gaussian exploration noise.
+  std::optional<Eigen::Index> batch;              ///< Minibatch size.
+  std::optional<double> discount;                 ///< gamma.
   std::string csv;                      ///< Learning curve as CSV (empty: none).
   std::string checkpoint;               ///< Checkpoint file (empty: none).
   std::uint64_t checkpoint_interval = 50'000;  ///< Env steps between checkpoints.
@@ -91,6 +97,16 @@ inline void add_run_options(CLI::App& app, ImitationRun& run) {
   app.add_option("--hidden", run.hidden, "width of the two hidden layers of actor and critics")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  app.add_option("--actor-lr-halving", run.actor_lr_halving,
+                 "TD3: env steps per halving of the actor's learning rate, 0 = constant (default: "
+                 "DAC's 100000)");
+  app.add_option("--exploration-noise", run.exploration_noise,
+                 "TD3: std of the Gaussian exploration noise (default: DAC's 0.1)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--batch", run.batch, "policy learner's minibatch size (default: TD3 100, SAC 256)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--discount", run.discount, "policy learner's discount (default: 0.99)")
+      ->check(CLI::Range(0.0, 1.0));
   app.add_option("--csv", run.csv,
                  "learning curve as CSV (env_steps,score_mean,score_standard_error, then the "
                  "training statistics)");
@@ -119,11 +135,15 @@ inline CLI::Option* add_method_option(CLI::App& app, Method& method,
       ->default_str(method_name(method));
 }
 
-/// DAC's TD3 settings with hidden layers of `run.hidden`.
+/// DAC's TD3 settings with hidden layers of `run.hidden` and the overrides `run` sets.
 inline Td3Config imitation_td3_config(const ImitationRun& run) {
   Td3Config c = dac_td3_config();
   c.actor_hidden = {run.hidden, run.hidden};
   c.critic_hidden = {run.hidden, run.hidden};
+  c.actor_lr_halving_period = run.actor_lr_halving.value_or(c.actor_lr_halving_period);
+  c.exploration_noise = run.exploration_noise.value_or(c.exploration_noise);
+  c.batch_size = run.batch.value_or(c.batch_size);
+  c.discount = run.discount.value_or(c.discount);
   return c;
 }
 
@@ -134,8 +154,11 @@ inline SacConfig imitation_sac_config(const ImitationRun& run) {
   SacConfig c;
   c.actor_hidden = {run.hidden, run.hidden};
   c.critic_hidden = {run.hidden, run.hidden};
-  c.batch_size = 256;
+  c.batch_size = run.batch.value_or(256);
+  c.discount = run.discount.value_or(c.discount);
   c.actor_learning_rate = c.critic_learning_rate = c.temperature_learning_rate = 3e-4;
+  if (run.actor_lr_halving || run.exploration_noise)
+    throw InvalidArgument("--actor-lr-halving and --exploration-noise are TD3's; SAC has neither");
   return c;
 }
 
@@ -382,7 +405,7 @@ void run_gwil(const Eigen::MatrixXd& expert_states, std::int64_t horizon, const 
               const std::string& metric) {
   GwilConfig config;
   config.td3 = imitation_td3_config(run);
-  config.td3.actor_lr_halving_period = 0;
+  config.td3.actor_lr_halving_period = run.actor_lr_halving.value_or(0);
   // An episode's pseudo-rewards sum to minus the GW loss; scaled by the number of learner points
   // they are of order one per step.
   config.reward_scale = static_cast<double>(horizon + 1);

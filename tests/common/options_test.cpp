@@ -88,4 +88,48 @@ TEST(BodyOption, TakesOneOfTheBodiesAndListsThem) {
   EXPECT_THROW(app.parse(3, ant), CLI::ValidationError);
 }
 
+// Parses `args` (after the program name) into the run options alone.
+udil::examples::ImitationRun parse_run(std::vector<const char*> args) {
+  udil::examples::ImitationRun run;
+  CLI::App app;
+  udil::examples::add_run_options(app, run);
+  args.insert(args.begin(), "program");
+  app.parse(static_cast<int>(args.size()), args.data());
+  return run;
+}
+
+TEST(RunOptions, PolicyLearnerSettingsKeepTheLearnersDefaultsUnlessGiven) {
+  const udil::Td3Config dac = udil::dac_td3_config();
+  const udil::Td3Config td3 = udil::examples::imitation_td3_config(parse_run({"--hidden", "32"}));
+  EXPECT_EQ(td3.actor_hidden, (std::vector<Eigen::Index>{32, 32}));
+  EXPECT_EQ(td3.actor_lr_halving_period, dac.actor_lr_halving_period);
+  EXPECT_EQ(td3.exploration_noise, dac.exploration_noise);
+  EXPECT_EQ(td3.batch_size, dac.batch_size);
+  EXPECT_EQ(td3.discount, dac.discount);
+  EXPECT_EQ(udil::examples::imitation_sac_config(parse_run({})).batch_size, 256);
+
+  const udil::examples::ImitationRun set =
+      parse_run({"--actor-lr-halving", "0", "--exploration-noise", "0.3", "--batch", "64",
+                 "--discount", "0.95"});
+  const udil::Td3Config changed = udil::examples::imitation_td3_config(set);
+  EXPECT_EQ(changed.actor_lr_halving_period, 0U);
+  EXPECT_EQ(changed.exploration_noise, 0.3);
+  EXPECT_EQ(changed.batch_size, 64);
+  EXPECT_EQ(changed.discount, 0.95);
+  const udil::SacConfig sac =
+      udil::examples::imitation_sac_config(parse_run({"--batch", "64", "--discount", "0.95"}));
+  EXPECT_EQ(sac.batch_size, 64);
+  EXPECT_EQ(sac.discount, 0.95);
+}
+
+TEST(RunOptions, RejectsTd3SettingsForSacAndImpossibleValues) {
+  EXPECT_THROW(udil::examples::imitation_sac_config(parse_run({"--exploration-noise", "0.2"})),
+               udil::InvalidArgument);
+  EXPECT_THROW(udil::examples::imitation_sac_config(parse_run({"--actor-lr-halving", "0"})),
+               udil::InvalidArgument);
+  EXPECT_THROW(parse_run({"--discount", "1.5"}), CLI::ValidationError);
+  EXPECT_THROW(parse_run({"--batch", "0"}), CLI::ValidationError);
+  EXPECT_THROW(parse_run({"--exploration-noise", "-0.1"}), CLI::ValidationError);
+}
+
 }  // namespace
