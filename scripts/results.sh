@@ -97,6 +97,23 @@ figure sweep_gripper_ceiling "Gripper on its own dense reward: TD3 and SAC, 64 a
   "TD3 (DAC's settings)=docs/runs/sweep_gripper_ceiling/gripper_reward-dense_td3_s[0-9]*.csv" \
   "SAC (batch 256, Adam 3e-4)=docs/runs/sweep_gripper_ceiling/gripper_reward-dense_sac_s[0-9]*.csv" \
   "SAC, 256 wide=docs/runs/sweep_gripper_ceiling/gripper_reward-dense_sac256_s[0-9]*.csv"
+n=docs/runs/sweep_narrow_bodies
+figure sweep_narrow_bodies "100-step bodies, own dense reward, TD3 64 wide, discount 0.99 / 0.95" \
+  "score (fraction of blocks in the zone)" \
+  "Shortstick, 0.99 (DAC)=$n/shortstick_reward-dense_td3_s[0-9]*.csv" \
+  "Shortstick, 0.95=$n/shortstick_reward-dense_td3_discount0.95_s[0-9]*.csv" \
+  "Gripper, 0.99 (DAC)=docs/runs/sweep_gripper_ceiling/gripper_reward-dense_td3_s[0-9]*.csv" \
+  "Gripper, 0.95=$n/gripper_reward-dense_td3_discount0.95_s[0-9]*.csv" \
+  "Mediumstick, 0.99 (DAC)=$n/mediumstick_reward-dense_td3_s[0-9]*.csv" \
+  "Longstick, 0.99 (DAC)=$n/longstick_reward-dense_td3_s[0-9]*.csv"
+for group in "settings|actor-lr-constant noise0.3 noise0.05 batch256 256wide 1m" "discount|discount0.98 discount0.95 discount0.9 discount0.8"; do
+  series=("none (DAC's TD3)=$n/shortstick_reward-dense_td3_s100.csv")
+  for change in ${group#*|}; do series+=("$change=$n/shortstick_reward-dense_td3_${change}_s100.csv"); done
+  [[ ${group%%|*} == settings ]] &&
+    series+=("SAC=$n/shortstick_reward-dense_sac_s100.csv" "sparse reward=$n/shortstick_reward_td3_s100.csv")
+  figure "sweep_shortstick_${group%%|*}" "Shortstick on its own dense reward, one change each (${group%%|*}), seed 100" \
+    "score (fraction of blocks in the zone)" "${series[@]}"
+done
 figure rung3_cheetah_from_hopper_150k "rung 3: cheetah from hopper, g's inputs" "$distance" \
   "standardised g inputs, every 10=docs/runs/rung3_150k/cheetah_from_hopper_udil_stddiff_nonneg_every10_stdg_s[0-9]*.csv" \
   "raw g inputs, g from 0.25, every 5=docs/runs/rung3_150k/cheetah_from_hopper_udil_stddiff_nonneg_every5_rawg_init025_s[0-9]*.csv" \
