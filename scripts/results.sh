@@ -104,6 +104,7 @@ figure sweep_narrow_bodies "100-step bodies, own dense reward, TD3 64 wide, disc
   "Shortstick, 0.95=$n/shortstick_reward-dense_td3_discount0.95_s[0-9]*.csv" \
   "Gripper, 0.99 (DAC)=docs/runs/sweep_gripper_ceiling/gripper_reward-dense_td3_s[0-9]*.csv" \
   "Gripper, 0.95=$n/gripper_reward-dense_td3_discount0.95_s[0-9]*.csv" \
+  "Gripper, 0.95, to 1M=$n/gripper_reward-dense_td3_discount0.95_1m_s[0-9]*.csv" \
   "Mediumstick, 0.99 (DAC)=$n/mediumstick_reward-dense_td3_s[0-9]*.csv" \
   "Longstick, 0.99 (DAC)=$n/longstick_reward-dense_td3_s[0-9]*.csv"
 for group in "settings|actor-lr-constant noise0.3 noise0.05 batch256 256wide 1m" "discount|discount0.98 discount0.95 discount0.9 discount0.8"; do
