@@ -78,9 +78,16 @@ figure sweep_final_longstick_from_gripper "Longstick from Gripper, seeds 0-5" "s
   "simplified UDIL (median goal, final-spread weighting)=docs/runs/sweep_final/longstick_from_gripper_goal_median_spread_s[0-9]*.csv" \
   "XIRL-style full-state baseline=docs/runs/sweep_final/longstick_from_gripper_goal-full_s[0-9]*.csv" \
   "sparse reward (ceiling)=docs/runs/sweep_final/longstick_from_gripper_reward_s[0-9]*.csv" \
+  "simplified UDIL, discount 0.95=docs/runs/sweep_final/longstick_from_gripper_goal_median_spread_discount0.95_s[0-9]*.csv" \
+  "XIRL-style baseline, discount 0.95=docs/runs/sweep_final/longstick_from_gripper_goal-full_discount0.95_s[0-9]*.csv" \
+  "sparse reward (ceiling), discount 0.95=docs/runs/sweep_final/longstick_from_gripper_reward_discount0.95_s[0-9]*.csv" \
   "adversarial UDIL, learned g (the toy's D and g)=docs/runs/sweep_final/longstick_from_gripper_udil_toyd_s[0-9]*.csv" \
   "adversarial UDIL, oracle g (the Longstick's block entries)=docs/runs/sweep_final/longstick_from_gripper_udil-oracle_toyd_s[0-9]*.csv" \
   "adversarial UDIL, g a learned scale per entry (--encoder-support counterpart)=docs/runs/sweep_final/longstick_from_gripper_udil_toyd_counterpart_s[0-9]*.csv"
+figure sweep_discount_longstick "Longstick from Gripper, simplified UDIL, the policy learner's discount, seeds 103-108" \
+  "score (fraction of blocks in the zone)" \
+  "discount 0.99 (DAC)=docs/runs/sweep_discount/longstick_from_gripper_goal_median_spread_s[0-9]*.csv" \
+  "discount 0.95=docs/runs/sweep_discount/longstick_from_gripper_goal_median_spread_discount0.95_s[0-9]*.csv"
 # The appendix pairs: each learner from the two other sticks' demonstrations.
 for pair in "longstick|150k, seeds 0-5" "gripper|500k, seeds 0-2"; do
   learner="${pair%%|*}"

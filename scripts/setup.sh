@@ -24,11 +24,12 @@ cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release \
 cmake --build build
 
 # The main example on a small default: the Longstick learns SweepToTop from the Gripper's
-# demonstrations only (task-relevant embedding, then simplified UDIL with the goal distance
-# weighted by the demonstrations' final-state spread), 40,000 env steps; then the full-state
-# baseline (XIRL's goal distance on every state entry) with the same budget. About 20 s each.
-for method in "goal --goal-weighting final-spread" goal-full; do
+# demonstrations only (task-relevant embedding, then simplified UDIL with the final table's
+# settings: median goal, distance weighted by the demonstrations' final-state spread, discount
+# 0.95), 40,000 env steps; then the full-state baseline (XIRL's goal distance on every state
+# entry) with the same budget and discount. About 20 s each.
+for method in "goal --goal median --goal-weighting final-spread" goal-full; do
   # shellcheck disable=SC2086  # the method's words are separate options
   build/examples/sweep/udil-sweep-imitate --expert gripper --learner longstick --method $method \
-    --steps 40000 --eval-interval 10000 --eval-episodes 10 --hidden 64
+    --discount 0.95 --steps 40000 --eval-interval 10000 --eval-episodes 10 --hidden 64
 done
