@@ -54,7 +54,7 @@ struct Options {
   udil::EmbeddingOptions embedding;  // its size (the seed is the run's)
   udil::examples::AdversarialOptions adversarial;  // D and g of the udil methods (DAC's defaults)
   bool encoder_from_oracle = false;  // --method udil: g trainable, started at the oracle's map
-  EncoderSupport encoder_support = EncoderSupport::all;  // --method udil
+  EncoderSupport encoder_support = EncoderSupport::all;  // --method udil, udil-states
 };
 
 // `Agent` (TD3 or SAC) on `env`'s reward, evaluated on the task score of a fresh arena of the
@@ -189,7 +189,7 @@ int main(int argc, char** argv) {
                "entries at f's dimensions), to see whether training keeps it; needs raw g inputs "
                "and a range that holds 0 and 1 inside (symmetric)");
   app.add_option("--encoder-support", o.encoder_support,
-                 "--method udil: which learner entries each embedding entry of g may weigh: all "
+                 "--method udil, udil-states: which learner entries each embedding entry of g may weigh: all "
                  "(the paper), embedded (the learner's entries at f's indices, which the bodies' "
                  "shared layout makes the blocks'), counterpart (only the one at its own index: g "
                  "learns a scale per entry, and an offset with --encoder-bias)")
@@ -233,8 +233,10 @@ int main(int argc, char** argv) {
                  "inputs (the oracle's weights act on raw states)\n");
     return 2;
   }
-  if (o.encoder_support != EncoderSupport::all && m != Method::udil) {
-    std::fprintf(stderr, "udil-sweep-imitate: --encoder-support: only with --method udil\n");
+  if (o.encoder_support != EncoderSupport::all && m != Method::udil && m != Method::udil_states) {
+    std::fprintf(stderr,
+                 "udil-sweep-imitate: --encoder-support: only with --method udil or udil-states "
+                 "(the methods that train g)\n");
     return 2;
   }
   if (o.demos.empty()) o.demos = std::string(UDIL_SWEEP_DATA_DIR) + "/" + o.expert + "_demos.npz";
