@@ -73,7 +73,7 @@ struct ImitationRun {
   int hidden = 256;                     ///< Width of the two hidden layers of actor and critics.
   /// Policy-learner settings that override the learner's defaults when set (TD3: DAC's; SAC:
   /// imitation_sac_config's). The first two are TD3's only.
-  std::optional<std::uint64_t> actor_lr_halving;  ///< Env steps per halving of the actor's step (0: constant).
+  std::optional<std::uint64_t> actor_lr_halving;  ///< Env steps per halving of its step (0: never).
   std::optional<double> exploration_noise;        ///< Std of the Gaussian exploration noise.
   std::optional<Eigen::Index> batch;              ///< Minibatch size.
   std::optional<double> discount;                 ///< gamma.
@@ -103,7 +103,8 @@ inline void add_run_options(CLI::App& app, ImitationRun& run) {
   app.add_option("--exploration-noise", run.exploration_noise,
                  "TD3: std of the Gaussian exploration noise (default: DAC's 0.1)")
       ->check(CLI::NonNegativeNumber);
-  app.add_option("--batch", run.batch, "policy learner's minibatch size (default: TD3 100, SAC 256)")
+  app.add_option("--batch", run.batch,
+                 "policy learner's minibatch size (default: TD3 100, SAC 256)")
       ->check(CLI::PositiveNumber);
   app.add_option("--discount", run.discount, "policy learner's discount (default: 0.99)")
       ->check(CLI::Range(0.0, 1.0));

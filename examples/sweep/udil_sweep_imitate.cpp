@@ -189,10 +189,10 @@ int main(int argc, char** argv) {
                "entries at f's dimensions), to see whether training keeps it; needs raw g inputs "
                "and a range that holds 0 and 1 inside (symmetric)");
   app.add_option("--encoder-support", o.encoder_support,
-                 "--method udil, udil-states: which learner entries each embedding entry of g may weigh: all "
-                 "(the paper), embedded (the learner's entries at f's indices, which the bodies' "
-                 "shared layout makes the blocks'), counterpart (only the one at its own index: g "
-                 "learns a scale per entry, and an offset with --encoder-bias)")
+                 "--method udil, udil-states: which learner entries each embedding entry of g may "
+                 "weigh: all (the paper), embedded (the learner's entries at f's indices, which "
+                 "the bodies' shared layout makes the blocks'), counterpart (only the one at its "
+                 "own index: g learns a scale per entry, and an offset with --encoder-bias)")
       ->transform(CLI::CheckedTransformer(std::map<std::string, EncoderSupport>{
           {"all", EncoderSupport::all},
           {"embedded", EncoderSupport::embedded},
