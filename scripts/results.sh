@@ -216,6 +216,11 @@ figure sweep_adversarial_g_support "Longstick from Gripper: which learner entrie
   "each entry's counterpart, gradient penalty 1=${g_from}_counterpart_gp1_s[0-9]*.csv" \
   "each entry's counterpart, g against its own D of t/T < 0.1=${g_from}_counterpart_window0.1_s[0-9]*.csv" \
   "the nine embedded entries=${g_from}_embedded_s[0-9]*.csv"
+figure sweep_adversarial_counterpart_learner "Longstick from Gripper, g a scale per entry: the policy learner and D (tuning seeds)" \
+  "score (fraction of blocks in the zone)" \
+  "each entry's counterpart (session 17)=${g_from}_counterpart_s10[0-2].csv" \
+  "same, discount 0.95=${g_from}_counterpart_discount0.95_s[0-9]*.csv" \
+  "same, D on single states (--method udil-states)=docs/runs/sweep_adversarial/longstick_from_gripper_udil-states_toyd_rescaled_counterpart_s[0-9]*.csv"
 figure rung3_hopper_from_cheetah_epsilon_1m "hopper from cheetah, 1M: Adam's epsilon 1 for g (tuning seeds)" "$distance" \
   "the recipe + D sees the time=docs/runs/rung3_long/hopper_from_cheetah_udil_stddiff_nonneg_every5_stdg_init025_time_s10[01].csv" \
   "same, Adam's epsilon 1 for g=docs/runs/rung3_long/hopper_from_cheetah_udil_stddiff_nonneg_every5_stdg_init025_time_eps1_s[0-9]*.csv"
