@@ -152,14 +152,14 @@ inline Td3Config imitation_td3_config(const ImitationRun& run) {
 /// al.'s settings, affordable where XIRL's 1024-wide networks and batches are not); XIRL's
 /// initial temperature 0.1 and 5000 random steps.
 inline SacConfig imitation_sac_config(const ImitationRun& run) {
+  if (run.actor_lr_halving || run.exploration_noise)
+    throw InvalidArgument("--actor-lr-halving and --exploration-noise are TD3's; SAC has neither");
   SacConfig c;
   c.actor_hidden = {run.hidden, run.hidden};
   c.critic_hidden = {run.hidden, run.hidden};
   c.batch_size = run.batch.value_or(256);
   c.discount = run.discount.value_or(c.discount);
   c.actor_learning_rate = c.critic_learning_rate = c.temperature_learning_rate = 3e-4;
-  if (run.actor_lr_halving || run.exploration_noise)
-    throw InvalidArgument("--actor-lr-halving and --exploration-noise are TD3's; SAC has neither");
   return c;
 }
 

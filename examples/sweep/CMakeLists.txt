@@ -45,6 +45,13 @@ if(UDIL_BUILD_TESTS)
                    --discriminator-hidden 16)
   set_tests_properties(sweep_imitate_encoder_support PROPERTIES
     PASS_REGULAR_EXPRESSION "\\|W\\| of g 3\\.000")
+  # The states-only ablation trains g too, so it takes the support.
+  add_test(NAME sweep_imitate_encoder_support_states
+           COMMAND udil-sweep-imitate --method udil-states --encoder-support counterpart
+                   --steps 300 --eval-interval 300 --eval-episodes 1 --hidden 16
+                   --discriminator-hidden 16)
+  set_tests_properties(sweep_imitate_encoder_support_states PROPERTIES
+    PASS_REGULAR_EXPRESSION "method udil-states.*steps +300 +score")
   add_test(NAME sweep_imitate_encoder_support_needs_udil
            COMMAND udil-sweep-imitate --method udil-oracle --encoder-support embedded --steps 10)
   set_tests_properties(sweep_imitate_encoder_support_needs_udil PROPERTIES
