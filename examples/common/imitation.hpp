@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
+#include <iostream>
 #include <map>
 #include <memory>
 #include <optional>
@@ -23,6 +24,7 @@
 #include <udil/rl/evaluation.hpp>
 #include <udil/rl/sac.hpp>
 #include <udil/rl/td3.hpp>
+#include <udil/rl/training_log.hpp>
 
 #include "common/resume.hpp"
 
@@ -164,33 +166,24 @@ inline SacConfig imitation_sac_config(const ImitationRun& run) {
 }
 
 /// Named values reported beside an evaluation (training statistics, g's weights).
-using Columns = std::vector<std::pair<std::string, double>>;
+using Columns = RunLog::Columns;
 
-/// The learning curve as it is measured: one line on stdout per evaluation, and the same row in
-/// the CSV file if one was asked for (opened, and truncated, at construction). The CSV's columns
-/// are env_steps, score_mean, score_standard_error, then the names of the first row's extra
-/// columns; udil-curves plots any of them.
+/// The learning curve as it is measured: one line on stdout per evaluation, a progress line with
+/// the rate and the time left on stderr, and the same row in the run log (udil/rl/training_log.hpp)
+/// if one was asked for.
 class CurveReport {
  public:
-  /// `metric` names the score on stdout (e.g. "score", "distance"). With `resumed_steps` (a run
-  /// continued from its checkpoint), an existing CSV keeps its header and its rows of at most that
-  /// many env steps: all the run had reported when the checkpoint was written.
-  CurveReport(const std::string& csv_path, std::string metric,
+  /// `metric` names the score on stdout (e.g. "score", "distance"); `total_steps` is the run's
+  /// length. With `resumed_steps` (a run continued from its checkpoint), an existing log keeps its
+  /// rows of at most that many env steps: all the run had reported when the checkpoint was written.
+  CurveReport(const std::string& csv_path, std::string metric, std::uint64_t total_steps,
               std::optional<std::uint64_t> resumed_steps = std::nullopt)
-      : path_(csv_path), metric_(std::move(metric)) {
-    if (csv_path.empty()) return;
-    const std::vector<std::string> kept =
-        resumed_steps ? csv_lines_up_to(csv_path, *resumed_steps) : std::vector<std::string>{};
-    file_.reset(std::fopen(csv_path.c_str(), "w"));
-    if (!file_) throw FileError(csv_path, "cannot open for writing");
-    for (const std::string& line : kept) std::fprintf(file_.get(), "%s\n", line.c_str());
-    std::fflush(file_.get());
-    if (!kept.empty()) header_ = kept.front();
-    if (kept.size() > 1) last_steps_ = std::stoull(kept.back().substr(0, kept.back().find(',')));
-  }
+      : metric_(std::move(metric)),
+        log_(csv_path, resumed_steps),
+        progress_(total_steps, std::cerr, resumed_steps.value_or(0)) {}
 
-  /// The env steps of the CSV's last row (nothing without a CSV or before its first row).
-  std::optional<std::uint64_t> last_steps() const { return last_steps_; }
+  /// The env steps of the log's last row (nothing without a log or before its first row).
+  std::optional<std::uint64_t> last_steps() const { return log_.last_steps(); }
 
   /// Reports the evaluation after `steps` env steps, with `extra` columns (the same names, in the
   /// same order, in every row).
@@ -198,31 +191,14 @@ class CurveReport {
     std::printf("steps %8llu  %s %.3f +- %.3f\n", static_cast<unsigned long long>(steps),
                 metric_.c_str(), e.mean, e.standard_error);
     std::fflush(stdout);
-    if (!file_) return;
-    std::string header = "env_steps,score_mean,score_standard_error";
-    for (const auto& [name, value] : extra) header += "," + name;
-    if (header_.empty()) {
-      std::fprintf(file_.get(), "%s\n", header.c_str());
-      header_ = header;
-    } else if (header != header_) {
-      throw InvalidArgument(path_ + ": a row's columns differ from the header's");
-    }
-    std::fprintf(file_.get(), "%llu,%.6f,%.6f", static_cast<unsigned long long>(steps), e.mean,
-                 e.standard_error);
-    for (const auto& [name, value] : extra) std::fprintf(file_.get(), ",%.6g", value);
-    std::fprintf(file_.get(), "\n");
-    std::fflush(file_.get());  // a stopped run keeps its curve so far
-    last_steps_ = steps;
+    progress_.report(steps, std::make_pair(e.mean, e.standard_error));
+    log_.write(steps, e.mean, e.standard_error, extra);
   }
 
  private:
-  struct Close {
-    void operator()(std::FILE* f) const { std::fclose(f); }
-  };
-  std::string path_, metric_;
-  std::unique_ptr<std::FILE, Close> file_;
-  std::string header_;  // as written (empty: not yet)
-  std::optional<std::uint64_t> last_steps_;
+  std::string metric_;
+  RunLog log_;
+  ProgressLine progress_;
 };
 
 /// Trains `learner` (DacLearner or GwilLearner) for run.steps in chunks of run.eval_interval and
@@ -387,7 +363,7 @@ void run_adversarial(const std::vector<Eigen::MatrixXd>& expert_embedded, const 
                      Env training = Env{}, Env evaluation = Env{}) {
   DacLearner<Env> learner = make_adversarial_learner<Env>(
       expert_embedded, config, run, std::move(encoder), std::move(training), std::move(evaluation));
-  CurveReport report(run.csv, metric, resume_from_checkpoint(learner, run.checkpoint));
+  CurveReport report(run.csv, metric, run.steps, resume_from_checkpoint(learner, run.checkpoint));
   train_and_report(learner, run, report, [&](DacLearner<Env>& l) {
     return adversarial_columns(l, names.state, names.embedding);
   });
@@ -418,7 +394,7 @@ void run_gwil(const Eigen::MatrixXd& expert_states, std::int64_t horizon, const 
     config.checkpoint_interval = run.checkpoint_interval;
   }
   GwilLearner<Env> learner(Env{}, Env{}, expert_states, config, run.seed);
-  CurveReport report(run.csv, metric, resume_from_checkpoint(learner, run.checkpoint));
+  CurveReport report(run.csv, metric, run.steps, resume_from_checkpoint(learner, run.checkpoint));
   train_and_report(learner, run, report, [](const GwilLearner<Env>& l) {
     const auto& s = l.statistics();
     return Columns{{"gw_loss", s.gw_loss},

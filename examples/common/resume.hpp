@@ -1,18 +1,14 @@
 #pragma once
 /// @file
-/// Continuing a stopped run from its checkpoint, for the example programs: the rows its CSV log
-/// had when the checkpoint was written, and the load-or-start step of the learners and of
-/// `run_agent` runs. A continued run writes what the uninterrupted run would have, byte for byte.
+/// Continuing a stopped run from its checkpoint, for the example programs: the load-or-start step
+/// of the learners and of `run_agent` runs (the run log keeps its rows up to the checkpoint, see
+/// `udil::RunLog`). A continued run writes what the uninterrupted run would have, byte for byte.
 
-#include <charconv>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <optional>
 #include <string>
-#include <system_error>
-#include <vector>
 
 #include <udil/core/errors.hpp>
 #include <udil/core/random.hpp>
@@ -20,29 +16,6 @@
 #include <udil/rl/off_policy.hpp>
 
 namespace udil::examples {
-
-/// The lines of the CSV log at `path` that a run had written by its checkpoint at `steps` env
-/// steps: the header and each row whose first field, the env steps, is at most `steps` (none if
-/// the file does not exist). Throws `FileError` for a row that does not start with env steps.
-inline std::vector<std::string> csv_lines_up_to(const std::string& path, std::uint64_t steps) {
-  std::vector<std::string> kept;
-  std::ifstream in(path);
-  std::size_t number = 0;
-  for (std::string line; std::getline(in, line);) {
-    ++number;
-    if (kept.empty()) {
-      kept.push_back(line);  // the header
-      continue;
-    }
-    std::uint64_t row_steps = 0;
-    const auto [end, ec] = std::from_chars(line.data(), line.data() + line.size(), row_steps);
-    if (ec != std::errc{} || end == line.data() + line.size() || *end != ',')
-      throw FileError(path, "line " + std::to_string(number) +
-                                ": no env steps to resume at (not a run CSV?)");
-    if (row_steps <= steps) kept.push_back(line);
-  }
-  return kept;
-}
 
 /// Loads `learner`'s checkpoint (a DacLearner or GwilLearner) from `path` if that file exists and
 /// says so on stdout; returns the env steps it holds, or nothing for a new run.

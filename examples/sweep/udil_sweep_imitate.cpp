@@ -70,7 +70,7 @@ void train_agent(TrainEnv env, const typename Agent::Config& config,
   const std::optional<std::uint64_t> resumed = udil::examples::checkpoint_agent_run(
       run.checkpoint, run.checkpoint_interval, run.steps, agent, buffer, rng, callbacks);
   const std::uint64_t done = resumed.value_or(0);
-  udil::examples::CurveReport report(run.csv, "score", resumed);
+  udil::examples::CurveReport report(run.csv, "score", run.steps, resumed);
   Env eval_env;
   const auto evaluate = [&](std::uint64_t steps) {
     report(

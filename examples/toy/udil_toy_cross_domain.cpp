@@ -78,7 +78,7 @@ int main(int argc, char** argv) {
     udil::examples::ImitationRun run;
     run.steps = steps;
     run.eval_interval = config.evaluation_interval;
-    udil::examples::CurveReport report(csv, "score");
+    udil::examples::CurveReport report(csv, "score", steps);
     udil::examples::train_and_report(learner, run, report, [](auto& l) {
       return udil::examples::adversarial_columns(l, {}, {});
     });

@@ -13,6 +13,7 @@
 #include <udil/io/demonstrations.hpp>
 #include <udil/rl/evaluation.hpp>
 #include <udil/rl/td3.hpp>
+#include <udil/rl/training_log.hpp>
 
 #include "common/allocator.hpp"
 #include "common/animation.hpp"
@@ -155,7 +156,7 @@ void train_expert_on(TrainEnv env, const TrainOptions& o) {
   if (!o.log.empty()) {
     // A continued run keeps the episodes logged by its checkpoint.
     const std::vector<std::string> kept =
-        resumed ? udil::examples::csv_lines_up_to(o.log, done) : std::vector<std::string>{};
+        resumed ? udil::log_lines_up_to(o.log, done) : std::vector<std::string>{};
     log.open(o.log, std::ios::trunc);
     if (!log) throw udil::FileError(o.log, "cannot open for writing");
     if (kept.empty()) log << "env_steps,return,distance\n";
