@@ -14,6 +14,12 @@ udil_add_compile_fail_test(NAME rl_wrapper_needs_environment SOURCE wrapper_of_n
   REGEX "udil::Environment: the type must have `Observation reset")
 udil_add_compile_fail_test(NAME rl_evaluate_needs_environment SOURCE evaluate_non_environment.cpp
   REGEX "udil::Environment: the type must have `Observation reset")
+udil_add_compile_fail_test(NAME rl_run_agent_needs_environment SOURCE run_agent_non_environment.cpp
+  REGEX "udil::Environment: the type must have `Observation reset")
+udil_add_compile_fail_test(NAME rl_train_agent_needs_environment SOURCE train_agent_non_environment.cpp
+  REGEX "udil::Environment: the type must have `Observation reset")
+udil_add_compile_fail_test(NAME rl_dac_learner_needs_environment SOURCE dac_learner_non_environment.cpp
+  REGEX "udil::Environment: the type must have `Observation reset")
 
 # End-to-end imitation on the point-mass toys (same domain; cross domain with learned vs frozen g).
 # One executable, two CTest entries so each stays well under two minutes.

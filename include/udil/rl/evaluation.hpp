@@ -71,30 +71,34 @@ Evaluation evaluate(Env& env, Policy&& policy, int episodes, std::uint64_t seed,
                 "udil::evaluate: the policy must be callable as policy(observation) or "
                 "policy(observation, step) and return something convertible to the environment's "
                 "Action.");
-  if (episodes <= 0)
-    throw InvalidArgument("evaluate: episodes must be positive, got " + std::to_string(episodes));
-  std::vector<double> values;
-  values.reserve(static_cast<std::size_t>(episodes));
-  for (int i = 0; i < episodes; ++i) {
-    typename Env::Observation o = env.reset(seed + static_cast<std::uint64_t>(i));
-    double episode_return = 0.0;
-    for (std::int64_t t = 0; t < max_steps; ++t) {
-      auto s = [&] {
-        if constexpr (PolicyFor<Policy, Env>)
-          return env.step(policy(o));
-        else
-          return env.step(policy(o, t));
-      }();
-      episode_return += s.reward;
-      o = std::move(s.observation);
-      if (s.terminated || s.truncated) break;
+  if constexpr (!(Environment<Env> && (PolicyFor<Policy, Env> || TimedPolicyFor<Policy, Env>))) {
+    return Evaluation{};  // the assertion above has said what is missing
+  } else {
+    if (episodes <= 0)
+      throw InvalidArgument("evaluate: episodes must be positive, got " + std::to_string(episodes));
+    std::vector<double> values;
+    values.reserve(static_cast<std::size_t>(episodes));
+    for (int i = 0; i < episodes; ++i) {
+      typename Env::Observation o = env.reset(seed + static_cast<std::uint64_t>(i));
+      double episode_return = 0.0;
+      for (std::int64_t t = 0; t < max_steps; ++t) {
+        auto s = [&] {
+          if constexpr (PolicyFor<Policy, Env>)
+            return env.step(policy(o));
+          else
+            return env.step(policy(o, t));
+        }();
+        episode_return += s.reward;
+        o = std::move(s.observation);
+        if (s.terminated || s.truncated) break;
+      }
+      if constexpr (EnvironmentWithMetric<Env>)
+        values.push_back(env.task_metric());
+      else
+        values.push_back(episode_return);
     }
-    if constexpr (EnvironmentWithMetric<Env>)
-      values.push_back(env.task_metric());
-    else
-      values.push_back(episode_return);
+    return summarise(std::move(values));
   }
-  return summarise(std::move(values));
 }
 
 }  // namespace udil

@@ -68,49 +68,53 @@ std::uint64_t run_agent(Env& env, Agent& agent, ReplayBuffer<typename Agent::Sca
                         std::uint64_t steps, Rng& rng, const RunCallbacks& callbacks = {},
                         std::uint64_t steps_done = 0) {
   static_assert(check_environment<Env>());  // a sentence naming the missing requirement
-  if (env.observation_dim() != agent.observation_dim() || env.action_dim() != agent.action_dim())
-    throw InvalidArgument("run_agent: the environment's dimensions (" + std::to_string(env.observation_dim()) +
-                          ", " + std::to_string(env.action_dim()) + ") differ from the agent's (" +
-                          std::to_string(agent.observation_dim()) + ", " + std::to_string(agent.action_dim()) + ")");
-  const auto& config = agent.config();
-  TransitionBatch<typename Agent::ScalarType> batch;
-  const std::uint64_t end = steps_done + steps;
-  std::uint64_t t = steps_done;
-  const std::uint64_t every = callbacks.on_checkpoint ? callbacks.checkpoint_interval : 0;
-  // The first multiple of `every` after `steps_done`: a resumed run checkpoints where the
-  // uninterrupted one did.
-  std::uint64_t next_checkpoint = every > 0 ? (steps_done / every + 1) * every : 0;
-  while (t < end) {
-    Eigen::VectorXd observation = env.reset(rng());
-    double episode_return = 0.0;
-    bool done = false;
-    while (!done && t < end) {
-      const typename Env::Action action(t < config.random_steps ? random_action(env.action_dim(), rng)
-                                                                : agent.explore(observation, rng));
-      auto s = env.step(action);
-      buffer.add(observation, action, s.reward, s.observation, s.terminated);
-      episode_return += s.reward;
-      observation = s.observation;
-      done = s.terminated || s.truncated;
-      ++t;
-      if (t >= config.random_steps) {
-        if constexpr (requires { agent.apply_learning_rate_schedule(t); }) agent.apply_learning_rate_schedule(t);
-        for (int u = 0; u < config.updates_per_step; ++u) {
-          buffer.sample(config.batch_size, rng, batch);
-          agent.update(batch, rng);
+  if constexpr (!Environment<Env>) {
+    return steps_done;  // the assertion above has said what is missing
+  } else {
+    if (env.observation_dim() != agent.observation_dim() || env.action_dim() != agent.action_dim())
+      throw InvalidArgument("run_agent: the environment's dimensions (" + std::to_string(env.observation_dim()) +
+                            ", " + std::to_string(env.action_dim()) + ") differ from the agent's (" +
+                            std::to_string(agent.observation_dim()) + ", " + std::to_string(agent.action_dim()) + ")");
+    const auto& config = agent.config();
+    TransitionBatch<typename Agent::ScalarType> batch;
+    const std::uint64_t end = steps_done + steps;
+    std::uint64_t t = steps_done;
+    const std::uint64_t every = callbacks.on_checkpoint ? callbacks.checkpoint_interval : 0;
+    // The first multiple of `every` after `steps_done`: a resumed run checkpoints where the
+    // uninterrupted one did.
+    std::uint64_t next_checkpoint = every > 0 ? (steps_done / every + 1) * every : 0;
+    while (t < end) {
+      Eigen::VectorXd observation = env.reset(rng());
+      double episode_return = 0.0;
+      bool done = false;
+      while (!done && t < end) {
+        const typename Env::Action action(t < config.random_steps ? random_action(env.action_dim(), rng)
+                                                                  : agent.explore(observation, rng));
+        auto s = env.step(action);
+        buffer.add(observation, action, s.reward, s.observation, s.terminated);
+        episode_return += s.reward;
+        observation = s.observation;
+        done = s.terminated || s.truncated;
+        ++t;
+        if (t >= config.random_steps) {
+          if constexpr (requires { agent.apply_learning_rate_schedule(t); }) agent.apply_learning_rate_schedule(t);
+          for (int u = 0; u < config.updates_per_step; ++u) {
+            buffer.sample(config.batch_size, rng, batch);
+            agent.update(batch, rng);
+          }
         }
+        if (callbacks.on_evaluation && callbacks.evaluation_interval > 0 && t % callbacks.evaluation_interval == 0)
+          callbacks.on_evaluation(t);
       }
-      if (callbacks.on_evaluation && callbacks.evaluation_interval > 0 && t % callbacks.evaluation_interval == 0)
-        callbacks.on_evaluation(t);
+      if (done && callbacks.on_episode) callbacks.on_episode(t, episode_return);
+      // Not at the end: a checkpoint there would continue a finished run into the same end again.
+      if (done && every > 0 && t >= next_checkpoint && t < end) {
+        next_checkpoint = (t / every + 1) * every;
+        callbacks.on_checkpoint(t);
+      }
     }
-    if (done && callbacks.on_episode) callbacks.on_episode(t, episode_return);
-    // Not at the end: a checkpoint there would continue a finished run into the same end again.
-    if (done && every > 0 && t >= next_checkpoint && t < end) {
-      next_checkpoint = (t / every + 1) * every;
-      callbacks.on_checkpoint(t);
-    }
+    return t;
   }
-  return t;
 }
 
 /// Save what a `run_agent` run needs to continue exactly (the agent, its replay buffer, the run's
