@@ -8,6 +8,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <map>
 #include <numbers>
 #include <string>
 
@@ -72,11 +73,10 @@ enum class RewardKind {
 /// Layout name for command lines and messages ("demo" / "test").
 inline std::string to_string(Layout layout) { return layout == Layout::demo ? "demo" : "test"; }
 
-/// Parses "demo" or "test"; throws InvalidArgument otherwise.
-inline Layout parse_layout(const std::string& s) {
-  if (s == "demo") return Layout::demo;
-  if (s == "test") return Layout::test;
-  throw InvalidArgument("unknown sweep layout '" + s + "' (expected demo or test)");
+/// The layouts by their command-line names (for CLI::CheckedTransformer).
+inline const std::map<std::string, Layout>& layout_names() {
+  static const std::map<std::string, Layout> names{{"demo", Layout::demo}, {"test", Layout::test}};
+  return names;
 }
 
 /// A rigid body's pose in arena units.

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <exception>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -26,10 +27,23 @@ void for_bodies(const std::string& name, F&& f) {
   for (const std::string& body : body_names) with_body(body, f);
 }
 
+/// Who drives the body in a render.
+enum class RenderPolicy { scripted, random };
+
+const std::map<std::string, RenderPolicy> render_policy_names{{"scripted", RenderPolicy::scripted},
+                                                              {"random", RenderPolicy::random}};
+
+// --layout: test (randomised, X-Magical's TestLayout) or demo.
+void add_layout_option(CLI::App& command, Layout& layout) {
+  command.add_option("--layout", layout, "test (randomised) or demo")
+      ->transform(CLI::CheckedTransformer(layout_names()))
+      ->default_str(to_string(layout));
+}
+
 struct RenderOptions {
   std::string body = "gripper";
-  std::string policy = "scripted";
-  std::string layout = "test";
+  RenderPolicy policy = RenderPolicy::scripted;
+  Layout layout = Layout::test;
   std::string out = "sweep.gif";
   std::uint64_t seed = 0;
   int step = -1;
@@ -38,7 +52,7 @@ struct RenderOptions {
 
 template <class Body, class Policy>
 void render_with(const RenderOptions& o, Policy& policy) {
-  SweepEnvironment<Body> env({.layout = parse_layout(o.layout)});
+  SweepEnvironment<Body> env({.layout = o.layout});
   env.reset(o.seed);
   policy.reset();
   const auto caption = [&] {
@@ -66,21 +80,20 @@ void render_with(const RenderOptions& o, Policy& policy) {
     writer.close();
   }
   std::printf("%s: %s policy, seed %llu, score %.3f after %d steps -> %s\n",
-              std::string(Body::name).c_str(), o.policy.c_str(),
+              std::string(Body::name).c_str(),
+              o.policy == RenderPolicy::scripted ? "scripted" : "random",
               static_cast<unsigned long long>(o.seed), env.task_metric(), env.steps_taken(),
               o.out.c_str());
 }
 
 template <class Body>
 void render(const RenderOptions& o) {
-  if (o.policy == "scripted") {
+  if (o.policy == RenderPolicy::scripted) {
     ScriptedExpert<Body> policy;
     render_with<Body>(o, policy);
-  } else if (o.policy == "random") {
+  } else {
     RandomPolicy<Body> policy(o.seed);
     render_with<Body>(o, policy);
-  } else {
-    throw udil::InvalidArgument("unknown policy '" + o.policy + "' (scripted or random)");
   }
 }
 
@@ -90,7 +103,8 @@ int main(int argc, char** argv) {
   CLI::App app{"udil-sweep: the X-Magical-style sweep arena (SweepToTop) on Box2D"};
   app.require_subcommand(1);
 
-  std::string demo_body = "all", demo_dir = ".", demo_layout = "test";
+  std::string demo_body = "all", demo_dir = ".";
+  Layout demo_layout = Layout::test;
   int demo_count = 100;
   std::uint64_t demo_seed = 0;
   auto* demos = app.add_subcommand(
@@ -100,14 +114,16 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   demos->add_option("--seed", demo_seed, "episode i uses reset(seed + i)")->capture_default_str();
-  demos->add_option("--layout", demo_layout, "test (randomised) or demo")->capture_default_str();
+  add_layout_option(*demos, demo_layout);
   demos->add_option("--out-dir", demo_dir, "output directory")->capture_default_str();
 
   RenderOptions ro;
   auto* render_cmd = app.add_subcommand("render", "PNG of a state, or GIF/MP4 of a rollout");
   udil::examples::add_body_option(*render_cmd, "--body", ro.body, body_names, "body");
-  render_cmd->add_option("--policy", ro.policy, "scripted or random")->capture_default_str();
-  render_cmd->add_option("--layout", ro.layout, "test or demo")->capture_default_str();
+  render_cmd->add_option("--policy", ro.policy, "scripted or random")
+      ->transform(CLI::CheckedTransformer(render_policy_names))
+      ->default_str("scripted");
+  add_layout_option(*render_cmd, ro.layout);
   render_cmd->add_option("--seed", ro.seed, "episode seed (also the random policy's)")
       ->capture_default_str();
   render_cmd->add_option("--step", ro.step,
@@ -116,7 +132,8 @@ int main(int argc, char** argv) {
   render_cmd->add_option("--out", ro.out, "file ending in .png, .gif or .mp4 (ffmpeg)")
       ->capture_default_str();
 
-  std::string score_body = "all", score_layout = "test";
+  std::string score_body = "all";
+  Layout score_layout = Layout::test;
   int score_count = 100;
   std::uint64_t score_seed = 0;
   auto* score = app.add_subcommand("score", "mean final score of the scripted experts");
@@ -125,7 +142,7 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   score->add_option("--seed", score_seed, "first seed")->capture_default_str();
-  score->add_option("--layout", score_layout, "test or demo")->capture_default_str();
+  add_layout_option(*score, score_layout);
 
   CLI11_PARSE(app, argc, argv);
   try {
@@ -133,7 +150,7 @@ int main(int argc, char** argv) {
       std::filesystem::create_directories(demo_dir);
       for_bodies(demo_body, [&]<class Body>() {
         const auto d = record_demonstrations<Body>(demo_count, demo_seed,
-                                                   {.layout = parse_layout(demo_layout)});
+                                                   {.layout = demo_layout});
         const std::string path = demo_dir + "/" + std::string(Body::name) + "_demos.npz";
         udil::save_demonstrations(path, d);
         double final_score = 0.0;
@@ -147,11 +164,11 @@ int main(int argc, char** argv) {
     } else if (*score) {
       for_bodies(score_body, [&]<class Body>() {
         const double s =
-            scripted_score<Body>(score_count, score_seed, {.layout = parse_layout(score_layout)});
+            scripted_score<Body>(score_count, score_seed, {.layout = score_layout});
         std::printf(
             "%-12s scripted expert: mean final score %.3f over %d seeds from %llu (%s layout)\n",
             std::string(Body::name).c_str(), s, score_count,
-            static_cast<unsigned long long>(score_seed), score_layout.c_str());
+            static_cast<unsigned long long>(score_seed), to_string(score_layout).c_str());
       });
     }
   } catch (const std::exception& e) {

@@ -175,9 +175,18 @@ inline LinkSpec upright_torso() {
 
 }  // namespace detail
 
+/// The paper's settings of g when a body learns (its appendix): Adam's step, D steps per g step
+/// and whether g has a bias.
+struct PaperEncoderSettings {
+  double learning_rate = 1e-3;
+  int discriminator_steps_per_step = 100;
+  bool bias = false;
+};
+
 /// The hopper: torso, thigh, leg, foot; 3 actuated joints (hip, knee, ankle).
 struct Hopper {
   static constexpr int joint_count = 3;  ///< Actuated joints.
+  static constexpr PaperEncoderSettings paper_encoder{};  ///< The paper's g as a learner.
   /// The hopper's body and settings (Gym hopper.xml numbers; gear and armature see docs/walker.md).
   static BodySpec spec() {
     BodySpec s;
@@ -198,6 +207,8 @@ struct Hopper {
 /// The walker: the hopper's torso with two legs (feet 0.2 long); 6 actuated joints.
 struct Walker2d {
   static constexpr int joint_count = 6;  ///< Actuated joints.
+  static constexpr PaperEncoderSettings paper_encoder{.learning_rate = 1e-4,
+                                                      .discriminator_steps_per_step = 10};
   /// The walker's body and settings (Gym walker2d.xml numbers).
   static BodySpec spec() {
     BodySpec s;
@@ -218,6 +229,7 @@ struct Walker2d {
 /// The cheetah: a horizontal torso (with head) and a back and a front leg; 6 actuated joints.
 struct Cheetah {
   static constexpr int joint_count = 6;  ///< Actuated joints.
+  static constexpr PaperEncoderSettings paper_encoder{.bias = true};
   /// The cheetah's body and settings (Gym half_cheetah.xml numbers, torso at height 0.7).
   static BodySpec spec() {
     using detail::make_link;

@@ -43,11 +43,12 @@ struct ImitationOptions {
   bool end_when_fallen = false;
 };
 
-/// The paper's g settings per learner body where the options leave them: Adam step 1e-3 (walker
-/// 1e-4), one g step per 100 D steps (walker 10), a bias for the cheetah only.
+/// The paper's g settings of the learner body (`Body::paper_encoder`: Adam step 1e-3, walker 1e-4;
+/// one g step per 100 D steps, walker 10; a bias for the cheetah only) where the options leave them.
 inline DacConfig paper_config(const ImitationOptions& o) {
-  const bool walker = o.learner == "walker";
-  return o.adversarial.resolve(walker ? 1e-4 : 1e-3, walker ? 10 : 100, o.learner == "cheetah");
+  const PaperEncoderSettings p =
+      with_body(o.learner, []<class Body>() { return Body::paper_encoder; });
+  return o.adversarial.resolve(p.learning_rate, p.discriminator_steps_per_step, p.bias);
 }
 
 /// The spec of a body named hopper, walker or cheetah (for dimension checks and entry names).

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <optional>
 #include <sstream>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -29,9 +30,12 @@ namespace {
 
 using namespace udil::walker;
 
+/// Who drives the body in a render without an expert.
+enum class RenderPolicy { zero, random };
+
 struct RenderOptions {
   std::string body = "hopper";
-  std::string policy = "random";
+  RenderPolicy policy = RenderPolicy::random;
   std::string expert;
   std::string out = "walker.gif";
   int steps = 200;
@@ -112,14 +116,14 @@ void render(const RenderOptions& o) {
     typename Env::Action a = Env::Action::Zero();
     if (expert)
       a = expert->act(env.observation());
-    else if (o.policy == "random")
+    else if (o.policy == RenderPolicy::random)
       a = udil::random_action(a.size(), rng);
     env.step(a);
   }
   if (anim) anim->close();
   if (png) draw_walker(env.spec(), env.link_poses(), draw, caption(o.steps)).write_png(o.out);
   std::printf("%s: %d steps of the %s policy, distance %.3f m\n", env.spec().name.c_str(), o.steps,
-              expert ? "expert" : o.policy.c_str(), env.task_metric());
+              expert ? "expert" : o.policy == RenderPolicy::random ? "random" : "zero", env.task_metric());
 }
 
 struct TrainOptions {
@@ -275,7 +279,10 @@ int main(int argc, char** argv) {
       "render", "Roll out a zero or random policy or an expert; write a PNG or a GIF/MP4");
   udil::examples::add_body_option(*render_cmd, "--body", render_options.body, body_names, "body");
   render_cmd->add_option("--policy", render_options.policy, "zero or random")
-      ->check(CLI::IsMember({"zero", "random"}));
+      ->transform(CLI::CheckedTransformer(
+          std::map<std::string, RenderPolicy>{{"zero", RenderPolicy::zero},
+                                              {"random", RenderPolicy::random}}))
+      ->default_str("random");
   render_cmd->add_option("--out", render_options.out,
                          "file ending in .png (the last state), .gif or .mp4 (ffmpeg)");
   render_cmd->add_option("--steps", render_options.steps, "env steps")->check(CLI::Range(0, 1000));
