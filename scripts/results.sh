@@ -118,7 +118,8 @@ for group in "settings|actor-lr-constant noise0.3 noise0.05 batch256 256wide 1m"
   series=("none (DAC's TD3)=$n/shortstick_reward-dense_td3_s100.csv")
   for change in ${group#*|}; do series+=("$change=$n/shortstick_reward-dense_td3_${change}_s100.csv"); done
   [[ ${group%%|*} == settings ]] &&
-    series+=("SAC=$n/shortstick_reward-dense_sac_s100.csv" "sparse reward=$n/shortstick_reward_td3_s100.csv")
+    series+=("SAC=$n/shortstick_reward-dense_sac_s100.csv" "SAC, 256 wide=$n/shortstick_reward-dense_sac_256wide_s100.csv"
+             "sparse reward=$n/shortstick_reward_td3_s100.csv")
   figure "sweep_shortstick_${group%%|*}" "Shortstick on its own dense reward, one change each (${group%%|*}), seed 100" \
     "score (fraction of blocks in the zone)" "${series[@]}"
 done
