@@ -1,7 +1,7 @@
 // Scratch diagnostic (lab notebook, not part of the build; see README.md beside it): TD3 on a
 // sweep body's dense reward with n-step returns, the time, egocentric or sorted block features for
 // the policy, exploring starts, and a per-column delivery count.
-// Env: BODY STEPS SEED HIDDEN DISCOUNT NSTEP TIME EGO SORT NOISE REWARD QGREEDY EXPLORE EVAL_EXPLORE
+// Env: BODY STEPS SEED HIDDEN DISCOUNT NSTEP REPEAT TIME EGO SORT NOISE REWARD QGREEDY EXPLORE EVAL_EXPLORE
 #include <udil/rl/evaluation.hpp>
 #include <udil/rl/off_policy.hpp>
 #include <udil/rl/td3.hpp>
@@ -27,6 +27,7 @@ int probe() {
   c.actor_hidden = c.critic_hidden = {hidden, hidden};
   const double gamma = envd("DISCOUNT", 0.99);
   const int n = (int)envd("NSTEP", 1);
+  const int repeat = (int)envd("REPEAT", 1);  // env steps per decision (action repeat)
   const bool timed = envd("TIME", 0) != 0;
   c.discount = std::pow(gamma, n);
   c.exploration_noise = envd("NOISE", 0.1);
@@ -84,19 +85,27 @@ int probe() {
     std::deque<std::pair<Eigen::VectorXd, std::pair<Eigen::VectorXd, double>>> window;  // (x, (a, r))
     bool done = false;
     int k = 0;
+    Eigen::VectorXd x0, a;
+    double acc = 0.0;
     while (!done && t < steps) {
-      Eigen::VectorXd x = input(o, k);
-      Eigen::VectorXd a = t < c.random_steps ? random_action(A, rng) : agent.explore(x, rng);
+      if (k % repeat == 0) {
+        x0 = input(o, k);
+        a = t < c.random_steps ? random_action(A, rng) : agent.explore(x0, rng);
+        acc = 0.0;
+      }
       auto s = env.step(typename Env::Action(a));
       ++k;
-      window.push_back({x, {a, s.reward}});
+      acc += s.reward;
       o = s.observation;
       done = s.terminated || s.truncated;
-      if ((int)window.size() == n) {
-        double ret = 0, w = 1;
-        for (auto& e : window) { ret += w * e.second.second; w *= gamma; }
-        buffer.add(window.front().first, window.front().second.first, ret, input(o, k), s.terminated);
-        window.pop_front();
+      if (k % repeat == 0 || done) {
+        window.push_back({x0, {a, acc}});
+        if ((int)window.size() == n) {
+          double ret = 0, w = 1;
+          for (auto& e : window) { ret += w * e.second.second; w *= gamma; }
+          buffer.add(window.front().first, window.front().second.first, ret, input(o, k), s.terminated);
+          window.pop_front();
+        }
       }
       ++t;
       if (t >= c.random_steps) {
@@ -105,8 +114,10 @@ int probe() {
         agent.update(batch, rng);
       }
       if (t % 10000 == 0) {
+        Eigen::VectorXd held;
         auto e = evaluate(eval_env, [&](const typename Env::Observation& s, std::int64_t tt) {
-          return typename Env::Action(agent.act(input(s, (int)tt))); }, 20, 1000000);
+          if (tt % repeat == 0) held = agent.act(input(s, (int)tt));
+          return typename Env::Action(held); }, 20, 1000000);
         std::printf("%llu,%f,%f", (unsigned long long)t, e.mean, e.standard_error);
         if (greedy > 0) {
           auto g = evaluate(eval_env, [&](const typename Env::Observation& s, std::int64_t tt) {
@@ -124,7 +135,11 @@ int probe() {
   for (int e = 0; e < 200; ++e) {
     Eigen::VectorXd o = eval_env.reset(2000000 + e);
     const Eigen::VectorXd first = o;
-    for (int k = 0; k < Body::horizon; ++k) o = eval_env.step(typename Env::Action(agent.act(input(o, k)))).observation;
+    Eigen::VectorXd held;
+    for (int k = 0; k < Body::horizon; ++k) {
+      if (k % repeat == 0) held = agent.act(input(o, k));
+      o = eval_env.step(typename Env::Action(held)).observation;
+    }
     for (int b = 0; b < 3; ++b) {
       int col = 0;
       for (int c = 1; c < 4; ++c) if (std::abs(first(2 + 2 * b) - xs[c]) < std::abs(first(2 + 2 * b) - xs[col])) col = c;
