@@ -79,11 +79,10 @@ void render_with(const RenderOptions& o, Policy& policy) {
     }
     writer.close();
   }
-  std::printf("%s: %s policy, seed %llu, score %.3f after %d steps -> %s\n",
-              std::string(Body::name).c_str(),
-              o.policy == RenderPolicy::scripted ? "scripted" : "random",
-              static_cast<unsigned long long>(o.seed), env.task_metric(), env.steps_taken(),
-              o.out.c_str());
+  std::printf(
+      "%s: %s policy, seed %llu, score %.3f after %d steps -> %s\n",
+      std::string(Body::name).c_str(), o.policy == RenderPolicy::scripted ? "scripted" : "random",
+      static_cast<unsigned long long>(o.seed), env.task_metric(), env.steps_taken(), o.out.c_str());
 }
 
 template <class Body>
@@ -149,8 +148,7 @@ int main(int argc, char** argv) {
     if (*demos) {
       std::filesystem::create_directories(demo_dir);
       for_bodies(demo_body, [&]<class Body>() {
-        const auto d = record_demonstrations<Body>(demo_count, demo_seed,
-                                                   {.layout = demo_layout});
+        const auto d = record_demonstrations<Body>(demo_count, demo_seed, {.layout = demo_layout});
         const std::string path = demo_dir + "/" + std::string(Body::name) + "_demos.npz";
         udil::save_demonstrations(path, d);
         double final_score = 0.0;
@@ -163,8 +161,7 @@ int main(int argc, char** argv) {
       with_body(ro.body, [&]<class Body>() { render<Body>(ro); });
     } else if (*score) {
       for_bodies(score_body, [&]<class Body>() {
-        const double s =
-            scripted_score<Body>(score_count, score_seed, {.layout = score_layout});
+        const double s = scripted_score<Body>(score_count, score_seed, {.layout = score_layout});
         std::printf(
             "%-12s scripted expert: mean final score %.3f over %d seeds from %llu (%s layout)\n",
             std::string(Body::name).c_str(), s, score_count,

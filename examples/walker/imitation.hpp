@@ -44,7 +44,8 @@ struct ImitationOptions {
 };
 
 /// The paper's g settings of the learner body (`Body::paper_encoder`: Adam step 1e-3, walker 1e-4;
-/// one g step per 100 D steps, walker 10; a bias for the cheetah only) where the options leave them.
+/// one g step per 100 D steps, walker 10; a bias for the cheetah only) where the options leave
+/// them.
 inline DacConfig paper_config(const ImitationOptions& o) {
   const PaperEncoderSettings p =
       with_body(o.learner, []<class Body>() { return Body::paper_encoder; });

@@ -4,9 +4,9 @@
 #include <cstdio>
 #include <exception>
 #include <fstream>
+#include <map>
 #include <optional>
 #include <sstream>
-#include <map>
 #include <string>
 #include <vector>
 
@@ -123,7 +123,10 @@ void render(const RenderOptions& o) {
   if (anim) anim->close();
   if (png) draw_walker(env.spec(), env.link_poses(), draw, caption(o.steps)).write_png(o.out);
   std::printf("%s: %d steps of the %s policy, distance %.3f m\n", env.spec().name.c_str(), o.steps,
-              expert ? "expert" : o.policy == RenderPolicy::random ? "random" : "zero", env.task_metric());
+              expert                             ? "expert"
+              : o.policy == RenderPolicy::random ? "random"
+                                                 : "zero",
+              env.task_metric());
 }
 
 struct TrainOptions {
@@ -279,9 +282,8 @@ int main(int argc, char** argv) {
       "render", "Roll out a zero or random policy or an expert; write a PNG or a GIF/MP4");
   udil::examples::add_body_option(*render_cmd, "--body", render_options.body, body_names, "body");
   render_cmd->add_option("--policy", render_options.policy, "zero or random")
-      ->transform(CLI::CheckedTransformer(
-          std::map<std::string, RenderPolicy>{{"zero", RenderPolicy::zero},
-                                              {"random", RenderPolicy::random}}))
+      ->transform(CLI::CheckedTransformer(std::map<std::string, RenderPolicy>{
+          {"zero", RenderPolicy::zero}, {"random", RenderPolicy::random}}))
       ->default_str("random");
   render_cmd->add_option("--out", render_options.out,
                          "file ending in .png (the last state), .gif or .mp4 (ffmpeg)");

@@ -5,6 +5,7 @@
 
 #include "no_reset_environment.hpp"
 
-std::uint64_t run(NoReset& env, udil::Td3<>& agent, udil::ReplayBuffer<float>& buffer, udil::Rng& rng) {
+std::uint64_t run(NoReset& env, udil::Td3<>& agent, udil::ReplayBuffer<float>& buffer,
+                  udil::Rng& rng) {
   return udil::run_agent(env, agent, buffer, 100, rng);
 }

@@ -28,6 +28,17 @@ TEST(TrainingLog, ProgressLineHasStepsRateEtaAndEvaluation) {
   EXPECT_EQ(udil::format_progress(0, 10, 0.0, std::nullopt), "steps 0/10 (0%) | 0 steps/s");
 }
 
+TEST(TrainingLog, AResumedProgressLineCountsOnlyTheStepsSinceItStarted) {
+  std::ostringstream out;
+  udil::ProgressLine line(200, out, 100);  // resumed at 100 env steps
+  line.report(100);                         // nothing taken since: no rate, no ETA
+  EXPECT_EQ(out.str(), "steps 100/200 (50%) | 0 steps/s\n");
+  out.str("");
+  line.report(150, std::make_pair(0.5, 0.125));
+  EXPECT_EQ(out.str().rfind("steps 150/200 (75%) | ", 0), 0u);
+  EXPECT_NE(out.str().find(" | eval 0.5 +- 0.12\n"), std::string::npos);
+}
+
 TEST(TrainingLog, RunLogHasTheScoreColumnsThenTheNamedOnes) {
   const std::string path = temporary("udil_run_log.csv");
   {

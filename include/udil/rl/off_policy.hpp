@@ -72,9 +72,11 @@ std::uint64_t run_agent(Env& env, Agent& agent, ReplayBuffer<typename Agent::Sca
     return steps_done;  // the assertion above has said what is missing
   } else {
     if (env.observation_dim() != agent.observation_dim() || env.action_dim() != agent.action_dim())
-      throw InvalidArgument("run_agent: the environment's dimensions (" + std::to_string(env.observation_dim()) +
-                            ", " + std::to_string(env.action_dim()) + ") differ from the agent's (" +
-                            std::to_string(agent.observation_dim()) + ", " + std::to_string(agent.action_dim()) + ")");
+      throw InvalidArgument("run_agent: the environment's dimensions (" +
+                            std::to_string(env.observation_dim()) + ", " +
+                            std::to_string(env.action_dim()) + ") differ from the agent's (" +
+                            std::to_string(agent.observation_dim()) + ", " +
+                            std::to_string(agent.action_dim()) + ")");
     const auto& config = agent.config();
     TransitionBatch<typename Agent::ScalarType> batch;
     const std::uint64_t end = steps_done + steps;
@@ -88,8 +90,9 @@ std::uint64_t run_agent(Env& env, Agent& agent, ReplayBuffer<typename Agent::Sca
       double episode_return = 0.0;
       bool done = false;
       while (!done && t < end) {
-        const typename Env::Action action(t < config.random_steps ? random_action(env.action_dim(), rng)
-                                                                  : agent.explore(observation, rng));
+        const typename Env::Action action(t < config.random_steps
+                                              ? random_action(env.action_dim(), rng)
+                                              : agent.explore(observation, rng));
         auto s = env.step(action);
         buffer.add(observation, action, s.reward, s.observation, s.terminated);
         episode_return += s.reward;
@@ -97,13 +100,15 @@ std::uint64_t run_agent(Env& env, Agent& agent, ReplayBuffer<typename Agent::Sca
         done = s.terminated || s.truncated;
         ++t;
         if (t >= config.random_steps) {
-          if constexpr (requires { agent.apply_learning_rate_schedule(t); }) agent.apply_learning_rate_schedule(t);
+          if constexpr (requires { agent.apply_learning_rate_schedule(t); })
+            agent.apply_learning_rate_schedule(t);
           for (int u = 0; u < config.updates_per_step; ++u) {
             buffer.sample(config.batch_size, rng, batch);
             agent.update(batch, rng);
           }
         }
-        if (callbacks.on_evaluation && callbacks.evaluation_interval > 0 && t % callbacks.evaluation_interval == 0)
+        if (callbacks.on_evaluation && callbacks.evaluation_interval > 0 &&
+            t % callbacks.evaluation_interval == 0)
           callbacks.on_evaluation(t);
       }
       if (done && callbacks.on_episode) callbacks.on_episode(t, episode_return);

@@ -54,7 +54,10 @@ class ProgressLine {
   /// `first_steps` env steps already (a run continued from its checkpoint): the rate counts only
   /// the steps taken since construction.
   ProgressLine(std::uint64_t total_steps, std::ostream& out, std::uint64_t first_steps = 0)
-      : total_(total_steps), first_(first_steps), out_(&out), start_(std::chrono::steady_clock::now()) {}
+      : total_(total_steps),
+        first_(first_steps),
+        out_(&out),
+        start_(std::chrono::steady_clock::now()) {}
 
   /// Seconds since construction.
   double elapsed_seconds() const {
@@ -91,8 +94,8 @@ inline std::vector<std::string> log_lines_up_to(const std::string& path, std::ui
     std::uint64_t row_steps = 0;
     const auto [end, ec] = std::from_chars(line.data(), line.data() + line.size(), row_steps);
     if (ec != std::errc{} || end == line.data() + line.size() || *end != ',')
-      throw FileError(path, "line " + std::to_string(number) +
-                                ": no env steps to resume at (not a run log?)");
+      throw FileError(
+          path, "line " + std::to_string(number) + ": no env steps to resume at (not a run log?)");
     if (row_steps <= steps) kept.push_back(line);
   }
   return kept;
