@@ -201,31 +201,26 @@ class CurveReport {
   ProgressLine progress_;
 };
 
-/// Trains `learner` (DacLearner or GwilLearner) for run.steps in chunks of run.eval_interval and
-/// reports each evaluation as it appears, with `columns(learner)` beside it, plus a final one if
-/// training ended between evaluations.
+/// Trains `learner` (DacLearner or GwilLearner) to run.steps, reports each evaluation as it is
+/// made, with `columns(learner)` beside it (plus a final one if training ended between
+/// evaluations), and saves the learner to run.checkpoint at its checkpoint times.
 template <class Learner, class ColumnsOf>
 void train_and_report(Learner& learner, const ImitationRun& run, CurveReport& report,
                       const ColumnsOf& columns) {
-  const auto& curve = learner.learning_curve();
-  // A resumed run reported its evaluations so far, unless it was stopped between writing its
-  // checkpoint and the CSV row of the evaluation at the same episode end: that row comes first.
-  std::size_t reported = curve.size();
-  while (reported > 0 && report.last_steps() &&
-         curve[reported - 1].env_steps > *report.last_steps())
-    --reported;
-  const auto report_new = [&] {
-    for (; reported < curve.size(); ++reported)
-      report(curve[reported].env_steps,
-             Evaluation{{}, curve[reported].mean, curve[reported].standard_error},
-             columns(learner));
+  const auto report_point = [&](const EvaluationPoint& p) {
+    report(p.env_steps, Evaluation{{}, p.mean, p.standard_error}, columns(learner));
   };
-  report_new();
-  for (std::uint64_t done = learner.env_steps(); done < run.steps;) {
-    learner.train(std::min(run.eval_interval, run.steps - done));
-    done = learner.env_steps();
-    report_new();
-  }
+  // A resumed run's log holds its evaluations up to the checkpoint, unless the checkpoint was
+  // written before the row (by an older program): such rows come first.
+  for (const EvaluationPoint& p : learner.learning_curve())
+    if (report.last_steps() && p.env_steps > *report.last_steps()) report_point(p);
+  RunObserver observer;
+  // Each row is written before the checkpoint of the same episode end.
+  observer.on_evaluation = [&](std::uint64_t) { report_point(learner.learning_curve().back()); };
+  if (!run.checkpoint.empty())
+    observer.on_checkpoint = [&](std::uint64_t) { learner.save_checkpoint(run.checkpoint); };
+  if (learner.env_steps() < run.steps) learner.train(run.steps - learner.env_steps(), observer);
+  const auto& curve = learner.learning_curve();
   const bool final_reported = report.last_steps() && *report.last_steps() >= learner.env_steps();
   if (!final_reported && (curve.empty() || curve.back().env_steps != learner.env_steps()))
     report(learner.env_steps(), learner.evaluate_policy(), columns(learner));
@@ -340,10 +335,7 @@ DacLearner<Env> make_adversarial_learner(
     std::optional<AffineEncoder<Eigen::Dynamic, float>> encoder = std::nullopt,
     Env training = Env{}, Env evaluation = Env{}) {
   DacConfig c = adversarial_config(config, run);
-  if (!run.checkpoint.empty()) {
-    c.checkpoint_path = run.checkpoint;
-    c.checkpoint_interval = run.checkpoint_interval;
-  }
+  if (!run.checkpoint.empty()) c.checkpoint_interval = run.checkpoint_interval;
   return encoder ? DacLearner<Env>(std::move(training), std::move(evaluation), expert_embedded, c,
                                    run.seed, std::move(*encoder))
                  : DacLearner<Env>(std::move(training), std::move(evaluation), expert_embedded, c,
@@ -389,10 +381,7 @@ void run_gwil(const Eigen::MatrixXd& expert_states, std::int64_t horizon, const 
   config.evaluation_interval = run.eval_interval;
   config.evaluation_episodes = run.eval_episodes;
   config.evaluation_seed = run.eval_seed;
-  if (!run.checkpoint.empty()) {
-    config.checkpoint_path = run.checkpoint;
-    config.checkpoint_interval = run.checkpoint_interval;
-  }
+  if (!run.checkpoint.empty()) config.checkpoint_interval = run.checkpoint_interval;
   GwilLearner<Env> learner(Env{}, Env{}, expert_states, config, run.seed);
   CurveReport report(run.csv, metric, run.steps, resume_from_checkpoint(learner, run.checkpoint));
   train_and_report(learner, run, report, [](const GwilLearner<Env>& l) {

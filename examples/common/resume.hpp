@@ -14,6 +14,8 @@
 #include <udil/core/random.hpp>
 #include <udil/rl/replay_buffer.hpp>
 #include <udil/rl/off_policy.hpp>
+#include <udil/rl/run_observer.hpp>
+#include <udil/rl/run_schedule.hpp>
 
 namespace udil::examples {
 
@@ -28,19 +30,20 @@ std::optional<std::uint64_t> resume_from_checkpoint(Learner& learner, const std:
   return learner.env_steps();
 }
 
-/// Makes a `run_agent` run of `agent` for `steps` env steps in all checkpointed: `callbacks` saves
-/// the run to `path` every `interval` env steps (at episode ends), and if `path` exists the agent,
-/// buffer and generator are first restored from it. Returns the env steps the checkpoint held
+/// Makes a `run_agent` run of `agent` for `steps` env steps in all checkpointed: `schedule` and
+/// `observer` save the run to `path` every `interval` env steps (at episode ends), and if `path`
+/// exists the agent, buffer and generator are first restored from it. Returns the env steps the checkpoint held
 /// (`run_agent`'s `steps_done`), or nothing for a new run; nothing changes when `path` is empty.
 /// Throws `InvalidArgument` if the checkpoint is beyond `steps`.
 template <OffPolicyAgent Agent>
 std::optional<std::uint64_t> checkpoint_agent_run(const std::string& path, std::uint64_t interval,
                                                   std::uint64_t steps, Agent& agent,
                                                   ReplayBuffer<typename Agent::ScalarType>& buffer,
-                                                  Rng& rng, RunCallbacks& callbacks) {
+                                                  Rng& rng, RunSchedule& schedule,
+                                                  RunObserver& observer) {
   if (path.empty()) return std::nullopt;
-  callbacks.checkpoint_interval = interval;
-  callbacks.on_checkpoint = [path, a = &agent, b = &buffer, r = &rng](std::uint64_t t) {
+  schedule.checkpoint_interval = interval;
+  observer.on_checkpoint = [path, a = &agent, b = &buffer, r = &rng](std::uint64_t t) {
     save_run_checkpoint(path, *a, *b, *r, t);
   };
   if (!std::filesystem::exists(path)) return std::nullopt;

@@ -66,9 +66,10 @@ void train_agent(TrainEnv env, const typename Agent::Config& config,
   Agent agent(env.observation_dim(), env.action_dim(), config, rng);
   // Its capacity does not depend on --steps, so a checkpoint also continues into a longer run.
   udil::ReplayBuffer<float> buffer(env.observation_dim(), env.action_dim(), config.buffer_capacity);
-  udil::RunCallbacks callbacks;
+  udil::RunSchedule schedule;
+  udil::RunObserver observer;
   const std::optional<std::uint64_t> resumed = udil::examples::checkpoint_agent_run(
-      run.checkpoint, run.checkpoint_interval, run.steps, agent, buffer, rng, callbacks);
+      run.checkpoint, run.checkpoint_interval, run.steps, agent, buffer, rng, schedule, observer);
   const std::uint64_t done = resumed.value_or(0);
   udil::examples::CurveReport report(run.csv, "score", run.steps, resumed);
   Env eval_env;
@@ -83,9 +84,9 @@ void train_agent(TrainEnv env, const typename Agent::Config& config,
         {{"actor_weight_norm", static_cast<double>(agent.actor().parameters().norm())},
          {"critic_weight_norm", static_cast<double>(agent.critic1().parameters().norm())}});
   };
-  callbacks.evaluation_interval = run.eval_interval;
-  callbacks.on_evaluation = evaluate;
-  udil::run_agent(env, agent, buffer, run.steps - done, rng, callbacks, done);
+  schedule.evaluation_interval = run.eval_interval;
+  observer.on_evaluation = evaluate;
+  udil::run_agent(env, agent, buffer, run.steps - done, rng, schedule, observer, done);
   if (run.steps % run.eval_interval != 0) evaluate(run.steps);
 }
 

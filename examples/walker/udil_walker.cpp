@@ -155,9 +155,10 @@ void train_expert_on(TrainEnv env, const TrainOptions& o) {
   // Sampling depends on the stored count only: the capacity need not follow --steps, and a
   // checkpoint also continues into a longer run.
   udil::ReplayBuffer<float> buffer(env.observation_dim(), env.action_dim(), config.buffer_capacity);
-  udil::RunCallbacks callbacks;
+  udil::RunSchedule schedule;
+  udil::RunObserver observer;
   const std::optional<std::uint64_t> resumed = udil::examples::checkpoint_agent_run(
-      o.checkpoint, o.checkpoint_interval, o.steps, agent, buffer, rng, callbacks);
+      o.checkpoint, o.checkpoint_interval, o.steps, agent, buffer, rng, schedule, observer);
   const std::uint64_t done = resumed.value_or(0);
   std::ofstream log;
   if (!o.log.empty()) {
@@ -170,7 +171,7 @@ void train_expert_on(TrainEnv env, const TrainOptions& o) {
     for (const std::string& line : kept) log << line << '\n';
     log << std::flush;
   }
-  callbacks.on_episode = [&](std::uint64_t t, double episode_return) {
+  observer.on_episode = [&](std::uint64_t t, double episode_return) {
     std::printf("%s step %llu return %.1f distance %.2f\n", env.spec().name.c_str(),
                 static_cast<unsigned long long>(t), episode_return, env.task_metric());
     std::fflush(stdout);
@@ -179,14 +180,14 @@ void train_expert_on(TrainEnv env, const TrainOptions& o) {
   // Snapshots of the actor, so a run stopped early (e.g. by a time budget) still leaves an expert.
   // With a snapshot directory every snapshot is also kept, as <dir>/<body>_<steps>.ckpt, so the
   // best one can be chosen afterwards (TD3's final actor is not always its best).
-  callbacks.evaluation_interval = o.out.empty() && o.snapshot_dir.empty() ? 0 : o.save_every;
-  callbacks.on_evaluation = [&](std::uint64_t t) {
+  schedule.evaluation_interval = o.out.empty() && o.snapshot_dir.empty() ? 0 : o.save_every;
+  observer.on_evaluation = [&](std::uint64_t t) {
     const ExpertPolicy snapshot(agent.actor());
     if (!o.out.empty()) snapshot.save(o.out);
     if (!o.snapshot_dir.empty())
       snapshot.save(o.snapshot_dir + "/" + env.spec().name + "_" + std::to_string(t) + ".ckpt");
   };
-  udil::run_agent(env, agent, buffer, o.steps - done, rng, callbacks, done);
+  udil::run_agent(env, agent, buffer, o.steps - done, rng, schedule, observer, done);
   const ExpertPolicy expert(agent.actor());
   if (!o.out.empty()) expert.save(o.out);
   Env eval_env;

@@ -163,26 +163,30 @@ TEST(Gwil, ResumeEqualsUninterrupted) {
 // continued from the last one ends where the uninterrupted run does.
 TEST(Gwil, PeriodicCheckpointsResumeTheRun) {
   udil::GwilConfig c = resume_config();
-  c.checkpoint_path = temp_path("periodic.ckpt");
   c.checkpoint_interval = 200;
+  const std::string path = temp_path("periodic.ckpt");
   udil::GwilLearner<PointMass> whole(PointMass{}, expert(), c, 8), part(PointMass{}, expert(), c, 8);
   whole.train(600);
-  std::filesystem::remove(c.checkpoint_path);
-  part.train(500);  // checkpoints after 210 and 405 (15-step episodes)
+  std::vector<std::uint64_t> saved;
+  part.train(500, {.on_checkpoint = [&](std::uint64_t t) {
+                     saved.push_back(t);
+                     part.save_checkpoint(path);
+                   }});
+  EXPECT_EQ(saved, (std::vector<std::uint64_t>{210, 405}));  // 15-step episodes
   udil::GwilLearner<PointMass> resumed(PointMass{}, expert(), c, 8);
-  resumed.load_checkpoint(c.checkpoint_path);
+  resumed.load_checkpoint(path);
   EXPECT_EQ(resumed.env_steps(), 405u);
   resumed.train(600 - 405);
   EXPECT_EQ(resumed.env_steps(), whole.env_steps());
   EXPECT_EQ(resumed.learning_curve(), whole.learning_curve());
   EXPECT_EQ(Eigen::VectorXf(resumed.td3().actor().parameters()),
             Eigen::VectorXf(whole.td3().actor().parameters()));
-  std::filesystem::remove(c.checkpoint_path);
+  std::filesystem::remove(path);
 }
 
 TEST(Gwil, BadCheckpointsAndSettingsAreRejected) {
   udil::GwilConfig c = small_config();
-  c.checkpoint_interval = 100;  // and no path
+  c.evaluation_episodes = 0;
   EXPECT_THROW(udil::GwilLearner<PointMass>(PointMass{}, expert(), c, 0), udil::InvalidArgument);
   udil::GwilLearner<PointMass> learner(PointMass{}, expert(), small_config(), 0);
   EXPECT_THROW(learner.load_checkpoint(temp_path("missing.ckpt")), udil::FileError);

@@ -557,19 +557,22 @@ struct Poisoned : udil::toy::PointMass {
 
 TEST(DacLearner, NonFiniteLossStopsTrainingAndKeepsTheLastGoodCheckpoint) {
   auto c = tiny_config();
-  c.checkpoint_path = temp_path("poisoned.ckpt");
   c.checkpoint_interval = 150;
+  const std::string path = temp_path("poisoned.ckpt");
   udil::DacLearner<Poisoned> learner(Poisoned{}, udil::toy::expert_trajectories(3), c, 0);
-  EXPECT_THROW(learner.train(3000), udil::NumericalError);
+  EXPECT_THROW(learner.train(3000, {.on_checkpoint = [&](std::uint64_t) {
+                                      learner.save_checkpoint(path);
+                                    }}),
+               udil::NumericalError);
   // The last checkpoint (step 300 or earlier) is intact and loads.
   udil::DacLearner<Poisoned> restored(Poisoned{}, udil::toy::expert_trajectories(3), c, 0);
-  restored.load_checkpoint(c.checkpoint_path);
+  restored.load_checkpoint(path);
   EXPECT_GE(restored.env_steps(), 150u);
   EXPECT_LE(restored.env_steps(), 405u);
   EXPECT_TRUE(restored.td3().actor().parameters().allFinite());
   // The evaluations before the failure are kept.
   EXPECT_FALSE(learner.learning_curve().empty());
-  std::filesystem::remove(c.checkpoint_path);
+  std::filesystem::remove(path);
 }
 
 }  // namespace

@@ -191,24 +191,24 @@ TEST(Sac, RunContinuedFromACheckpointEqualsTheUninterruptedRun) {
     udil::Sac<float> agent;
     udil::ReplayBuffer<float> buffer{2, 2, 1000};
     std::vector<std::pair<std::uint64_t, double>> episodes;
-    udil::RunCallbacks callbacks;
+    udil::RunSchedule schedule{.checkpoint_interval = 200};
+    udil::RunObserver observer;
     Run(const std::string& path, std::uint64_t seed) : rng(seed), agent(2, 2, small_config(), rng) {
-      callbacks.on_episode = [this](std::uint64_t t, double r) { episodes.emplace_back(t, r); };
-      callbacks.checkpoint_interval = 200;
-      callbacks.on_checkpoint = [this, path](std::uint64_t t) {
+      observer.on_episode = [this](std::uint64_t t, double r) { episodes.emplace_back(t, r); };
+      observer.on_checkpoint = [this, path](std::uint64_t t) {
         udil::save_run_checkpoint(path, agent, buffer, rng, t);
       };
     }
   };
   udil::toy::PointMass env_a, env_b;
   Run whole(path, 11);
-  udil::run_agent(env_a, whole.agent, whole.buffer, 450, whole.rng, whole.callbacks);
+  udil::run_agent(env_a, whole.agent, whole.buffer, 450, whole.rng, whole.schedule, whole.observer);
   Run first(path, 11);
-  udil::run_agent(env_b, first.agent, first.buffer, 300, first.rng, first.callbacks);
+  udil::run_agent(env_b, first.agent, first.buffer, 300, first.rng, first.schedule, first.observer);
   Run resumed(path, 99);
   const std::uint64_t done = udil::load_run_checkpoint(path, resumed.agent, resumed.buffer, resumed.rng);
   ASSERT_EQ(done, 210u);
-  udil::run_agent(env_b, resumed.agent, resumed.buffer, 450 - done, resumed.rng, resumed.callbacks, done);
+  udil::run_agent(env_b, resumed.agent, resumed.buffer, 450 - done, resumed.rng, resumed.schedule, resumed.observer, done);
   const std::vector<std::pair<std::uint64_t, double>> after(whole.episodes.begin() + 14, whole.episodes.end());
   EXPECT_EQ(resumed.episodes, after);
   EXPECT_EQ(Eigen::VectorXf(resumed.agent.actor().parameters()), Eigen::VectorXf(whole.agent.actor().parameters()));

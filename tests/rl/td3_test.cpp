@@ -175,12 +175,12 @@ TEST(Td3, RunContinuedFromACheckpointEqualsTheUninterruptedRun) {
     udil::ReplayBuffer<float> buffer{2, 2, 1000};
     std::vector<std::pair<std::uint64_t, double>> episodes;
     std::vector<std::uint64_t> checkpoints;
-    udil::RunCallbacks callbacks;
+    udil::RunSchedule schedule{.checkpoint_interval = 200};
+    udil::RunObserver observer;
     Run(const udil::Td3Config& c, const std::string& path, std::uint64_t seed)
         : rng(seed), agent(2, 2, c, rng) {
-      callbacks.on_episode = [this](std::uint64_t t, double r) { episodes.emplace_back(t, r); };
-      callbacks.checkpoint_interval = 200;
-      callbacks.on_checkpoint = [this, path](std::uint64_t t) {
+      observer.on_episode = [this](std::uint64_t t, double r) { episodes.emplace_back(t, r); };
+      observer.on_checkpoint = [this, path](std::uint64_t t) {
         checkpoints.push_back(t);
         udil::save_run_checkpoint(path, agent, buffer, rng, t);
       };
@@ -188,12 +188,12 @@ TEST(Td3, RunContinuedFromACheckpointEqualsTheUninterruptedRun) {
   };
   udil::toy::PointMass env_a, env_b;
   Run whole(config, path, 11);
-  udil::run_agent(env_a, whole.agent, whole.buffer, 600, whole.rng, whole.callbacks);
+  udil::run_agent(env_a, whole.agent, whole.buffer, 600, whole.rng, whole.schedule, whole.observer);
   // Point-mass episodes are 15 steps: the first episode ends after 200, 400 (not at 600, the end).
   EXPECT_EQ(whole.checkpoints, (std::vector<std::uint64_t>{210, 405}));
 
   Run first(config, path, 11);
-  udil::run_agent(env_b, first.agent, first.buffer, 300, first.rng, first.callbacks);
+  udil::run_agent(env_b, first.agent, first.buffer, 300, first.rng, first.schedule, first.observer);
   EXPECT_EQ(first.checkpoints, (std::vector<std::uint64_t>{210}));
   Run resumed(config, path, 99);  // another initialisation: everything must come from the file
   const std::uint64_t done =
@@ -201,7 +201,7 @@ TEST(Td3, RunContinuedFromACheckpointEqualsTheUninterruptedRun) {
   EXPECT_EQ(done, 210u);
   EXPECT_EQ(resumed.buffer.size(), 210);
   EXPECT_EQ(udil::run_agent(env_b, resumed.agent, resumed.buffer, 600 - done, resumed.rng,
-                            resumed.callbacks, done),
+                            resumed.schedule, resumed.observer, done),
             600u);
   EXPECT_EQ(resumed.checkpoints, (std::vector<std::uint64_t>{405}));
   const std::vector<std::pair<std::uint64_t, double>> after(whole.episodes.begin() + 14,

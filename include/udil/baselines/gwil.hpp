@@ -7,7 +7,8 @@
 /// buffer of a TD3 agent that is updated after every env step. GWIL used SAC; udil uses its TD3.
 /// GW sees only distances inside each domain, so the policy is recovered at best up to an isometry
 /// of the expert's trajectory (GWIL's Remark 1): e.g. a mirrored or reversed motion scores as well.
-/// Like DacLearner it checkpoints at episode ends and resumes bit for bit.
+/// Like DacLearner it runs the shared episode loop, reports through a `RunObserver`, checkpoints at
+/// episode ends and resumes bit for bit.
 
 #include <udil/baselines/gromov_wasserstein.hpp>
 #include <udil/core/environment.hpp>
@@ -16,9 +17,10 @@
 #include <udil/io/checkpoint.hpp>
 #include <udil/rl/detail/learner_checkpoint.hpp>
 #include <udil/rl/detail/running_mean.hpp>
-#include <udil/rl/detail/schedule.hpp>
+#include <udil/rl/detail/episode_loop.hpp>
 #include <udil/rl/evaluation.hpp>
 #include <udil/rl/replay_buffer.hpp>
+#include <udil/rl/run_observer.hpp>
 #include <udil/rl/run_schedule.hpp>
 #include <udil/rl/td3.hpp>
 
@@ -97,13 +99,13 @@ class GwilLearner {
         expert_distances_(expert_matrix(expert_trajectory, config_)),
         td3_(env_.observation_dim(), env_.action_dim(), config_.td3, rng_),
         buffer_(env_.observation_dim(), env_.action_dim(), config_.td3.buffer_capacity),
-        next_evaluation_(config_.evaluation_interval),
-        next_checkpoint_(config_.checkpoint_interval) {}
+        events_(config_) {}
 
-  /// Train for `steps` more env steps (whole episodes: may overrun by less than one episode).
-  void train(std::uint64_t steps) {
+  /// Train for `steps` more env steps (whole episodes: may overrun by less than one episode),
+  /// telling `observer` of each episode, evaluation and checkpoint time (`RunObserver`).
+  void train(std::uint64_t steps, const RunObserver& observer = {}) {
     const std::uint64_t end = env_steps_ + steps;
-    while (env_steps_ < end) run_episode();
+    while (env_steps_ < end) run_episode(observer);
   }
 
   /// GWIL's pseudo-rewards of a learner trajectory's points (rows = points, as `GwilPoints`
@@ -137,7 +139,7 @@ class GwilLearner {
     td3_.save(c, "td3/");
     buffer_.save(c, "buffer/");
     c.put_rng("rng", rng_);
-    c.put_integers("counters", {env_steps_, next_evaluation_, next_checkpoint_});
+    c.put_integers("counters", {env_steps_, events_.next_evaluation, events_.next_checkpoint});
     detail::put_learning_curve(c, "learning_curve", curve_);
     detail::put_statistics(c, "statistics", statistic_fields(*this));
     c.put("last_episode_rewards", last_rewards_);
@@ -157,8 +159,8 @@ class GwilLearner {
       throw FileError(path, "checkpoint entry 'counters' has " + std::to_string(counters.size()) +
                                 " values, expected 3 (not a GwilLearner checkpoint?)");
     env_steps_ = counters[0];
-    next_evaluation_ = counters[1];
-    next_checkpoint_ = counters[2];
+    events_.next_evaluation = counters[1];
+    events_.next_checkpoint = counters[2];
     curve_ = detail::get_learning_curve<EvaluationPoint>(c, "learning_curve");
     detail::get_statistics(c, "statistics", statistic_fields(*this));
     last_rewards_ = c.matrix<double>("last_episode_rewards");
@@ -192,42 +194,36 @@ class GwilLearner {
     return intra_domain_distances(expert, config.normalise_distances);
   }
 
-  void run_episode() {
-    const Eigen::Index o = env_.observation_dim(), a = env_.action_dim();
+  void run_episode(const RunObserver& observer) {
     observations_.clear();
     actions_.clear();
     terminated_.clear();
-    typename Env::Observation observation = env_.reset(rng_());
-    observations_.push_back(Eigen::VectorXd(observation));
-    bool done = false;
-    while (!done) {
-      Eigen::VectorXd action;
-      if (env_steps_ < config_.td3.random_steps) {
-        action = random_action(a, rng_);
-      } else {
-        action = td3_.explore(observations_.back(), rng_);
-      }
-      auto s = env_.step(typename Env::Action(action));
-      actions_.push_back(std::move(action));
+    const auto explore = [this](const typename Env::Observation& observation, std::int64_t) {
+      return typename Env::Action(td3_.explore(Eigen::VectorXd(observation), rng_));
+    };
+    const auto store = [this](const typename Env::Observation& observation,
+                              const typename Env::Action& action, const auto& s, std::int64_t t) {
+      if (t == 0) observations_.push_back(Eigen::VectorXd(observation));
+      actions_.push_back(Eigen::VectorXd(action));
       observations_.push_back(Eigen::VectorXd(s.observation));
       terminated_.push_back(s.terminated);
-      ++env_steps_;
-      done = s.terminated || s.truncated ||
-             static_cast<std::int64_t>(actions_.size()) >= config_.max_episode_steps;
-      // Rewards of this episode exist only at its end: the updates draw from earlier episodes.
-      if (env_steps_ >= config_.td3.random_steps && buffer_.size() > 0) {
-        td3_.apply_learning_rate_schedule(env_steps_);
-        for (int u = 0; u < config_.td3.updates_per_step; ++u) {
-          buffer_.sample(config_.td3.batch_size, rng_, batch_);
-          running_.critic_loss.add(td3_.update(batch_, rng_).critic);
-        }
+    };
+    // Rewards of this episode exist only at its end: the updates draw from earlier episodes.
+    const auto after_step = [this] {
+      if (env_steps_ < config_.td3.random_steps || buffer_.size() == 0) return;
+      td3_.apply_learning_rate_schedule(env_steps_);
+      for (int u = 0; u < config_.td3.updates_per_step; ++u) {
+        buffer_.sample(config_.td3.batch_size, rng_, batch_);
+        running_.critic_loss.add(td3_.update(batch_, rng_).critic);
       }
-    }
-    store_episode(o, a);
-    if (detail::event_due(env_steps_, config_.evaluation_interval, next_evaluation_))
-      record_evaluation();
-    if (detail::event_due(env_steps_, config_.checkpoint_interval, next_checkpoint_))
-      save_checkpoint(config_.checkpoint_path);
+    };
+    const detail::EpisodeEnd episode = detail::run_episode(
+        env_, rng_, env_steps_,
+        {config_.td3.random_steps, config_.max_episode_steps, detail::no_stop}, explore, store,
+        after_step);
+    store_episode(env_.observation_dim(), env_.action_dim());
+    events_.at_episode_end(env_steps_, episode.episode_return, config_, observer,
+                           [this] { record_evaluation(); });
   }
 
   // Couple the episode with the expert and store its transitions with their pseudo-rewards.
@@ -276,7 +272,8 @@ class GwilLearner {
   Eigen::MatrixXd expert_distances_;
   Td3<Scalar> td3_;
   ReplayBuffer<Scalar> buffer_;
-  std::uint64_t env_steps_ = 0, next_evaluation_ = 0, next_checkpoint_ = 0;
+  std::uint64_t env_steps_ = 0;
+  detail::LearnerEvents events_;
   std::vector<EvaluationPoint> curve_;
   GwilStatistics statistics_;
   struct {

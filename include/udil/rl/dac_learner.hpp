@@ -19,9 +19,10 @@
 #include <udil/nn/adam.hpp>
 #include <udil/rl/detail/learner_checkpoint.hpp>
 #include <udil/rl/detail/running_mean.hpp>
-#include <udil/rl/detail/schedule.hpp>
+#include <udil/rl/detail/episode_loop.hpp>
 #include <udil/rl/evaluation.hpp>
 #include <udil/rl/replay_buffer.hpp>
+#include <udil/rl/run_observer.hpp>
 #include <udil/rl/run_schedule.hpp>
 #include <udil/rl/td3.hpp>
 
@@ -266,11 +267,12 @@ class DacLearner {
       : DacLearner(std::move(env), std::move(evaluation_env), expert_embedded, config, seed,
                    std::optional<Encoder>(std::move(encoder))) {}
 
-  /// Train for `steps` more env steps (whole episodes: may overrun by less than one episode).
-  /// Throws `NumericalError` if a loss becomes non-finite; the last checkpoint on disk is kept.
-  void train(std::uint64_t steps) {
+  /// Train for `steps` more env steps (whole episodes: may overrun by less than one episode),
+  /// telling `observer` of each episode, evaluation and checkpoint time (`RunObserver`). Throws
+  /// `NumericalError` if a loss becomes non-finite; the last checkpoint on disk is kept.
+  void train(std::uint64_t steps, const RunObserver& observer = {}) {
     const std::uint64_t end = env_steps_ + steps;
-    while (env_steps_ < end) run_episode();
+    while (env_steps_ < end) run_episode(observer);
   }
 
   /// Deterministic evaluation of the current policy (the env's task metric, or the return).
@@ -316,8 +318,8 @@ class DacLearner {
     nn::save_adam_state(c, "encoder/adam", encoder_adam_);
     c.put("expert", expert_);
     c.put_rng("rng", rng_);
-    c.put_integers("counters", {env_steps_, discriminator_updates_, episodes_, next_evaluation_,
-                                next_checkpoint_});
+    c.put_integers("counters", {env_steps_, discriminator_updates_, episodes_,
+                                events_.next_evaluation, events_.next_checkpoint});
     detail::put_learning_curve(c, "learning_curve", curve_);
     detail::put_statistics(c, "statistics", statistic_fields(*this));
     c.save(path);
@@ -351,8 +353,8 @@ class DacLearner {
     env_steps_ = counters[0];
     discriminator_updates_ = counters[1];
     episodes_ = counters[2];
-    next_evaluation_ = counters[3];
-    next_checkpoint_ = counters[4];
+    events_.next_evaluation = counters[3];
+    events_.next_checkpoint = counters[4];
     curve_ = detail::get_learning_curve<EvaluationPoint>(c, "learning_curve");
     detail::get_statistics(c, "statistics", statistic_fields(*this));
   }
@@ -430,8 +432,7 @@ class DacLearner {
                                : static_cast<double>(longest_transitions(expert_embedded)))),
         expert_time_step_(1.0 / static_cast<double>(longest_transitions(expert_embedded))),
         change_scale_(expert_time_step_ / time_scale_),
-        next_evaluation_(config_.evaluation_interval),
-        next_checkpoint_(config_.checkpoint_interval) {
+        events_(config_) {
     if (encoder_.input_dim() != env_.observation_dim() ||
         encoder_.output_dim() != embedding_dim(expert_embedded))
       throw InvalidArgument("DacLearner: the encoder maps " + std::to_string(encoder_.input_dim()) +
@@ -594,42 +595,36 @@ class DacLearner {
     return extended;
   }
 
-  void run_episode() {
-    typename Env::Observation observation = env_.reset(rng_());
-    std::int64_t t = 0;
-    bool done = false;
-    while (!done) {
-      typename Env::Action action;
-      if (env_steps_ < config_.td3.random_steps) {
-        action = random_action(env_.action_dim(), rng_);
-      } else {
-        action = typename Env::Action(td3_.explore(policy_input(observation, t), rng_));
-      }
-      auto s = env_.step(action);
+  void run_episode(const RunObserver& observer) {
+    const auto explore = [this](const typename Env::Observation& observation, std::int64_t t) {
+      return typename Env::Action(td3_.explore(policy_input(observation, t), rng_));
+    };
+    const auto store = [this](const typename Env::Observation& observation,
+                              const typename Env::Action& action, const auto& s, std::int64_t t) {
       if (keeps_time()) {
         const Eigen::Matrix<double, 1, 1> time(static_cast<double>(t) * time_scale_);
         buffer_.add(observation, action, s.reward, s.observation, s.terminated, time);
       } else {
         buffer_.add(observation, action, s.reward, s.observation, s.terminated);
       }
-      observation = std::move(s.observation);
-      ++t;
-      ++env_steps_;
-      done = s.terminated || s.truncated || t >= config_.max_episode_steps;
+    };
+    const auto after_step = [this] {
       if (config_.schedule == UpdateSchedule::per_step && warm()) {
         discriminator_step();
         policy_step();
       }
-    }
+    };
+    const detail::EpisodeEnd episode = detail::run_episode(
+        env_, rng_, env_steps_,
+        {config_.td3.random_steps, config_.max_episode_steps, detail::no_stop}, explore, store,
+        after_step);
     ++episodes_;
     if (config_.schedule == UpdateSchedule::per_episode && warm()) {
-      for (std::int64_t i = 0; i < t; ++i) discriminator_step();
-      for (std::int64_t i = 0; i < t; ++i) policy_step();
+      for (std::int64_t i = 0; i < episode.steps; ++i) discriminator_step();
+      for (std::int64_t i = 0; i < episode.steps; ++i) policy_step();
     }
-    if (detail::event_due(env_steps_, config_.evaluation_interval, next_evaluation_))
-      record_evaluation();
-    if (detail::event_due(env_steps_, config_.checkpoint_interval, next_checkpoint_))
-      save_checkpoint(config_.checkpoint_path);
+    events_.at_episode_end(env_steps_, episode.episode_return, config_, observer,
+                           [this] { record_evaluation(); });
   }
 
   bool warm() const { return env_steps_ >= config_.td3.random_steps; }
@@ -821,7 +816,7 @@ class DacLearner {
   double expert_time_step_;  // 1 / T, one expert step in normalised time
   double change_scale_;      // T_L / T: a learner step as a share of the span of an expert step
   std::uint64_t env_steps_ = 0, discriminator_updates_ = 0, episodes_ = 0;
-  std::uint64_t next_evaluation_ = 0, next_checkpoint_ = 0;
+  detail::LearnerEvents events_;
   std::vector<EvaluationPoint> curve_;
   DacStatistics statistics_;
   struct {

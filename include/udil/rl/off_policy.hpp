@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// Training an off-policy agent (`Td3`, `Sac`) on an environment's own reward: the `OffPolicyAgent`
-/// requirements, the episode loop `run_agent` with its hooks `RunCallbacks`, the run checkpoint
+/// requirements, the training run `run_agent` (followed through a `RunObserver`), the run checkpoint
 /// (`save_run_checkpoint` / `load_run_checkpoint`, so a run stops and continues bit for bit) and
 /// `train_agent`, the one-call entry point (e.g. for experts).
 
@@ -9,14 +9,16 @@
 #include <udil/core/errors.hpp>
 #include <udil/core/random.hpp>
 #include <udil/io/checkpoint.hpp>
+#include <udil/rl/detail/episode_loop.hpp>
 #include <udil/rl/replay_buffer.hpp>
+#include <udil/rl/run_observer.hpp>
+#include <udil/rl/run_schedule.hpp>
 
 #include <Eigen/Core>
 
 #include <algorithm>
 #include <concepts>
 #include <cstdint>
-#include <functional>
 #include <string>
 
 namespace udil {
@@ -42,31 +44,20 @@ concept OffPolicyAgent = requires(A& agent, const A& const_agent, const Eigen::V
   { A::checkpoint_prefix } -> std::convertible_to<std::string>;
 };
 
-/// Hooks called by `run_agent` (all optional).
-struct RunCallbacks {
-  /// After each episode: env steps so far and the episode's return.
-  std::function<void(std::uint64_t env_steps, double episode_return)> on_episode;
-  /// Every `evaluation_interval` env steps (0 = never), with the env steps so far.
-  std::function<void(std::uint64_t env_steps)> on_evaluation;
-  std::uint64_t evaluation_interval = 0;  ///< Env steps between `on_evaluation` calls.
-  /// At the first episode end after every `checkpoint_interval` env steps (0 = never), after
-  /// `on_episode`, but not at the run's last step: where `save_run_checkpoint` can save the run.
-  std::function<void(std::uint64_t env_steps)> on_checkpoint;
-  std::uint64_t checkpoint_interval = 0;  ///< Env steps between `on_checkpoint` calls.
-};
-
 /// Run `agent` on `env` for `steps` env steps, storing transitions in `buffer` and updating after
 /// every step (`updates_per_step` updates once `random_steps` have passed). Episodes end on
-/// termination (stored as terminal) or truncation (bootstrapped); each reset takes a seed drawn
-/// from `rng`. `steps_done` is the number of env steps already taken with this agent (for the
-/// random phase, a learning-rate schedule and the checkpoint times); the new total is returned.
-/// A run continued from a checkpoint (see `load_run_checkpoint`) with the same `env`, callbacks
-/// and end takes exactly the steps the uninterrupted run took, provided `env.reset(seed)` makes
-/// the episode depend on its seed alone.
+/// termination (stored as terminal), truncation or `schedule.max_episode_steps` (bootstrapped);
+/// each reset takes a seed drawn from `rng`. `observer` hears of every episode, of each
+/// `schedule.evaluation_interval` env steps (at exact multiples: evaluating is the hook's) and of
+/// each checkpoint time (see `RunObserver`). `steps_done` is the number of env steps already taken
+/// with this agent (for the random phase, a learning-rate schedule and the checkpoint times); the
+/// new total is returned. A run continued from a checkpoint (see `load_run_checkpoint`) with the
+/// same `env`, schedule and end takes exactly the steps the uninterrupted run took, provided
+/// `env.reset(seed)` makes the episode depend on its seed alone.
 template <class Env, OffPolicyAgent Agent>
 std::uint64_t run_agent(Env& env, Agent& agent, ReplayBuffer<typename Agent::ScalarType>& buffer,
-                        std::uint64_t steps, Rng& rng, const RunCallbacks& callbacks = {},
-                        std::uint64_t steps_done = 0) {
+                        std::uint64_t steps, Rng& rng, const RunSchedule& schedule = {},
+                        const RunObserver& observer = {}, std::uint64_t steps_done = 0) {
   static_assert(check_environment<Env>());  // a sentence naming the missing requirement
   if constexpr (!Environment<Env>) {
     return steps_done;  // the assertion above has said what is missing
@@ -77,46 +68,44 @@ std::uint64_t run_agent(Env& env, Agent& agent, ReplayBuffer<typename Agent::Sca
                             std::to_string(env.action_dim()) + ") differ from the agent's (" +
                             std::to_string(agent.observation_dim()) + ", " +
                             std::to_string(agent.action_dim()) + ")");
+    schedule.validate_schedule("run_agent: RunSchedule");
     const auto& config = agent.config();
     TransitionBatch<typename Agent::ScalarType> batch;
     const std::uint64_t end = steps_done + steps;
     std::uint64_t t = steps_done;
-    const std::uint64_t every = callbacks.on_checkpoint ? callbacks.checkpoint_interval : 0;
-    // The first multiple of `every` after `steps_done`: a resumed run checkpoints where the
+    // The first multiple of the interval after `steps_done`: a resumed run checkpoints where the
     // uninterrupted one did.
+    const std::uint64_t every = schedule.checkpoint_interval;
     std::uint64_t next_checkpoint = every > 0 ? (steps_done / every + 1) * every : 0;
-    while (t < end) {
-      Eigen::VectorXd observation = env.reset(rng());
-      double episode_return = 0.0;
-      bool done = false;
-      while (!done && t < end) {
-        const typename Env::Action action(t < config.random_steps
-                                              ? random_action(env.action_dim(), rng)
-                                              : agent.explore(observation, rng));
-        auto s = env.step(action);
-        buffer.add(observation, action, s.reward, s.observation, s.terminated);
-        episode_return += s.reward;
-        observation = s.observation;
-        done = s.terminated || s.truncated;
-        ++t;
-        if (t >= config.random_steps) {
-          if constexpr (requires { agent.apply_learning_rate_schedule(t); })
-            agent.apply_learning_rate_schedule(t);
-          for (int u = 0; u < config.updates_per_step; ++u) {
-            buffer.sample(config.batch_size, rng, batch);
-            agent.update(batch, rng);
-          }
+    const auto explore = [&](const auto& observation, std::int64_t) {
+      return agent.explore(observation, rng);
+    };
+    const auto store = [&](const auto& observation, const auto& action, const auto& s,
+                           std::int64_t) {
+      buffer.add(observation, action, s.reward, s.observation, s.terminated);
+    };
+    const auto after_step = [&] {
+      if (t >= config.random_steps) {
+        if constexpr (requires { agent.apply_learning_rate_schedule(t); })
+          agent.apply_learning_rate_schedule(t);
+        for (int u = 0; u < config.updates_per_step; ++u) {
+          buffer.sample(config.batch_size, rng, batch);
+          agent.update(batch, rng);
         }
-        if (callbacks.on_evaluation && callbacks.evaluation_interval > 0 &&
-            t % callbacks.evaluation_interval == 0)
-          callbacks.on_evaluation(t);
       }
-      if (done && callbacks.on_episode) callbacks.on_episode(t, episode_return);
+      if (observer.on_evaluation && schedule.evaluation_interval > 0 &&
+          t % schedule.evaluation_interval == 0)
+        observer.on_evaluation(t);
+    };
+    while (t < end) {
+      const detail::EpisodeEnd episode = detail::run_episode(
+          env, rng, t, {config.random_steps, schedule.max_episode_steps, end}, explore, store,
+          after_step);
+      if (!episode.ended) break;
+      if (observer.on_episode) observer.on_episode(t, episode.episode_return);
       // Not at the end: a checkpoint there would continue a finished run into the same end again.
-      if (done && every > 0 && t >= next_checkpoint && t < end) {
-        next_checkpoint = (t / every + 1) * every;
-        callbacks.on_checkpoint(t);
-      }
+      if (t < end && detail::event_due(t, every, next_checkpoint) && observer.on_checkpoint)
+        observer.on_checkpoint(t);
     }
     return t;
   }
@@ -124,7 +113,7 @@ std::uint64_t run_agent(Env& env, Agent& agent, ReplayBuffer<typename Agent::Sca
 
 /// Save what a `run_agent` run needs to continue exactly (the agent, its replay buffer, the run's
 /// generator and its env steps so far) to `path`, atomically; call it from
-/// `RunCallbacks::on_checkpoint`, i.e. at an episode end.
+/// `RunObserver::on_checkpoint`, i.e. at an episode end.
 template <OffPolicyAgent Agent>
 void save_run_checkpoint(const std::string& path, const Agent& agent,
                          const ReplayBuffer<typename Agent::ScalarType>& buffer, const Rng& rng,
@@ -150,17 +139,17 @@ std::uint64_t load_run_checkpoint(const std::string& path, Agent& agent,
 }
 
 /// Train a new agent on `env`'s own reward for `steps` env steps; the simple entry point for
-/// training experts. Example:
+/// training experts (`schedule` and `observer` as for `run_agent`). Example:
 /// `udil::Rng rng(0); auto agent = udil::train_agent<udil::Td3<>>(env, {.batch_size = 256}, 100000, rng);`
 template <OffPolicyAgent Agent, class Env>
 Agent train_agent(Env& env, const typename Agent::Config& config, std::uint64_t steps, Rng& rng,
-                  const RunCallbacks& callbacks = {}) {
+                  const RunSchedule& schedule = {}, const RunObserver& observer = {}) {
   static_assert(check_environment<Env>());  // a sentence naming the missing requirement
   Agent agent(env.observation_dim(), env.action_dim(), config, rng);
   ReplayBuffer<typename Agent::ScalarType> buffer(
       env.observation_dim(), env.action_dim(),
       std::min<Eigen::Index>(config.buffer_capacity, static_cast<Eigen::Index>(steps) + 1));
-  run_agent(env, agent, buffer, steps, rng, callbacks);
+  run_agent(env, agent, buffer, steps, rng, schedule, observer);
   return agent;
 }
 

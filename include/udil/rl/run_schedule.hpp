@@ -1,7 +1,8 @@
 #pragma once
 /// @file
-/// What the learners that run their own episodes (`DacLearner`, `GwilLearner`) share in their
-/// configurations: the episode guard, the evaluation schedule and the checkpoint file.
+/// When a training run evaluates and can be checkpointed, and its episode guard: the settings
+/// `run_agent`, `DacConfig` and `GwilConfig` (both derive from it) share. Settings only: what
+/// happens at those times is a `RunObserver`'s.
 
 #include <udil/core/errors.hpp>
 
@@ -10,16 +11,17 @@
 
 namespace udil {
 
-/// The run settings of `DacConfig` and `GwilConfig` (both derive from it).
+/// The run settings of `run_agent`, `DacConfig` and `GwilConfig`.
 struct RunSchedule {
   std::int64_t max_episode_steps = 100'000;  ///< Guard against episodes that never end.
-  /// Env steps between evaluations (checked at episode ends; 0 = never).
+  /// Env steps between evaluations (0 = never): see `RunObserver::on_evaluation`.
   std::uint64_t evaluation_interval = 10'000;
-  int evaluation_episodes = 10;  ///< Deterministic episodes per evaluation.
-  /// Evaluation episode i is reset with seed evaluation_seed + i.
+  /// Deterministic episodes per evaluation (the learners'; `run_agent` leaves evaluating to its
+  /// observer).
+  int evaluation_episodes = 10;
+  /// Evaluation episode i is reset with seed evaluation_seed + i (as `evaluation_episodes`).
   std::uint64_t evaluation_seed = 1'000'000;
-  std::string checkpoint_path;  ///< Checkpoint file (empty = none), written atomically ...
-  /// ... at the first episode end after every this many env steps (0 = never).
+  /// Env steps between checkpoint times (0 = never): see `RunObserver::on_checkpoint`.
   std::uint64_t checkpoint_interval = 0;
 
   /// Throws `InvalidArgument` naming `owner` (e.g. "DacConfig") and the first bad field.
@@ -29,8 +31,6 @@ struct RunSchedule {
     };
     if (max_episode_steps < 1) fail("max_episode_steps: must be >= 1");
     if (evaluation_episodes < 1) fail("evaluation_episodes: must be >= 1");
-    if (checkpoint_interval > 0 && checkpoint_path.empty())
-      fail("checkpoint_path: needed when checkpoint_interval > 0");
   }
 };
 
