@@ -1,7 +1,8 @@
 #pragma once
 /// @file
 /// Expert policies of the walkers: the TD3 actor (a tanh MLP) saved as an nn parameter file
-/// (layer sizes and parameters only, no critics or optimiser state), and loaded as a policy.
+/// (layer sizes and each layer's arrays only, no critics or optimiser state), and loaded as a
+/// policy.
 
 #include <Eigen/Core>
 #include <cstdint>

@@ -111,15 +111,30 @@ def check(directory):
     with np.load(p("udil_parameters.ckpt")) as z:
         expect("parameters[shape]", z["shape"], np.array([2, 3], dtype=np.uint64))
         expect("parameters[parameters]", z["parameters"], np.arange(6, dtype=np.float64).reshape(6, 1))
-    # The shipped walker experts: an Mlp's layer sizes and as many float32 parameters as they need.
+    # An Mlp of sizes [2, 3, 1] with parameters 0..12: one array per layer, weights out x in.
+    with np.load(p("udil_mlp.ckpt")) as z:
+        if sorted(z.files) != ["layer0/bias", "layer0/weight", "layer1/bias", "layer1/weight",
+                               "shape", "udil_checkpoint"]:
+            failures.append(f"udil_mlp.ckpt: keys {sorted(z.files)}")
+        else:
+            expect("mlp[shape]", z["shape"], np.array([2, 3, 1], dtype=np.uint64))
+            expect("mlp[layer0/weight]", z["layer0/weight"], np.arange(6.0).reshape(2, 3).T)
+            expect("mlp[layer0/bias]", z["layer0/bias"], np.array([[6.0], [7.0], [8.0]]))
+            expect("mlp[layer1/weight]", z["layer1/weight"], np.array([[9.0, 10.0, 11.0]]))
+            expect("mlp[layer1/bias]", z["layer1/bias"], np.array([[12.0]]))
+    # The shipped walker experts: an Mlp's layer sizes and each layer's float32 arrays.
     data = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "examples", "walker", "data")
     for body in ("hopper", "walker", "cheetah"):
         with np.load(os.path.join(data, f"{body}_expert.ckpt")) as z:
             sizes = [int(s) for s in z["shape"]]
-            need = sum((a + 1) * b for a, b in zip(sizes[:-1], sizes[1:]))
-            if z["parameters"].dtype != np.float32 or z["parameters"].shape != (need, 1):
-                failures.append(f"{body}_expert.ckpt: parameters {z['parameters'].dtype}"
-                                f"{z['parameters'].shape}, the sizes {sizes} need ({need}, 1) float32")
+            for l, (a, b) in enumerate(zip(sizes[:-1], sizes[1:])):
+                for part, shape in (("weight", (b, a)), ("bias", (b, 1))):
+                    name = f"layer{l}/{part}"
+                    if name not in z.files:
+                        failures.append(f"{body}_expert.ckpt: no {name}")
+                    elif z[name].dtype != np.float32 or z[name].shape != shape:
+                        failures.append(f"{body}_expert.ckpt: {name} {z[name].dtype}"
+                                        f"{z[name].shape}, the sizes {sizes} need {shape} float32")
     for f in failures:
         print("MISMATCH", f)
     if failures:

@@ -170,6 +170,10 @@ TEST(NumpyInterop, WriteFilesForNumpy) {
             grid(2, 5).cast<float>());
   Eigen::VectorXd flat = Eigen::VectorXd::LinSpaced(6, 0.0, 5.0);
   udil::nn::save_parameters<double>(file("udil_parameters.ckpt"), {2, 3}, flat);
+  udil::Rng rng(0);
+  udil::nn::Mlp<double> mlp({.sizes = {2, 3, 1}}, rng);
+  mlp.parameters() = Eigen::VectorXd::LinSpaced(13, 0.0, 12.0);  // weights by column, then bias
+  udil::nn::save_parameters(file("udil_mlp.ckpt"), mlp);
 
   // Two trajectories with T-1 actions: numpy sees NaN where the last state has no action.
   udil::Demonstrations short_actions;

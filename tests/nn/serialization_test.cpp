@@ -42,10 +42,16 @@ TEST(Serialization, MlpRoundTripIsExactForFloatAndDouble) {
   ASSERT_NE(a.parameters(), b.parameters());
   udil::nn::load_parameters(path, b);
   EXPECT_EQ(a.parameters(), b.parameters());
-  // An .npz archive of the layer sizes and the 32 parameters.
+  // An .npz archive of the layer sizes and each layer's weights and bias.
   const udil::NpzArchive arrays = udil::read_npz(path);
   EXPECT_EQ(arrays.at("shape").to_vector<double>(), Eigen::Vector3d(3, 5, 2));
-  EXPECT_EQ(arrays.at("parameters").to_vector<float>(), a.parameters());
+  EXPECT_EQ(arrays.at("layer0/weight").shape, (std::vector<std::uint64_t>{5, 3}));
+  EXPECT_EQ(arrays.at("layer1/bias").to_vector<float>(), Eigen::VectorXf(a.layer_bias(1)));
+  // A flat buffer of another shape keeps the one-array layout.
+  udil::nn::save_parameters<float>(temp_path("flat.bin"), {4}, a.parameters());
+  const auto flat = udil::nn::read_parameters<float>(temp_path("flat.bin"));
+  EXPECT_EQ(flat.shape, (std::vector<std::int64_t>{4}));
+  EXPECT_EQ(flat.parameters, a.parameters());
 
   Mlp<double> c({.sizes = {2, 2}}, rng);
   udil::nn::save_parameters(temp_path("double.bin"), c);
@@ -76,7 +82,7 @@ TEST(Serialization, WrongOrDamagedFilesAreRejectedWithAReason) {
 
   std::string flipped = bytes;
   // Past the local header's name, the .npy magic, its version and header length, the header.
-  const std::size_t npy = bytes.find("\x93NUMPY", bytes.find("parameters.npy"));
+  const std::size_t npy = bytes.find("\x93NUMPY", bytes.find("layer0/weight.npy"));
   ASSERT_NE(npy, std::string::npos);
   const std::size_t header = static_cast<unsigned char>(bytes[npy + 8]) +
                              256 * static_cast<unsigned char>(bytes[npy + 9]);
@@ -84,6 +90,17 @@ TEST(Serialization, WrongOrDamagedFilesAreRejectedWithAReason) {
   flipped[inside] = static_cast<char>(flipped[inside] ^ 0x10);
   write_bytes(bad, flipped);
   expect_rejected([&] { udil::nn::load_parameters(bad, net); }, "CRC-32 mismatch");
+
+  udil::Checkpoint layers;
+  layers.put_integers("shape", {3, 4, 1});
+  layers.put("layer0/weight", Eigen::MatrixXf::Zero(4, 2));
+  layers.save(bad);
+  expect_rejected([&] { udil::nn::load_parameters(bad, net); },
+                  "'layer0/weight' is 4x2, the layer sizes need 4x3");
+  layers.put("layer0/weight", Eigen::MatrixXf::Zero(4, 3));
+  layers.put("layer0/bias", Eigen::MatrixXf::Zero(4, 1));
+  layers.save(bad);
+  expect_rejected([&] { udil::nn::load_parameters(bad, net); }, "has no array 'layer1/weight'");
 
   Mlp<float> other({.sizes = {3, 5, 1}}, rng);
   expect_rejected([&] { udil::nn::load_parameters(good, other); }, "shape mismatch: the file holds [3, 4, 1]");

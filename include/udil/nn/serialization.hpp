@@ -2,9 +2,11 @@
 /// @file
 /// Networks and optimisers on disk, as `Checkpoint` entries (io/checkpoint.hpp: an .npz archive
 /// that `numpy.load` opens).
-/// - A parameter file is a checkpoint with two arrays: `shape` (uint64: what the parameters belong
-///   to; an Mlp stores its layer sizes) and `parameters` (float32 or float64, n x 1: the flat
-///   buffer in order). A wrong or damaged file is rejected with a reason.
+/// - A parameter file is a checkpoint with `shape` (uint64: what the parameters belong to) and the
+///   parameters, float32 or float64: an Mlp's as one array per layer l, `layer<l>/weight`
+///   (outputs x inputs) and `layer<l>/bias` (outputs x 1), with its layer sizes as the shape;
+///   any other flat buffer as `parameters` (n x 1). A wrong or damaged file is rejected with a
+///   reason.
 /// - An Adam optimiser's state goes into any checkpoint as the entries `<name>.m`, `<name>.v`,
 ///   `<name>.steps` and `<name>.learning_rate` (which schedules change); every learner that
 ///   checkpoints an optimiser stores it this way.
@@ -66,22 +68,71 @@ void save_parameters(const std::string& path, const std::vector<std::int64_t>& s
   c.save(path);
 }
 
-/// Reads a parameter file, checking its structure, the checksums and the scalar type. Throws
+namespace detail {
+
+inline std::string layer_name(std::size_t l, const char* part) {
+  return "layer" + std::to_string(l) + "/" + part;
+}
+
+// The flat buffer of an Mlp's file (`shape` = its layer sizes): each layer's weights, column by
+// column, then its bias, as Mlp::parameters() holds them.
+template <class Scalar>
+Vector<Scalar> read_layers(const std::string& path, const Checkpoint& c,
+                           const std::vector<std::int64_t>& sizes) {
+  if (sizes.size() < 2)
+    throw FileError(path, "holds layers but its shape " + shape_string(sizes) +
+                              " is not an Mlp's layer sizes (2 or more)");
+  std::vector<Matrix<Scalar>> parts;
+  Eigen::Index total = 0;
+  for (std::size_t l = 0; l + 1 < sizes.size(); ++l) {
+    for (const char* part : {"weight", "bias"}) {
+      const std::string name = layer_name(l, part);
+      if (!c.contains(name)) throw FileError(path, "has no array '" + name + "'");
+      Matrix<Scalar> m = c.matrix<Scalar>(name);
+      const Eigen::Index rows = sizes[l + 1], cols = part[0] == 'w' ? sizes[l] : 1;
+      if (m.rows() != rows || m.cols() != cols)
+        throw FileError(path, "'" + name + "' is " + std::to_string(m.rows()) + "x" +
+                                  std::to_string(m.cols()) + ", the layer sizes need " +
+                                  std::to_string(rows) + "x" + std::to_string(cols));
+      total += m.size();
+      parts.push_back(std::move(m));
+    }
+  }
+  Vector<Scalar> flat(total);
+  Eigen::Index offset = 0;
+  for (const Matrix<Scalar>& m : parts) {
+    flat.segment(offset, m.size()) = m.reshaped();
+    offset += m.size();
+  }
+  return flat;
+}
+
+}  // namespace detail
+
+/// Reads a parameter file (either layout, see the file comment: an Mlp's layers come back as its
+/// flat buffer), checking its structure, the checksums and the scalar type. Throws
 /// udil::FileError saying what is wrong.
 template <class Scalar>
 ParameterFile<Scalar> read_parameters(const std::string& path) {
   static_assert(std::is_same_v<Scalar, float> || std::is_same_v<Scalar, double>,
                 "udil::nn::read_parameters: Scalar must be float or double");
   const Checkpoint c = Checkpoint::load(path);
-  if (!c.contains("shape") || !c.contains("parameters"))
-    throw FileError(path, "not a udil parameter file (needs the arrays 'shape' and 'parameters')");
-  const NpyType stored = c.type_of("parameters");
+  const std::string first_layer = detail::layer_name(0, "weight");
+  const bool layers = c.contains(first_layer);
+  if (!c.contains("shape") || !(layers || c.contains("parameters")))
+    throw FileError(path, "not a udil parameter file (needs the arrays 'shape' and 'parameters', "
+                          "or 'shape' and an Mlp's 'layer0/weight', ...)");
+  const NpyType stored = c.type_of(layers ? first_layer : "parameters");
   if (stored != udil::detail::npy_type_of<Scalar>())
     throw FileError(path, "holds " + detail::type_name(stored) + " parameters but " +
                               detail::type_name(udil::detail::npy_type_of<Scalar>()) +
                               " were requested");
   ParameterFile<Scalar> result;
   for (const std::uint64_t s : c.integers("shape")) result.shape.push_back(static_cast<std::int64_t>(s));
+  if (layers) {
+    result.parameters = detail::read_layers<Scalar>(path, c, result.shape);
+    return result;
+  }
   const auto p = c.matrix<Scalar>("parameters");
   if (p.cols() != 1)
     throw FileError(path, "'parameters' is " + std::to_string(p.rows()) + "x" +
@@ -110,10 +161,19 @@ std::vector<std::int64_t> parameter_shape(const Mlp<Scalar>& network) {
   return {network.config().sizes.begin(), network.config().sizes.end()};
 }
 
-/// Saves an Mlp's parameters (shape = its layer sizes).
+/// Saves an Mlp's parameters, one array per layer (shape = its layer sizes), atomically: numpy
+/// sees `layer<l>/weight` and `layer<l>/bias`.
 template <class Scalar>
 void save_parameters(const std::string& path, const Mlp<Scalar>& network) {
-  save_parameters<Scalar>(path, parameter_shape(network), network.parameters());
+  Checkpoint c;
+  std::vector<std::uint64_t> sizes;
+  for (const Eigen::Index s : network.config().sizes) sizes.push_back(static_cast<std::uint64_t>(s));
+  c.put_integers("shape", sizes);
+  for (std::size_t l = 0; l + 1 < sizes.size(); ++l) {
+    c.put(detail::layer_name(l, "weight"), network.layer_weights(l));
+    c.put(detail::layer_name(l, "bias"), network.layer_bias(l));
+  }
+  c.save(path);
 }
 
 /// Loads an Mlp's parameters; the file's layer sizes and scalar type must match the network's.
