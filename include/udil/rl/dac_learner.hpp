@@ -460,8 +460,12 @@ class DacLearner {
   // The policy's input: the observation, then its time t / T with `time_in_policy`.
   Eigen::VectorXd policy_input(const typename Env::Observation& observation, std::int64_t t) const {
     if (!config_.time_in_policy) return Eigen::VectorXd(observation);
-    Eigen::VectorXd input(observation.size() + 1);
-    input << observation, static_cast<double>(t) * time_scale_;
+    const Eigen::Index n = observation.size();
+    Eigen::VectorXd input(n + 1);
+    // A plain copy: Eigen's copy of a short fixed-size vector into a dynamic one has an AVX-512
+    // path that GCC 12 flags (-Warray-bounds) though it never runs for 4 entries.
+    std::copy_n(observation.data(), n, input.data());
+    input(n) = static_cast<double>(t) * time_scale_;
     return input;
   }
 
