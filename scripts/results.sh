@@ -232,6 +232,9 @@ figure walker_1m_time_hopper_from_cheetah "hopper from cheetah, 1M env steps, se
   "GWIL (64 wide)=docs/runs/walker_1m_time/hopper_from_cheetah_gwil_s[0-9]*.csv"
 figure walker_1m_time_cheetah_from_hopper "cheetah from hopper, 1M env steps (the recipe + D sees the time)" "$distance" \
   "UDIL (64 wide)=docs/runs/walker_1m_time/cheetah_from_hopper_udil_s[0-9]*.csv"
+figure walker_1m_time_walker_pairs "the walker pairs, 1M env steps (the recipe + D sees the time)" "$distance" \
+  "hopper from walker (UDIL, 64 wide)=docs/runs/walker_1m_time/hopper_from_walker_udil_s[0-9]*.csv" \
+  "walker from hopper (UDIL, 64 wide)=docs/runs/walker_1m_time/walker_from_hopper_udil_s[0-9]*.csv"
 figure toy_rotated_decorrelation "rotated point-mass toy, seeds 0-5 (30k env steps)" "task metric (expert 1.00)" \
   "learned g, price on its outputs' correlation (the toy's default)=docs/runs/toy_rotated/rotated_decorrelation1_s[0-9]*.csv" \
   "learned g, no price=docs/runs/toy_rotated/rotated_nodecorrelation_s[0-9]*.csv" \
