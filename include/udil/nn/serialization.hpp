@@ -21,6 +21,7 @@
 #include <cstdint>
 #include <string>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace udil::nn {
@@ -85,11 +86,12 @@ Vector<Scalar> read_layers(const std::string& path, const Checkpoint& c,
   std::vector<Matrix<Scalar>> parts;
   Eigen::Index total = 0;
   for (std::size_t l = 0; l + 1 < sizes.size(); ++l) {
-    for (const char* part : {"weight", "bias"}) {
+    const std::pair<const char*, Eigen::Index> layer_parts[] = {{"weight", sizes[l]}, {"bias", 1}};
+    for (const auto& [part, cols] : layer_parts) {
       const std::string name = layer_name(l, part);
       if (!c.contains(name)) throw FileError(path, "has no array '" + name + "'");
       Matrix<Scalar> m = c.matrix<Scalar>(name);
-      const Eigen::Index rows = sizes[l + 1], cols = part[0] == 'w' ? sizes[l] : 1;
+      const Eigen::Index rows = sizes[l + 1];
       if (m.rows() != rows || m.cols() != cols)
         throw FileError(path, "'" + name + "' is " + std::to_string(m.rows()) + "x" +
                                   std::to_string(m.cols()) + ", the layer sizes need " +

@@ -462,8 +462,8 @@ class DacLearner {
     if (!config_.time_in_policy) return Eigen::VectorXd(observation);
     const Eigen::Index n = observation.size();
     Eigen::VectorXd input(n + 1);
-    // A plain copy: Eigen's copy of a short fixed-size vector into a dynamic one has an AVX-512
-    // path that GCC 12 flags (-Warray-bounds) though it never runs for 4 entries.
+    // A plain copy: Eigen's copy of a fixed-size vector shorter than an AVX-512 packet into a
+    // dynamic one keeps a packet path that GCC 12 flags (-Warray-bounds) though it never runs.
     std::copy_n(observation.data(), n, input.data());
     input(n) = static_cast<double>(t) * time_scale_;
     return input;
