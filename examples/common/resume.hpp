@@ -32,9 +32,9 @@ std::optional<std::uint64_t> resume_from_checkpoint(Learner& learner, const std:
 
 /// Makes a `run_agent` run of `agent` for `steps` env steps in all checkpointed: `schedule` and
 /// `observer` save the run to `path` every `interval` env steps (at episode ends), and if `path`
-/// exists the agent, buffer and generator are first restored from it. Returns the env steps the checkpoint held
-/// (`run_agent`'s `steps_done`), or nothing for a new run; nothing changes when `path` is empty.
-/// Throws `InvalidArgument` if the checkpoint is beyond `steps`.
+/// exists the agent, buffer and generator are first restored from it. Returns the env steps the
+/// checkpoint held (`run_agent`'s `steps_done`), or nothing for a new run; nothing changes when
+/// `path` is empty. Throws `InvalidArgument` if the checkpoint is beyond `steps`.
 template <OffPolicyAgent Agent>
 std::optional<std::uint64_t> checkpoint_agent_run(const std::string& path, std::uint64_t interval,
                                                   std::uint64_t steps, Agent& agent,
