@@ -12,8 +12,8 @@
 
 #include <udil/core/errors.hpp>
 #include <udil/core/random.hpp>
-#include <udil/rl/replay_buffer.hpp>
 #include <udil/rl/off_policy.hpp>
+#include <udil/rl/replay_buffer.hpp>
 #include <udil/rl/run_observer.hpp>
 #include <udil/rl/run_schedule.hpp>
 

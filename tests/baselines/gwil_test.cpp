@@ -169,9 +169,9 @@ TEST(Gwil, PeriodicCheckpointsResumeTheRun) {
   whole.train(600);
   std::vector<std::uint64_t> saved;
   part.train(500, {.on_checkpoint = [&](std::uint64_t t) {
-                     saved.push_back(t);
-                     part.save_checkpoint(path);
-                   }});
+               saved.push_back(t);
+               part.save_checkpoint(path);
+             }});
   EXPECT_EQ(saved, (std::vector<std::uint64_t>{210, 405}));  // 15-step episodes
   udil::GwilLearner<PointMass> resumed(PointMass{}, expert(), c, 8);
   resumed.load_checkpoint(path);

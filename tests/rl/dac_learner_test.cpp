@@ -560,10 +560,9 @@ TEST(DacLearner, NonFiniteLossStopsTrainingAndKeepsTheLastGoodCheckpoint) {
   c.checkpoint_interval = 150;
   const std::string path = temp_path("poisoned.ckpt");
   udil::DacLearner<Poisoned> learner(Poisoned{}, udil::toy::expert_trajectories(3), c, 0);
-  EXPECT_THROW(learner.train(3000, {.on_checkpoint = [&](std::uint64_t) {
-                                      learner.save_checkpoint(path);
-                                    }}),
-               udil::NumericalError);
+  EXPECT_THROW(
+      learner.train(3000, {.on_checkpoint = [&](std::uint64_t) { learner.save_checkpoint(path); }}),
+      udil::NumericalError);
   // The last checkpoint (step 300 or earlier) is intact and loads.
   udil::DacLearner<Poisoned> restored(Poisoned{}, udil::toy::expert_trajectories(3), c, 0);
   restored.load_checkpoint(path);

@@ -208,7 +208,8 @@ TEST(Sac, RunContinuedFromACheckpointEqualsTheUninterruptedRun) {
   Run resumed(path, 99);
   const std::uint64_t done = udil::load_run_checkpoint(path, resumed.agent, resumed.buffer, resumed.rng);
   ASSERT_EQ(done, 210u);
-  udil::run_agent(env_b, resumed.agent, resumed.buffer, 450 - done, resumed.rng, resumed.schedule, resumed.observer, done);
+  udil::run_agent(env_b, resumed.agent, resumed.buffer, 450 - done, resumed.rng, resumed.schedule,
+                  resumed.observer, done);
   const std::vector<std::pair<std::uint64_t, double>> after(whole.episodes.begin() + 14, whole.episodes.end());
   EXPECT_EQ(resumed.episodes, after);
   EXPECT_EQ(Eigen::VectorXf(resumed.agent.actor().parameters()), Eigen::VectorXf(whole.agent.actor().parameters()));

@@ -123,10 +123,9 @@ TEST(RunObserver, RunAgentEvaluatesAtExactMultiplesAndEndsEpisodesAtTheGuard) {
       .max_episode_steps = 10, .evaluation_interval = 25, .checkpoint_interval = 25};
   EXPECT_EQ(udil::run_agent(env, agent, buffer, 50, rng, schedule, log.observer()), 50U);
   // No checkpoint time at the run's end: a resumed run would start finished.
-  EXPECT_EQ(log.events,
-            (std::vector<std::string>{"episode 10", "episode 20", "evaluation 25", "episode 30",
-                                      "checkpoint 30", "episode 40", "evaluation 50",
-                                      "episode 50"}));
+  EXPECT_EQ(log.events, (std::vector<std::string>{"episode 10", "episode 20", "evaluation 25",
+                                                  "episode 30", "checkpoint 30", "episode 40",
+                                                  "evaluation 50", "episode 50"}));
 }
 
 }  // namespace

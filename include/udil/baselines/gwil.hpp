@@ -15,9 +15,9 @@
 #include <udil/core/errors.hpp>
 #include <udil/core/random.hpp>
 #include <udil/io/checkpoint.hpp>
+#include <udil/rl/detail/episode_loop.hpp>
 #include <udil/rl/detail/learner_checkpoint.hpp>
 #include <udil/rl/detail/running_mean.hpp>
-#include <udil/rl/detail/episode_loop.hpp>
 #include <udil/rl/evaluation.hpp>
 #include <udil/rl/replay_buffer.hpp>
 #include <udil/rl/run_observer.hpp>
@@ -217,10 +217,10 @@ class GwilLearner {
         running_.critic_loss.add(td3_.update(batch_, rng_).critic);
       }
     };
-    const detail::EpisodeEnd episode = detail::run_episode(
-        env_, rng_, env_steps_,
-        {config_.td3.random_steps, config_.max_episode_steps, detail::no_stop}, explore, store,
-        after_step);
+    const detail::EpisodeEnd episode =
+        detail::run_episode(env_, rng_, env_steps_,
+                            {config_.td3.random_steps, config_.max_episode_steps, detail::no_stop},
+                            explore, store, after_step);
     store_episode(env_.observation_dim(), env_.action_dim());
     events_.at_episode_end(env_steps_, episode.episode_return, config_, observer,
                            [this] { record_evaluation(); });

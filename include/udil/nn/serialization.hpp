@@ -122,8 +122,9 @@ ParameterFile<Scalar> read_parameters(const std::string& path) {
   const std::string first_layer = detail::layer_name(0, "weight");
   const bool layers = c.contains(first_layer);
   if (!c.contains("shape") || !(layers || c.contains("parameters")))
-    throw FileError(path, "not a udil parameter file (needs the arrays 'shape' and 'parameters', "
-                          "or 'shape' and an Mlp's 'layer0/weight', ...)");
+    throw FileError(path,
+                    "not a udil parameter file (needs the arrays 'shape' and 'parameters', "
+                    "or 'shape' and an Mlp's 'layer0/weight', ...)");
   const NpyType stored = c.type_of(layers ? first_layer : "parameters");
   if (stored != udil::detail::npy_type_of<Scalar>())
     throw FileError(path, "holds " + detail::type_name(stored) + " parameters but " +
@@ -169,7 +170,8 @@ template <class Scalar>
 void save_parameters(const std::string& path, const Mlp<Scalar>& network) {
   Checkpoint c;
   std::vector<std::uint64_t> sizes;
-  for (const Eigen::Index s : network.config().sizes) sizes.push_back(static_cast<std::uint64_t>(s));
+  for (const Eigen::Index s : network.config().sizes)
+    sizes.push_back(static_cast<std::uint64_t>(s));
   c.put_integers("shape", sizes);
   for (std::size_t l = 0; l + 1 < sizes.size(); ++l) {
     c.put(detail::layer_name(l, "weight"), network.layer_weights(l));

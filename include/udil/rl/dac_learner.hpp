@@ -14,12 +14,12 @@
 #include <udil/imitation/affine_encoder.hpp>
 #include <udil/imitation/decorrelation.hpp>
 #include <udil/imitation/discriminator.hpp>
-#include <udil/nn/serialization.hpp>
 #include <udil/io/checkpoint.hpp>
 #include <udil/nn/adam.hpp>
+#include <udil/nn/serialization.hpp>
+#include <udil/rl/detail/episode_loop.hpp>
 #include <udil/rl/detail/learner_checkpoint.hpp>
 #include <udil/rl/detail/running_mean.hpp>
-#include <udil/rl/detail/episode_loop.hpp>
 #include <udil/rl/evaluation.hpp>
 #include <udil/rl/replay_buffer.hpp>
 #include <udil/rl/run_observer.hpp>
@@ -417,12 +417,12 @@ class DacLearner {
         expert_(expert_inputs(expert_embedded, config_, rng_)),
         encoder_(encoder ? std::move(*encoder)
                          : make_encoder(env_, embedding_dim(expert_embedded), config_, rng_)),
-        encoder_adam_({.learning_rate = config_.encoder_learning_rate,
-                       .epsilon = config_.encoder_epsilon},
-                      encoder_.parameter_count()),
-        discriminator_(discriminator_config(
-                           embedding_dim(expert_embedded) + extra_entries(config_), config_),
-                       rng_),
+        encoder_adam_(
+            {.learning_rate = config_.encoder_learning_rate, .epsilon = config_.encoder_epsilon},
+            encoder_.parameter_count()),
+        discriminator_(
+            discriminator_config(embedding_dim(expert_embedded) + extra_entries(config_), config_),
+            rng_),
         td3_(env_.observation_dim() + (config_.time_in_policy ? 1 : 0), env_.action_dim(),
              config_.td3, rng_),
         buffer_(env_.observation_dim(), env_.action_dim(), config_.td3.buffer_capacity,
@@ -618,10 +618,10 @@ class DacLearner {
         policy_step();
       }
     };
-    const detail::EpisodeEnd episode = detail::run_episode(
-        env_, rng_, env_steps_,
-        {config_.td3.random_steps, config_.max_episode_steps, detail::no_stop}, explore, store,
-        after_step);
+    const detail::EpisodeEnd episode =
+        detail::run_episode(env_, rng_, env_steps_,
+                            {config_.td3.random_steps, config_.max_episode_steps, detail::no_stop},
+                            explore, store, after_step);
     ++episodes_;
     if (config_.schedule == UpdateSchedule::per_episode && warm()) {
       for (std::int64_t i = 0; i < episode.steps; ++i) discriminator_step();

@@ -28,7 +28,8 @@ inline bool event_due(std::uint64_t env_steps, std::uint64_t interval, std::uint
 struct EpisodeEnd {
   std::int64_t steps = 0;       ///< Env steps taken in it.
   double episode_return = 0.0;  ///< Sum of the environment's own rewards.
-  bool ended = false;  ///< It terminated, was truncated or hit the guard (false: stopped at stop_at).
+  bool ended =
+      false;  ///< It terminated, was truncated or hit the guard (false: stopped at stop_at).
 };
 
 /// `EpisodeLimits::stop_at` of learners that train whole episodes only.
@@ -42,10 +43,11 @@ struct EpisodeLimits {
 };
 
 /// One training episode on `env`: a reset with a seed drawn from `rng`, then at each step t the
-/// warm-up's uniform random action (while `env_steps` < `random_steps`) or `explore(observation, t)`,
-/// the env step, `store(observation, action, result, t)`, `env_steps` counted, and `after_step()`
-/// (the per-step updates). So every learner draws from `rng` in one order (the reset seed, then per
-/// step the action's draws and the updates'), which keeps its runs and resumed runs bit for bit.
+/// warm-up's uniform random action (while `env_steps` < `random_steps`) or `explore(observation,
+/// t)`, the env step, `store(observation, action, result, t)`, `env_steps` counted, and
+/// `after_step()` (the per-step updates). So every learner draws from `rng` in one order (the reset
+/// seed, then per step the action's draws and the updates'), which keeps its runs and resumed runs
+/// bit for bit.
 template <class Env, class Explore, class Store, class AfterStep>
 EpisodeEnd run_episode(Env& env, Rng& rng, std::uint64_t& env_steps, const EpisodeLimits& limits,
                        Explore&& explore, Store&& store, AfterStep&& after_step) {
@@ -62,8 +64,7 @@ EpisodeEnd run_episode(Env& env, Rng& rng, std::uint64_t& env_steps, const Episo
     observation = std::move(result.observation);
     ++episode.steps;
     ++env_steps;
-    episode.ended =
-        result.terminated || result.truncated || episode.steps >= limits.max_steps;
+    episode.ended = result.terminated || result.truncated || episode.steps >= limits.max_steps;
     after_step();
     if (episode.ended) break;
   }
