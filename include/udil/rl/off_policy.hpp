@@ -2,9 +2,8 @@
 /// @file
 /// Training an off-policy agent (`Td3`, `Sac`) on an environment's own reward: the `OffPolicyAgent`
 /// requirements, the training run `run_agent` (followed through a `RunObserver`), the run
-/// checkpoint
-/// (`save_run_checkpoint` / `load_run_checkpoint`, so a run stops and continues bit for bit) and
-/// `train_agent`, the one-call entry point (e.g. for experts).
+/// checkpoint (`save_run_checkpoint` / `load_run_checkpoint`, so a run stops and continues bit for
+/// bit) and `train_agent`, the one-call entry point (e.g. for experts).
 
 #include <udil/core/environment.hpp>
 #include <udil/core/errors.hpp>
@@ -141,8 +140,9 @@ std::uint64_t load_run_checkpoint(const std::string& path, Agent& agent,
 
 /// Train a new agent on `env`'s own reward for `steps` env steps; the simple entry point for
 /// training experts (`schedule` and `observer` as for `run_agent`). Example:
-/// `udil::Rng rng(0); auto agent = udil::train_agent<udil::Td3<>>(env, {.batch_size = 256}, 100000,
-/// rng);`
+///
+///     udil::Rng rng(0);
+///     auto agent = udil::train_agent<udil::Td3<>>(env, {.batch_size = 256}, 100000, rng);
 template <OffPolicyAgent Agent, class Env>
 Agent train_agent(Env& env, const typename Agent::Config& config, std::uint64_t steps, Rng& rng,
                   const RunSchedule& schedule = {}, const RunObserver& observer = {}) {

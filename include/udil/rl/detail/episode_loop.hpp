@@ -28,8 +28,8 @@ inline bool event_due(std::uint64_t env_steps, std::uint64_t interval, std::uint
 struct EpisodeEnd {
   std::int64_t steps = 0;       ///< Env steps taken in it.
   double episode_return = 0.0;  ///< Sum of the environment's own rewards.
-  bool ended =
-      false;  ///< It terminated, was truncated or hit the guard (false: stopped at stop_at).
+  /// It terminated, was truncated or hit the guard (false: stopped at stop_at).
+  bool ended = false;
 };
 
 /// `EpisodeLimits::stop_at` of learners that train whole episodes only.
