@@ -15,6 +15,7 @@
 #include <udil/core/random.hpp>
 #include <udil/nn/adam.hpp>
 #include <udil/nn/mlp.hpp>
+#include <udil/nn/products.hpp>
 
 namespace udil {
 
@@ -347,7 +348,7 @@ class Discriminator {
       v_[l] = u_[l].cwiseProduct(derivative_[l]);
       Matrix& below = l == 0 ? input_gradient_ : u_[l - 1];
       below.resize(network_.layer_weights(l).cols(), m);
-      below.noalias() = network_.layer_weights(l).transpose() * v_[l];
+      nn::multiply_transposed(below, network_.layer_weights(l), v_[l], transposed_weights_);
     }
     // Penalty and its gradient with respect to g. The tiny constant keeps the norm differentiable at 0.
     double penalty = 0.0;
@@ -363,9 +364,9 @@ class Discriminator {
     const Matrix* u_bar_below = &g_bar_;
     for (std::size_t l = 0; l < layers; ++l) {
       const auto w = network_.layer_weights(l);
-      network_.layer_weight_gradients(l).noalias() += v_[l] * u_bar_below->transpose();
+      nn::add_product_transposed(network_.layer_weight_gradients(l), v_[l], *u_bar_below);
       v_bar_.resize(w.rows(), m);
-      v_bar_.noalias() = w * (*u_bar_below);
+      nn::multiply(v_bar_, w, *u_bar_below);
       a_bar_[l] = v_bar_.cwiseProduct(u_[l]).cwiseProduct(second_derivative_[l]);
       if (l + 1 < layers) {
         u_bar_[l] = v_bar_.cwiseProduct(derivative_[l]);
@@ -389,17 +390,18 @@ class Discriminator {
     for (std::size_t l = layers; l-- > 0;) {
       const Matrix& delta = delta_[l];
       const Matrix& below = l == 0 ? network_.cached_input() : network_.layer_output(l - 1);
-      network_.layer_weight_gradients(l).noalias() += delta * below.transpose();
+      nn::add_product_transposed(network_.layer_weight_gradients(l), delta, below);
       network_.layer_bias_gradients(l) += delta.rowwise().sum();
       if (l == 0) break;
       Matrix& next = delta_[l - 1];
       next.resize(below.rows(), n);
-      next.noalias() = network_.layer_weights(l).transpose() * delta;
+      nn::multiply_transposed(next, network_.layer_weights(l), delta, transposed_weights_);
       nn::detail::multiply_by_derivative(next, below, network_.layer_activation(l - 1));
       if (penalty) next.rightCols(ne) += a_bar_[l - 1];
     }
     feature_gradient_.resize(feature_dim(), np);
-    feature_gradient_.noalias() = network_.layer_weights(0).transpose() * delta_[0].middleCols(ne, np);
+    nn::multiply_transposed(feature_gradient_, network_.layer_weights(0), delta_[0].middleCols(ne, np),
+                            transposed_weights_);
     to_input_gradient(feature_gradient_, policy_input_gradient_);
   }
 
@@ -472,7 +474,7 @@ class Discriminator {
   nn::Mlp<Scalar> network_;
   nn::Adam<Scalar> optimizer_;
   Matrix batch_, grad_logits_, feature_gradient_, policy_input_gradient_, input_gradient_, g_bar_, v_bar_;
-  Vector interpolation_;
+  Vector interpolation_, transposed_weights_;  // transposed_weights_: scratch of nn::multiply_transposed
   Vector shift_ = Vector::Zero(feature_dim()), inverse_scale_ = Vector::Ones(feature_dim());
   mutable Matrix features_;  // the feature map's output: workspace, also of the const logits()
   std::vector<Matrix> derivative_, second_derivative_, u_, v_, u_bar_, a_bar_, delta_;

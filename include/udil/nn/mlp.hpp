@@ -12,6 +12,7 @@
 #include <udil/core/random.hpp>
 #include <udil/nn/activation.hpp>
 #include <udil/nn/init.hpp>
+#include <udil/nn/products.hpp>
 
 namespace udil::nn {
 
@@ -96,7 +97,7 @@ class Mlp {
       const Matrix<Scalar>& previous = l == 0 ? input_ : outputs_[l - 1];
       Matrix<Scalar>& out = outputs_[l];
       out.resize(layers_[l].out, x.cols());
-      out.noalias() = layer_weights(l) * previous;
+      multiply(out, layer_weights(l), previous);
       detail::add_bias_and_activate(out, layer_bias(l), layers_[l].activation);
     }
     has_forward_ = true;
@@ -123,7 +124,7 @@ class Mlp {
       Eigen::Map<const Matrix<Scalar>, 0, Eigen::OuterStride<>> in(in_data, layer.in, batch,
                                                                   Eigen::OuterStride<>(in_stride));
       Eigen::Map<Matrix<Scalar>> out(out_data, layer.out, batch);
-      out.noalias() = layer_weights(l) * in;
+      multiply(out, layer_weights(l), in);
       detail::add_bias_and_activate(out, layer_bias(l), layer.activation);
       in_data = out_data;
       in_stride = layer.out;
@@ -135,7 +136,7 @@ class Mlp {
   const Matrix<Scalar>& backward(const Eigen::Ref<const Matrix<Scalar>>& grad_output) {
     backpropagate(grad_output, "backward");
     input_gradient_.resize(input_dim(), input_.cols());
-    input_gradient_.noalias() = layer_weights(0).transpose() * deltas_.front();
+    multiply_transposed(input_gradient_, layer_weights(0), deltas_.front(), transposed_weights_);
     return input_gradient_;
   }
 
@@ -155,7 +156,8 @@ class Mlp {
                             std::to_string(input_dim()) + " rows");
     backpropagate(grad_output, "input_gradient", false);
     input_gradient_.resize(rows, input_.cols());
-    input_gradient_.noalias() = layer_weights(0).middleCols(first_row, rows).transpose() * deltas_.front();
+    multiply_transposed(input_gradient_, layer_weights(0).middleCols(first_row, rows), deltas_.front(),
+                        transposed_weights_);
     return input_gradient_;
   }
 
@@ -239,12 +241,12 @@ class Mlp {
         delta = grad_output;
       } else {
         delta.resize(layers_[k].out, input_.cols());
-        delta.noalias() = layer_weights(k + 1).transpose() * deltas_[k + 1];
+        multiply_transposed(delta, layer_weights(k + 1), deltas_[k + 1], transposed_weights_);
       }
       detail::multiply_by_derivative(delta, outputs_[k], layers_[k].activation);
       if (!parameter_gradients) continue;
       const Matrix<Scalar>& previous = k == 0 ? input_ : outputs_[k - 1];
-      layer_weight_gradients(k).noalias() += delta * previous.transpose();
+      add_product_transposed(layer_weight_gradients(k), delta, previous);
       layer_bias_gradients(k) += delta.rowwise().sum();
     }
   }
@@ -253,6 +255,7 @@ class Mlp {
   std::vector<Layer> layers_;
   Vector<Scalar> parameters_, gradients_;
   Matrix<Scalar> input_, input_gradient_;
+  Vector<Scalar> transposed_weights_;  // scratch of multiply_transposed
   std::vector<Matrix<Scalar>> outputs_, deltas_;  // per layer: h_l, dL/da_l
   bool has_forward_ = false;
 };
