@@ -1,0 +1,69 @@
+// The Mlp's three products at RL shapes, udil's (nn/products.hpp: the tiled kernel where compiled
+// for AVX-512) against Eigen's own expression on the same operands. Counter GFLOPs = 2 m n k per
+// product. The native build (nn_products_benchmark_native) runs the kernel; the portable one
+// measures Eigen on both sides.
+#include <benchmark/benchmark.h>
+
+#include <udil/nn/products.hpp>
+
+#include <malloc.h>
+
+namespace {
+
+using Matrix = Eigen::MatrixXf;
+
+enum class Kind { multiply, add_transposed, multiply_transposed };
+
+// out (m x n) from operands of depth k; udil's function or Eigen's expression.
+template <Kind kind, bool udil>
+void product(benchmark::State& state) {
+  const auto m = state.range(0), k = state.range(1), n = state.range(2);
+  Matrix w = kind == Kind::multiply_transposed ? Matrix::Random(k, m) : Matrix::Random(m, k);
+  Matrix x = kind == Kind::add_transposed ? Matrix::Random(n, k) : Matrix::Random(k, n);
+  Matrix out = Matrix::Zero(m, n);
+  Eigen::VectorXf scratch;
+  for (auto _ : state) {
+    if constexpr (kind == Kind::multiply) {
+      if constexpr (udil) udil::nn::multiply(out, w, x);
+      else out.noalias() = w * x;
+    } else if constexpr (kind == Kind::add_transposed) {
+      if constexpr (udil) udil::nn::add_product_transposed(out, w, x);
+      else out.noalias() += w * x.transpose();
+    } else {
+      if constexpr (udil) udil::nn::multiply_transposed(out, w, x, scratch);
+      else out.noalias() = w.transpose() * x;
+    }
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.counters["GFLOPs"] = benchmark::Counter(2.0 * static_cast<double>(m * n * k),
+                                                benchmark::Counter::kIsIterationInvariantRate);
+}
+
+// (m, k, n): a 64-wide layer on a batch of 100 and its 23-entry input layer, a 256-wide layer on 256.
+void shapes(benchmark::internal::Benchmark* b) {
+  b->Args({64, 64, 100})->Args({64, 23, 100})->Args({23, 64, 100})->Args({256, 256, 256})->Args({256, 23, 256});
+}
+
+BENCHMARK(product<Kind::multiply, true>)->Name("multiply/udil")->Apply(shapes);
+BENCHMARK(product<Kind::multiply, false>)->Name("multiply/eigen")->Apply(shapes);
+BENCHMARK(product<Kind::add_transposed, true>)->Name("add_product_transposed/udil")->Apply(shapes);
+BENCHMARK(product<Kind::add_transposed, false>)->Name("add_product_transposed/eigen")->Apply(shapes);
+BENCHMARK(product<Kind::multiply_transposed, true>)->Name("multiply_transposed/udil")->Apply(shapes);
+BENCHMARK(product<Kind::multiply_transposed, false>)->Name("multiply_transposed/eigen")->Apply(shapes);
+
+}  // namespace
+
+// Eigen allocates its packing buffers (about 400 KB at 256) on every product; alone in a loop, glibc
+// hands them back to the kernel after each one and the next product page-faults them in again
+// (41 GFLOP/s at 256 x 256 x 256). A training process keeps them (its page faults do not grow with
+// the number of updates), so the comparison keeps them too.
+int main(int argc, char** argv) {
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  mallopt(M_MMAP_THRESHOLD, 1 << 30);
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
