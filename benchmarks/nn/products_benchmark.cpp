@@ -24,14 +24,20 @@ void product(benchmark::State& state) {
   Eigen::VectorXf scratch;
   for (auto _ : state) {
     if constexpr (kind == Kind::multiply) {
-      if constexpr (udil) udil::nn::multiply(out, w, x);
-      else out.noalias() = w * x;
+      if constexpr (udil)
+        udil::nn::multiply(out, w, x);
+      else
+        out.noalias() = w * x;
     } else if constexpr (kind == Kind::add_transposed) {
-      if constexpr (udil) udil::nn::add_product_transposed(out, w, x);
-      else out.noalias() += w * x.transpose();
+      if constexpr (udil)
+        udil::nn::add_product_transposed(out, w, x);
+      else
+        out.noalias() += w * x.transpose();
     } else {
-      if constexpr (udil) udil::nn::multiply_transposed(out, w, x, scratch);
-      else out.noalias() = w.transpose() * x;
+      if constexpr (udil)
+        udil::nn::multiply_transposed(out, w, x, scratch);
+      else
+        out.noalias() = w.transpose() * x;
     }
     benchmark::DoNotOptimize(out.data());
     benchmark::ClobberMemory();
@@ -40,22 +46,33 @@ void product(benchmark::State& state) {
                                                 benchmark::Counter::kIsIterationInvariantRate);
 }
 
-// (m, k, n): a 64-wide layer on a batch of 100 and its 23-entry input layer, a 256-wide layer on 256.
+// (m, k, n): a 64-wide layer on a batch of 100 and its 23-entry input layer, a 256-wide layer on
+// 256.
 void shapes(benchmark::internal::Benchmark* b) {
-  b->Args({64, 64, 100})->Args({64, 23, 100})->Args({23, 64, 100})->Args({256, 256, 256})->Args({256, 23, 256});
+  b->Args({64, 64, 100})
+      ->Args({64, 23, 100})
+      ->Args({23, 64, 100})
+      ->Args({256, 256, 256})
+      ->Args({256, 23, 256});
 }
 
 BENCHMARK(product<Kind::multiply, true>)->Name("multiply/udil")->Apply(shapes);
 BENCHMARK(product<Kind::multiply, false>)->Name("multiply/eigen")->Apply(shapes);
 BENCHMARK(product<Kind::add_transposed, true>)->Name("add_product_transposed/udil")->Apply(shapes);
-BENCHMARK(product<Kind::add_transposed, false>)->Name("add_product_transposed/eigen")->Apply(shapes);
-BENCHMARK(product<Kind::multiply_transposed, true>)->Name("multiply_transposed/udil")->Apply(shapes);
-BENCHMARK(product<Kind::multiply_transposed, false>)->Name("multiply_transposed/eigen")->Apply(shapes);
+BENCHMARK(product<Kind::add_transposed, false>)
+    ->Name("add_product_transposed/eigen")
+    ->Apply(shapes);
+BENCHMARK(product<Kind::multiply_transposed, true>)
+    ->Name("multiply_transposed/udil")
+    ->Apply(shapes);
+BENCHMARK(product<Kind::multiply_transposed, false>)
+    ->Name("multiply_transposed/eigen")
+    ->Apply(shapes);
 
 }  // namespace
 
-// Eigen allocates its packing buffers (about 400 KB at 256) on every product; alone in a loop, glibc
-// hands them back to the kernel after each one and the next product page-faults them in again
+// Eigen allocates its packing buffers (about 400 KB at 256) on every product; alone in a loop,
+// glibc hands them back to the kernel after each one and the next product page-faults them in again
 // (41 GFLOP/s at 256 x 256 x 256). A training process keeps them (its page faults do not grow with
 // the number of updates), so the comparison keeps them too.
 int main(int argc, char** argv) {

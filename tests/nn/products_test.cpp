@@ -15,16 +15,18 @@ namespace {
 using udil::nn::Matrix;
 using udil::nn::Vector;
 
-// |got - want| <= (terms + 1) u sum_k |x_ik| |y_kj| (u = 2^-24): the rounding bound of a float sum of
-// `terms` products, so the comparison cannot fail by rounding, whatever the summation order.
-void expect_close(const Matrix<float>& got, const Matrix<double>& want, const Matrix<double>& magnitude,
-                  Eigen::Index terms, const std::string& what) {
+// |got - want| <= (terms + 1) u sum_k |x_ik| |y_kj| (u = 2^-24): the rounding bound of a float sum
+// of `terms` products, so the comparison cannot fail by rounding, whatever the summation order.
+void expect_close(const Matrix<float>& got, const Matrix<double>& want,
+                  const Matrix<double>& magnitude, Eigen::Index terms, const std::string& what) {
   const double u = 0x1p-24;
   ASSERT_EQ(got.rows(), want.rows()) << what;
   ASSERT_EQ(got.cols(), want.cols()) << what;
   for (Eigen::Index j = 0; j < want.cols(); ++j)
     for (Eigen::Index i = 0; i < want.rows(); ++i)
-      ASSERT_NEAR(got(i, j), want(i, j), static_cast<double>(terms + 1) * u * magnitude(i, j) + 1e-30) << what << " at (" << i << ", " << j << ")";
+      ASSERT_NEAR(got(i, j), want(i, j),
+                  static_cast<double>(terms + 1) * u * magnitude(i, j) + 1e-30)
+          << what << " at (" << i << ", " << j << ")";
 }
 
 struct Shape {
@@ -43,33 +45,39 @@ TEST(Products, KernelIsCompiledWhereExpected) {
 #if defined(UDIL_EXPECT_TILED_PRODUCTS)
   EXPECT_TRUE(udil::nn::detail::tiled_products);
 #else
-  GTEST_SKIP() << "built with the build's own flags; tiled products: " << udil::nn::detail::tiled_products;
+  GTEST_SKIP() << "built with the build's own flags; tiled products: "
+               << udil::nn::detail::tiled_products;
 #endif
 }
 
 TEST(Products, MultiplyMatchesEigenOnEveryTileShape) {
   for (const Shape& s : shapes()) {
-    const Matrix<float> w = Matrix<float>::Random(s.rows, s.depth), x = Matrix<float>::Random(s.depth, s.cols);
+    const Matrix<float> w = Matrix<float>::Random(s.rows, s.depth),
+                        x = Matrix<float>::Random(s.depth, s.cols);
     Matrix<float> out(s.rows, s.cols);
     udil::nn::multiply(out, w, x);
     const Matrix<double> want = w.cast<double>() * x.cast<double>();
     const Matrix<double> magnitude = w.cast<double>().cwiseAbs() * x.cast<double>().cwiseAbs();
-    expect_close(out, want, magnitude, s.depth, "w x " + std::to_string(s.rows) + "x" + std::to_string(s.depth) + "x" +
-                                           std::to_string(s.cols));
+    expect_close(out, want, magnitude, s.depth,
+                 "w x " + std::to_string(s.rows) + "x" + std::to_string(s.depth) + "x" +
+                     std::to_string(s.cols));
   }
 }
 
 TEST(Products, AddProductTransposedAccumulatesOnEveryTileShape) {
   for (const Shape& s : shapes()) {
-    // out (rows x cols) += d (rows x depth) x^T, x (cols x depth): a weight gradient over `depth` samples.
-    const Matrix<float> d = Matrix<float>::Random(s.rows, s.depth), x = Matrix<float>::Random(s.cols, s.depth);
+    // out (rows x cols) += d (rows x depth) x^T, x (cols x depth): a weight gradient over `depth`
+    // samples.
+    const Matrix<float> d = Matrix<float>::Random(s.rows, s.depth),
+                        x = Matrix<float>::Random(s.cols, s.depth);
     Matrix<float> out = Matrix<float>::Random(s.rows, s.cols);
     const Matrix<double> before = out.cast<double>();
     udil::nn::add_product_transposed(out, d, x);
     const Matrix<double> want = before + d.cast<double>() * x.cast<double>().transpose();
     const Matrix<double> magnitude =
         before.cwiseAbs() + d.cast<double>().cwiseAbs() * x.cast<double>().cwiseAbs().transpose();
-    expect_close(out, want, magnitude, s.depth + 1, "out += d x^T " + std::to_string(s.rows) + "x" + std::to_string(s.cols));
+    expect_close(out, want, magnitude, s.depth + 1,
+                 "out += d x^T " + std::to_string(s.rows) + "x" + std::to_string(s.cols));
   }
 }
 
@@ -77,12 +85,15 @@ TEST(Products, MultiplyTransposedMatchesEigenAndReusesItsScratch) {
   Vector<float> scratch;
   for (const Shape& s : shapes()) {
     // out (rows x cols) = w^T d, w (depth x rows), d (depth x cols).
-    const Matrix<float> w = Matrix<float>::Random(s.depth, s.rows), d = Matrix<float>::Random(s.depth, s.cols);
+    const Matrix<float> w = Matrix<float>::Random(s.depth, s.rows),
+                        d = Matrix<float>::Random(s.depth, s.cols);
     Matrix<float> out(s.rows, s.cols);
     udil::nn::multiply_transposed(out, w, d, scratch);
     const Matrix<double> want = w.cast<double>().transpose() * d.cast<double>();
-    const Matrix<double> magnitude = w.cast<double>().cwiseAbs().transpose() * d.cast<double>().cwiseAbs();
-    expect_close(out, want, magnitude, s.depth, "w^T d " + std::to_string(s.rows) + "x" + std::to_string(s.cols));
+    const Matrix<double> magnitude =
+        w.cast<double>().cwiseAbs().transpose() * d.cast<double>().cwiseAbs();
+    expect_close(out, want, magnitude, s.depth,
+                 "w^T d " + std::to_string(s.rows) + "x" + std::to_string(s.cols));
   }
 #if defined(UDIL_EXPECT_TILED_PRODUCTS)
   EXPECT_EQ(scratch.size(), 113 * 64);  // grown to the largest w, never shrunk
@@ -98,7 +109,8 @@ TEST(Products, StridedOperandsAndOutputsAreRespected) {
   auto out = big_out.block(7, 4, 33, 17);
   udil::nn::multiply(out, w, x);
   const Matrix<double> want = w.cast<double>() * x.cast<double>();
-  expect_close(Matrix<float>(out), want, w.cast<double>().cwiseAbs() * x.cast<double>().cwiseAbs(), 20, "strided w x");
+  expect_close(Matrix<float>(out), want, w.cast<double>().cwiseAbs() * x.cast<double>().cwiseAbs(),
+               20, "strided w x");
   // Nothing outside the block was written.
   EXPECT_EQ(big_out.topRows(7).cwiseAbs().maxCoeff(), 0.0F);
   EXPECT_EQ(big_out.bottomRows(90 - 40).cwiseAbs().maxCoeff(), 0.0F);
@@ -111,7 +123,8 @@ TEST(Products, StridedOperandsAndOutputsAreRespected) {
   Matrix<float> back(33, 12);
   udil::nn::multiply_transposed(back, wt, d, scratch);
   expect_close(back, wt.cast<double>().transpose() * d.cast<double>(),
-               wt.cast<double>().cwiseAbs().transpose() * d.cast<double>().cwiseAbs(), 70, "strided w^T d");
+               wt.cast<double>().cwiseAbs().transpose() * d.cast<double>().cwiseAbs(), 70,
+               "strided w^T d");
 }
 
 TEST(Products, FloatMlpPassesMatchTheDoubleNetwork) {
@@ -145,21 +158,24 @@ TEST(Products, FloatMlpPassesMatchTheDoubleNetwork) {
 TEST(Products, FloatDiscriminatorGradientsMatchTheDoubleOnes) {
   // The discriminator's own passes (cross-entropy and the gradient penalty's double backprop) go
   // through the same products; 64 wide with a 16-entry embedding so every product is tiled.
-  const udil::DiscriminatorConfig config{.embedding_dim = 16, .transitions = true, .hidden = {64, 64},
-                                         .gradient_penalty = 10.0};
+  const udil::DiscriminatorConfig config{
+      .embedding_dim = 16, .transitions = true, .hidden = {64, 64}, .gradient_penalty = 10.0};
   udil::Rng rng(5), rng_double(5);
   udil::Discriminator<Eigen::Dynamic, float> d(config, rng);
   udil::Discriminator<Eigen::Dynamic, double> reference(config, rng_double);
   reference.network().parameters() = d.network().parameters().cast<double>();
-  const Matrix<float> expert = Matrix<float>::Random(32, 40), policy = Matrix<float>::Random(32, 40);
+  const Matrix<float> expert = Matrix<float>::Random(32, 40),
+                      policy = Matrix<float>::Random(32, 40);
   const Vector<float> interpolation = (Vector<float>::Random(40).array() + 1.0F) / 2.0F;
   const Vector<float> no_weights;
   const auto stats = d.compute_gradients(expert, policy, interpolation, no_weights, no_weights);
-  const auto stats_ref = reference.compute_gradients(expert.cast<double>(), policy.cast<double>(),
-                                                     interpolation.cast<double>(), Vector<double>(), Vector<double>());
+  const auto stats_ref =
+      reference.compute_gradients(expert.cast<double>(), policy.cast<double>(),
+                                  interpolation.cast<double>(), Vector<double>(), Vector<double>());
   EXPECT_NEAR(stats.loss, stats_ref.loss, 1e-5);
   EXPECT_NEAR(stats.penalty, stats_ref.penalty, 1e-5);
-  const Vector<double> g = d.network().gradients().cast<double>(), g_ref = reference.network().gradients();
+  const Vector<double> g = d.network().gradients().cast<double>(),
+                       g_ref = reference.network().gradients();
   EXPECT_LT((g - g_ref).cwiseAbs().maxCoeff(), 1e-5 * (1.0 + g_ref.cwiseAbs().maxCoeff()));
   EXPECT_GT(stats_ref.penalty, 1e-3);  // the penalty's products really ran
 }

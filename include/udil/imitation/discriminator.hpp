@@ -400,8 +400,8 @@ class Discriminator {
       if (penalty) next.rightCols(ne) += a_bar_[l - 1];
     }
     feature_gradient_.resize(feature_dim(), np);
-    nn::multiply_transposed(feature_gradient_, network_.layer_weights(0), delta_[0].middleCols(ne, np),
-                            transposed_weights_);
+    nn::multiply_transposed(feature_gradient_, network_.layer_weights(0),
+                            delta_[0].middleCols(ne, np), transposed_weights_);
     to_input_gradient(feature_gradient_, policy_input_gradient_);
   }
 
@@ -474,7 +474,8 @@ class Discriminator {
   nn::Mlp<Scalar> network_;
   nn::Adam<Scalar> optimizer_;
   Matrix batch_, grad_logits_, feature_gradient_, policy_input_gradient_, input_gradient_, g_bar_, v_bar_;
-  Vector interpolation_, transposed_weights_;  // transposed_weights_: scratch of nn::multiply_transposed
+  Vector interpolation_;
+  Vector transposed_weights_;  // scratch of nn::multiply_transposed
   Vector shift_ = Vector::Zero(feature_dim()), inverse_scale_ = Vector::Ones(feature_dim());
   mutable Matrix features_;  // the feature map's output: workspace, also of the const logits()
   std::vector<Matrix> derivative_, second_derivative_, u_, v_, u_bar_, a_bar_, delta_;

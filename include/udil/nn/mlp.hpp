@@ -156,8 +156,8 @@ class Mlp {
                             std::to_string(input_dim()) + " rows");
     backpropagate(grad_output, "input_gradient", false);
     input_gradient_.resize(rows, input_.cols());
-    multiply_transposed(input_gradient_, layer_weights(0).middleCols(first_row, rows), deltas_.front(),
-                        transposed_weights_);
+    multiply_transposed(input_gradient_, layer_weights(0).middleCols(first_row, rows),
+                        deltas_.front(), transposed_weights_);
     return input_gradient_;
   }
 
@@ -255,7 +255,7 @@ class Mlp {
   std::vector<Layer> layers_;
   Vector<Scalar> parameters_, gradients_;
   Matrix<Scalar> input_, input_gradient_;
-  Vector<Scalar> transposed_weights_;  // scratch of multiply_transposed
+  Vector<Scalar> transposed_weights_;             // scratch of multiply_transposed
   std::vector<Matrix<Scalar>> outputs_, deltas_;  // per layer: h_l, dL/da_l
   bool has_forward_ = false;
 };

@@ -33,58 +33,66 @@ inline void product_tile(std::ptrdiff_t depth, const float* a, std::ptrdiff_t ld
                          std::ptrdiff_t b_depth, std::ptrdiff_t b_col, float* c, std::ptrdiff_t ldc,
                          __mmask16 last) {
   static_assert(P >= 1 && P <= 3 && NR >= 1 && NR <= 8);
-  const auto mask = [last](std::size_t p) { return p == P - 1 ? last : static_cast<__mmask16>(0xFFFF); };
-  [&]<std::size_t... I>(std::index_sequence<I...>) {
+  const auto mask = [last](std::size_t p) {
+    return p == P - 1 ? last : static_cast<__mmask16>(0xFFFF);
+  };
+  const auto run = [&]<std::size_t... I>(std::index_sequence<I...>) {
     // Accumulator I holds rows 16 (I % P) .. + 15 of column I / P.
-    __m512 acc[P * NR] = {(Accumulate ? _mm512_maskz_loadu_ps(mask(I % P), c + (I / P) * ldc + 16 * (I % P))
-                                      : _mm512_setzero_ps())...};
+    __m512 acc[P * NR] = {
+        (Accumulate ? _mm512_maskz_loadu_ps(mask(I % P), c + (I / P) * ldc + 16 * (I % P))
+                    : _mm512_setzero_ps())...};
     for (std::ptrdiff_t k = 0; k < depth; ++k) {
       const float* column = a + k * lda;
       const __m512 c0 = _mm512_maskz_loadu_ps(mask(0), column);
       const __m512 c1 = P > 1 ? _mm512_maskz_loadu_ps(mask(1), column + 16) : c0;
       const __m512 c2 = P > 2 ? _mm512_maskz_loadu_ps(mask(2), column + 32) : c0;
       const float* row = b + k * b_depth;
-      ((acc[I] = _mm512_fmadd_ps(I % P == 0 ? c0 : (I % P == 1 ? c1 : c2), _mm512_set1_ps(row[(I / P) * b_col]),
-                                 acc[I])),
+      ((acc[I] = _mm512_fmadd_ps(I % P == 0 ? c0 : (I % P == 1 ? c1 : c2),
+                                 _mm512_set1_ps(row[(I / P) * b_col]), acc[I])),
        ...);
     }
     (_mm512_mask_storeu_ps(c + (I / P) * ldc + 16 * (I % P), mask(I % P), acc[I]), ...);
-  }(std::make_index_sequence<P * NR>{});
+  };
+  run(std::make_index_sequence<P * NR>{});
 }
 
 // One block of P packets of rows across all columns: tiles of 8 columns, then one narrower tile.
 template <int P, bool Accumulate, int NR = 8>
-inline void product_row_block(std::ptrdiff_t cols, std::ptrdiff_t depth, const float* a, std::ptrdiff_t lda,
-                              const float* b, std::ptrdiff_t b_depth, std::ptrdiff_t b_col, float* c,
-                              std::ptrdiff_t ldc, __mmask16 last) {
+inline void product_row_block(std::ptrdiff_t cols, std::ptrdiff_t depth, const float* a,
+                              std::ptrdiff_t lda, const float* b, std::ptrdiff_t b_depth,
+                              std::ptrdiff_t b_col, float* c, std::ptrdiff_t ldc, __mmask16 last) {
   if constexpr (NR == 8) {
     std::ptrdiff_t j = 0;
     for (; j + 8 <= cols; j += 8)
-      product_tile<P, 8, Accumulate>(depth, a, lda, b + j * b_col, b_depth, b_col, c + j * ldc, ldc, last);
+      product_tile<P, 8, Accumulate>(depth, a, lda, b + j * b_col, b_depth, b_col, c + j * ldc, ldc,
+                                     last);
     if (j < cols)
-      product_row_block<P, Accumulate, 7>(cols - j, depth, a, lda, b + j * b_col, b_depth, b_col, c + j * ldc, ldc,
-                                          last);
+      product_row_block<P, Accumulate, 7>(cols - j, depth, a, lda, b + j * b_col, b_depth, b_col,
+                                          c + j * ldc, ldc, last);
   } else if constexpr (NR > 0) {
     if (cols == NR)
       product_tile<P, NR, Accumulate>(depth, a, lda, b, b_depth, b_col, c, ldc, last);
     else
-      product_row_block<P, Accumulate, NR - 1>(cols, depth, a, lda, b, b_depth, b_col, c, ldc, last);
+      product_row_block<P, Accumulate, NR - 1>(cols, depth, a, lda, b, b_depth, b_col, c, ldc,
+                                               last);
   }
 }
 
 // Rows in blocks of three packets (48); a remainder of four packets runs as two blocks of two, so
 // a 64-row product is 32 + 32 rather than 48 + 16.
 template <bool Accumulate>
-inline void tiled_product(std::ptrdiff_t rows, std::ptrdiff_t cols, std::ptrdiff_t depth, const float* a,
-                          std::ptrdiff_t lda, const float* b, std::ptrdiff_t b_depth, std::ptrdiff_t b_col, float* c,
+inline void tiled_product(std::ptrdiff_t rows, std::ptrdiff_t cols, std::ptrdiff_t depth,
+                          const float* a, std::ptrdiff_t lda, const float* b,
+                          std::ptrdiff_t b_depth, std::ptrdiff_t b_col, float* c,
                           std::ptrdiff_t ldc) {
   const std::ptrdiff_t packets = (rows + 15) / 16;
   const auto tail = static_cast<unsigned>(rows % 16);
   for (std::ptrdiff_t p = 0; p < packets;) {
     const std::ptrdiff_t left = packets - p;
     const std::ptrdiff_t take = (left == 4 || left == 2) ? 2 : (left == 1 ? 1 : 3);
-    const __mmask16 last = (p + take == packets && tail != 0) ? static_cast<__mmask16>((1u << tail) - 1)
-                                                               : static_cast<__mmask16>(0xFFFF);
+    const __mmask16 last = (p + take == packets && tail != 0)
+                               ? static_cast<__mmask16>((1u << tail) - 1)
+                               : static_cast<__mmask16>(0xFFFF);
     const float* ap = a + 16 * p;
     float* cp = c + 16 * p;
     if (take == 3)
@@ -117,8 +125,8 @@ void multiply(Out&& out, const W& w, const X& x) {
   using Scalar = typename std::decay_t<Out>::Scalar;
   if constexpr (std::is_same_v<Scalar, float>) {
     if (detail::use_tiled_product<Scalar>(w.rows(), x.cols())) {
-      detail::tiled_product<false>(w.rows(), x.cols(), w.cols(), w.data(), w.outerStride(), x.data(), 1,
-                                   x.outerStride(), out.data(), out.outerStride());
+      detail::tiled_product<false>(w.rows(), x.cols(), w.cols(), w.data(), w.outerStride(),
+                                   x.data(), 1, x.outerStride(), out.data(), out.outerStride());
       return;
     }
   }
@@ -146,15 +154,18 @@ void add_product_transposed(Out&& out, const D& d, const X& x) {
 /// contiguous, so w is first transposed into `scratch` (rows x cols copies against 2 rows x cols x
 /// batch flops), which grows to the largest w it has held and is reused.
 template <class Out, class W, class D, class Scalar>
-void multiply_transposed(Out&& out, const W& w, const D& d, Eigen::Matrix<Scalar, Eigen::Dynamic, 1>& scratch) {
+void multiply_transposed(Out&& out, const W& w, const D& d,
+                         Eigen::Matrix<Scalar, Eigen::Dynamic, 1>& scratch) {
 #if defined(__AVX512F__)
   if constexpr (std::is_same_v<Scalar, float>) {
     if (detail::use_tiled_product<Scalar>(w.cols(), d.cols())) {
       if (scratch.size() < w.size()) scratch.resize(w.size());
-      Eigen::Map<Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>> transposed(scratch.data(), w.cols(), w.rows());
+      Eigen::Map<Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>> transposed(
+          scratch.data(), w.cols(), w.rows());
       transposed = w.transpose();
-      detail::tiled_product<false>(transposed.rows(), d.cols(), transposed.cols(), transposed.data(), transposed.rows(),
-                                   d.data(), 1, d.outerStride(), out.data(), out.outerStride());
+      detail::tiled_product<false>(transposed.rows(), d.cols(), transposed.cols(),
+                                   transposed.data(), transposed.rows(), d.data(), 1,
+                                   d.outerStride(), out.data(), out.outerStride());
       return;
     }
   }
