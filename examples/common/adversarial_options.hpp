@@ -101,6 +101,10 @@ inline void add_adversarial_options(CLI::App& app, AdversarialOptions& o,
       "--uncentered-encoder-inputs", [&c] { c.center_encoder_inputs = false; },
       "with --standardize-encoder-inputs: divide by the warm-up's sd only, keeping each entry's "
       "zero (a learner ahead of its start has a positive torso_x)");
+  app.add_option("--encoder-recentering", c.encoder_recentering_every,
+                 "with --standardize-encoder-inputs: every N D updates, centre g's inputs on the "
+                 "mean of the replay buffer's states instead of the warm-up's (0: never)")
+      ->check(CLI::NonNegativeNumber);
   app.add_flag("--step-scaled-encoder-inputs", c.scale_encoder_inputs_by_step,
                "with --standardize-encoder-inputs: divide each entry by the sd of its change per "
                "step on the warm-up, not of its value (a steadily drifting torso_x then weighs as "

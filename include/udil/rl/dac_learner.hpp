@@ -92,6 +92,13 @@ struct DacConfig : RunSchedule {
   /// the warm-up (true) instead of the sd of its value, so every entry's step starts with the same
   /// weight in z's step; a torso's steady drift is then not drowned by the jumps of velocities.
   bool scale_encoder_inputs_by_step = false;
+  /// With standardize_encoder_inputs and center_encoder_inputs: every this many D updates (0:
+  /// never), g's input shift becomes the mean of the replay buffer's states, the learner data D
+  /// samples from; the scale stays the warm-up's. With the warm-up's mean, an entry the learner
+  /// holds on one side of it lifts or lowers z's level through its weight's sign alone (a held
+  /// joint angle above it, or the torso x of a learner that stays behind where the warm-up fell);
+  /// centred on the buffer's own mean, no entry has such an offset over D's learner samples.
+  std::int64_t encoder_recentering_every = 0;
   double encoder_learning_rate =
       1e-3;  ///< Adam step size of g (paper, alpha-enc: 1e-3 Hopper/HalfCheetah, 1e-4 Walker).
   /// Adam's epsilon for g. Adam steps every entry by about the learning rate whatever its
@@ -181,6 +188,9 @@ struct DacConfig : RunSchedule {
     validate_schedule("DacConfig");
     if (scale_encoder_inputs_by_step && !standardize_encoder_inputs)
       fail("scale_encoder_inputs_by_step: needs standardize_encoder_inputs");
+    if (encoder_recentering_every < 0) fail("encoder_recentering_every: must be >= 0");
+    if (encoder_recentering_every > 0 && !(standardize_encoder_inputs && center_encoder_inputs))
+      fail("encoder_recentering_every: needs standardize_encoder_inputs with center_encoder_inputs");
     if (encoder_fits_change_only &&
         !(discriminator.transitions && discriminator.features == TransitionFeatures::difference))
       fail("encoder_fits_change_only: needs a discriminator on transitions with difference "
@@ -371,6 +381,8 @@ class DacLearner {
   Encoder& encoder() { return encoder_; }
   /// The discriminator.
   const Discriminator<Eigen::Dynamic, Scalar>& discriminator() const { return discriminator_; }
+  /// The learner's replay buffer (every transition so far, up to its capacity).
+  const ReplayBuffer<Scalar>& replay_buffer() const { return buffer_; }
   /// The expert's transitions as D sees them (stacked [z; z'] per column, or z alone).
   const Matrix& expert_inputs() const { return expert_; }
   /// The learner's environment.
@@ -645,6 +657,9 @@ class DacLearner {
         encoder_.set_input_standardization(nn::Vector<Scalar>::Zero(encoder_.input_dim()),
                                            encoder_.input_inverse_scale());
     }
+    if (config_.encoder_recentering_every > 0 && encoder_.standardizes_inputs() &&
+        discriminator_updates_ % config_.encoder_recentering_every == 0)
+      recenter_encoder_inputs();
     const Eigen::Index b = config_.discriminator_batch;
     buffer_.sample(b, rng_, learner_batch_);
     expert_batch_.resize(expert_.rows(), b);
@@ -692,6 +707,17 @@ class DacLearner {
       encoder_adam_.step(encoder_.parameters(), encoder_.gradients());
       encoder_.clamp_to_logit_bound();
     }
+  }
+
+  // g's input shift <- the mean of the buffer's states (summed in double, column by column: the
+  // buffer holds up to a million of them).
+  void recenter_encoder_inputs() {
+    const auto states = buffer_.observations();
+    Eigen::VectorXd sum = Eigen::VectorXd::Zero(states.rows());
+    for (Eigen::Index j = 0; j < states.cols(); ++j) sum += states.col(j).template cast<double>();
+    encoder_.set_input_standardization(
+        (sum / static_cast<double>(states.cols())).template cast<Scalar>(),
+        encoder_.input_inverse_scale());
   }
 
   // Adds to g's gradients those of its loss for fooling `d` on the learner `batch`, whose D inputs
