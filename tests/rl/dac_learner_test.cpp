@@ -384,16 +384,20 @@ TEST(DacLearner, RecenteredEncoderInputsFollowTheBuffersMeanAndResume) {
   a.train(600);
   EXPECT_EQ(Eigen::VectorXf(a.encoder().input_inverse_scale()),
             Eigen::VectorXf(warm_up.encoder().input_inverse_scale()));
-  const Eigen::VectorXd mean = a.replay_buffer().observations().template cast<double>().rowwise().mean();
+  const Eigen::VectorXd mean =
+      a.replay_buffer().observations().template cast<double>().rowwise().mean();
   // Recentred at the last D update, at most an episode's transitions before the end.
   EXPECT_LT((a.encoder().input_shift().template cast<double>() - mean).cwiseAbs().maxCoeff(), 0.05);
-  EXPECT_GT((a.encoder().input_shift() - warm_up.encoder().input_shift()).cwiseAbs().maxCoeff(), 0.05F);
+  EXPECT_GT((a.encoder().input_shift() - warm_up.encoder().input_shift()).cwiseAbs().maxCoeff(),
+            0.05F);
   b.train(300);
   const auto resumed = restored(b, demos, c);
   resumed->train(300);
   EXPECT_EQ(a.learning_curve(), resumed->learning_curve());
-  EXPECT_EQ(Eigen::VectorXf(a.encoder().input_shift()), Eigen::VectorXf(resumed->encoder().input_shift()));
-  EXPECT_EQ(Eigen::VectorXf(a.encoder().parameters()), Eigen::VectorXf(resumed->encoder().parameters()));
+  EXPECT_EQ(Eigen::VectorXf(a.encoder().input_shift()),
+            Eigen::VectorXf(resumed->encoder().input_shift()));
+  EXPECT_EQ(Eigen::VectorXf(a.encoder().parameters()),
+            Eigen::VectorXf(resumed->encoder().parameters()));
   c.center_encoder_inputs = false;
   EXPECT_THROW(Learner(udil::toy::PointMass{}, demos, c, 7), udil::InvalidArgument);
 }

@@ -190,7 +190,7 @@ struct DacConfig : RunSchedule {
       fail("scale_encoder_inputs_by_step: needs standardize_encoder_inputs");
     if (encoder_recentering_every < 0) fail("encoder_recentering_every: must be >= 0");
     if (encoder_recentering_every > 0 && !(standardize_encoder_inputs && center_encoder_inputs))
-      fail("encoder_recentering_every: needs standardize_encoder_inputs with center_encoder_inputs");
+      fail("encoder_recentering_every: needs centred standardize_encoder_inputs");
     if (encoder_fits_change_only &&
         !(discriminator.transitions && discriminator.features == TransitionFeatures::difference))
       fail("encoder_fits_change_only: needs a discriminator on transitions with difference "
