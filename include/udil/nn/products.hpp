@@ -3,8 +3,8 @@
 /// The three matrix products of an Mlp's passes, out = W x, out = W^T d and out += d x^T, on
 /// column-major operands. Compiled for AVX-512, float products with at least 16 output rows and
 /// 8 columns run a register-tiled kernel (no packing: at RL sizes, 16-256 wide, the operands sit
-/// in L1/L2 and Eigen 3.4's packed 48 x 4 kernel reaches about 60% of the FMA peak against this
-/// kernel's 85-95%, docs/benchmarks-nn.md); everything else is Eigen's product.
+/// in L1/L2; on a 223 GFLOP/s core Eigen 3.4's packed 48 x 4 kernel gave 94-140 GFLOP/s there,
+/// this one 183-208, docs/benchmarks-rl.md); everything else is Eigen's product.
 
 #include <Eigen/Core>
 
