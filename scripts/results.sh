@@ -233,8 +233,8 @@ figure walker_1m_time_hopper_from_cheetah "hopper from cheetah, 1M env steps, se
 figure walker_1m_time_cheetah_from_hopper "cheetah from hopper, 1M env steps (the recipe + D sees the time)" "$distance" \
   "UDIL (64 wide)=docs/runs/walker_1m_time/cheetah_from_hopper_udil_s[0-9]*.csv"
 figure rung3_recenter_200k "rung 3: hopper from cheetah, g's inputs centred on the replay buffer (tuning seeds 100, 101, 103)" "$distance" \
-  "the recipe + D sees the time (to 1M)=docs/runs/rung3_long/hopper_from_cheetah_udil_stddiff_nonneg_every5_stdg_init025_time_s10[013].csv" \
-  "same, g's inputs recentred every 1000 D updates (to 200k)=docs/runs/rung3_recenter/hopper_from_cheetah_udil_recipe_time_recenter1000_s10[013].csv"
+  "the recipe + D sees the time, this binary=docs/runs/rung3_recenter/hopper_from_cheetah_udil_recipe_time_s10[013].csv" \
+  "same, g's inputs recentred every 1000 D updates (seed 103 to 1M)=docs/runs/rung3_recenter/hopper_from_cheetah_udil_recipe_time_recenter1000_s10[013].csv"
 figure walker_1m_time_walker_pairs "the walker pairs, 1M env steps (the recipe + D sees the time)" "$distance" \
   "hopper from walker (UDIL, 64 wide)=docs/runs/walker_1m_time/hopper_from_walker_udil_s[0-9]*.csv" \
   "walker from hopper (UDIL, 64 wide)=docs/runs/walker_1m_time/walker_from_hopper_udil_s[0-9]*.csv"
