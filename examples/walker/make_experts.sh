@@ -3,7 +3,9 @@
 #   examples/walker/make_experts.sh [build-dir]     (default: build)
 # Seeded (TD3 seed 0, demonstration reset seeds 0-19): rerunning with the same binary gives the
 # same files. The shipped files came from a Release build with -DUDIL_NATIVE_ARCH=ON on the
-# development machine; another build or CPU gives slightly different floats, hence other files.
+# development machine, before the tiled AVX-512 products (configure such a build with
+# -DCMAKE_CXX_FLAGS=-DUDIL_NO_TILED_PRODUCTS to repeat them); another build or CPU gives slightly
+# different floats, hence other files.
 # The three bodies train in parallel; the walker's 256-wide networks take the longest (48 min
 # while sharing two cores with another run; hopper 41 s, cheetah 37 s alone).
 set -euo pipefail

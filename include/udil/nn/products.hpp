@@ -4,7 +4,10 @@
 /// column-major operands. Compiled for AVX-512, float products with at least 16 output rows and
 /// 8 columns run a register-tiled kernel (no packing: at RL sizes, 16-256 wide, the operands sit
 /// in L1/L2; on a 223 GFLOP/s core Eigen 3.4's packed 48 x 4 kernel gave 94-140 GFLOP/s there,
-/// this one 183-208, docs/benchmarks-rl.md); everything else is Eigen's product.
+/// this one 183-208, docs/benchmarks-rl.md); everything else is Eigen's product. Defining
+/// UDIL_NO_TILED_PRODUCTS keeps Eigen's product everywhere, as before the kernel existed: a native
+/// build then repeats, bit for bit, results of native binaries built before it (the shipped
+/// walker experts).
 
 #include <Eigen/Core>
 
@@ -12,7 +15,7 @@
 #include <type_traits>
 #include <utility>
 
-#if defined(__AVX512F__)
+#if defined(__AVX512F__) && !defined(UDIL_NO_TILED_PRODUCTS)
 #include <immintrin.h>
 #endif
 
@@ -20,7 +23,7 @@ namespace udil::nn {
 
 namespace detail {
 
-#if defined(__AVX512F__)
+#if defined(__AVX512F__) && !defined(UDIL_NO_TILED_PRODUCTS)
 inline constexpr bool tiled_products = true;
 
 // C (rows x cols, ldc) = or += A (rows x depth, lda, unit row stride) * B, where B(k, j) is
@@ -121,7 +124,7 @@ bool use_tiled_product(Eigen::Index rows, Eigen::Index cols) {
 /// operand column-major with unit inner stride (a Matrix, a Map or a Ref of one).
 template <class Out, class W, class X>
 void multiply(Out&& out, const W& w, const X& x) {
-#if defined(__AVX512F__)
+#if defined(__AVX512F__) && !defined(UDIL_NO_TILED_PRODUCTS)
   using Scalar = typename std::decay_t<Out>::Scalar;
   if constexpr (std::is_same_v<Scalar, float>) {
     if (detail::use_tiled_product<Scalar>(w.rows(), x.cols())) {
@@ -137,7 +140,7 @@ void multiply(Out&& out, const W& w, const X& x) {
 /// out += d * x^T (a layer's weight gradient over a batch); shapes and layout as multiply().
 template <class Out, class D, class X>
 void add_product_transposed(Out&& out, const D& d, const X& x) {
-#if defined(__AVX512F__)
+#if defined(__AVX512F__) && !defined(UDIL_NO_TILED_PRODUCTS)
   using Scalar = typename std::decay_t<Out>::Scalar;
   if constexpr (std::is_same_v<Scalar, float>) {
     if (detail::use_tiled_product<Scalar>(d.rows(), x.rows())) {
@@ -156,7 +159,7 @@ void add_product_transposed(Out&& out, const D& d, const X& x) {
 template <class Out, class W, class D, class Scalar>
 void multiply_transposed(Out&& out, const W& w, const D& d,
                          Eigen::Matrix<Scalar, Eigen::Dynamic, 1>& scratch) {
-#if defined(__AVX512F__)
+#if defined(__AVX512F__) && !defined(UDIL_NO_TILED_PRODUCTS)
   if constexpr (std::is_same_v<Scalar, float>) {
     if (detail::use_tiled_product<Scalar>(w.cols(), d.cols())) {
       if (scratch.size() < w.size()) scratch.resize(w.size());
