@@ -8,6 +8,10 @@
 
 #include <malloc.h>
 
+#if defined(__AVX512F__)
+#include <immintrin.h>
+#endif
+
 namespace {
 
 using Matrix = Eigen::MatrixXf;
@@ -68,6 +72,25 @@ BENCHMARK(product<Kind::multiply_transposed, true>)
 BENCHMARK(product<Kind::multiply_transposed, false>)
     ->Name("multiply_transposed/eigen")
     ->Apply(shapes);
+
+#if defined(__AVX512F__)
+// The ceiling the products are held against: 12 independent chains of 16-wide FMAs, registers
+// only (FMA latency times throughput is under 12 here, so this is the core's FMA peak).
+void fma_peak(benchmark::State& state) {
+  __m512 acc[12];
+  for (int i = 0; i < 12; ++i) acc[i] = _mm512_set1_ps(0.001F * static_cast<float>(i));
+  const __m512 a = _mm512_set1_ps(0.9999F), b = _mm512_set1_ps(1e-5F);
+  constexpr int rounds = 1000;
+  for (auto _ : state) {
+    for (int r = 0; r < rounds; ++r)
+      for (auto& chain : acc) chain = _mm512_fmadd_ps(chain, a, b);
+    benchmark::DoNotOptimize(acc);
+  }
+  state.counters["GFLOPs"] =
+      benchmark::Counter(2.0 * 16 * 12 * rounds, benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(fma_peak);
+#endif
 
 }  // namespace
 

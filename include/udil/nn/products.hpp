@@ -114,8 +114,24 @@ inline constexpr bool tiled_products = false;
 // Below 16 output rows a masked packet is mostly idle, below 8 columns the accumulators form too
 // few independent chains: Eigen's product (or its matrix-vector path) is faster there.
 template <class Scalar>
-bool use_tiled_product(Eigen::Index rows, Eigen::Index cols) {
+constexpr bool tiled_product_applies(Eigen::Index rows, Eigen::Index cols) {
   return tiled_products && std::is_same_v<Scalar, float> && rows >= 16 && cols >= 8;
+}
+
+// out (+)= a * B with B(k, j) = b[k * b_depth + j * b_col], `cols` columns, through the tiled
+// kernel where it applies; false (nothing done) elsewhere. `a` and `out` column-major, unit inner
+// stride.
+template <bool Accumulate, class Out, class A, class Scalar>
+bool try_tiled_product([[maybe_unused]] Out& out, const A& a, [[maybe_unused]] const Scalar* b,
+                       [[maybe_unused]] std::ptrdiff_t b_depth,
+                       [[maybe_unused]] std::ptrdiff_t b_col, Eigen::Index cols) {
+  if (!tiled_product_applies<Scalar>(a.rows(), cols)) return false;
+#if defined(__AVX512F__) && !defined(UDIL_NO_TILED_PRODUCTS)
+  if constexpr (std::is_same_v<Scalar, float>)
+    tiled_product<Accumulate>(a.rows(), cols, a.cols(), a.data(), a.outerStride(), b, b_depth,
+                              b_col, out.data(), out.outerStride());
+#endif
+  return true;
 }
 
 }  // namespace detail
@@ -124,33 +140,15 @@ bool use_tiled_product(Eigen::Index rows, Eigen::Index cols) {
 /// operand column-major with unit inner stride (a Matrix, a Map or a Ref of one).
 template <class Out, class W, class X>
 void multiply(Out&& out, const W& w, const X& x) {
-#if defined(__AVX512F__) && !defined(UDIL_NO_TILED_PRODUCTS)
-  using Scalar = typename std::decay_t<Out>::Scalar;
-  if constexpr (std::is_same_v<Scalar, float>) {
-    if (detail::use_tiled_product<Scalar>(w.rows(), x.cols())) {
-      detail::tiled_product<false>(w.rows(), x.cols(), w.cols(), w.data(), w.outerStride(),
-                                   x.data(), 1, x.outerStride(), out.data(), out.outerStride());
-      return;
-    }
-  }
-#endif
-  out.noalias() = w * x;
+  if (!detail::try_tiled_product<false>(out, w, x.data(), 1, x.outerStride(), x.cols()))
+    out.noalias() = w * x;
 }
 
 /// out += d * x^T (a layer's weight gradient over a batch); shapes and layout as multiply().
 template <class Out, class D, class X>
 void add_product_transposed(Out&& out, const D& d, const X& x) {
-#if defined(__AVX512F__) && !defined(UDIL_NO_TILED_PRODUCTS)
-  using Scalar = typename std::decay_t<Out>::Scalar;
-  if constexpr (std::is_same_v<Scalar, float>) {
-    if (detail::use_tiled_product<Scalar>(d.rows(), x.rows())) {
-      detail::tiled_product<true>(d.rows(), x.rows(), d.cols(), d.data(), d.outerStride(), x.data(),
-                                  x.outerStride(), 1, out.data(), out.outerStride());
-      return;
-    }
-  }
-#endif
-  out.noalias() += d * x.transpose();
+  if (!detail::try_tiled_product<true>(out, d, x.data(), x.outerStride(), 1, x.rows()))
+    out.noalias() += d * x.transpose();
 }
 
 /// out = w^T * d (a gradient passed back through a layer). The tiled kernel wants w^T's columns
@@ -159,22 +157,15 @@ void add_product_transposed(Out&& out, const D& d, const X& x) {
 template <class Out, class W, class D, class Scalar>
 void multiply_transposed(Out&& out, const W& w, const D& d,
                          Eigen::Matrix<Scalar, Eigen::Dynamic, 1>& scratch) {
-#if defined(__AVX512F__) && !defined(UDIL_NO_TILED_PRODUCTS)
-  if constexpr (std::is_same_v<Scalar, float>) {
-    if (detail::use_tiled_product<Scalar>(w.cols(), d.cols())) {
-      if (scratch.size() < w.size()) scratch.resize(w.size());
-      Eigen::Map<Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>> transposed(
-          scratch.data(), w.cols(), w.rows());
-      transposed = w.transpose();
-      detail::tiled_product<false>(transposed.rows(), d.cols(), transposed.cols(),
-                                   transposed.data(), transposed.rows(), d.data(), 1,
-                                   d.outerStride(), out.data(), out.outerStride());
-      return;
-    }
+  if (!detail::tiled_product_applies<Scalar>(w.cols(), d.cols())) {
+    out.noalias() = w.transpose() * d;
+    return;
   }
-#endif
-  static_cast<void>(scratch);
-  out.noalias() = w.transpose() * d;
+  if (scratch.size() < w.size()) scratch.resize(w.size());
+  Eigen::Map<Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>> transposed(scratch.data(),
+                                                                              w.cols(), w.rows());
+  transposed = w.transpose();
+  detail::try_tiled_product<false>(out, transposed, d.data(), 1, d.outerStride(), d.cols());
 }
 
 }  // namespace udil::nn
