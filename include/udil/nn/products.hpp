@@ -1,13 +1,13 @@
 #pragma once
 /// @file
 /// The three matrix products of an Mlp's passes, out = W x, out = W^T d and out += d x^T, on
-/// column-major operands. Compiled for AVX-512, float products with at least 16 output rows and
-/// 8 columns run a register-tiled kernel (no packing: at RL sizes, 16-256 wide, the operands sit
-/// in L1/L2; on a 223 GFLOP/s core Eigen 3.4's packed 48 x 4 kernel gave 94-140 GFLOP/s there,
-/// this one 183-208, docs/benchmarks-rl.md); everything else is Eigen's product. Defining
-/// UDIL_NO_TILED_PRODUCTS keeps Eigen's product everywhere, as before the kernel existed: a native
-/// build then repeats, bit for bit, results of native binaries built before it (the shipped
-/// walker experts).
+/// column-major operands. Compiled for AVX-512, float products with at least 16 output rows and 8
+/// columns run a register-tiled kernel (no packing: at RL sizes, 16-256 wide, the operands sit in
+/// L1/L2; on a core whose FMA peak is 228 GFLOP/s (products benchmark, fma_peak) Eigen 3.4's packed
+/// 48 x 4 kernel gave 94-140 GFLOP/s there, this one 183-208, docs/benchmarks-rl.md); everything
+/// else is Eigen's product. Defining UDIL_NO_TILED_PRODUCTS keeps Eigen's product everywhere, as
+/// before the kernel existed: a native build then repeats, bit for bit, results of native binaries
+/// built before it (the shipped walker experts).
 
 #include <Eigen/Core>
 
