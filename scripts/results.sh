@@ -238,6 +238,22 @@ figure rung3_recenter_200k "rung 3: hopper from cheetah, g's inputs centred on t
 figure walker_1m_time_walker_pairs "the walker pairs, 1M env steps (the recipe + D sees the time)" "$distance" \
   "hopper from walker (UDIL, 64 wide)=docs/runs/walker_1m_time/hopper_from_walker_udil_s[0-9]*.csv" \
   "walker from hopper (UDIL, 64 wide)=docs/runs/walker_1m_time/walker_from_hopper_udil_s[0-9]*.csv"
+for pair in hopper_from_walker walker_from_hopper; do
+  figure "rung2_$pair" "${pair//_/ }, 200k: oracle g against learned g (seeds 100-102)" "$distance" \
+    "oracle g (torso_x)=docs/runs/walker_pairs_200k/${pair}_oracle_embedding1_s10[0-2].csv" \
+    "learned g, embedding cut to torso_x=docs/runs/walker_pairs_200k/${pair}_udil_embedding1_s10[0-2].csv" \
+    "learned g, the elbow's embedding (the recipe)=docs/runs/walker_pairs_200k/${pair}_udil_s10[0-2].csv"
+done
+figure rung3_g_scale_hopper_from_cheetah "hopper from cheetah, 200k: g's Adam, g's weight decay (seeds 100, 101, 103)" "$distance" \
+  "the recipe + D sees the time=docs/runs/rung3_recenter/hopper_from_cheetah_udil_recipe_time_s10[013].csv" \
+  "same, one second moment for all of g=docs/runs/rung3_g_scale/hopper_from_cheetah_udil_shared_second_moment_s10[013].csv" \
+  "same, g's weight decay 0.01=docs/runs/rung3_g_scale/hopper_from_cheetah_udil_weight_decay0.01_s10[013].csv"
+figure rung3_g_scale_walker_pairs "walker pairs, 200k, embedding torso_x: g's weight decay (seeds 100-102)" "$distance" \
+  "hopper from walker=docs/runs/walker_pairs_200k/hopper_from_walker_udil_embedding1_s10[0-2].csv" \
+  "hopper from walker, g's weight decay 0.01=docs/runs/rung3_g_scale/hopper_from_walker_udil_embedding1_weight_decay0.01_s10[0-2].csv" \
+  "walker from hopper=docs/runs/walker_pairs_200k/walker_from_hopper_udil_embedding1_s10[0-2].csv" \
+  "walker from hopper, g's weight decay 0.01=docs/runs/rung3_g_scale/walker_from_hopper_udil_embedding1_weight_decay0.01_s10[0-2].csv" \
+  "walker from hopper, g's weight decay 0.1 (seeds 100-101)=docs/runs/rung3_g_scale/walker_from_hopper_udil_embedding1_weight_decay0.1_s10[01].csv"
 figure toy_rotated_decorrelation "rotated point-mass toy, seeds 0-5 (30k env steps)" "task metric (expert 1.00)" \
   "learned g, price on its outputs' correlation (the toy's default)=docs/runs/toy_rotated/rotated_decorrelation1_s[0-9]*.csv" \
   "learned g, no price=docs/runs/toy_rotated/rotated_nodecorrelation_s[0-9]*.csv" \

@@ -67,6 +67,16 @@ inline void add_adversarial_options(CLI::App& app, AdversarialOptions& o,
                  "(the paper: Adam's 1e-8)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  app.add_flag("--encoder-shared-second-moment", c.encoder_shared_second_moment,
+               "g's Adam divides each entry's step by the root of the mean second moment over all "
+               "of g instead of its own, so entries move in proportion to their gradients (the "
+               "paper: per entry)");
+  app.add_option("--encoder-weight-decay", c.encoder_weight_decay,
+                 "c of c sum W_ij^2 on g's weights in g's loss: D cannot tell a slow learner under "
+                 "a large g from a fast one under a small g; the price prefers the small g (the "
+                 "paper: 0)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   app.add_option("--encoder-every", o.encoder_every,
                  "D steps per g step" + default_of(c.encoder_every))
       ->check(CLI::PositiveNumber);

@@ -58,6 +58,33 @@ TEST(AffineEncoder, GradientsMatchFiniteDifferences) {
                  rng);
 }
 
+TEST(AffineEncoder, WeightPenaltyGradientMatchesFiniteDifferences) {
+  udil::Rng rng(9);
+  Eigen::Array<bool, Eigen::Dynamic, Eigen::Dynamic> support(2, 4);
+  support << true, false, true, true, false, true, true, false;
+  for (const auto range : {udil::WeightRange::symmetric, udil::WeightRange::nonnegative})
+    for (const bool masked : {false, true}) {
+      AffineEncoder<Eigen::Dynamic, double> encoder(
+          {.input_dim = 4,
+           .output_dim = 2,
+           .use_bias = true,
+           .range = range,
+           .init_scale = 2.0,
+           .support = masked ? support : Eigen::Array<bool, Eigen::Dynamic, Eigen::Dynamic>()},
+          rng);
+      const auto penalty = [&](const Eigen::VectorXd& theta) {
+        AffineEncoder<Eigen::Dynamic, double> copy = encoder;
+        copy.parameters() = theta;
+        return 0.7 * copy.weights().squaredNorm();
+      };
+      encoder.zero_gradients();
+      encoder.add_weight_penalty_gradient(0.7);
+      const Eigen::VectorXd numeric = udil::test::numerical_gradient(penalty, encoder.parameters());
+      EXPECT_LT(udil::test::relative_error(encoder.gradients(), numeric), 1e-6);
+      EXPECT_EQ(encoder.gradients().tail(2).norm(), 0.0);  // the bias is not priced
+    }
+}
+
 TEST(AffineEncoder, ForwardIsAffineWithBoundedEntries) {
   udil::Rng rng(5);
   AffineEncoder<2, double> g({.input_dim = 3, .use_bias = true, .max_magnitude = 5.0}, rng);

@@ -69,6 +69,33 @@ TEST(Adam, WeightDecayL2AndDecoupled) {
   EXPECT_DOUBLE_EQ(p(0), 1.9);
 }
 
+TEST(Adam, SharedSecondMomentKeepsTheRatioOfTheSteps) {
+  // With a constant gradient m_hat = g and v_hat = g^2 at every step, so each step moves entry i
+  // by lr g_i / rms(g) (per entry: lr sign(g_i)). 3000 entries span three chunks.
+  const Eigen::Index n = 3000;
+  const Vec g = Vec::LinSpaced(n, -2.0, 4.0), p0 = Vec::LinSpaced(n, 1.0, -1.0);
+  const double rms = std::sqrt(g.squaredNorm() / static_cast<double>(n));
+  const Vec shared =
+      run({.learning_rate = 0.01, .epsilon = 1e-12, .shared_second_moment = true}, p0, {g, g, g});
+  const Vec own = run({.learning_rate = 0.01, .epsilon = 1e-12}, p0, {g, g, g});
+  for (Eigen::Index i = 0; i < n; i += 599) {
+    EXPECT_NEAR(shared(i), p0(i) - 3 * 0.01 * g(i) / rms, 1e-12) << i;
+    EXPECT_NEAR(own(i), p0(i) - 3 * 0.01 * (g(i) > 0 ? 1.0 : -1.0), 1e-9) << i;
+  }
+  // Two entries, changing gradients: step 1 moves by lr g / sqrt(mean g^2) = 0.1 (3, 1) / sqrt(5).
+  Vec q = Vec::Zero(2);
+  Adam<double> adam({.learning_rate = 0.1, .epsilon = 1e-12, .shared_second_moment = true}, 2);
+  adam.step(q, (Vec(2) << 3.0, 1.0).finished());
+  EXPECT_NEAR(q(0), -0.3 / std::sqrt(5.0), 1e-12);
+  EXPECT_NEAR(q(1), -0.1 / std::sqrt(5.0), 1e-12);
+  adam.step(q, (Vec(2) << -1.0, 1.0).finished());
+  // m2 = 0.9 (0.3, 0.1) + 0.1 (-1, 1) = (0.17, 0.19), v2 = 0.999 (0.009, 0.001) + 0.001 (1, 1).
+  const double c1 = 1 - 0.81, c2 = 1 - 0.999 * 0.999;
+  const double root = std::sqrt(((0.999 * 0.009 + 0.001) + (0.999 * 0.001 + 0.001)) / 2 / c2);
+  EXPECT_NEAR(q(0), -0.3 / std::sqrt(5.0) - 0.1 * (0.27 - 0.1) / c1 / root, 1e-12);
+  EXPECT_NEAR(q(1), -0.1 / std::sqrt(5.0) - 0.1 * (0.09 + 0.1) / c1 / root, 1e-12);
+}
+
 TEST(Adam, StateRoundTripContinuesIdentically) {
   Vec p = Vec::LinSpaced(4, -1.0, 1.0), q;
   Vec g = Vec::LinSpaced(4, 0.3, -0.2);

@@ -473,26 +473,60 @@ TEST(DacLearner, EncoderTimeWindowTrainsGAgainstADiscriminatorOfTheEpisodesStart
   EXPECT_THROW(Learner(udil::toy::PointMass{}, demos, c, 7), udil::InvalidArgument);
 }
 
-// Adam's epsilon far above g's gradient: steps proportional to the gradient, so g moves far less
-// than with Adam's default, whose steps are about the learning rate whatever the gradient.
-TEST(DacLearner, LargeEncoderEpsilonScalesGsStepWithItsGradient) {
+// g's weights on the toy at the start and after 300 env steps (one g step per D step), with the
+// tiny config as it is and with `change` applied to it.
+struct GAfterTraining {
+  Eigen::MatrixXf start, as_is, changed;
+};
+template <class Change>
+GAfterTraining g_after_training(Change change) {
   const auto demos = udil::toy::expert_trajectories(5);
   auto c = tiny_config();
   c.encoder_every = 1;
-  Learner adam(udil::toy::PointMass{}, demos, c, 7);
-  c.encoder_epsilon = 1e3;
-  Learner proportional(udil::toy::PointMass{}, demos, c, 7);
-  const Eigen::MatrixXf start = adam.encoder().weights();
-  adam.train(300);
-  proportional.train(300);
-  const auto moved = [&](Learner& l) {
-    return (Eigen::MatrixXf(l.encoder().weights()) - start).norm();
-  };
-  EXPECT_GT(moved(adam), 1e-2);
-  EXPECT_GT(moved(proportional), 0.0);
-  EXPECT_LT(moved(proportional), 0.1 * moved(adam));
+  Learner as_is(udil::toy::PointMass{}, demos, c, 7);
+  change(c);
+  Learner changed(udil::toy::PointMass{}, demos, c, 7);
+  GAfterTraining g{.start = as_is.encoder().weights()};
+  as_is.train(300);
+  changed.train(300);
+  g.as_is = as_is.encoder().weights();
+  g.changed = changed.encoder().weights();
+  return g;
+}
+
+// Adam's epsilon far above g's gradient: steps proportional to the gradient, so g moves far less
+// than with Adam's default, whose steps are about the learning rate whatever the gradient.
+TEST(DacLearner, LargeEncoderEpsilonScalesGsStepWithItsGradient) {
+  const GAfterTraining g = g_after_training([](udil::DacConfig& c) { c.encoder_epsilon = 1e3; });
+  const double adam = (g.as_is - g.start).norm(), proportional = (g.changed - g.start).norm();
+  EXPECT_GT(adam, 1e-2);
+  EXPECT_GT(proportional, 0.0);
+  EXPECT_LT(proportional, 0.1 * adam);
+  auto c = tiny_config();
   c.encoder_epsilon = 0.0;
-  EXPECT_THROW(Learner(udil::toy::PointMass{}, demos, c, 7), udil::InvalidArgument);
+  EXPECT_THROW(Learner(udil::toy::PointMass{}, udil::toy::expert_trajectories(5), c, 7),
+               udil::InvalidArgument);
+}
+
+// The shared second moment reaches g's optimiser: g still moves, and not as per-entry Adam moves
+// it.
+TEST(DacLearner, SharedSecondMomentChangesGsSteps) {
+  const GAfterTraining g =
+      g_after_training([](udil::DacConfig& c) { c.encoder_shared_second_moment = true; });
+  EXPECT_GT((g.changed - g.start).norm(), 1e-2);
+  EXPECT_GT((g.changed - g.as_is).norm(), 1e-3);
+}
+
+// The price on g's weights shrinks g; a negative coefficient is refused.
+TEST(DacLearner, WeightDecayShrinksG) {
+  const GAfterTraining g =
+      g_after_training([](udil::DacConfig& c) { c.encoder_weight_decay = 10.0; });
+  EXPECT_LT(g.changed.norm(), 0.9 * g.start.norm());
+  EXPECT_LT(g.changed.norm(), 0.9 * g.as_is.norm());
+  auto c = tiny_config();
+  c.encoder_weight_decay = -1.0;
+  EXPECT_THROW(Learner(udil::toy::PointMass{}, udil::toy::expert_trajectories(5), c, 7),
+               udil::InvalidArgument);
 }
 
 std::vector<double> fields(const udil::DacStatistics& s) {

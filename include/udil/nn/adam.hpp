@@ -24,6 +24,11 @@ struct AdamConfig {
   double max_grad_norm = 0.0;   ///< clip the gradient's global L2 norm to this value; 0 = no clipping
   bool tensorflow_epsilon = false;      ///< use TF's update lr*sqrt(1-b2^t)/(1-b1^t) * m / (sqrt(v) + eps)
   bool decoupled_weight_decay = false;  ///< AdamW: p -= lr * weight_decay * p instead of L2 in the gradient
+  /// Divide every entry's step by the root of the mean of v over the whole vector instead of its
+  /// own v, so entries move in proportion to their first moments (their ratio kept) while the
+  /// vector's step stays about lr; per-entry Adam moves an entry with a small but steady gradient
+  /// as fast as the one with the large gradient.
+  bool shared_second_moment = false;
   /// Throws udil::InvalidArgument naming the bad field.
   void validate() const {
     auto fail = [](const std::string& what) { throw InvalidArgument("udil::nn::AdamConfig::" + what); };
@@ -82,9 +87,9 @@ class Adam {
     // Chunk by chunk, so each chunk's p, g, m, v stay in L1 across the three vectorised passes
     // (one trip through memory instead of three; the same operations, so the same bits).
     constexpr Eigen::Index chunk = 1024;
-    for (Eigen::Index start = 0; start < m_.size(); start += chunk) {
-      const Eigen::Index len = std::min(chunk, m_.size() - start);
-      auto p = parameters.segment(start, len).array();
+    // The moments of one chunk (l2 enters them as torch's weight_decay does).
+    const auto update_moments = [&](Eigen::Index start, Eigen::Index len) {
+      const auto p = parameters.segment(start, len).array();
       const auto g = gradients.segment(start, len).array();
       auto m = m_.segment(start, len).array();
       auto v = v_.segment(start, len).array();
@@ -95,7 +100,21 @@ class Adam {
         m = b1 * m + (Scalar(1) - b1) * g_scale * g;
         v = b2 * v + (Scalar(1) - b2) * (g_scale * g).square();
       }
-      p -= step_size * m / (v.sqrt() * v_scale + eps);
+    };
+    if (config_.shared_second_moment) {
+      for (Eigen::Index start = 0; start < m_.size(); start += chunk)
+        update_moments(start, std::min(chunk, m_.size() - start));
+      const double mean_v = m_.size() > 0 ? v_.template cast<double>().mean() : 0.0;
+      const auto root = static_cast<Scalar>(std::sqrt(mean_v)) * v_scale;
+      parameters.array() -= step_size * m_.array() / (root + eps);
+      return;
+    }
+    for (Eigen::Index start = 0; start < m_.size(); start += chunk) {
+      const Eigen::Index len = std::min(chunk, m_.size() - start);
+      update_moments(start, len);
+      parameters.segment(start, len).array() -=
+          step_size * m_.segment(start, len).array() /
+          (v_.segment(start, len).array().sqrt() * v_scale + eps);
     }
   }
 

@@ -107,6 +107,16 @@ struct DacConfig : RunSchedule {
   /// proportional to the gradient (momentum SGD with step learning_rate / epsilon), and such
   /// an entry stays (paper: Adam's default, 1e-8).
   double encoder_epsilon = 1e-8;
+  /// g's Adam divides every entry's step by the root of the mean second moment over all of g's
+  /// parameters instead of its own, so g's entries move in proportion to their gradients: per
+  /// entry, a weight on a held joint angle with a small steady gradient grows as fast as the
+  /// torso's with a large one (paper: per entry, Adam's).
+  bool encoder_shared_second_moment = false;
+  /// Coefficient c of c sum_ij W_ij^2 on g's effective weights in g's loss. D's loss is blind to
+  /// trading g's scale against the learner's motion (a learner moving at a third of the
+  /// expert's pace under a g three times larger matches D as well); the price breaks that tie
+  /// toward the smaller g, so toward the learner that covers more ground (paper: 0).
+  double encoder_weight_decay = 0.0;
   /// Discriminator updates per encoder update. The paper's table gives n-enc = 0.01 (Hopper,
   /// HalfCheetah) and 0.1 (Walker), read here as a rate: one encoder step per 100 (or 10) D steps.
   int encoder_every = 100;
@@ -176,6 +186,8 @@ struct DacConfig : RunSchedule {
     if (!(encoder_bound > 0)) fail("encoder_bound: must be > 0");
     if (!(encoder_learning_rate > 0)) fail("encoder_learning_rate: must be > 0");
     if (!(encoder_epsilon > 0)) fail("encoder_epsilon: must be > 0");
+    if (!(encoder_weight_decay >= 0 && std::isfinite(encoder_weight_decay)))
+      fail("encoder_weight_decay: must be a finite number >= 0");
     if (encoder_every < 1) fail("encoder_every: must be >= 1");
     if (expert_subsampling < 1) fail("expert_subsampling: must be >= 1");
     if (!(encoder_decorrelation >= 0)) fail("encoder_decorrelation: must be >= 0");
@@ -429,9 +441,10 @@ class DacLearner {
         expert_(expert_inputs(expert_embedded, config_, rng_)),
         encoder_(encoder ? std::move(*encoder)
                          : make_encoder(env_, embedding_dim(expert_embedded), config_, rng_)),
-        encoder_adam_(
-            {.learning_rate = config_.encoder_learning_rate, .epsilon = config_.encoder_epsilon},
-            encoder_.parameter_count()),
+        encoder_adam_({.learning_rate = config_.encoder_learning_rate,
+                       .epsilon = config_.encoder_epsilon,
+                       .shared_second_moment = config_.encoder_shared_second_moment},
+                      encoder_.parameter_count()),
         discriminator_(
             discriminator_config(embedding_dim(expert_embedded) + extra_entries(config_), config_),
             rng_),
@@ -701,6 +714,8 @@ class DacLearner {
         add_encoder_gradient(discriminator_, learner_inputs_, learner_batch_,
                              config_.encoder_decorrelation > 0);
       }
+      if (config_.encoder_weight_decay > 0)
+        encoder_.add_weight_penalty_gradient(static_cast<Scalar>(config_.encoder_weight_decay));
       if (!encoder_.gradients().allFinite())
         throw NumericalError("DacLearner: the encoder gradient is not finite at env step " +
                              std::to_string(env_steps_) + "; training stopped");
