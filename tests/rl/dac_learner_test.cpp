@@ -486,12 +486,11 @@ GAfterTraining g_after_training(Change change) {
   Learner as_is(udil::toy::PointMass{}, demos, c, 7);
   change(c);
   Learner changed(udil::toy::PointMass{}, demos, c, 7);
-  GAfterTraining g{.start = as_is.encoder().weights()};
+  const Eigen::MatrixXf start = as_is.encoder().weights();
   as_is.train(300);
   changed.train(300);
-  g.as_is = as_is.encoder().weights();
-  g.changed = changed.encoder().weights();
-  return g;
+  return {
+      .start = start, .as_is = as_is.encoder().weights(), .changed = changed.encoder().weights()};
 }
 
 // Adam's epsilon far above g's gradient: steps proportional to the gradient, so g moves far less
