@@ -249,9 +249,9 @@ figure rung3_g_scale_hopper_from_cheetah "hopper from cheetah, 200k: g's Adam, g
   "same, one second moment for all of g=docs/runs/rung3_g_scale/hopper_from_cheetah_udil_shared_second_moment_s10[013].csv" \
   "same, g's weight decay 0.01=docs/runs/rung3_g_scale/hopper_from_cheetah_udil_weight_decay0.01_s10[013].csv" \
   "same, g's bound 3=docs/runs/rung3_g_scale/hopper_from_cheetah_udil_bound3_s10[013].csv"
-figure rung3_g_scale_hopper_from_walker_1m "hopper from walker, embedding torso_x, 1M (seeds 100-101)" "$distance" \
-  "learned g=docs/runs/rung3_g_scale_1m/hopper_from_walker_udil_embedding1_s10[01].csv" \
-  "same, g's weight decay 0.01=docs/runs/rung3_g_scale_1m/hopper_from_walker_udil_embedding1_weight_decay0.01_s10[01].csv"
+figure rung3_g_scale_hopper_from_walker_1m "hopper from walker, embedding torso_x, 1M (seeds 100-102)" "$distance" \
+  "learned g=docs/runs/rung3_g_scale_1m/hopper_from_walker_udil_embedding1_s10[0-2].csv" \
+  "same, g's weight decay 0.01=docs/runs/rung3_g_scale_1m/hopper_from_walker_udil_embedding1_weight_decay0.01_s10[0-2].csv"
 figure rung3_g_scale_walker_pairs "walker pairs, 200k, embedding torso_x: g's weight decay (seeds 100-102)" "$distance" \
   "hopper from walker=docs/runs/walker_pairs_200k/hopper_from_walker_udil_embedding1_s10[0-2].csv" \
   "hopper from walker, g's weight decay 0.01=docs/runs/rung3_g_scale/hopper_from_walker_udil_embedding1_weight_decay0.01_s10[0-2].csv" \
