@@ -258,6 +258,20 @@ figure rung3_g_scale_walker_pairs "walker pairs, 200k, embedding torso_x: g's we
   "walker from hopper=docs/runs/walker_pairs_200k/walker_from_hopper_udil_embedding1_s10[0-2].csv" \
   "walker from hopper, g's weight decay 0.01=docs/runs/rung3_g_scale/walker_from_hopper_udil_embedding1_weight_decay0.01_s10[0-2].csv" \
   "walker from hopper, g's weight decay 0.1 (seeds 100-101)=docs/runs/rung3_g_scale/walker_from_hopper_udil_embedding1_weight_decay0.1_s10[01].csv"
+figure walker_1m_price_hopper_from_walker "hopper from walker, 1M env steps, seeds 0-5: embedding torso_x and g's weight decay 0.01" "$distance" \
+  "UDIL, embedding torso_x, g's weight decay 0.01=docs/runs/walker_1m_price/hopper_from_walker_udil_embedding1_weight_decay0.01_s[0-5].csv" \
+  "the grid's recipe (seeds 0-2)=docs/runs/walker_1m_time/hopper_from_walker_udil_s[0-2].csv"
+figure rung3_early_decision "hopper from walker, 200k, embedding torso_x and g's weight decay 0.01: seeds and three changes" "$distance" \
+  "seeds 100-105=docs/runs/rung3_early_decision/hopper_from_walker_udil_embedding1_weight_decay0.01_s10[0-5].csv" \
+  "seeds 106-108=docs/runs/rung3_early_decision/hopper_from_walker_udil_embedding1_weight_decay0.01_s10[6-8].csv" \
+  "seeds 6-8=docs/runs/rung3_early_decision/hopper_from_walker_udil_embedding1_weight_decay0.01_s[6-8].csv" \
+  "g waits 50k (seeds 100-105)=docs/runs/rung3_early_decision/hopper_from_walker_udil_embedding1_weight_decay0.01_encoder_start50000_s10[0-5].csv" \
+  "g's bound 0.5 (seeds 100-102)=docs/runs/rung3_early_decision/hopper_from_walker_udil_embedding1_weight_decay0.01_bound0.5_s10[0-2].csv" \
+  "ten random warm-up episodes (seeds 100, 106, 107)=docs/runs/rung3_early_decision/hopper_from_walker_udil_embedding1_weight_decay0.01_random_steps10000_s10[0-8].csv"
+figure rung2_cheetah_from_hopper "cheetah from hopper, 200k: oracle g against learned g (seeds 100-102)" "$distance" \
+  "oracle g (torso_x)=docs/runs/walker_pairs_200k/cheetah_from_hopper_oracle_embedding1_s10[0-2].csv" \
+  "learned g, embedding torso_x (seed 100)=docs/runs/walker_pairs_200k/cheetah_from_hopper_udil_embedding1_s10[0-2].csv" \
+  "same, g's weight decay 0.01 (seeds 100-101)=docs/runs/walker_pairs_200k/cheetah_from_hopper_udil_embedding1_weight_decay0.01_s10[0-2].csv"
 figure toy_rotated_decorrelation "rotated point-mass toy, seeds 0-5 (30k env steps)" "task metric (expert 1.00)" \
   "learned g, price on its outputs' correlation (the toy's default)=docs/runs/toy_rotated/rotated_decorrelation1_s[0-9]*.csv" \
   "learned g, no price=docs/runs/toy_rotated/rotated_nodecorrelation_s[0-9]*.csv" \

@@ -79,6 +79,7 @@ struct ImitationRun {
   std::optional<double> exploration_noise;        ///< Std of the Gaussian exploration noise.
   std::optional<Eigen::Index> batch;              ///< Minibatch size.
   std::optional<double> discount;                 ///< gamma.
+  std::optional<std::uint64_t> random_steps;      ///< Uniform-random env steps before learning.
   std::string csv;                      ///< Learning curve as CSV (empty: none).
   std::string checkpoint;               ///< Checkpoint file (empty: none).
   std::uint64_t checkpoint_interval = 50'000;  ///< Env steps between checkpoints.
@@ -110,6 +111,11 @@ inline void add_run_options(CLI::App& app, ImitationRun& run) {
       ->check(CLI::PositiveNumber);
   app.add_option("--discount", run.discount, "policy learner's discount (default: 0.99)")
       ->check(CLI::Range(0.0, 1.0));
+  app.add_option("--random-steps", run.random_steps,
+                 "env steps of uniform random actions before learning; with g on standardised "
+                 "states, also what g's input statistics are taken from (default: TD3 DAC's "
+                 "1000, which DAC raised to 10000 for HalfCheetah; SAC 5000)")
+      ->check(CLI::PositiveNumber);
   app.add_option("--csv", run.csv,
                  "learning curve as CSV (env_steps,score_mean,score_standard_error, then the "
                  "training statistics)");
@@ -147,6 +153,7 @@ inline Td3Config imitation_td3_config(const ImitationRun& run) {
   c.exploration_noise = run.exploration_noise.value_or(c.exploration_noise);
   c.batch_size = run.batch.value_or(c.batch_size);
   c.discount = run.discount.value_or(c.discount);
+  c.random_steps = run.random_steps.value_or(c.random_steps);
   return c;
 }
 
@@ -161,6 +168,7 @@ inline SacConfig imitation_sac_config(const ImitationRun& run) {
   c.critic_hidden = {run.hidden, run.hidden};
   c.batch_size = run.batch.value_or(256);
   c.discount = run.discount.value_or(c.discount);
+  c.random_steps = run.random_steps.value_or(c.random_steps);
   c.actor_learning_rate = c.critic_learning_rate = c.temperature_learning_rate = 3e-4;
   return c;
 }

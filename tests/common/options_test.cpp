@@ -106,20 +106,25 @@ TEST(RunOptions, PolicyLearnerSettingsKeepTheLearnersDefaultsUnlessGiven) {
   EXPECT_EQ(td3.exploration_noise, dac.exploration_noise);
   EXPECT_EQ(td3.batch_size, dac.batch_size);
   EXPECT_EQ(td3.discount, dac.discount);
+  EXPECT_EQ(td3.random_steps, dac.random_steps);
   EXPECT_EQ(udil::examples::imitation_sac_config(parse_run({})).batch_size, 256);
+  EXPECT_EQ(udil::examples::imitation_sac_config(parse_run({})).random_steps,
+            udil::SacConfig{}.random_steps);
 
   const udil::examples::ImitationRun set =
       parse_run({"--actor-lr-halving", "0", "--exploration-noise", "0.3", "--batch", "64",
-                 "--discount", "0.95"});
+                 "--discount", "0.95", "--random-steps", "10000"});
   const udil::Td3Config changed = udil::examples::imitation_td3_config(set);
   EXPECT_EQ(changed.actor_lr_halving_period, 0U);
   EXPECT_EQ(changed.exploration_noise, 0.3);
   EXPECT_EQ(changed.batch_size, 64);
   EXPECT_EQ(changed.discount, 0.95);
-  const udil::SacConfig sac =
-      udil::examples::imitation_sac_config(parse_run({"--batch", "64", "--discount", "0.95"}));
+  EXPECT_EQ(changed.random_steps, 10000U);
+  const udil::SacConfig sac = udil::examples::imitation_sac_config(
+      parse_run({"--batch", "64", "--discount", "0.95", "--random-steps", "2000"}));
   EXPECT_EQ(sac.batch_size, 64);
   EXPECT_EQ(sac.discount, 0.95);
+  EXPECT_EQ(sac.random_steps, 2000U);
 }
 
 TEST(RunOptions, RejectsTd3SettingsForSacAndImpossibleValues) {
@@ -129,6 +134,7 @@ TEST(RunOptions, RejectsTd3SettingsForSacAndImpossibleValues) {
                udil::InvalidArgument);
   EXPECT_THROW(parse_run({"--discount", "1.5"}), CLI::ValidationError);
   EXPECT_THROW(parse_run({"--batch", "0"}), CLI::ValidationError);
+  EXPECT_THROW(parse_run({"--random-steps", "0"}), CLI::ValidationError);
   EXPECT_THROW(parse_run({"--exploration-noise", "-0.1"}), CLI::ValidationError);
 }
 
