@@ -258,10 +258,10 @@ figure rung3_g_scale_walker_pairs "walker pairs, 200k, embedding torso_x: g's we
   "walker from hopper=docs/runs/walker_pairs_200k/walker_from_hopper_udil_embedding1_s10[0-2].csv" \
   "walker from hopper, g's weight decay 0.01=docs/runs/rung3_g_scale/walker_from_hopper_udil_embedding1_weight_decay0.01_s10[0-2].csv" \
   "walker from hopper, g's weight decay 0.1 (seeds 100-101)=docs/runs/rung3_g_scale/walker_from_hopper_udil_embedding1_weight_decay0.1_s10[01].csv"
-figure walker_1m_price_hopper_from_walker "hopper from walker, 1M env steps, seeds 0-5: embedding torso_x and g's weight decay 0.01" "$distance" \
+figure walker_1m_price_hopper_from_walker "hopper from walker, 1M env steps, final seeds 0-5" "$distance" \
   "UDIL, embedding torso_x, g's weight decay 0.01=docs/runs/walker_1m_price/hopper_from_walker_udil_embedding1_weight_decay0.01_s[0-5].csv" \
   "the grid's recipe (seeds 0-2)=docs/runs/walker_1m_time/hopper_from_walker_udil_s[0-2].csv"
-figure rung3_early_decision "hopper from walker, 200k, embedding torso_x and g's weight decay 0.01: seeds and three changes" "$distance" \
+figure rung3_early_decision "hopper from walker, 200k, torso_x, weight decay 0.01: seeds, changes" "$distance" \
   "seeds 100-105=docs/runs/rung3_early_decision/hopper_from_walker_udil_embedding1_weight_decay0.01_s10[0-5].csv" \
   "seeds 106-108=docs/runs/rung3_early_decision/hopper_from_walker_udil_embedding1_weight_decay0.01_s10[6-8].csv" \
   "seeds 6-8=docs/runs/rung3_early_decision/hopper_from_walker_udil_embedding1_weight_decay0.01_s[6-8].csv" \
