@@ -14,7 +14,8 @@ figure() {
   local args=() spec label files
   for spec in "$@"; do
     label="${spec%%=*}"
-    files=$(ls ${spec#*=} | paste -sd, -)
+    # One or more globs after '=': files in the globs' order, each glob's sorted.
+    files=$(for glob in ${spec#*=}; do ls $glob; done | paste -sd, -)
     args+=(--series "$label=$files")
   done
   "$curves" "${args[@]}" --title "$title" --x-label "learner env steps" --y-label "$ylabel" \
@@ -262,7 +263,7 @@ figure walker_1m_price_hopper_from_walker "hopper from walker, 1M env steps, fin
   "UDIL, embedding torso_x, g's weight decay 0.01=docs/runs/walker_1m_price/hopper_from_walker_udil_embedding1_weight_decay0.01_s[0-5].csv" \
   "the grid's recipe (seeds 0-2)=docs/runs/walker_1m_time/hopper_from_walker_udil_s[0-2].csv"
 figure rung3_early_decision "hopper from walker, 200k, torso_x, weight decay 0.01: seeds, changes" "$distance" \
-  "seeds 100-105=docs/runs/rung3_early_decision/hopper_from_walker_udil_embedding1_weight_decay0.01_s10[0-5].csv" \
+  "seeds 100-105=docs/runs/rung3_g_scale/hopper_from_walker_udil_embedding1_weight_decay0.01_s10[0-2].csv docs/runs/rung3_early_decision/hopper_from_walker_udil_embedding1_weight_decay0.01_s10[3-5].csv" \
   "seeds 106-108=docs/runs/rung3_early_decision/hopper_from_walker_udil_embedding1_weight_decay0.01_s10[6-8].csv" \
   "seeds 6-8=docs/runs/rung3_early_decision/hopper_from_walker_udil_embedding1_weight_decay0.01_s[6-8].csv" \
   "g waits 50k (seeds 100-105)=docs/runs/rung3_early_decision/hopper_from_walker_udil_embedding1_weight_decay0.01_encoder_start50000_s10[0-5].csv" \
