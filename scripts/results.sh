@@ -8,7 +8,8 @@ curves="${1:-build}/examples/curves/udil-curves"
 [[ -x "$curves" ]] || { echo "results.sh: $curves not built" >&2; exit 1; }
 mkdir -p docs/figures docs/tables
 
-# figure NAME TITLE Y-LABEL SERIES... (each SERIES is LABEL=glob of CSVs, one per seed)
+# figure NAME TITLE Y-LABEL SERIES... (each SERIES is LABEL=glob of CSVs, one per seed); with
+# UP_TO=N in the environment, every run's evaluations after N env steps are left out.
 figure() {
   local name="$1" title="$2" ylabel="$3"; shift 3
   local args=() spec label files
@@ -18,7 +19,7 @@ figure() {
     files=$(for glob in ${spec#*=}; do ls $glob; done | paste -sd, -)
     args+=(--series "$label=$files")
   done
-  "$curves" "${args[@]}" --title "$title" --x-label "learner env steps" --y-label "$ylabel" \
+  "$curves" "${args[@]}" ${UP_TO:+--up-to "$UP_TO"} --title "$title" --x-label "learner env steps" --y-label "$ylabel" \
     --png "docs/figures/$name.png" --markdown "docs/tables/$name.md" > /dev/null
   echo "docs/figures/$name.png, docs/tables/$name.md"
 }

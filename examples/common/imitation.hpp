@@ -7,8 +7,11 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <filesystem>
+#include <functional>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -85,6 +88,10 @@ struct ImitationRun {
   std::uint64_t checkpoint_interval = 50'000;  ///< Env steps between checkpoints.
   std::string
       embedding_dump;  ///< Adversarial methods: CSV of g(s) and the expert's z (empty: none).
+  /// Adversarial methods: learners started side by side, each trained `candidate_steps` env
+  /// steps; the one whose D is fooled most is continued (see best_candidate). 1: a single run.
+  int candidates = 1;
+  std::uint64_t candidate_steps = 50'000;  ///< Env steps of each candidate.
 };
 
 /// Adds the options of `run` (all but `method`, whose choices differ per program) to `app`.
@@ -131,6 +138,17 @@ inline void add_run_options(CLI::App& app, ImitationRun& run) {
                  "eval_seed + i) to this CSV: source,episode,t, then one column per embedding "
                  "entry (with --checkpoint and --steps at the checkpoint's, a finished run is "
                  "only dumped)");
+  app.add_option("--candidates", run.candidates,
+                 "adversarial methods: start this many learners (seeds seed + k * 2^32; k = 0 is "
+                 "the single run), train each --candidate-steps env steps and continue the one "
+                 "whose D is fooled most (lowest accuracy over its last evaluation interval). "
+                 "--steps counts its own env steps; the others' come on top. Each candidate's CSV "
+                 "and checkpoint are the run's with .candidate<k> before the extension")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--candidate-steps", run.candidate_steps, "env steps of each of --candidates")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
 }
 
 /// Adds --method, choosing among `choices` (command-line names, see method_names).
@@ -350,28 +368,121 @@ DacLearner<Env> make_adversarial_learner(
                                    run.seed);
 }
 
+/// The seed of candidate `k` of a run with `seed` (k = 0: the run's own, so candidate 0 is the
+/// single run).
+inline std::uint64_t candidate_seed(std::uint64_t seed, int k) {
+  return seed + (static_cast<std::uint64_t>(k) << 32);
+}
+
+/// `path` with ".candidate<k>" before its extension ("run.csv" -> "run.candidate1.csv"); empty
+/// stays empty.
+inline std::string candidate_path(const std::string& path, int k) {
+  if (path.empty()) return path;
+  const std::filesystem::path p(path);
+  return (p.parent_path() /
+          (p.stem().string() + ".candidate" + std::to_string(k) + p.extension().string()))
+      .string();
+}
+
+/// Throws `InvalidArgument` unless `run`'s candidates can be trained and told apart.
+inline void check_candidates(const ImitationRun& run) {
+  if (run.candidates < 1)
+    throw InvalidArgument("--candidates " + std::to_string(run.candidates) + ": must be >= 1");
+  if (run.candidates == 1) return;
+  if (run.candidate_steps < run.eval_interval || run.candidate_steps > run.steps)
+    throw InvalidArgument("--candidate-steps " + std::to_string(run.candidate_steps) +
+                          ": must be at least --eval-interval (" +
+                          std::to_string(run.eval_interval) +
+                          ", D's accuracy is read at an "
+                          "evaluation) and at most --steps (" +
+                          std::to_string(run.steps) + ")");
+}
+
+/// The candidates of `run` (see --candidates): learner k from `make(run with candidate k's seed,
+/// steps, CSV and checkpoint)`, trained to run.candidate_steps (continued from its checkpoint if
+/// one exists) and reported to its own CSV. Returns the one whose D is fooled most, which is the
+/// adversarial objective itself: D's accuracy over the candidate's last evaluation interval, the
+/// lowest kept (ties: the first). Its CSV becomes run.csv and its state run.checkpoint.
+template <class Learner, class MakeLearner, class ColumnsOf>
+std::unique_ptr<Learner> best_candidate(const ImitationRun& run, const std::string& metric,
+                                        const MakeLearner& make, const ColumnsOf& columns) {
+  std::unique_ptr<Learner> best;
+  int best_k = 0;
+  for (int k = 0; k < run.candidates; ++k) {
+    ImitationRun c = run;
+    c.seed = candidate_seed(run.seed, k);
+    c.steps = run.candidate_steps;
+    c.csv = candidate_path(run.csv, k);
+    c.checkpoint = candidate_path(run.checkpoint, k);
+    c.candidates = 1;
+    std::unique_ptr<Learner> learner = make(c);
+    CurveReport report(c.csv, metric, c.steps, resume_from_checkpoint(*learner, c.checkpoint));
+    train_and_report(*learner, c, report, columns);
+    const double accuracy = learner->statistics().discriminator_accuracy;
+    if (!std::isfinite(accuracy))
+      throw InvalidArgument("--candidate-steps " + std::to_string(run.candidate_steps) +
+                            ": candidate " + std::to_string(k) +
+                            " has no D accuracy at its last evaluation (D had not started; give "
+                            "more steps than the random ones)");
+    std::printf("candidate %d (seed %llu): D accuracy %.6f at %llu env steps\n", k,
+                static_cast<unsigned long long>(c.seed), accuracy,
+                static_cast<unsigned long long>(learner->env_steps()));
+    if (!best || accuracy < best->statistics().discriminator_accuracy) {
+      best = std::move(learner);
+      best_k = k;
+    }
+  }
+  std::printf("continuing candidate %d\n", best_k);
+  std::fflush(stdout);
+  if (!run.csv.empty())
+    std::filesystem::copy_file(candidate_path(run.csv, best_k), run.csv,
+                               std::filesystem::copy_options::overwrite_existing);
+  if (!run.checkpoint.empty()) best->save_checkpoint(run.checkpoint);
+  return best;
+}
+
+/// Makes the training and the evaluation environment of one learner.
+template <class Env>
+using EnvironmentsMaker = std::function<std::pair<Env, Env>()>;
+
 /// UDIL (or an ablation, see adversarial_config) on `Env`: learns the policy, g and D from the
 /// expert's embedded trajectories, or the policy and D with g fixed to `encoder` if one is given
 /// (the oracle); reports the training statistics and g beside each evaluation and prints D's
-/// accuracy and the size of g at the end. Training and evaluation run on `training` and
-/// `evaluation` (fresh `Env`s unless given).
+/// accuracy and the size of g at the end. With run.candidates > 1, the best of that many starts
+/// is continued (best_candidate). Training and evaluation run on the environments `environments`
+/// makes (fresh `Env`s if it is empty).
 template <Environment Env>
 void run_adversarial(const std::vector<Eigen::MatrixXd>& expert_embedded, const DacConfig& config,
                      const ImitationRun& run, const std::string& metric,
                      const EntryNames& names = {},
-                     std::optional<AffineEncoder<Eigen::Dynamic, float>> encoder = std::nullopt,
-                     Env training = Env{}, Env evaluation = Env{}) {
-  DacLearner<Env> learner = make_adversarial_learner<Env>(
-      expert_embedded, config, run, std::move(encoder), std::move(training), std::move(evaluation));
-  CurveReport report(run.csv, metric, run.steps, resume_from_checkpoint(learner, run.checkpoint));
-  train_and_report(learner, run, report, [&](DacLearner<Env>& l) {
+                     const std::optional<AffineEncoder<Eigen::Dynamic, float>>& encoder = {},
+                     const EnvironmentsMaker<Env>& environments = {}) {
+  check_candidates(run);
+  const auto make = [&](const ImitationRun& r) {
+    auto [training, evaluation] = environments ? environments() : std::pair<Env, Env>{};
+    return std::make_unique<DacLearner<Env>>(make_adversarial_learner<Env>(
+        expert_embedded, config, r, encoder, std::move(training), std::move(evaluation)));
+  };
+  const auto columns = [&](DacLearner<Env>& l) {
     return adversarial_columns(l, names.state, names.embedding);
-  });
+  };
+  std::unique_ptr<DacLearner<Env>> learner;
+  std::optional<std::uint64_t> resumed;
+  // Once the choice is made, the run's own checkpoint holds the chosen candidate.
+  if (run.candidates > 1 && (run.checkpoint.empty() || !std::filesystem::exists(run.checkpoint))) {
+    learner = best_candidate<DacLearner<Env>>(run, metric, make, columns);
+    resumed = learner->env_steps();
+  } else {
+    learner = make(run);
+    resumed = resume_from_checkpoint(*learner, run.checkpoint);
+  }
+  CurveReport report(run.csv, metric, run.steps, resumed);
+  train_and_report(*learner, run, report, columns);
   std::printf("discriminator accuracy %.3f, |W| of g %.3f\n",
-              learner.statistics().discriminator_accuracy,
-              static_cast<double>(learner.encoder().weights().norm()));
+              learner->statistics().discriminator_accuracy,
+              static_cast<double>(learner->encoder().weights().norm()));
   if (!run.embedding_dump.empty())
-    dump_embeddings<Env>(learner, expert_embedded, run, names.embedding);
+    dump_embeddings<Env>(*learner, expert_embedded, run, names.embedding);
 }
 
 /// GWIL (the paper's other baseline) on `Env` from one expert trajectory of full states; nothing
@@ -380,6 +491,8 @@ void run_adversarial(const std::vector<Eigen::MatrixXd>& expert_embedded, const 
 template <Environment Env>
 void run_gwil(const Eigen::MatrixXd& expert_states, std::int64_t horizon, const ImitationRun& run,
               const std::string& metric) {
+  if (run.candidates > 1)
+    throw InvalidArgument("--candidates: for the adversarial methods only (GWIL has no D)");
   GwilConfig config;
   config.td3 = imitation_td3_config(run);
   config.td3.actor_lr_halving_period = run.actor_lr_halving.value_or(0);

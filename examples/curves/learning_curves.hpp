@@ -175,6 +175,16 @@ inline RunCurve read_run_csv(const std::string& path, const std::string& column 
   return parse_run_csv(in, path, column);
 }
 
+/// `run` without its evaluations after `last_steps` env steps (a budget shorter than the run's).
+/// Throws InvalidArgument if none is left.
+inline RunCurve up_to(RunCurve run, std::uint64_t last_steps) {
+  std::erase_if(run.points, [&](const RunPoint& p) { return p.env_steps > last_steps; });
+  if (run.points.empty())
+    throw InvalidArgument(run.source + ": no evaluation at or before " +
+                          std::to_string(last_steps) + " env steps");
+  return run;
+}
+
 /// Aggregates the runs of one method (seeds) at the env steps present in every run: mean of their
 /// values and its standard error across runs (sample standard deviation / sqrt(runs), 0 for a
 /// single run). Throws InvalidArgument for no runs, a run without points, or runs that share no

@@ -4,10 +4,13 @@
 #include <CLI/CLI.hpp>
 
 #include <array>
+#include <cstdint>
 #include <cstdio>
 #include <exception>
 #include <fstream>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <udil/core/errors.hpp>
@@ -32,6 +35,7 @@ struct Options {
   std::string png;
   std::string markdown;
   int digits = 3;
+  std::optional<std::uint64_t> up_to;  // leave out evaluations after this many env steps
 };
 
 // Matplotlib's default ("tab10") colours: ten that stay distinguishable, also as light bands.
@@ -79,7 +83,10 @@ int run(const Options& o) {
   for (const std::string& spec : o.series) {
     const SeriesFiles s = parse_series(spec);
     std::vector<udil::examples::RunCurve> runs;
-    for (const std::string& file : s.files) runs.push_back(udil::examples::read_run_csv(file, o.column));
+    for (const std::string& file : s.files) {
+      udil::examples::RunCurve r = udil::examples::read_run_csv(file, o.column);
+      runs.push_back(o.up_to ? udil::examples::up_to(std::move(r), *o.up_to) : std::move(r));
+    }
     udil::examples::AggregateCurve curve = udil::examples::aggregate_runs(runs);
     std::string dropped;
     for (std::size_t r = 0; r < runs.size(); ++r)
@@ -147,6 +154,9 @@ int main(int argc, char** argv) {
   app.add_option("--digits", o.digits, "decimals of the table's numbers")
       ->check(CLI::Range(0, 12))
       ->capture_default_str();
+  app.add_option("--up-to", o.up_to,
+                 "leave out every run's evaluations after this many env steps (a shorter budget: "
+                 "the table's point is then each run's last at or before it)");
   CLI11_PARSE(app, argc, argv);
   try {
     return run(o);

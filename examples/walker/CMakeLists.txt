@@ -34,6 +34,23 @@ if(UDIL_BUILD_TESTS)
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/resume_test
                    "-DARGS=--expert;hopper;--learner;hopper;--hidden;16;--eval-interval;1000;--eval-episodes;1;--discriminator-input;standardized-difference;--encoder-loss;non-saturating;--encoder-every;5"
                    -P ${PROJECT_SOURCE_DIR}/tests/run_resume.cmake)
+  # The best of several starts: the chosen candidate continued = the single run of its seed, and
+  # stopped after the choice and continued = uninterrupted.
+  add_test(NAME walker_imitate_candidates
+           COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:udil-walker-imitate>
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/candidates_test -DCANDIDATES=3
+                   -DCANDIDATE_STEPS=1000 -DSTEPS=2000
+                   "-DARGS=--expert;hopper;--learner;hopper;--embedding;1;--hidden;16;--random-steps;500;--eval-interval;1000;--eval-episodes;1"
+                   -P ${PROJECT_SOURCE_DIR}/tests/candidates.cmake)
+  add_test(NAME walker_imitate_candidates_resume
+           COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:udil-walker-imitate>
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/candidates_resume_test
+                   "-DARGS=--expert;hopper;--learner;hopper;--embedding;1;--hidden;16;--random-steps;500;--eval-interval;1000;--eval-episodes;1;--candidates;2;--candidate-steps;1000"
+                   -P ${PROJECT_SOURCE_DIR}/tests/run_resume.cmake)
+  add_test(NAME walker_imitate_candidates_not_gwil
+           COMMAND udil-walker-imitate --method gwil --candidates 2 --steps 10)
+  set_tests_properties(walker_imitate_candidates_not_gwil PROPERTIES
+    PASS_REGULAR_EXPRESSION "--candidates: for the adversarial methods only")
   # The same for GWIL (checkpoints at episode ends, as DAC's).
   add_test(NAME walker_imitate_gwil_resume
            COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:udil-walker-imitate>

@@ -14,6 +14,7 @@
 #include <exception>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "walker/environment.hpp"
@@ -56,14 +57,15 @@ void run(const Options& o) {
   config.learner_horizon = static_cast<std::uint64_t>(learner_env.spec().horizon);
   if (!o.end_when_fallen) {
     udil::examples::run_adversarial<LearnerEnv>(expert.embedded, config, run, "distance", entries,
-                                                std::move(oracle));
+                                                oracle);
     return;
   }
   config.absorbing_terminals = true;
   using Ending = EndWhenFallen<LearnerEnv>;
-  udil::examples::run_adversarial<Ending>(expert.embedded, config, run, "distance", entries,
-                                          std::move(oracle), Ending(LearnerEnv{}, true),
-                                          Ending(LearnerEnv{}, false));
+  udil::examples::run_adversarial<Ending>(
+      expert.embedded, config, run, "distance", entries, oracle, [] {
+        return std::pair{Ending(LearnerEnv{}, true), Ending(LearnerEnv{}, false)};
+      });
 }
 
 }  // namespace

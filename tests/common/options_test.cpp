@@ -138,4 +138,29 @@ TEST(RunOptions, RejectsTd3SettingsForSacAndImpossibleValues) {
   EXPECT_THROW(parse_run({"--exploration-noise", "-0.1"}), CLI::ValidationError);
 }
 
+TEST(RunOptions, CandidatesHaveDistinctSeedsAndFilesAndStepsThatFitTheRun) {
+  using udil::examples::candidate_path;
+  using udil::examples::candidate_seed;
+  EXPECT_EQ(candidate_seed(7, 0), 7U);  // candidate 0 is the single run
+  EXPECT_EQ(candidate_seed(7, 2), 7U + (2ULL << 32));
+  EXPECT_EQ(candidate_path("runs/a.csv", 1), "runs/a.candidate1.csv");
+  EXPECT_EQ(candidate_path("a", 2), "a.candidate2");
+  EXPECT_EQ(candidate_path("", 1), "");
+
+  const udil::examples::ImitationRun single = parse_run({});
+  EXPECT_EQ(single.candidates, 1);
+  EXPECT_NO_THROW(udil::examples::check_candidates(single));
+  EXPECT_NO_THROW(udil::examples::check_candidates(
+      parse_run({"--candidates", "3", "--candidate-steps", "10000", "--eval-interval", "5000"})));
+  EXPECT_THROW(parse_run({"--candidates", "0"}), CLI::ValidationError);
+  // D's accuracy is read at an evaluation, and a candidate cannot outrun the run.
+  EXPECT_THROW(udil::examples::check_candidates(parse_run(
+                   {"--candidates", "2", "--candidate-steps", "1000", "--eval-interval", "5000"})),
+               udil::InvalidArgument);
+  EXPECT_THROW(
+      udil::examples::check_candidates(parse_run({"--candidates", "2", "--candidate-steps", "50000",
+                                                  "--steps", "20000", "--eval-interval", "5000"})),
+      udil::InvalidArgument);
+}
+
 }  // namespace

@@ -162,6 +162,14 @@ TEST(Aggregate, TwoRunsAndOneRun) {
   EXPECT_EQ(c1.points[1].standard_error, 0.0);
 }
 
+TEST(Aggregate, UpToAShorterBudgetEndsAtItsLastEvaluation) {
+  const RunCurve cut = udil::examples::up_to(run("a", {100, 200, 300}, {1.0, 2.0, 3.0}), 250);
+  ASSERT_EQ(cut.points.size(), 2u);
+  EXPECT_EQ(cut.points.back().env_steps, 200u);
+  EXPECT_EQ(udil::examples::up_to(run("a", {100, 200}, {1.0, 2.0}), 200).points.size(), 2u);
+  EXPECT_THROW(udil::examples::up_to(run("a", {100}, {1.0}), 99), udil::InvalidArgument);
+}
+
 TEST(Aggregate, MismatchedStepsUseTheCommonOnes) {
   // b stopped early, c evaluated at an extra step and missed 300: the common steps are 100 and 200.
   const std::vector<RunCurve> runs{run("a", {100, 200, 300, 400}, {0.1, 0.2, 0.3, 0.4}),
