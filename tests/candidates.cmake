@@ -1,18 +1,21 @@
 # --candidates K continues the candidate whose D is fooled most, and that run is the single run of
-# the winner's seed: the CSVs agree byte for byte. Run by CTest with -DPROGRAM=<program>
-# -DWORK=<scratch folder> -DARGS=<run options, ;-separated> -DCANDIDATES=<K>
-# -DCANDIDATE_STEPS=<each candidate's env steps> -DSTEPS=<the whole run>.
+# the winner's seed: the CSVs agree byte for byte. A candidate already trained (candidate 0, as
+# the single run of the run's seed under its file names) is continued from its checkpoint.
+# Run by CTest with -DPROGRAM=<program> -DWORK=<scratch folder> -DARGS=<run options but --seed,
+# ;-separated> -DSEED=<the run's seed> -DCANDIDATES=<K> -DCANDIDATE_STEPS=<each candidate's env
+# steps> -DSTEPS=<the whole run>.
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
-function(run name)
-  execute_process(COMMAND "${PROGRAM}" ${ARGS} --steps ${STEPS} --csv "${WORK}/${name}.csv" ${ARGN}
+function(run name seed)
+  execute_process(COMMAND "${PROGRAM}" ${ARGS} --seed ${seed} --steps ${STEPS}
+                          --csv "${WORK}/${name}.csv" ${ARGN}
                   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "${PROGRAM} (${name}) failed (${rc}):\n${out}\n${err}")
   endif()
   set(last_output "${out}" PARENT_SCOPE)
 endfunction()
-run(best --candidates ${CANDIDATES} --candidate-steps ${CANDIDATE_STEPS})
+run(best ${SEED} --candidates ${CANDIDATES} --candidate-steps ${CANDIDATE_STEPS})
 string(REGEX MATCHALL "candidate [0-9]+ \\(seed [0-9]+\\): D accuracy [0-9.]+" lines
        "${last_output}")
 list(LENGTH lines count)
@@ -47,9 +50,27 @@ endif()
 if(NOT EXISTS "${WORK}/best.candidate${best_k}.csv")
   message(FATAL_ERROR "no CSV of candidate ${best_k}")
 endif()
-run(single --seed ${best_seed})
+run(single ${best_seed})
 file(READ "${WORK}/best.csv" best)
 file(READ "${WORK}/single.csv" single)
 if(NOT best STREQUAL single)
   message(FATAL_ERROR "the chosen run differs from the single run of seed ${best_seed}:\n${best}\n---\n${single}")
+endif()
+# Candidate 0 is the single run of the run's seed; trained first under its file names, the
+# candidates' run takes it from its checkpoint and ends as the uninterrupted one.
+execute_process(COMMAND "${PROGRAM}" ${ARGS} --seed ${SEED} --steps ${CANDIDATE_STEPS}
+                        --csv "${WORK}/parts.candidate0.csv" --checkpoint "${WORK}/parts.candidate0.ckpt"
+                        --checkpoint-interval ${CANDIDATE_STEPS}
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "${PROGRAM} (candidate 0 alone) failed (${rc}):\n${out}\n${err}")
+endif()
+run(parts ${SEED} --candidates ${CANDIDATES} --candidate-steps ${CANDIDATE_STEPS}
+    --checkpoint "${WORK}/parts.ckpt" --checkpoint-interval ${CANDIDATE_STEPS})
+if(NOT last_output MATCHES "resumed from [^\n]*parts.candidate0.ckpt at ${CANDIDATE_STEPS} env steps")
+  message(FATAL_ERROR "candidate 0 was not continued from its checkpoint:\n${last_output}")
+endif()
+file(READ "${WORK}/parts.csv" parts)
+if(NOT parts STREQUAL best)
+  message(FATAL_ERROR "with candidate 0 trained first, the run differs:\n${best}\n---\n${parts}")
 endif()

@@ -393,8 +393,7 @@ inline void check_candidates(const ImitationRun& run) {
     throw InvalidArgument("--candidate-steps " + std::to_string(run.candidate_steps) +
                           ": must be at least --eval-interval (" +
                           std::to_string(run.eval_interval) +
-                          ", D's accuracy is read at an "
-                          "evaluation) and at most --steps (" +
+                          "; D's accuracy is read at an evaluation) and at most --steps (" +
                           std::to_string(run.steps) + ")");
 }
 

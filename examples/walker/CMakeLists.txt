@@ -38,8 +38,8 @@ if(UDIL_BUILD_TESTS)
   # stopped after the choice and continued = uninterrupted.
   add_test(NAME walker_imitate_candidates
            COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:udil-walker-imitate>
-                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/candidates_test -DCANDIDATES=3
-                   -DCANDIDATE_STEPS=1000 -DSTEPS=2000
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/candidates_test -DCANDIDATES=2
+                   -DCANDIDATE_STEPS=1000 -DSTEPS=2000 -DSEED=1
                    "-DARGS=--expert;hopper;--learner;hopper;--embedding;1;--hidden;16;--random-steps;500;--eval-interval;1000;--eval-episodes;1"
                    -P ${PROJECT_SOURCE_DIR}/tests/candidates.cmake)
   add_test(NAME walker_imitate_candidates_resume
