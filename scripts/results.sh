@@ -281,6 +281,6 @@ figure toy_rotated_decorrelation "rotated point-mass toy, seeds 0-5 (30k env ste
 # The chosen candidate trains 900k of the 1M env steps (the two others had 50k each).
 price=docs/runs/walker_1m_price/hopper_from_walker_udil_embedding1_weight_decay0.01
 best=docs/runs/walker_1m_candidates/hopper_from_walker_udil_embedding1_weight_decay0.01_candidates3
-UP_TO=900000 figure walker_1m_candidates_hopper_from_walker "hopper from walker, seeds 0, 1, 4, 5: best of three starts (1M in all)" "$distance" \
-  "best of three starts at 50k (candidate 0 chosen for seeds 1 and 5)=${best}_s0.csv ${price}_s1.csv ${best}_s4.csv ${price}_s5.csv" \
-  "single start (session 23), to 900k=${price}_s[0145].csv"
+UP_TO=900000 figure walker_1m_candidates_hopper_from_walker "hopper from walker, final seeds 0-5: best of three starts (1M in all)" "$distance" \
+  "best of three starts at 50k (candidate 0 chosen for seeds 1 and 5)=${best}_s0.csv ${price}_s1.csv ${best}_s[2-4].csv ${price}_s5.csv" \
+  "single start (session 23), to 900k=${price}_s[0-5].csv"
