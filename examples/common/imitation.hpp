@@ -413,7 +413,6 @@ std::unique_ptr<Learner> best_candidate(const ImitationRun& run, const std::stri
     c.steps = run.candidate_steps;
     c.csv = candidate_path(run.csv, k);
     c.checkpoint = candidate_path(run.checkpoint, k);
-    c.candidates = 1;
     std::unique_ptr<Learner> learner = make(c);
     CurveReport report(c.csv, metric, c.steps, resume_from_checkpoint(*learner, c.checkpoint));
     train_and_report(*learner, c, report, columns);
