@@ -77,6 +77,11 @@ inline void add_adversarial_options(CLI::App& app, AdversarialOptions& o,
                  "paper: 0)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  app.add_option("--encoder-l1", c.encoder_weight_l1,
+                 "c of c sum |W_ij| on g's weights in g's loss: pulls every entry toward 0 "
+                 "equally, so g keeps the entries D's gradient holds (the paper: 0)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   app.add_option("--encoder-every", o.encoder_every,
                  "D steps per g step" + default_of(c.encoder_every))
       ->check(CLI::PositiveNumber);

@@ -75,10 +75,10 @@ TEST(AffineEncoder, WeightPenaltyGradientMatchesFiniteDifferences) {
       const auto penalty = [&](const Eigen::VectorXd& theta) {
         AffineEncoder<Eigen::Dynamic, double> copy = encoder;
         copy.parameters() = theta;
-        return 0.7 * copy.weights().squaredNorm();
+        return 0.7 * copy.weights().squaredNorm() + 0.3 * copy.weights().cwiseAbs().sum();
       };
       encoder.zero_gradients();
-      encoder.add_weight_penalty_gradient(0.7);
+      encoder.add_weight_penalty_gradient(0.7, 0.3);
       const Eigen::VectorXd numeric = udil::test::numerical_gradient(penalty, encoder.parameters());
       EXPECT_LT(udil::test::relative_error(encoder.gradients(), numeric), 1e-6);
       EXPECT_EQ(encoder.gradients().tail(2).norm(), 0.0);  // the bias is not priced

@@ -438,6 +438,18 @@ TEST(DacLearner, EncoderFitsChangeOnlyTrainsGOnAnotherGradient) {
   EXPECT_GT((Eigen::MatrixXf(change.encoder().weights()) -
              Eigen::MatrixXf(whole.encoder().weights())).norm(), 1e-4);
   EXPECT_EQ(Eigen::MatrixXf(change.encoder().weights()), Eigen::MatrixXf(again.encoder().weights()));
+  // With the time beside z in D's embedding, g's path is still the change of its own outputs.
+  c.time_in_embedding = true;
+  Learner timed(udil::toy::PointMass{}, demos, c, 7);
+  c.encoder_fits_change_only = false;
+  Learner timed_whole(udil::toy::PointMass{}, demos, c, 7);
+  timed.train(300);
+  timed_whole.train(300);
+  EXPECT_GT((Eigen::MatrixXf(timed.encoder().weights()) - start).norm(), 1e-3);
+  EXPECT_GT((Eigen::MatrixXf(timed.encoder().weights()) -
+             Eigen::MatrixXf(timed_whole.encoder().weights()))
+                .norm(),
+            1e-4);
 }
 
 TEST(DacLearner, EncoderTimeWindowTrainsGAgainstADiscriminatorOfTheEpisodesStarts) {
@@ -524,6 +536,17 @@ TEST(DacLearner, WeightDecayShrinksG) {
   EXPECT_LT(g.changed.norm(), 0.9 * g.as_is.norm());
   auto c = tiny_config();
   c.encoder_weight_decay = -1.0;
+  EXPECT_THROW(Learner(udil::toy::PointMass{}, udil::toy::expert_trajectories(5), c, 7),
+               udil::InvalidArgument);
+}
+
+// The L1 price shrinks g as well; a negative coefficient is refused.
+TEST(DacLearner, WeightL1ShrinksG) {
+  const GAfterTraining g = g_after_training([](udil::DacConfig& c) { c.encoder_weight_l1 = 10.0; });
+  EXPECT_LT(g.changed.cwiseAbs().sum(), 0.9 * g.start.cwiseAbs().sum());
+  EXPECT_LT(g.changed.cwiseAbs().sum(), 0.9 * g.as_is.cwiseAbs().sum());
+  auto c = tiny_config();
+  c.encoder_weight_l1 = -1.0;
   EXPECT_THROW(Learner(udil::toy::PointMass{}, udil::toy::expert_trajectories(5), c, 7),
                udil::InvalidArgument);
 }

@@ -222,16 +222,18 @@ class AffineEncoder {
     }
   }
 
-  /// Adds the gradient of coefficient * sum_ij W_ij^2 (the effective weights, not the raw
+  /// Adds the gradient of l2 sum_ij W_ij^2 + l1 sum_ij |W_ij| (the effective weights, not the raw
   /// parameters; the bias is not priced) into gradients(); the selection form has none.
-  void add_weight_penalty_gradient(Scalar coefficient) {
+  void add_weight_penalty_gradient(Scalar l2, Scalar l1 = Scalar(0)) {
     if (selection_) return;
     update_effective();
     const Eigen::Index out = output_dim(), in = input_dim();
     Eigen::Map<const nn::Matrix<Scalar>> theta_w(parameters_.data(), out, in);
     Eigen::Map<nn::Matrix<Scalar>> grad_w(gradients_.data(), out, in);
-    grad_w.array() +=
-        Scalar(2) * coefficient * weights_.array() * squash_derivative(theta_w.array());
+    if (l2 != Scalar(0))
+      grad_w.array() += Scalar(2) * l2 * weights_.array() * squash_derivative(theta_w.array());
+    if (l1 != Scalar(0))
+      grad_w.array() += l1 * weights_.array().sign() * squash_derivative(theta_w.array());
   }
 
   /// The effective W (output_dim x input_dim) for the current parameters.

@@ -117,6 +117,10 @@ struct DacConfig : RunSchedule {
   /// expert's pace under a g three times larger matches D as well); the price breaks that tie
   /// toward the smaller g, so toward the learner that covers more ground (paper: 0).
   double encoder_weight_decay = 0.0;
+  /// Coefficient c of c sum_ij |W_ij| on g's effective weights in g's loss: unlike the squared
+  /// price it pulls a small entry as hard as a large one, so an entry D's gradient holds only
+  /// weakly goes to 0 and g leans on fewer of the learner's entries (paper: 0).
+  double encoder_weight_l1 = 0.0;
   /// Discriminator updates per encoder update. The paper's table gives n-enc = 0.01 (Hopper,
   /// HalfCheetah) and 0.1 (Walker), read here as a rate: one encoder step per 100 (or 10) D steps.
   int encoder_every = 100;
@@ -188,6 +192,8 @@ struct DacConfig : RunSchedule {
     if (!(encoder_epsilon > 0)) fail("encoder_epsilon: must be > 0");
     if (!(encoder_weight_decay >= 0 && std::isfinite(encoder_weight_decay)))
       fail("encoder_weight_decay: must be a finite number >= 0");
+    if (!(encoder_weight_l1 >= 0 && std::isfinite(encoder_weight_l1)))
+      fail("encoder_weight_l1: must be a finite number >= 0");
     if (encoder_every < 1) fail("encoder_every: must be >= 1");
     if (expert_subsampling < 1) fail("expert_subsampling: must be >= 1");
     if (!(encoder_decorrelation >= 0)) fail("encoder_decorrelation: must be >= 0");
@@ -205,10 +211,9 @@ struct DacConfig : RunSchedule {
       fail("encoder_recentering_every: needs centred standardize_encoder_inputs");
     if (encoder_fits_change_only &&
         !(discriminator.transitions && discriminator.features == TransitionFeatures::difference))
-      fail("encoder_fits_change_only: needs a discriminator on transitions with difference "
-           "features [z; z' - z]");
-    if (encoder_fits_change_only && time_in_embedding)
-      fail("encoder_fits_change_only: not with time_in_embedding");
+      fail(
+          "encoder_fits_change_only: needs a discriminator on transitions with difference "
+          "features [z; z' - z]");
     if (absorbing_terminals && !(td3.discount < 1))
       fail("absorbing_terminals: needs td3.discount < 1 (the absorbing state's value is its "
            "reward / (1 - discount))");
@@ -714,8 +719,9 @@ class DacLearner {
         add_encoder_gradient(discriminator_, learner_inputs_, learner_batch_,
                              config_.encoder_decorrelation > 0);
       }
-      if (config_.encoder_weight_decay > 0)
-        encoder_.add_weight_penalty_gradient(static_cast<Scalar>(config_.encoder_weight_decay));
+      if (config_.encoder_weight_decay > 0 || config_.encoder_weight_l1 > 0)
+        encoder_.add_weight_penalty_gradient(static_cast<Scalar>(config_.encoder_weight_decay),
+                                             static_cast<Scalar>(config_.encoder_weight_l1));
       if (!encoder_.gradients().allFinite())
         throw NumericalError("DacLearner: the encoder gradient is not finite at env step " +
                              std::to_string(env_steps_) + "; training stopped");
