@@ -278,6 +278,11 @@ figure toy_rotated_decorrelation "rotated point-mass toy, seeds 0-5 (30k env ste
   "learned g, price on its outputs' correlation (the toy's default)=docs/runs/toy_rotated/rotated_decorrelation1_s[0-9]*.csv" \
   "learned g, no price=docs/runs/toy_rotated/rotated_nodecorrelation_s[0-9]*.csv" \
   "g frozen=docs/runs/toy_rotated/rotated_frozen_s[0-9]*.csv"
+setting=hopper_from_walker_udil_embedding1_weight_decay0.01
+figure rung3_hopper_from_walker_l1_change "hopper from walker, 200k, tuning seeds: an L1 price on g, g fitting z' - z alone" "$distance" \
+  "the setting (seeds 100-107)=docs/runs/rung3_g_scale/${setting}_s10[0-2].csv docs/runs/rung3_early_decision/${setting}_s10[3-7].csv" \
+  "+ L1 price 0.05 on g (seeds 100-107)=docs/runs/rung3_g_l1_change/${setting}_l1_0.05_s10[0-7].csv" \
+  "+ g fits z' - z alone (seeds 100-103)=docs/runs/rung3_g_l1_change/${setting}_fits_change_only_s10[0-3].csv"
 # The chosen candidate trains 900k of the 1M env steps (the two others had 50k each).
 price=docs/runs/walker_1m_price/hopper_from_walker_udil_embedding1_weight_decay0.01
 best=docs/runs/walker_1m_candidates/hopper_from_walker_udil_embedding1_weight_decay0.01_candidates3

@@ -1,11 +1,11 @@
 #!/usr/bin/env python3
 """What a walker run's 50k row says about its end, from the committed CSVs (session 24's note).
 
-  scripts/walker_early_choice.py best-of   # keep the least accurate D of every 2 or 3 seeds
+  scripts/walker_early_choice.py best-of   # keep the least accurate D of every 2 to 6 seeds
   scripts/walker_early_choice.py angles    # g's angle weights beside torso_x on the torso_x starts
 
 best-of: over the 12 non-final seeds of hopper from walker (--embedding 1 --encoder-weight-decay
-0.01, 200k), for each reading step and every subset of 2 or 3 seeds, keeps the seed whose
+0.01, 200k), for each reading step and every subset of 2 to 6 seeds, keeps the seed whose
 discriminator_accuracy at that step is lowest; prints the mean 200k distance of the kept seeds and
 the share past 2.5 m. angles: for every run to 200k whose torso_x weight exceeds 0.4 at 50k, the
 sum of its weights on the angle entries at 50k beside the 200k distance.
@@ -37,7 +37,7 @@ def best_of():
     print(f"{len(runs)} seeds: {' '.join(sorted(runs, key=int))}")
     for k in (20000, 30000, 40000, 50000, 100000):
         line = [f"read at {k // 1000}k:"]
-        for size in (2, 3):
+        for size in range(2, 7):
             kept = [end(min(sub, key=lambda s: float(runs[s][k]["discriminator_accuracy"])))
                     for sub in itertools.combinations(runs, size)]
             line.append(f"best of {size} {statistics.mean(kept):.2f} m, "
