@@ -289,3 +289,9 @@ best=docs/runs/walker_1m_candidates/hopper_from_walker_udil_embedding1_weight_de
 UP_TO=900000 figure walker_1m_candidates_hopper_from_walker "hopper from walker, final seeds 0-5: best of three starts (1M in all)" "$distance" \
   "best of three starts at 50k (candidate 0 chosen for seeds 1 and 5)=${best}_s0.csv ${price}_s1.csv ${best}_s[2-4].csv ${price}_s5.csv" \
   "single start (session 23), to 900k=${price}_s[0-5].csv"
+# Five candidates: the chosen one trains 800k of the 1M env steps (the four others had 50k each).
+five=docs/runs/walker_1m_candidates5/hopper_from_walker_udil_embedding1_weight_decay0.01_candidates5
+UP_TO=800000 figure walker_1m_candidates5_hopper_from_walker "hopper from walker, final seeds 0-5: best of five starts (1M in all)" "$distance" \
+  "best of five starts at 50k=${five}_s0.csv ${price}_s1.csv ${best}_s2.csv ${five}_s3.csv ${best}_s4.csv ${five}_s5.csv" \
+  "best of three starts at 50k (session 24), to 800k=${best}_s0.csv ${price}_s1.csv ${best}_s[2-4].csv ${price}_s5.csv" \
+  "single start (session 23), to 800k=${price}_s[0-5].csv"
