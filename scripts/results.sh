@@ -283,6 +283,12 @@ figure rung3_hopper_from_walker_l1_change "hopper from walker, 200k, tuning seed
   "the setting (seeds 100-107)=docs/runs/rung3_g_scale/${setting}_s10[0-2].csv docs/runs/rung3_early_decision/${setting}_s10[3-7].csv" \
   "+ L1 price 0.05 on g (seeds 100-107)=docs/runs/rung3_g_l1_change/${setting}_l1_0.05_s10[0-7].csv" \
   "+ g fits z' - z alone (seeds 100-103)=docs/runs/rung3_g_l1_change/${setting}_fits_change_only_s10[0-3].csv"
+figure rung3_hopper_from_walker_price_probe "hopper from walker, L1 price 0.05: the squared price 0.01 or 0.05 from 200k (seeds 103, 105)" "$distance" \
+  "squared price 0.01 throughout=docs/runs/rung3_g_l1_change/${setting}_l1_0.05_to400k_s10[35].csv" \
+  "squared price 0.05 from 200k=docs/runs/rung3_g_l1_change/hopper_from_walker_udil_embedding1_weight_decay0.05_from200k_l1_0.05_to400k_s10[35].csv"
+figure rung3_walker_from_hopper_l1 "walker from hopper, 200k, tuning seeds 100-102: an L1 price on g" "$distance" \
+  "the setting (--embedding 1 --encoder-weight-decay 0.01)=docs/runs/rung3_g_scale/walker_from_hopper_udil_embedding1_weight_decay0.01_s10[0-2].csv" \
+  "+ L1 price 0.05 on g=docs/runs/rung3_g_l1_change/walker_from_hopper_udil_embedding1_weight_decay0.01_l1_0.05_s10[0-2].csv"
 # The chosen candidate trains 900k of the 1M env steps (the two others had 50k each).
 price=docs/runs/walker_1m_price/hopper_from_walker_udil_embedding1_weight_decay0.01
 best=docs/runs/walker_1m_candidates/hopper_from_walker_udil_embedding1_weight_decay0.01_candidates3
