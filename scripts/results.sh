@@ -289,7 +289,7 @@ figure rung3_hopper_from_walker_price "hopper from walker, 200k, tuning seeds: t
   "price 0.1 (seeds 100-105)=docs/runs/rung3_g_l1_change/hopper_from_walker_udil_embedding1_weight_decay0.1_s10[0-5].csv"
 figure rung3_hopper_from_walker_price_1m "hopper from walker, 1M, tuning seeds: the squared price on g 0.01 or 0.05" "$distance" \
   "price 0.01 (seeds 100-102)=docs/runs/rung3_g_scale_1m/${setting}_s10[0-2].csv" \
-  "price 0.05 (seeds 100-101)=docs/runs/rung3_g_scale_1m/hopper_from_walker_udil_embedding1_weight_decay0.05_s10[0-9].csv"
+  "price 0.05 (seeds 100-103)=docs/runs/rung3_g_scale_1m/hopper_from_walker_udil_embedding1_weight_decay0.05_s10[0-9].csv"
 figure rung3_hopper_from_walker_price_probe "hopper from walker, L1 price 0.05: the squared price 0.01 or 0.05 from 200k (seeds 103, 105)" "$distance" \
   "squared price 0.01 throughout=docs/runs/rung3_g_l1_change/${setting}_l1_0.05_to400k_s10[35].csv" \
   "squared price 0.05 from 200k=docs/runs/rung3_g_l1_change/hopper_from_walker_udil_embedding1_weight_decay0.05_from200k_l1_0.05_to400k_s10[35].csv"
