@@ -278,21 +278,23 @@ figure toy_rotated_decorrelation "rotated point-mass toy, seeds 0-5 (30k env ste
   "learned g, price on its outputs' correlation (the toy's default)=docs/runs/toy_rotated/rotated_decorrelation1_s[0-9]*.csv" \
   "learned g, no price=docs/runs/toy_rotated/rotated_nodecorrelation_s[0-9]*.csv" \
   "g frozen=docs/runs/toy_rotated/rotated_frozen_s[0-9]*.csv"
-setting=hopper_from_walker_udil_embedding1_weight_decay0.01
+hfw=hopper_from_walker_udil_embedding1
+setting=${hfw}_weight_decay0.01
 figure rung3_hopper_from_walker_l1_change "hopper from walker, 200k, tuning seeds: an L1 price on g, g fitting z' - z alone" "$distance" \
   "the setting (seeds 100-107)=docs/runs/rung3_g_scale/${setting}_s10[0-2].csv docs/runs/rung3_early_decision/${setting}_s10[3-7].csv" \
   "+ L1 price 0.05 on g (seeds 100-107)=docs/runs/rung3_g_l1_change/${setting}_l1_0.05_s10[0-7].csv" \
-  "+ g fits z' - z alone (seeds 100-103)=docs/runs/rung3_g_l1_change/${setting}_fits_change_only_s10[0-3].csv"
+  "+ g fits z' - z alone (seeds 100-103)=docs/runs/rung3_g_l1_change/${setting}_fits_change_only_s10[0-3].csv" \
+  "the setting on the same seeds 100-103=docs/runs/rung3_g_scale/${setting}_s10[0-2].csv docs/runs/rung3_early_decision/${setting}_s103.csv"
 figure rung3_hopper_from_walker_price "hopper from walker, 200k, tuning seeds: the squared price on g from the start" "$distance" \
   "price 0.01, the setting (seeds 100-107)=docs/runs/rung3_g_scale/${setting}_s10[0-2].csv docs/runs/rung3_early_decision/${setting}_s10[3-7].csv" \
-  "price 0.05 (seeds 100-107)=docs/runs/rung3_g_l1_change/hopper_from_walker_udil_embedding1_weight_decay0.05_s10[0-7].csv" \
-  "price 0.1 (seeds 100-105)=docs/runs/rung3_g_l1_change/hopper_from_walker_udil_embedding1_weight_decay0.1_s10[0-5].csv"
+  "price 0.05 (seeds 100-107)=docs/runs/rung3_g_l1_change/${hfw}_weight_decay0.05_s10[0-7].csv" \
+  "price 0.1 (seeds 100-105)=docs/runs/rung3_g_l1_change/${hfw}_weight_decay0.1_s10[0-5].csv"
 figure rung3_hopper_from_walker_price_1m "hopper from walker, 1M, tuning seeds: the squared price on g 0.01 or 0.05" "$distance" \
   "price 0.01 (seeds 100-102)=docs/runs/rung3_g_scale_1m/${setting}_s10[0-2].csv" \
-  "price 0.05 (seeds 100-103)=docs/runs/rung3_g_scale_1m/hopper_from_walker_udil_embedding1_weight_decay0.05_s10[0-9].csv"
+  "price 0.05 (seeds 100-103)=docs/runs/rung3_g_scale_1m/${hfw}_weight_decay0.05_s10[0-9].csv"
 figure rung3_hopper_from_walker_price_probe "hopper from walker, L1 price 0.05: the squared price 0.01 or 0.05 from 200k (seeds 103, 105)" "$distance" \
   "squared price 0.01 throughout=docs/runs/rung3_g_l1_change/${setting}_l1_0.05_to400k_s10[35].csv" \
-  "squared price 0.05 from 200k=docs/runs/rung3_g_l1_change/hopper_from_walker_udil_embedding1_weight_decay0.05_from200k_l1_0.05_to400k_s10[35].csv"
+  "squared price 0.05 from 200k=docs/runs/rung3_g_l1_change/${hfw}_weight_decay0.05_from200k_l1_0.05_to400k_s10[35].csv"
 figure rung3_walker_from_hopper_l1 "walker from hopper, 200k, tuning seeds 100-102: an L1 price on g" "$distance" \
   "the setting (--embedding 1 --encoder-weight-decay 0.01)=docs/runs/rung3_g_scale/walker_from_hopper_udil_embedding1_weight_decay0.01_s10[0-2].csv" \
   "+ L1 price 0.05 on g=docs/runs/rung3_g_l1_change/walker_from_hopper_udil_embedding1_weight_decay0.01_l1_0.05_s10[0-2].csv"

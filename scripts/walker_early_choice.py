@@ -1,14 +1,19 @@
 #!/usr/bin/env python3
-"""What a walker run's 50k row says about its end, from the committed CSVs (session 24's note).
+"""What a walker run's 50k row says about its end, from the committed CSVs (sessions 24-25).
 
   scripts/walker_early_choice.py best-of   # keep the least accurate D of every 2 to 6 seeds
   scripts/walker_early_choice.py angles    # g's angle weights beside torso_x on the torso_x starts
+  scripts/walker_early_choice.py five      # the best of five starts on the final seeds
+  scripts/walker_early_choice.py price     # the squared price 0.05 against 0.01, tuning seeds
 
 best-of: over the 12 non-final seeds of hopper from walker (--embedding 1 --encoder-weight-decay
 0.01, 200k), for each reading step and every subset of 2 to 6 seeds, keeps the seed whose
 discriminator_accuracy at that step is lowest; prints the mean 200k distance of the kept seeds and
 the share past 2.5 m. angles: for every run to 200k whose torso_x weight exceeds 0.4 at 50k, the
-sum of its weights on the angle entries at 50k beside the 200k distance.
+sum of its weights on the angle entries at 50k beside the 200k distance. five: each final seed's
+five candidates (D's accuracy and g's torso_x weight at 50k), the chosen one's distance at 800k,
+and paired differences against the single start and the best of three. price: means, standard
+errors and the difference of the means in standard errors, at 200k and 1M.
 """
 import csv
 import glob
@@ -65,5 +70,70 @@ def angles():
         print(f"200k {distance:5.2f} m  angle weights at 50k {weight:.2f}  {name}")
 
 
+def mean_se(values):
+    return statistics.mean(values), statistics.stdev(values) / len(values) ** 0.5
+
+
+def candidate(s, k):
+    """Candidate k of final seed s: its file, whose rows run on to the end where it was chosen."""
+    if k == 0:
+        return f"{RUNS}/walker_1m_price/{SETTING}_s{s}.csv"
+    run = (f"{RUNS}/walker_1m_candidates/{SETTING}_candidates3_s{s}" if k < 3 else
+           f"{RUNS}/walker_1m_candidates5/{SETTING}_candidates5_s{s}")
+    alone = f"{run}.candidate{k}.csv"
+    return alone if glob.glob(alone) else f"{run}.csv"
+
+
+def chosen(s, count):
+    return min(range(count),
+               key=lambda k: float(rows(candidate(s, k))[50000]["discriminator_accuracy"]))
+
+
+def five():
+    at = lambda path, step: float(rows(path)[step]["score_mean"])
+    series = {"five at 800k": [], "three at 800k": [], "three at 900k": [], "single at 1M": []}
+    for s in range(6):
+        cells = []
+        for k in range(5):
+            r = rows(candidate(s, k))[50000]
+            cells.append(f"{k}: {float(r['discriminator_accuracy']):.4f} "
+                         f"({float(r['g.torso_x.torso_x']):.2f})")
+        best5, best3 = chosen(s, 5), chosen(s, 3)
+        series["five at 800k"].append(at(candidate(s, best5), 800000))
+        series["three at 800k"].append(at(candidate(s, best3), 800000))
+        series["three at 900k"].append(at(candidate(s, best3), 900000))
+        series["single at 1M"].append(at(candidate(s, 0), 1000000))
+        print(f"seed {s}  {'  '.join(cells)}  chosen {best5} (of three: {best3})  "
+              f"{series['five at 800k'][-1]:.2f} m at 800k")
+    for name, values in series.items():
+        m, e = mean_se(values)
+        print(f"{name}: {' / '.join(f'{v:.2f}' for v in values)} = {m:.2f} +- {e:.2f}")
+    for other in ("single at 1M", "three at 900k", "three at 800k"):
+        m, e = mean_se([a - b for a, b in zip(series["five at 800k"], series[other])])
+        print(f"five at 800k - {other}: {m:+.2f} +- {e:.2f} ({m / e:.1f} s.e.)")
+
+
+def price():
+    base = glob.glob(f"{RUNS}/rung3_g_scale/{SETTING}_s10[0-2].csv") + glob.glob(
+        f"{RUNS}/rung3_early_decision/{SETTING}_s10[3-7].csv")
+    larger = glob.glob(f"{RUNS}/rung3_g_l1_change/hopper_from_walker_udil_embedding1_"
+                       "weight_decay0.05_s10[0-7].csv")
+    for step, a, b in ((200000, base, larger),
+                       (1000000, glob.glob(f"{RUNS}/rung3_g_scale_1m/{SETTING}_s10*.csv"),
+                        glob.glob(f"{RUNS}/rung3_g_scale_1m/hopper_from_walker_udil_embedding1_"
+                                  "weight_decay0.05_s10*.csv"))):
+        ends = [{seed(p): float(rows(p)[step]["score_mean"]) for p in paths} for paths in (a, b)]
+        (ma, ea), (mb, eb) = (mean_se(list(e.values())) for e in ends)
+        line = (f"at {step // 1000}k: 0.01 {ma:.2f} +- {ea:.2f} ({len(ends[0])} seeds, "
+                f"{sum(v > 2.5 for v in ends[0].values())} past 2.5 m), 0.05 {mb:.2f} +- {eb:.2f} "
+                f"({len(ends[1])}, {sum(v > 2.5 for v in ends[1].values())}); difference "
+                f"{mb - ma:+.2f}, {(mb - ma) / (ea ** 2 + eb ** 2) ** 0.5:.1f} s.e.")
+        both = sorted(set(ends[0]) & set(ends[1]), key=int)
+        if len(both) > 1:
+            m, e = mean_se([ends[1][s] - ends[0][s] for s in both])
+            line += f"; paired over {len(both)} seeds {m:+.2f} +- {e:.2f}"
+        print(line)
+
+
 if __name__ == "__main__":
-    {"best-of": best_of, "angles": angles}[sys.argv[1] if len(sys.argv) > 1 else "best-of"]()
+    {"best-of": best_of, "angles": angles, "five": five, "price": price}[sys.argv[1] if len(sys.argv) > 1 else "best-of"]()

@@ -423,6 +423,7 @@ TEST(DacLearner, StepScaledEncoderInputsUseTheWarmUpsSteps) {
 
 TEST(DacLearner, EncoderFitsChangeOnlyTrainsGOnAnotherGradient) {
   const auto demos = udil::toy::expert_trajectories(5);
+  const auto weights = [](Learner& l) { return Eigen::MatrixXf(l.encoder().weights()); };
   auto c = tiny_config();
   c.discriminator.features = udil::TransitionFeatures::difference;
   c.encoder_every = 1;
@@ -430,14 +431,13 @@ TEST(DacLearner, EncoderFitsChangeOnlyTrainsGOnAnotherGradient) {
   c.encoder_fits_change_only = true;
   Learner change(udil::toy::PointMass{}, demos, c, 7);
   Learner again(udil::toy::PointMass{}, demos, c, 7);
-  const Eigen::MatrixXf start = change.encoder().weights();
+  const Eigen::MatrixXf start = weights(change);
   whole.train(300);
   change.train(300);
   again.train(300);
-  EXPECT_GT((Eigen::MatrixXf(change.encoder().weights()) - start).norm(), 1e-3);
-  EXPECT_GT((Eigen::MatrixXf(change.encoder().weights()) -
-             Eigen::MatrixXf(whole.encoder().weights())).norm(), 1e-4);
-  EXPECT_EQ(Eigen::MatrixXf(change.encoder().weights()), Eigen::MatrixXf(again.encoder().weights()));
+  EXPECT_GT((weights(change) - start).norm(), 1e-3);
+  EXPECT_GT((weights(change) - weights(whole)).norm(), 1e-4);
+  EXPECT_EQ(weights(change), weights(again));
   // With the time beside z in D's embedding, g's path is still the change of its own outputs.
   c.time_in_embedding = true;
   Learner timed(udil::toy::PointMass{}, demos, c, 7);
@@ -445,11 +445,8 @@ TEST(DacLearner, EncoderFitsChangeOnlyTrainsGOnAnotherGradient) {
   Learner timed_whole(udil::toy::PointMass{}, demos, c, 7);
   timed.train(300);
   timed_whole.train(300);
-  EXPECT_GT((Eigen::MatrixXf(timed.encoder().weights()) - start).norm(), 1e-3);
-  EXPECT_GT((Eigen::MatrixXf(timed.encoder().weights()) -
-             Eigen::MatrixXf(timed_whole.encoder().weights()))
-                .norm(),
-            1e-4);
+  EXPECT_GT((weights(timed) - start).norm(), 1e-3);
+  EXPECT_GT((weights(timed) - weights(timed_whole)).norm(), 1e-4);
 }
 
 TEST(DacLearner, EncoderTimeWindowTrainsGAgainstADiscriminatorOfTheEpisodesStarts) {
