@@ -86,6 +86,8 @@ struct ImitationRun {
   std::string csv;                      ///< Learning curve as CSV (empty: none).
   std::string checkpoint;               ///< Checkpoint file (empty: none).
   std::uint64_t checkpoint_interval = 50'000;  ///< Env steps between checkpoints.
+  /// Continue a checkpoint written under other training settings under these (else refused).
+  bool allow_changed_settings = false;
   std::string
       embedding_dump;  ///< Adversarial methods: CSV of g(s) and the expert's z (empty: none).
   /// Adversarial methods: learners started side by side, each trained `candidate_steps` env
@@ -132,6 +134,10 @@ inline void add_run_options(CLI::App& app, ImitationRun& run) {
   app.add_option("--checkpoint-interval", run.checkpoint_interval, "env steps between checkpoints")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  app.add_flag("--allow-changed-settings", run.allow_changed_settings,
+               "continue a --checkpoint written under other training settings (e.g. another "
+               "price on g) under this run's, listing the changes; without it such a checkpoint "
+               "is refused");
   app.add_option("--embedding-dump", run.embedding_dump,
                  "adversarial methods: after training, write the expert's embedded "
                  "demonstrations and g(s) along 3 deterministic episodes of the policy (seeds "
@@ -414,7 +420,8 @@ std::unique_ptr<Learner> best_candidate(const ImitationRun& run, const std::stri
     c.csv = candidate_path(run.csv, k);
     c.checkpoint = candidate_path(run.checkpoint, k);
     std::unique_ptr<Learner> learner = make(c);
-    CurveReport report(c.csv, metric, c.steps, resume_from_checkpoint(*learner, c.checkpoint));
+    CurveReport report(c.csv, metric, c.steps,
+                       resume_from_checkpoint(*learner, c.checkpoint, c.allow_changed_settings));
     train_and_report(*learner, c, report, columns);
     const double accuracy = learner->statistics().discriminator_accuracy;
     if (!std::isfinite(accuracy))
@@ -472,7 +479,7 @@ void run_adversarial(const std::vector<Eigen::MatrixXd>& expert_embedded, const 
     resumed = learner->env_steps();
   } else {
     learner = make(run);
-    resumed = resume_from_checkpoint(*learner, run.checkpoint);
+    resumed = resume_from_checkpoint(*learner, run.checkpoint, run.allow_changed_settings);
   }
   CurveReport report(run.csv, metric, run.steps, resumed);
   train_and_report(*learner, run, report, columns);
@@ -502,7 +509,8 @@ void run_gwil(const Eigen::MatrixXd& expert_states, std::int64_t horizon, const 
   config.evaluation_seed = run.eval_seed;
   if (!run.checkpoint.empty()) config.checkpoint_interval = run.checkpoint_interval;
   GwilLearner<Env> learner(Env{}, Env{}, expert_states, config, run.seed);
-  CurveReport report(run.csv, metric, run.steps, resume_from_checkpoint(learner, run.checkpoint));
+  CurveReport report(run.csv, metric, run.steps,
+                     resume_from_checkpoint(learner, run.checkpoint, run.allow_changed_settings));
   train_and_report(learner, run, report, [](const GwilLearner<Env>& l) {
     const auto& s = l.statistics();
     return Columns{{"gw_loss", s.gw_loss},

@@ -9,9 +9,11 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <udil/core/errors.hpp>
 #include <udil/core/random.hpp>
+#include <udil/io/settings_record.hpp>
 #include <udil/rl/off_policy.hpp>
 #include <udil/rl/replay_buffer.hpp>
 #include <udil/rl/run_observer.hpp>
@@ -20,13 +22,23 @@
 namespace udil::examples {
 
 /// Loads `learner`'s checkpoint (a DacLearner or GwilLearner) from `path` if that file exists and
-/// says so on stdout; returns the env steps it holds, or nothing for a new run.
+/// says so on stdout; returns the env steps it holds, or nothing for a new run. A checkpoint
+/// written under other training settings is refused (`InvalidArgument` listing them) unless
+/// `allow_changed_settings`, when the changes are listed on stdout and the run continues.
 template <class Learner>
-std::optional<std::uint64_t> resume_from_checkpoint(Learner& learner, const std::string& path) {
+std::optional<std::uint64_t> resume_from_checkpoint(Learner& learner, const std::string& path,
+                                                    bool allow_changed_settings) {
   if (path.empty() || !std::filesystem::exists(path)) return std::nullopt;
-  learner.load_checkpoint(path);
+  std::vector<std::string> changes;
+  try {
+    changes = learner.load_checkpoint(
+        path, allow_changed_settings ? ChangedSettings::allow : ChangedSettings::refuse);
+  } catch (const InvalidArgument& e) {
+    throw InvalidArgument(std::string(e.what()) + " (--allow-changed-settings)");
+  }
   std::printf("resumed from %s at %llu env steps\n", path.c_str(),
               static_cast<unsigned long long>(learner.env_steps()));
+  for (const std::string& change : changes) std::printf("  changed setting %s\n", change.c_str());
   return learner.env_steps();
 }
 

@@ -34,6 +34,13 @@ if(UDIL_BUILD_TESTS)
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/resume_test
                    "-DARGS=--expert;hopper;--learner;hopper;--hidden;16;--eval-interval;1000;--eval-episodes;1;--discriminator-input;standardized-difference;--encoder-loss;non-saturating;--encoder-every;5"
                    -P ${PROJECT_SOURCE_DIR}/tests/run_resume.cmake)
+  # Continued under another price on g: refused, or allowed and listed.
+  add_test(NAME walker_imitate_changed_settings
+           COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:udil-walker-imitate>
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/changed_settings_test
+                   "-DARGS=--expert;hopper;--learner;hopper;--embedding;1;--hidden;16;--random-steps;500;--eval-interval;1000;--eval-episodes;1"
+                   "-DCHANGE=--encoder-weight-decay;0.05" -DCHANGED=encoder_weight_decay
+                   -P ${PROJECT_SOURCE_DIR}/tests/changed_settings.cmake)
   # The best of several starts: the chosen candidate continued = the single run of its seed, and
   # stopped after the choice and continued = uninterrupted.
   add_test(NAME walker_imitate_candidates

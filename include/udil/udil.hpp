@@ -18,6 +18,7 @@
 #include <udil/io/demonstrations.hpp>
 #include <udil/io/npy.hpp>
 #include <udil/io/npz.hpp>
+#include <udil/io/settings_record.hpp>
 #include <udil/nn/activation.hpp>
 #include <udil/nn/adam.hpp>
 #include <udil/nn/init.hpp>

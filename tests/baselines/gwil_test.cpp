@@ -200,12 +200,21 @@ TEST(Gwil, BadCheckpointsAndSettingsAreRejected) {
     f.put(static_cast<char>(byte ^ 0x5a));
   }
   EXPECT_THROW(learner.load_checkpoint(path), udil::FileError);
-  // Another architecture: the networks' shapes do not match.
+  // Another architecture: refused as a changed setting; allowed, the networks' shapes do not match.
   udil::GwilConfig wider = small_config();
   wider.td3.actor_hidden = {32, 64};
   udil::GwilLearner<PointMass>(PointMass{}, expert(), small_config(), 0).save_checkpoint(path);
   udil::GwilLearner<PointMass> other(PointMass{}, expert(), wider, 0);
-  EXPECT_THROW(other.load_checkpoint(path), udil::FileError);
+  EXPECT_THROW(other.load_checkpoint(path), udil::InvalidArgument);
+  EXPECT_THROW(other.load_checkpoint(path, udil::ChangedSettings::allow), udil::FileError);
+  // Another reward scale: refused, or allowed and listed.
+  udil::GwilConfig scaled = small_config();
+  scaled.reward_scale = 2 * small_config().reward_scale;
+  udil::GwilLearner<PointMass> rescaled(PointMass{}, expert(), scaled, 0);
+  EXPECT_THROW(rescaled.load_checkpoint(path), udil::InvalidArgument);
+  const auto changes = rescaled.load_checkpoint(path, udil::ChangedSettings::allow);
+  ASSERT_EQ(changes.size(), 1u);
+  EXPECT_EQ(changes[0].rfind("reward_scale: ", 0), 0u) << changes[0];
   std::filesystem::remove(path);
 }
 

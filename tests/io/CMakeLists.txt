@@ -1,5 +1,6 @@
-# io/: .npy, .npz and demonstrations files.
-udil_add_test(NAME io_tests SOURCES npy_test.cpp npz_test.cpp demonstrations_test.cpp numpy_files_test.cpp)
+# io/: .npy, .npz and demonstrations files, settings records.
+udil_add_test(NAME io_tests SOURCES npy_test.cpp npz_test.cpp demonstrations_test.cpp numpy_files_test.cpp
+                               settings_record_test.cpp)
 
 # numpy itself (Debian python3-numpy): a fresh set of numpy-written files for io_tests to read, and
 # a check with np.load of the files io_tests writes. The first python3 that imports numpy is used.

@@ -25,6 +25,8 @@ TEST(Checkpoint, RoundTripsMatricesIntegersAndGenerators) {
   c.put("d", d);
   c.put_integers("ints", {1, 2, 0xffffffffffffffffULL});
   c.put_rng("rng", rng);
+  c.put_text("text", "a = 1\nb = x y\n");
+  c.put_text("empty", "");
   const auto path = temp_path("roundtrip.ckpt");
   c.save(path);
   EXPECT_FALSE(std::filesystem::exists(path + ".tmp"));
@@ -34,6 +36,8 @@ TEST(Checkpoint, RoundTripsMatricesIntegersAndGenerators) {
   r.get("d", d2);
   EXPECT_EQ(d2, d);
   EXPECT_EQ(r.integers("ints"), (std::vector<std::uint64_t>{1, 2, 0xffffffffffffffffULL}));
+  EXPECT_EQ(r.text("text"), "a = 1\nb = x y\n");
+  EXPECT_EQ(r.text("empty"), "");
   udil::Rng restored;
   r.get_rng("rng", restored);
   EXPECT_EQ(restored.state(), rng.state());
@@ -49,6 +53,7 @@ TEST(Checkpoint, RejectsWrongShapesTypesAndNames) {
   EXPECT_THROW(c.matrix<float>("m"), udil::FileError);
   EXPECT_THROW(c.matrix<double>("missing"), udil::FileError);
   EXPECT_THROW(c.integer("m"), udil::FileError);
+  EXPECT_THROW(c.text("m"), udil::FileError);
 }
 
 // The message of the FileError that parsing `bytes` throws ("" if it parses).

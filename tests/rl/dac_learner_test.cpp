@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <limits>
 #include <memory>
+#include <set>
+#include <string>
 
 namespace {
 
@@ -606,6 +608,67 @@ TEST(DacLearner, ResumesACheckpointWithFewerStatistics) {
   file.put("statistics", more);
   file.save(path);
   EXPECT_THROW(resumed.load_checkpoint(path), udil::FileError);
+  std::filesystem::remove(path);
+}
+
+// Every setting of DacConfig that shapes training has one line of its own: names are unique and a
+// change in any field listed here shows up (the schedule's evaluation and checkpoint times do not).
+TEST(SettingsRecord, DacConfigRecordsTheSettingsThatShapeTraining) {
+  const udil::DacConfig base;
+  udil::SettingsRecord r;
+  base.record(r);
+  std::set<std::string> names;
+  for (const auto& [name, value] : r.entries()) EXPECT_TRUE(names.insert(name).second) << name;
+  const auto changed = [&base](auto edit) {
+    udil::DacConfig c = base;
+    edit(c);
+    udil::SettingsRecord before, now;
+    base.record(before);
+    c.record(now);
+    return before.differences(now);
+  };
+  EXPECT_EQ(changed([](auto& c) { c.encoder_weight_decay = 0.05; }).size(), 1u);
+  EXPECT_EQ(changed([](auto& c) { c.td3.actor_hidden = {64, 64}; }).size(), 1u);
+  EXPECT_EQ(changed([](auto& c) { c.discriminator.optimizer.learning_rate = 3e-4; }).size(), 1u);
+  EXPECT_EQ(changed([](auto& c) { c.encoder_initial_weight = 0.25; }).size(), 1u);
+  EXPECT_EQ(changed([](auto& c) { c.schedule = udil::UpdateSchedule::per_step; }).size(), 1u);
+  EXPECT_EQ(changed([](auto& c) { c.max_episode_steps = 10; }).size(), 1u);
+  EXPECT_TRUE(changed([](auto& c) {
+                c.evaluation_interval = 123;
+                c.evaluation_episodes = 2;
+                c.checkpoint_interval = 7;
+              }).empty());
+}
+
+TEST(DacLearner, ResumeUnderChangedSettingsIsRefusedOrAllowedAndListed) {
+  const auto demos = udil::toy::expert_trajectories(5);
+  const auto c = tiny_config();
+  Learner a(udil::toy::PointMass{}, demos, c, 3);
+  a.train(240);
+  const auto path = temp_path("changed.ckpt");
+  a.save_checkpoint(path);
+  auto priced = c;
+  priced.encoder_weight_decay = c.encoder_weight_decay + 0.05;
+  Learner other(udil::toy::PointMass{}, demos, priced, 3);
+  try {
+    other.load_checkpoint(path);
+    FAIL() << "a checkpoint of other settings was loaded";
+  } catch (const udil::InvalidArgument& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find(path), std::string::npos) << message;
+    EXPECT_NE(message.find("encoder_weight_decay: "), std::string::npos) << message;
+  }
+  EXPECT_EQ(other.env_steps(), 0u);  // refused before any state was touched
+  const auto changes = other.load_checkpoint(path, udil::ChangedSettings::allow);
+  ASSERT_EQ(changes.size(), 1u);
+  EXPECT_EQ(changes[0].rfind("encoder_weight_decay: ", 0), 0u) << changes[0];
+  EXPECT_EQ(other.env_steps(), a.env_steps());
+  // Evaluating or checkpointing at other times is no change of training.
+  auto evaluated = c;
+  evaluated.evaluation_episodes = c.evaluation_episodes + 1;
+  evaluated.checkpoint_interval = 1000;
+  Learner resumed(udil::toy::PointMass{}, demos, evaluated, 3);
+  EXPECT_TRUE(resumed.load_checkpoint(path).empty());
   std::filesystem::remove(path);
 }
 

@@ -8,6 +8,7 @@
 /// Tensor products use the square-loss decomposition (O(n^2 m + n m^2)), never the 4-D tensor.
 
 #include <udil/core/errors.hpp>
+#include <udil/io/settings_record.hpp>
 
 #include <Eigen/Core>
 
@@ -32,6 +33,15 @@ struct GromovWassersteinConfig {
   /// Sinkhorn stops when the 2-norm of the column-marginal error is below this (POT: 1e-9);
   /// checked every 10 iterations as in POT.
   double sinkhorn_tolerance = 1e-9;
+
+  /// Adds every field to `r` (kept in step with the fields: a resume compares them).
+  void record(SettingsRecord& r) const {
+    r.add("epsilon", epsilon);
+    r.add("max_iterations", max_iterations);
+    r.add("tolerance", tolerance);
+    r.add("sinkhorn_max_iterations", sinkhorn_max_iterations);
+    r.add("sinkhorn_tolerance", sinkhorn_tolerance);
+  }
 
   /// Throws `InvalidArgument` naming the first bad field.
   void validate() const {

@@ -56,6 +56,16 @@ struct GwilConfig : RunSchedule {
   /// [-1/m, 0] for m learner points, so a factor of about m gives rewards of order one).
   double reward_scale = 1.0;
 
+  /// Adds the fields that shape training to `r` (see `RunSchedule::record`).
+  void record(SettingsRecord& r) const {
+    RunSchedule::record(r);
+    r.add_group("td3.", td3);
+    r.add_group("gw.", gw);
+    r.add("normalise_distances", normalise_distances);
+    r.add("points", points);
+    r.add("reward_scale", reward_scale);
+  }
+
   /// Throws `InvalidArgument` naming the first bad field.
   void validate() const {
     td3.validate();
@@ -140,6 +150,7 @@ class GwilLearner {
     buffer_.save(c, "buffer/");
     c.put_rng("rng", rng_);
     c.put_integers("counters", {env_steps_, events_.next_evaluation, events_.next_checkpoint});
+    detail::put_settings(c, config_);
     detail::put_learning_curve(c, "learning_curve", curve_);
     detail::put_statistics(c, "statistics", statistic_fields(*this));
     c.put("last_episode_rewards", last_rewards_);
@@ -148,9 +159,12 @@ class GwilLearner {
 
   /// Restore a state written by `save_checkpoint` into a learner built with the same settings,
   /// environment and expert trajectory (the expert's distances are not stored: they follow from
-  /// those).
-  void load_checkpoint(const std::string& path) {
+  /// those). Changed settings are refused or allowed and returned as by
+  /// `DacLearner::load_checkpoint` (`GwilConfig::record`).
+  std::vector<std::string> load_checkpoint(const std::string& path,
+                                           ChangedSettings on_change = ChangedSettings::refuse) {
     const Checkpoint c = Checkpoint::load(path);
+    std::vector<std::string> changes = detail::check_settings(c, config_, on_change);
     td3_.load(c, "td3/");
     buffer_.load(c, "buffer/");
     c.get_rng("rng", rng_);
@@ -164,6 +178,7 @@ class GwilLearner {
     curve_ = detail::get_learning_curve<EvaluationPoint>(c, "learning_curve");
     detail::get_statistics(c, "statistics", statistic_fields(*this));
     last_rewards_ = c.matrix<double>("last_episode_rewards");
+    return changes;
   }
 
   /// Env steps taken so far.

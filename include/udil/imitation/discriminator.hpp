@@ -11,8 +11,10 @@
 #include <string>
 #include <type_traits>
 #include <vector>
+
 #include <udil/core/errors.hpp>
 #include <udil/core/random.hpp>
+#include <udil/io/settings_record.hpp>
 #include <udil/nn/adam.hpp>
 #include <udil/nn/mlp.hpp>
 #include <udil/nn/products.hpp>
@@ -53,6 +55,20 @@ struct DiscriminatorConfig {
   /// (usually the expert's), so that the penalty's unit gradient norm is measured in units of the
   /// inputs' spread rather than in the units of the states (DAC and the paper: false).
   bool standardize_inputs = false;
+
+  /// Adds every field to `r` (kept in step with the fields: a resume compares them).
+  void record(SettingsRecord& r) const {
+    r.add("embedding_dim", embedding_dim);
+    r.add("transitions", transitions);
+    r.add("hidden", hidden);
+    r.add("activation", activation);
+    r.add("init", init);
+    r.add("gain", gain);
+    r.add_group("optimizer.", optimizer);
+    r.add("gradient_penalty", gradient_penalty);
+    r.add("features", features);
+    r.add("standardize_inputs", standardize_inputs);
+  }
 };
 
 /// The result of one discriminator loss evaluation (values before the optimiser step).

@@ -1,10 +1,11 @@
 #pragma once
 /// @file
-/// Checkpoints: a named set of float/double matrices and unsigned integers in one .npz archive
-/// (`numpy.load` opens it), written atomically (temporary file, flush to disk, rename). Each
-/// matrix is a 2-d Fortran-order float32/float64 array, each integer list a 1-d uint64 array; the
-/// array `udil_checkpoint` holds the format version. Loading checks every member's CRC-32 and the
-/// archive's structure, so a damaged or truncated file is rejected with its name and the problem.
+/// Checkpoints: a named set of float/double matrices, unsigned integers and texts in one .npz
+/// archive (`numpy.load` opens it), written atomically (temporary file, flush to disk, rename).
+/// Each matrix is a 2-d Fortran-order float32/float64 array, each integer list a 1-d uint64 array,
+/// each text a 1-d uint8 array of its bytes; the array `udil_checkpoint` holds the format version.
+/// Loading checks every member's CRC-32 and the archive's structure, so a damaged or truncated file
+/// is rejected with its name and the problem.
 
 #include <udil/core/errors.hpp>
 #include <udil/core/random.hpp>
@@ -60,6 +61,16 @@ class Checkpoint {
 
   /// Store one unsigned integer under `name`.
   void put_integer(const std::string& name, std::uint64_t value) { put_integers(name, {value}); }
+
+  /// Store a text under `name` (its bytes as a 1-d uint8 array).
+  void put_text(const std::string& name, const std::string& text) {
+    NpyArray a;
+    a.type = NpyType::uint8;
+    a.shape = {text.size()};
+    a.data.resize(text.size());
+    if (!text.empty()) std::memcpy(a.data.data(), text.data(), text.size());
+    store(name, std::move(a));
+  }
 
   /// Store a generator's complete state under `name`.
   void put_rng(const std::string& name, const Rng& rng) {
@@ -118,6 +129,15 @@ class Checkpoint {
     std::vector<std::uint64_t> out(a.size());
     if (!out.empty()) std::memcpy(out.data(), a.data.data(), out.size() * sizeof(std::uint64_t));
     return out;
+  }
+
+  /// The text stored under `name` by `put_text`.
+  std::string text(const std::string& name) const {
+    const NpyArray& a = find(name, NpyType::uint8);
+    if (a.shape.size() != 1)
+      throw FileError(source_, "checkpoint entry '" + name + "' is not a text (" +
+                                   std::to_string(a.shape.size()) + " dimensions)");
+    return std::string(a.data.begin(), a.data.end());
   }
 
   /// The single integer stored under `name`.

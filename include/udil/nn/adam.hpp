@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <string>
 #include <udil/core/errors.hpp>
+#include <udil/io/settings_record.hpp>
 
 namespace udil::nn {
 
@@ -29,6 +30,20 @@ struct AdamConfig {
   /// vector's step stays about lr; per-entry Adam moves an entry with a small but steady gradient
   /// as fast as the one with the large gradient.
   bool shared_second_moment = false;
+
+  /// Adds every field to `r` (kept in step with the fields: a resume compares them).
+  void record(SettingsRecord& r) const {
+    r.add("learning_rate", learning_rate);
+    r.add("beta1", beta1);
+    r.add("beta2", beta2);
+    r.add("epsilon", epsilon);
+    r.add("weight_decay", weight_decay);
+    r.add("max_grad_norm", max_grad_norm);
+    r.add("tensorflow_epsilon", tensorflow_epsilon);
+    r.add("decoupled_weight_decay", decoupled_weight_decay);
+    r.add("shared_second_moment", shared_second_moment);
+  }
+
   /// Throws udil::InvalidArgument naming the bad field.
   void validate() const {
     auto fail = [](const std::string& what) { throw InvalidArgument("udil::nn::AdamConfig::" + what); };

@@ -182,6 +182,43 @@ struct DacConfig : RunSchedule {
   int expert_subsampling = 20;
   UpdateSchedule schedule = UpdateSchedule::per_episode;  ///< Update schedule (DAC: per episode).
 
+  /// Adds the fields that shape training to `r` (see `RunSchedule::record`; kept in step with the
+  /// fields: a resume compares them).
+  void record(SettingsRecord& r) const {
+    RunSchedule::record(r);
+    r.add_group("td3.", td3);
+    r.add_group("discriminator.", discriminator);
+    r.add("reward", reward);
+    r.add("discriminator_batch", discriminator_batch);
+    r.add("encoder_bias", encoder_bias);
+    r.add("encoder_bound", encoder_bound);
+    r.add("encoder_range", encoder_range);
+    r.add("encoder_initial_weight", encoder_initial_weight);
+    r.add("encoder_logit_bound", encoder_logit_bound);
+    r.add("standardize_encoder_inputs", standardize_encoder_inputs);
+    r.add("center_encoder_inputs", center_encoder_inputs);
+    r.add("scale_encoder_inputs_by_step", scale_encoder_inputs_by_step);
+    r.add("encoder_recentering_every", encoder_recentering_every);
+    r.add("encoder_learning_rate", encoder_learning_rate);
+    r.add("encoder_epsilon", encoder_epsilon);
+    r.add("encoder_shared_second_moment", encoder_shared_second_moment);
+    r.add("encoder_weight_decay", encoder_weight_decay);
+    r.add("encoder_weight_l1", encoder_weight_l1);
+    r.add("encoder_every", encoder_every);
+    r.add("encoder_start_steps", encoder_start_steps);
+    r.add("train_encoder", train_encoder);
+    r.add("encoder_loss", encoder_loss);
+    r.add("encoder_fits_change_only", encoder_fits_change_only);
+    r.add("encoder_decorrelation", encoder_decorrelation);
+    r.add("encoder_time_window", encoder_time_window);
+    r.add("time_in_embedding", time_in_embedding);
+    r.add("time_in_policy", time_in_policy);
+    r.add("learner_horizon", learner_horizon);
+    r.add("absorbing_terminals", absorbing_terminals);
+    r.add("expert_subsampling", expert_subsampling);
+    r.add("schedule", schedule);
+  }
+
   /// Throws `InvalidArgument` naming the first bad field.
   void validate() const {
     td3.validate();
@@ -347,14 +384,21 @@ class DacLearner {
     c.put_rng("rng", rng_);
     c.put_integers("counters", {env_steps_, discriminator_updates_, episodes_,
                                 events_.next_evaluation, events_.next_checkpoint});
+    detail::put_settings(c, config_);
     detail::put_learning_curve(c, "learning_curve", curve_);
     detail::put_statistics(c, "statistics", statistic_fields(*this));
     c.save(path);
   }
 
   /// Restore a state written by `save_checkpoint` into a learner built with the same settings.
-  void load_checkpoint(const std::string& path) {
+  /// A learner whose `config()` differs from the checkpoint's in a setting that shapes training
+  /// (`DacConfig::record`) refuses it (`InvalidArgument` listing the changes, before any state is
+  /// touched), or with `ChangedSettings::allow` continues under its own settings; returns the
+  /// changes, "name: before, now" each.
+  std::vector<std::string> load_checkpoint(const std::string& path,
+                                           ChangedSettings on_change = ChangedSettings::refuse) {
     const Checkpoint c = Checkpoint::load(path);
+    std::vector<std::string> changes = detail::check_settings(c, config_, on_change);
     td3_.load(c, "td3/");
     buffer_.load(c, "buffer/");
     c.get("discriminator/parameters", discriminator_.network().parameters());
@@ -384,6 +428,7 @@ class DacLearner {
     events_.next_checkpoint = counters[4];
     curve_ = detail::get_learning_curve<EvaluationPoint>(c, "learning_curve");
     detail::get_statistics(c, "statistics", statistic_fields(*this));
+    return changes;
   }
 
   /// Env steps taken so far.

@@ -5,6 +5,7 @@
 /// happens at those times is a `RunObserver`'s.
 
 #include <udil/core/errors.hpp>
+#include <udil/io/settings_record.hpp>
 
 #include <cstdint>
 #include <string>
@@ -23,6 +24,10 @@ struct RunSchedule {
   std::uint64_t evaluation_seed = 1'000'000;
   /// Env steps between checkpoint times (0 = never): see `RunObserver::on_checkpoint`.
   std::uint64_t checkpoint_interval = 0;
+
+  /// Adds the field that shapes training, the episode guard, to `r`: evaluations and checkpoints
+  /// do not touch the training's state, so a resumed run may take them at other times.
+  void record(SettingsRecord& r) const { r.add("max_episode_steps", max_episode_steps); }
 
   /// Throws `InvalidArgument` naming `owner` (e.g. "DacConfig") and the first bad field.
   void validate_schedule(const std::string& owner) const {

@@ -7,10 +7,11 @@
 
 #include <udil/core/errors.hpp>
 #include <udil/core/random.hpp>
-#include <udil/nn/serialization.hpp>
 #include <udil/io/checkpoint.hpp>
+#include <udil/io/settings_record.hpp>
 #include <udil/nn/adam.hpp>
 #include <udil/nn/mlp.hpp>
+#include <udil/nn/serialization.hpp>
 #include <udil/rl/detail/twin_critics.hpp>
 #include <udil/rl/off_policy.hpp>
 #include <udil/rl/replay_buffer.hpp>
@@ -44,6 +45,25 @@ struct Td3Config {
   Eigen::Index buffer_capacity = 1'000'000;  ///< Replay capacity in transitions (SB3, DAC).
   std::uint64_t random_steps = 1000;  ///< Initial env steps with uniform random actions (DAC; 1e4 for HalfCheetah).
   int updates_per_step = 1;         ///< `run_agent`: updates per env step once random steps are over (SB3).
+
+  /// Adds every field to `r` (kept in step with the fields: a resume compares them).
+  void record(SettingsRecord& r) const {
+    r.add("actor_hidden", actor_hidden);
+    r.add("critic_hidden", critic_hidden);
+    r.add("actor_learning_rate", actor_learning_rate);
+    r.add("critic_learning_rate", critic_learning_rate);
+    r.add("actor_lr_halving_period", actor_lr_halving_period);
+    r.add("discount", discount);
+    r.add("tau", tau);
+    r.add("target_noise", target_noise);
+    r.add("target_noise_clip", target_noise_clip);
+    r.add("policy_delay", policy_delay);
+    r.add("exploration_noise", exploration_noise);
+    r.add("batch_size", batch_size);
+    r.add("buffer_capacity", buffer_capacity);
+    r.add("random_steps", random_steps);
+    r.add("updates_per_step", updates_per_step);
+  }
 
   /// Throws `InvalidArgument` naming the first bad field.
   void validate() const {

@@ -1,10 +1,12 @@
 #pragma once
 /// @file
-/// Checkpoint entries the learners share: the learning curve so far and the training statistics
-/// (each running mean's sum and count with the value last taken from it), so that a resumed
-/// learner reports what the uninterrupted one would have.
+/// Checkpoint entries the learners share: the settings the run was trained under, the learning
+/// curve so far and the training statistics (each running mean's sum and count with the value last
+/// taken from it), so that a resumed learner reports what the uninterrupted one would have.
 
+#include <udil/core/errors.hpp>
 #include <udil/io/checkpoint.hpp>
+#include <udil/io/settings_record.hpp>
 
 #include <Eigen/Core>
 
@@ -14,6 +16,39 @@
 #include <vector>
 
 namespace udil::detail {
+
+/// The checkpoint entry holding the settings (a `SettingsRecord`'s text).
+inline constexpr const char* settings_entry = "settings";
+
+/// Store the settings `config.record` lists.
+template <class Config>
+void put_settings(Checkpoint& c, const Config& config) {
+  SettingsRecord r;
+  config.record(r);
+  c.put_text(settings_entry, r.text());
+}
+
+/// How `config` differs from the settings stored in `c` (nothing for a checkpoint written before
+/// settings were stored). With `ChangedSettings::refuse` a difference throws `InvalidArgument`
+/// naming the file and every changed setting.
+template <class Config>
+std::vector<std::string> check_settings(const Checkpoint& c, const Config& config,
+                                        ChangedSettings on_change) {
+  if (!c.contains(settings_entry)) return {};
+  SettingsRecord now;
+  config.record(now);
+  const std::vector<std::string> changes =
+      SettingsRecord::parse(c.text(settings_entry), c.source()).differences(now);
+  if (!changes.empty() && on_change == ChangedSettings::refuse) {
+    std::string message = c.source() + " was written under other settings (";
+    for (std::size_t i = 0; i < changes.size(); ++i) {
+      if (i > 0) message += "; ";
+      message += changes[i];
+    }
+    throw InvalidArgument(message + "): resume with the checkpoint's settings or allow the change");
+  }
+  return changes;
+}
 
 /// Store `curve` (points with env_steps, mean, standard_error) under `name`, one column each.
 template <class Point>
