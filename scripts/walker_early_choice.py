@@ -5,6 +5,7 @@
   scripts/walker_early_choice.py angles    # g's angle weights beside torso_x on the torso_x starts
   scripts/walker_early_choice.py five      # the best of five starts on the final seeds
   scripts/walker_early_choice.py price     # the squared price 0.05 against 0.01, tuning seeds
+  scripts/walker_early_choice.py five05    # the best of five and the single start with price 0.05
 
 best-of: over the 12 non-final seeds of hopper from walker (--embedding 1 --encoder-weight-decay
 0.01, 200k), for each reading step and every subset of 2 to 6 seeds, keeps the seed whose
@@ -13,7 +14,9 @@ the share past 2.5 m. angles: for every run to 200k whose torso_x weight exceeds
 sum of its weights on the angle entries at 50k beside the 200k distance. five: each final seed's
 five candidates (D's accuracy and g's torso_x weight at 50k), the chosen one's distance at 800k,
 and paired differences against the single start and the best of three. price: means, standard
-errors and the difference of the means in standard errors, at 200k and 1M.
+errors and the difference of the means in standard errors, at 200k and 1M. five05: as five for
+the squared price 0.05 on the final seeds, with paired differences against its single start and
+against price 0.01's best of five and single start.
 """
 import csv
 import glob
@@ -113,6 +116,40 @@ def five():
         print(f"five at 800k - {other}: {m:+.2f} +- {e:.2f} ({m / e:.1f} s.e.)")
 
 
+PRICE05 = "hopper_from_walker_udil_embedding1_weight_decay0.05"
+
+
+def candidate05(s, k):
+    """Candidate k of final seed s with price 0.05 (k = 0 the single run, to 1M)."""
+    run = f"{RUNS}/walker_1m_price05/{PRICE05}"
+    return f"{run}_s{s}.csv" if k == 0 else f"{run}_candidates5_s{s}.candidate{k}.csv"
+
+
+def five05():
+    at = lambda path, step: float(rows(path)[step]["score_mean"])
+    series = {"0.05 five at 800k": [], "0.05 single at 1M": [], "0.01 five at 800k": [],
+              "0.01 single at 1M": []}
+    for s in range(6):
+        accuracy = lambda k: float(rows(candidate05(s, k))[50000]["discriminator_accuracy"])
+        cells = [f"{k}: {accuracy(k):.4f} "
+                 f"({float(rows(candidate05(s, k))[50000]['g.torso_x.torso_x']):.2f})"
+                 for k in range(5)]
+        best = min(range(5), key=accuracy)
+        series["0.05 five at 800k"].append(at(candidate05(s, best), 800000))
+        series["0.05 single at 1M"].append(at(candidate05(s, 0), 1000000))
+        series["0.01 five at 800k"].append(at(candidate(s, chosen(s, 5)), 800000))
+        series["0.01 single at 1M"].append(at(candidate(s, 0), 1000000))
+        print(f"seed {s}  {'  '.join(cells)}  chosen {best}  "
+              f"{series['0.05 five at 800k'][-1]:.2f} m at 800k")
+    for name, values in series.items():
+        m, e = mean_se(values)
+        print(f"{name}: {' / '.join(f'{v:.2f}' for v in values)} = {m:.2f} +- {e:.2f}")
+    for a, b in (("0.05 five at 800k", "0.05 single at 1M"), ("0.05 five at 800k", "0.01 five at 800k"),
+                 ("0.05 single at 1M", "0.01 single at 1M")):
+        m, e = mean_se([x - y for x, y in zip(series[a], series[b])])
+        print(f"{a} - {b}: {m:+.2f} +- {e:.2f} ({m / e:.1f} s.e.)")
+
+
 def price():
     base = glob.glob(f"{RUNS}/rung3_g_scale/{SETTING}_s10[0-2].csv") + glob.glob(
         f"{RUNS}/rung3_early_decision/{SETTING}_s10[3-7].csv")
@@ -136,4 +173,4 @@ def price():
 
 
 if __name__ == "__main__":
-    {"best-of": best_of, "angles": angles, "five": five, "price": price}[sys.argv[1] if len(sys.argv) > 1 else "best-of"]()
+    {"best-of": best_of, "angles": angles, "five": five, "price": price, "five05": five05}[sys.argv[1] if len(sys.argv) > 1 else "best-of"]()

@@ -9,7 +9,6 @@
 #include <udil/core/errors.hpp>
 
 #include <charconv>
-#include <concepts>
 #include <cstdint>
 #include <optional>
 #include <string>
