@@ -313,10 +313,10 @@ UP_TO=800000 figure walker_1m_candidates5_hopper_from_walker "hopper from walker
 # The squared price 0.05 on the final seeds (session 26): candidate k of seed s is p05c_s<s>.candidate<k>.
 p05=docs/runs/walker_1m_price05/hopper_from_walker_udil_embedding1_weight_decay0.05
 p05c=${p05}_candidates5
-UP_TO=800000 figure walker_1m_price05_hopper_from_walker "hopper from walker, final seeds 0-5: the squared price 0.05, best of five starts (1M in all)" "$distance" \
+UP_TO=800000 figure walker_1m_price05_hopper_from_walker "hopper from walker, seeds 0-5: price 0.05, best of five (1M in all)" "$distance" \
   "price 0.05, best of five starts at 50k=${p05c}_s0.candidate1.csv ${p05}_s1.csv ${p05c}_s2.candidate1.csv ${p05c}_s3.candidate2.csv ${p05}_s4.csv ${p05}_s5.csv" \
   "price 0.01, best of five starts at 50k (session 25)=${five}_s0.csv ${price}_s1.csv ${best}_s2.csv ${five}_s3.csv ${best}_s4.csv ${five}_s5.csv" \
   "price 0.05, single start, to 800k=${p05}_s[0-5].csv"
-figure walker_1m_price05_single "hopper from walker, final seeds 0-5: a single start, the squared price 0.05 or 0.01" "$distance" \
+figure walker_1m_price05_single "hopper from walker, seeds 0-5: a single start, price 0.05 or 0.01" "$distance" \
   "price 0.05=${p05}_s[0-5].csv" \
   "price 0.01 (session 23)=${price}_s[0-5].csv"
