@@ -143,7 +143,8 @@ def five05():
               f"{series['0.05 five at 800k'][-1]:.2f} m at 800k")
     for name, values in series.items():
         m, e = mean_se(values)
-        print(f"{name}: {' / '.join(f'{v:.2f}' for v in values)} = {m:.2f} +- {e:.2f}")
+        print(f"{name}: {' / '.join(f'{v:.2f}' for v in values)} = {m:.2f} +- {e:.2f}, "
+              f"median {statistics.median(values):.2f}")
     for a, b in (("0.05 five at 800k", "0.05 single at 1M"), ("0.05 five at 800k", "0.01 five at 800k"),
                  ("0.05 single at 1M", "0.01 single at 1M")):
         m, e = mean_se([x - y for x, y in zip(series[a], series[b])])
