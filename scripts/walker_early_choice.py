@@ -6,6 +6,7 @@
   scripts/walker_early_choice.py five      # the best of five starts on the final seeds
   scripts/walker_early_choice.py price     # the squared price 0.05 against 0.01, tuning seeds
   scripts/walker_early_choice.py five05    # the best of five and the single start with price 0.05
+  scripts/walker_early_choice.py cheetah   # hopper from cheetah: the 50k row against the 200k end
 
 best-of: over the 12 non-final seeds of hopper from walker (--embedding 1 --encoder-weight-decay
 0.01, 200k), for each reading step and every subset of 2 to 6 seeds, keeps the seed whose
@@ -16,7 +17,10 @@ five candidates (D's accuracy and g's torso_x weight at 50k), the chosen one's d
 and paired differences against the single start and the best of three. price: means, standard
 errors and the difference of the means in standard errors, at 200k and 1M. five05: as five for
 the squared price 0.05 on the final seeds, with paired differences against its single start and
-against price 0.01's best of five and single start.
+against price 0.01's best of five and single start. cheetah: for hopper from cheetah (the recipe +
+D's time) on the tuning seeds, each run's D accuracy and g's torso_x weight at 50k beside its 200k
+distance, and what keeping the least accurate D or the largest torso_x weight of every 3 or 5
+seeds gives; then the final seeds' five candidates at 50k.
 """
 import csv
 import glob
@@ -151,6 +155,31 @@ def five05():
         print(f"{a} - {b}: {m:+.2f} +- {e:.2f} ({m / e:.1f} s.e.)")
 
 
+def cheetah():
+    paths = glob.glob(f"{RUNS}/rung3_recenter/hopper_from_cheetah_udil_recipe_time_s10[013].csv") + \
+        glob.glob(f"{RUNS}/hopper_from_cheetah_candidates5/hopper_from_cheetah_udil_s1[01][0-9].csv")
+    runs = {seed(p): rows(p) for p in paths}
+    reading = lambda s, column: float(runs[s][50000][column])
+    end = lambda s: float(runs[s][200000]["score_mean"])
+    for s in sorted(runs, key=int):
+        print(f"seed {s}: D {reading(s, 'discriminator_accuracy'):.4f}  torso_x "
+              f"{reading(s, 'g.torso_x.torso_x'):.2f} at 50k  {end(s):6.2f} m at 200k")
+    print(f"{len(runs)} seeds at random: {statistics.mean(end(s) for s in runs):.2f} m")
+    for size in (size for size in (3, 5) if size <= len(runs)):
+        for name, key in (("least accurate D", lambda s: reading(s, "discriminator_accuracy")),
+                          ("largest torso_x", lambda s: -reading(s, "g.torso_x.torso_x"))):
+            kept = [end(min(sub, key=key)) for sub in itertools.combinations(runs, size)]
+            print(f"best of {size} by {name}: {statistics.mean(kept):.2f} m")
+    for s in range(6):
+        cells = []
+        for k in range(5):
+            r = rows(f"{RUNS}/hopper_from_cheetah_candidates5/"
+                     f"hopper_from_cheetah_udil_candidates5_s{s}.candidate{k}.csv")[50000]
+            cells.append(f"{k}: {float(r['discriminator_accuracy']):.4f} "
+                         f"({float(r['g.torso_x.torso_x']):.2f})")
+        print(f"final seed {s}  {'  '.join(cells)}")
+
+
 def price():
     base = glob.glob(f"{RUNS}/rung3_g_scale/{SETTING}_s10[0-2].csv") + glob.glob(
         f"{RUNS}/rung3_early_decision/{SETTING}_s10[3-7].csv")
@@ -174,4 +203,4 @@ def price():
 
 
 if __name__ == "__main__":
-    {"best-of": best_of, "angles": angles, "five": five, "price": price, "five05": five05}[sys.argv[1] if len(sys.argv) > 1 else "best-of"]()
+    {"best-of": best_of, "angles": angles, "five": five, "price": price, "five05": five05, "cheetah": cheetah}[sys.argv[1] if len(sys.argv) > 1 else "best-of"]()
