@@ -69,7 +69,8 @@ void train_agent(TrainEnv env, const typename Agent::Config& config,
   udil::RunSchedule schedule;
   udil::RunObserver observer;
   const std::optional<std::uint64_t> resumed = udil::examples::checkpoint_agent_run(
-      run.checkpoint, run.checkpoint_interval, run.steps, agent, buffer, rng, schedule, observer);
+      run.checkpoint, run.checkpoint_interval, run.steps, agent, buffer, rng, schedule, observer,
+      run.allow_changed_settings);
   const std::uint64_t done = resumed.value_or(0);
   udil::examples::CurveReport report(run.csv, "score", run.steps, resumed);
   Env eval_env;

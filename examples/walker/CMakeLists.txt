@@ -74,6 +74,13 @@ if(UDIL_BUILD_TESTS)
                    "-DARGS=train-expert;--body;hopper;--hidden;16;16;--batch;32;--random-steps;500;--eval-episodes;1"
                    -DCSV_OPTION=--log -DPART_STEPS=1500 -DINTERVAL=500
                    -P ${PROJECT_SOURCE_DIR}/tests/run_resume.cmake)
+  # train-expert continued under another TD3 batch: refused, or allowed and listed.
+  add_test(NAME walker_train_expert_changed_settings
+           COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:udil-walker>
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/changed_settings_expert_test
+                   "-DARGS=train-expert;--body;hopper;--hidden;16;16;--random-steps;500;--eval-episodes;1"
+                   "-DCHANGE=--batch;16" -DCHANGED=batch_size -DCSV_OPTION=--log -DPART_STEPS=1500
+                   -DINTERVAL=500 -P ${PROJECT_SOURCE_DIR}/tests/changed_settings.cmake)
   # Training episodes that end at a fall, into D's absorbing state: resumed = uninterrupted too
   # (the checkpoint falls at the first episode end after 1000 env steps).
   add_test(NAME walker_imitate_end_when_fallen_resume

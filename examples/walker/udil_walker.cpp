@@ -144,6 +144,7 @@ struct TrainOptions {
   bool end_when_fallen = false;
   std::string checkpoint;
   std::uint64_t checkpoint_interval = 50000;
+  bool allow_changed_settings = false;
 };
 
 // TD3 on `env` (an Env, or one wrapped so that episodes end when fallen) with `o`'s settings.
@@ -158,7 +159,8 @@ void train_expert_on(TrainEnv env, const TrainOptions& o) {
   udil::RunSchedule schedule;
   udil::RunObserver observer;
   const std::optional<std::uint64_t> resumed = udil::examples::checkpoint_agent_run(
-      o.checkpoint, o.checkpoint_interval, o.steps, agent, buffer, rng, schedule, observer);
+      o.checkpoint, o.checkpoint_interval, o.steps, agent, buffer, rng, schedule, observer,
+      o.allow_changed_settings);
   const std::uint64_t done = resumed.value_or(0);
   std::ofstream log;
   if (!o.log.empty()) {
@@ -328,6 +330,10 @@ int main(int argc, char** argv) {
       ->add_option("--checkpoint-interval", train_options.checkpoint_interval,
                    "env steps between checkpoints (taken at the next episode end)")
       ->check(CLI::PositiveNumber);
+  train_cmd->add_flag("--allow-changed-settings", train_options.allow_changed_settings,
+                      "continue a --checkpoint written under other TD3 settings (e.g. another "
+                      "--batch) under this run's, listing the changes; without it such a "
+                      "checkpoint is refused");
 
   EvaluateOptions evaluate_options;
   CLI::App* evaluate_cmd =

@@ -205,13 +205,13 @@ TEST(Gwil, BadCheckpointsAndSettingsAreRejected) {
   wider.td3.actor_hidden = {32, 64};
   udil::GwilLearner<PointMass>(PointMass{}, expert(), small_config(), 0).save_checkpoint(path);
   udil::GwilLearner<PointMass> other(PointMass{}, expert(), wider, 0);
-  EXPECT_THROW(other.load_checkpoint(path), udil::InvalidArgument);
+  EXPECT_THROW(other.load_checkpoint(path), udil::ChangedSettingsError);
   EXPECT_THROW(other.load_checkpoint(path, udil::ChangedSettings::allow), udil::FileError);
   // Another reward scale: refused, or allowed and listed.
   udil::GwilConfig scaled = small_config();
   scaled.reward_scale = 2 * small_config().reward_scale;
   udil::GwilLearner<PointMass> rescaled(PointMass{}, expert(), scaled, 0);
-  EXPECT_THROW(rescaled.load_checkpoint(path), udil::InvalidArgument);
+  EXPECT_THROW(rescaled.load_checkpoint(path), udil::ChangedSettingsError);
   const auto changes = rescaled.load_checkpoint(path, udil::ChangedSettings::allow);
   ASSERT_EQ(changes.size(), 1u);
   EXPECT_EQ(changes[0].rfind("reward_scale: ", 0), 0u) << changes[0];

@@ -653,10 +653,13 @@ TEST(DacLearner, ResumeUnderChangedSettingsIsRefusedOrAllowedAndListed) {
   try {
     other.load_checkpoint(path);
     FAIL() << "a checkpoint of other settings was loaded";
-  } catch (const udil::InvalidArgument& e) {
+  } catch (const udil::ChangedSettingsError& e) {
     const std::string message = e.what();
     EXPECT_NE(message.find(path), std::string::npos) << message;
     EXPECT_NE(message.find("encoder_weight_decay: "), std::string::npos) << message;
+    EXPECT_EQ(e.path(), path);
+    ASSERT_EQ(e.changes().size(), 1u);
+    EXPECT_EQ(e.changes()[0].rfind("encoder_weight_decay: ", 0), 0u) << e.changes()[0];
   }
   EXPECT_EQ(other.env_steps(), 0u);  // refused before any state was touched
   const auto changes = other.load_checkpoint(path, udil::ChangedSettings::allow);

@@ -206,7 +206,8 @@ TEST(Sac, RunContinuedFromACheckpointEqualsTheUninterruptedRun) {
   Run first(path, 11);
   udil::run_agent(env_b, first.agent, first.buffer, 300, first.rng, first.schedule, first.observer);
   Run resumed(path, 99);
-  const std::uint64_t done = udil::load_run_checkpoint(path, resumed.agent, resumed.buffer, resumed.rng);
+  const std::uint64_t done =
+      udil::load_run_checkpoint(path, resumed.agent, resumed.buffer, resumed.rng).env_steps;
   ASSERT_EQ(done, 210u);
   udil::run_agent(env_b, resumed.agent, resumed.buffer, 450 - done, resumed.rng, resumed.schedule,
                   resumed.observer, done);

@@ -197,7 +197,7 @@ TEST(Td3, RunContinuedFromACheckpointEqualsTheUninterruptedRun) {
   EXPECT_EQ(first.checkpoints, (std::vector<std::uint64_t>{210}));
   Run resumed(config, path, 99);  // another initialisation: everything must come from the file
   const std::uint64_t done =
-      udil::load_run_checkpoint(path, resumed.agent, resumed.buffer, resumed.rng);
+      udil::load_run_checkpoint(path, resumed.agent, resumed.buffer, resumed.rng).env_steps;
   EXPECT_EQ(done, 210u);
   EXPECT_EQ(resumed.buffer.size(), 210);
   EXPECT_EQ(udil::run_agent(env_b, resumed.agent, resumed.buffer, 600 - done, resumed.rng,
@@ -214,11 +214,31 @@ TEST(Td3, RunContinuedFromACheckpointEqualsTheUninterruptedRun) {
             Eigen::VectorXf(whole.agent.critic1().parameters()));
   EXPECT_EQ(resumed.agent.update_count(), whole.agent.update_count());
 
-  // Another architecture or buffer does not load silently.
-  udil::Td3Config wider = small_config();
+  // Other settings are refused before any state is touched, or allowed and listed; another
+  // architecture then still does not load.
+  udil::Td3Config noisier = config;
+  noisier.exploration_noise = 2 * config.exploration_noise;
+  Run changed(noisier, path, 11);
+  try {
+    udil::load_run_checkpoint(path, changed.agent, changed.buffer, changed.rng);
+    FAIL() << "a checkpoint of other settings was loaded";
+  } catch (const udil::ChangedSettingsError& e) {
+    ASSERT_EQ(e.changes().size(), 1u);
+    EXPECT_EQ(e.changes()[0].rfind("exploration_noise: ", 0), 0u) << e.changes()[0];
+  }
+  EXPECT_EQ(changed.buffer.size(), 0);
+  const udil::RunResume allowed = udil::load_run_checkpoint(
+      path, changed.agent, changed.buffer, changed.rng, udil::ChangedSettings::allow);
+  EXPECT_EQ(allowed.env_steps, resumed.checkpoints.back());  // the last run left it
+  ASSERT_EQ(allowed.changed_settings.size(), 1u);
+  EXPECT_EQ(allowed.changed_settings[0].rfind("exploration_noise: ", 0), 0u);
+  udil::Td3Config wider = config;
   wider.actor_hidden = {32, 16};
   Run mismatched(wider, path, 11);
   EXPECT_THROW(udil::load_run_checkpoint(path, mismatched.agent, mismatched.buffer, mismatched.rng),
+               udil::ChangedSettingsError);
+  EXPECT_THROW(udil::load_run_checkpoint(path, mismatched.agent, mismatched.buffer, mismatched.rng,
+                                         udil::ChangedSettings::allow),
                udil::FileError);
   std::filesystem::remove(path);
 }

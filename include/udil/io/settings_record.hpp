@@ -120,8 +120,35 @@ class SettingsRecord {
 
 /// What a learner's `load_checkpoint` does when the checkpoint's settings differ from its own.
 enum class ChangedSettings {
-  refuse,  ///< throw `InvalidArgument` listing the differences (the default)
+  refuse,  ///< throw `ChangedSettingsError` listing the differences (the default)
   allow,   ///< continue under the learner's settings and return the differences
+};
+
+/// A checkpoint was written under other training settings than those of the learner loading it.
+/// Its own type so that a caller can offer the way out (allowing the change) for this refusal
+/// only, not for every bad argument met while loading.
+class ChangedSettingsError : public InvalidArgument {
+ public:
+  /// `changes` as `SettingsRecord::differences` lists them, for the checkpoint at `path`.
+  ChangedSettingsError(const std::string& path, std::vector<std::string> changes)
+      : InvalidArgument(message(path, changes)), path_(path), changes_(std::move(changes)) {}
+  /// The checkpoint that was refused.
+  const std::string& path() const noexcept { return path_; }
+  /// Each changed setting, "name: old before, new now".
+  const std::vector<std::string>& changes() const noexcept { return changes_; }
+
+ private:
+  static std::string message(const std::string& path, const std::vector<std::string>& changes) {
+    std::string m = path + " was written under other settings (";
+    for (std::size_t i = 0; i < changes.size(); ++i) {
+      if (i > 0) m += "; ";
+      m += changes[i];
+    }
+    return m + "): resume with the checkpoint's settings or allow the change";
+  }
+
+  std::string path_;
+  std::vector<std::string> changes_;
 };
 
 }  // namespace udil

@@ -392,8 +392,8 @@ class DacLearner {
 
   /// Restore a state written by `save_checkpoint` into a learner built with the same settings.
   /// A learner whose `config()` differs from the checkpoint's in a setting that shapes training
-  /// (`DacConfig::record`) refuses it (`InvalidArgument` listing the changes, before any state is
-  /// touched), or with `ChangedSettings::allow` continues under its own settings; returns the
+  /// (`DacConfig::record`) refuses it (`ChangedSettingsError` listing the changes, before any state
+  /// is touched), or with `ChangedSettings::allow` continues under its own settings; returns the
   /// changes, "name: before, now" each.
   std::vector<std::string> load_checkpoint(const std::string& path,
                                            ChangedSettings on_change = ChangedSettings::refuse) {

@@ -9,7 +9,9 @@
 #include <udil/core/errors.hpp>
 #include <udil/core/random.hpp>
 #include <udil/io/checkpoint.hpp>
+#include <udil/io/settings_record.hpp>
 #include <udil/rl/detail/episode_loop.hpp>
+#include <udil/rl/detail/learner_checkpoint.hpp>
 #include <udil/rl/replay_buffer.hpp>
 #include <udil/rl/run_observer.hpp>
 #include <udil/rl/run_schedule.hpp>
@@ -20,17 +22,21 @@
 #include <concepts>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace udil {
 
 /// What `run_agent` needs of an agent: its settings (`random_steps`, `batch_size`,
-/// `updates_per_step`, `buffer_capacity`), exploration, one update per minibatch, and saving
-/// under the prefix `checkpoint_prefix` names.
+/// `updates_per_step`, `buffer_capacity`, and `record` for the run checkpoint), exploration, one
+/// update per minibatch, and saving under the prefix `checkpoint_prefix` names.
 template <class A>
-concept OffPolicyAgent = requires(A& agent, const A& const_agent, const Eigen::VectorXd& observation,
-                                  Rng& rng, const TransitionBatch<typename A::ScalarType>& batch,
-                                  Checkpoint& out, const Checkpoint& in, const std::string& prefix) {
+concept OffPolicyAgent = requires(A& agent, const A& const_agent,
+                                  const Eigen::VectorXd& observation, Rng& rng,
+                                  const TransitionBatch<typename A::ScalarType>& batch,
+                                  Checkpoint& out, const Checkpoint& in, const std::string& prefix,
+                                  SettingsRecord& settings) {
   typename A::Config;
+  const_agent.config().record(settings);
   { const_agent.config().random_steps } -> std::convertible_to<std::uint64_t>;
   { const_agent.config().batch_size } -> std::convertible_to<Eigen::Index>;
   { const_agent.config().updates_per_step } -> std::convertible_to<int>;
@@ -112,13 +118,14 @@ std::uint64_t run_agent(Env& env, Agent& agent, ReplayBuffer<typename Agent::Sca
 }
 
 /// Save what a `run_agent` run needs to continue exactly (the agent, its replay buffer, the run's
-/// generator and its env steps so far) to `path`, atomically; call it from
-/// `RunObserver::on_checkpoint`, i.e. at an episode end.
+/// generator and its env steps so far) to `path`, atomically, with the agent's settings; call it
+/// from `RunObserver::on_checkpoint`, i.e. at an episode end.
 template <OffPolicyAgent Agent>
 void save_run_checkpoint(const std::string& path, const Agent& agent,
                          const ReplayBuffer<typename Agent::ScalarType>& buffer, const Rng& rng,
                          std::uint64_t env_steps) {
   Checkpoint c;
+  detail::put_settings(c, agent.config());
   agent.save(c, Agent::checkpoint_prefix);
   buffer.save(c, "buffer/");
   c.put_rng("rng", rng);
@@ -126,16 +133,28 @@ void save_run_checkpoint(const std::string& path, const Agent& agent,
   c.save(path);
 }
 
+/// What `load_run_checkpoint` restored.
+struct RunResume {
+  std::uint64_t env_steps = 0;  ///< The `steps_done` with which `run_agent` continues the run.
+  /// With `ChangedSettings::allow`, how the agent's settings differ from the checkpoint's.
+  std::vector<std::string> changed_settings;
+};
+
 /// Restore a run saved by `save_run_checkpoint` into an agent and buffer built with the same
-/// settings; returns its env steps, the `steps_done` with which `run_agent` continues it.
+/// settings. An agent whose settings (`Config::record`) differ refuses it before touching any
+/// state (`ChangedSettingsError`), or with `ChangedSettings::allow` continues and lists them.
 template <OffPolicyAgent Agent>
-std::uint64_t load_run_checkpoint(const std::string& path, Agent& agent,
-                                  ReplayBuffer<typename Agent::ScalarType>& buffer, Rng& rng) {
+RunResume load_run_checkpoint(const std::string& path, Agent& agent,
+                              ReplayBuffer<typename Agent::ScalarType>& buffer, Rng& rng,
+                              ChangedSettings on_change = ChangedSettings::refuse) {
   const Checkpoint c = Checkpoint::load(path);
+  RunResume resume;
+  resume.changed_settings = detail::check_settings(c, agent.config(), on_change);
   agent.load(c, Agent::checkpoint_prefix);
   buffer.load(c, "buffer/");
   c.get_rng("rng", rng);
-  return c.integer("env_steps");
+  resume.env_steps = c.integer("env_steps");
+  return resume;
 }
 
 /// Train a new agent on `env`'s own reward for `steps` env steps; the simple entry point for

@@ -8,10 +8,11 @@
 
 #include <udil/core/errors.hpp>
 #include <udil/core/random.hpp>
-#include <udil/nn/serialization.hpp>
 #include <udil/io/checkpoint.hpp>
+#include <udil/io/settings_record.hpp>
 #include <udil/nn/adam.hpp>
 #include <udil/nn/mlp.hpp>
+#include <udil/nn/serialization.hpp>
 #include <udil/rl/detail/squashed_gaussian.hpp>
 #include <udil/rl/detail/twin_critics.hpp>
 #include <udil/rl/off_policy.hpp>
@@ -48,6 +49,27 @@ struct SacConfig {
   Eigen::Index buffer_capacity = 1'000'000;  ///< Replay capacity in transitions (pytorch_sac).
   std::uint64_t random_steps = 5000;  ///< Initial env steps with uniform random actions (XIRL).
   int updates_per_step = 1;          ///< `run_agent`: updates per env step once random steps are over.
+
+  /// Adds every field to `r` (kept in step with the fields: a resume compares them).
+  void record(SettingsRecord& r) const {
+    r.add("actor_hidden", actor_hidden);
+    r.add("critic_hidden", critic_hidden);
+    r.add("actor_learning_rate", actor_learning_rate);
+    r.add("critic_learning_rate", critic_learning_rate);
+    r.add("temperature_learning_rate", temperature_learning_rate);
+    r.add("initial_temperature", initial_temperature);
+    r.add("learn_temperature", learn_temperature);
+    r.add("target_entropy", target_entropy);
+    r.add("log_std_min", log_std_min);
+    r.add("log_std_max", log_std_max);
+    r.add("discount", discount);
+    r.add("tau", tau);
+    r.add("target_update_period", target_update_period);
+    r.add("batch_size", batch_size);
+    r.add("buffer_capacity", buffer_capacity);
+    r.add("random_steps", random_steps);
+    r.add("updates_per_step", updates_per_step);
+  }
 
   /// Throws `InvalidArgument` naming the first bad field.
   void validate() const {

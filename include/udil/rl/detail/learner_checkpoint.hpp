@@ -29,7 +29,7 @@ void put_settings(Checkpoint& c, const Config& config) {
 }
 
 /// How `config` differs from the settings stored in `c` (nothing for a checkpoint written before
-/// settings were stored). With `ChangedSettings::refuse` a difference throws `InvalidArgument`
+/// settings were stored). With `ChangedSettings::refuse` a difference throws `ChangedSettingsError`
 /// naming the file and every changed setting.
 template <class Config>
 std::vector<std::string> check_settings(const Checkpoint& c, const Config& config,
@@ -39,14 +39,8 @@ std::vector<std::string> check_settings(const Checkpoint& c, const Config& confi
   config.record(now);
   const std::vector<std::string> changes =
       SettingsRecord::parse(c.text(settings_entry), c.source()).differences(now);
-  if (!changes.empty() && on_change == ChangedSettings::refuse) {
-    std::string message = c.source() + " was written under other settings (";
-    for (std::size_t i = 0; i < changes.size(); ++i) {
-      if (i > 0) message += "; ";
-      message += changes[i];
-    }
-    throw InvalidArgument(message + "): resume with the checkpoint's settings or allow the change");
-  }
+  if (!changes.empty() && on_change == ChangedSettings::refuse)
+    throw ChangedSettingsError(c.source(), changes);
   return changes;
 }
 
