@@ -41,6 +41,9 @@ struct ImitationOptions {
   /// Training episodes of an adversarial learner end when the body falls (Gym's termination for
   /// the hopper and the walker), into DAC's absorbing state; evaluations still run the horizon.
   bool end_when_fallen = false;
+  /// udil, udil-states: g's embedding entries weigh only the learner's entries of their own kind
+  /// (`same_kind_support`) instead of every entry (the paper).
+  bool same_kind_encoder_support = false;
 };
 
 /// The paper's g settings of the learner body (`Body::paper_encoder`: Adam step 1e-3, walker 1e-4;

@@ -51,21 +51,28 @@ void run(const Options& o) {
       expert.embedding.encoder.output_dim());
   for (const std::string& name : entries.embedding) std::printf(" %s", name.c_str());
   std::printf("\n");
-  std::optional<udil::AffineEncoder<Eigen::Dynamic, float>> oracle;
-  if (run.method == Method::udil_oracle) oracle = oracle_encoder(entries.state, entries.embedding);
   udil::DacConfig config = paper_config(o);
   config.learner_horizon = static_cast<std::uint64_t>(learner_env.spec().horizon);
+  // A given g: the oracle (fixed), or a learned one on a restricted support.
+  std::optional<udil::AffineEncoder<Eigen::Dynamic, float>> g;
+  if (run.method == Method::udil_oracle) g = oracle_encoder(entries.state, entries.embedding);
+  if (o.same_kind_encoder_support) {
+    udil::AffineEncoderConfig g_config = udil::encoder_config(
+        config, learner_env.observation_dim(), expert.embedding.encoder.output_dim());
+    g_config.support = same_kind_support(entries.state, entries.embedding);
+    udil::Rng rng(run.seed);
+    g.emplace(g_config, rng);
+  }
   if (!o.end_when_fallen) {
     udil::examples::run_adversarial<LearnerEnv>(expert.embedded, config, run, "distance", entries,
-                                                oracle);
+                                                g);
     return;
   }
   config.absorbing_terminals = true;
   using Ending = EndWhenFallen<LearnerEnv>;
-  udil::examples::run_adversarial<Ending>(
-      expert.embedded, config, run, "distance", entries, oracle, [] {
-        return std::pair{Ending(LearnerEnv{}, true), Ending(LearnerEnv{}, false)};
-      });
+  udil::examples::run_adversarial<Ending>(expert.embedded, config, run, "distance", entries, g, [] {
+    return std::pair{Ending(LearnerEnv{}, true), Ending(LearnerEnv{}, false)};
+  });
 }
 
 }  // namespace
@@ -99,6 +106,10 @@ int main(int argc, char** argv) {
                "udil methods: training episodes end when the hopper or walker is not upright (Gym's "
                "termination), into DAC's absorbing state; evaluations run the whole horizon "
                "(default: fixed horizon)");
+  app.add_flag("--same-kind-encoder-support", o.same_kind_encoder_support,
+               "udil, udil-states: each of g's embedding entries weighs only the learner's entries "
+               "of its kind (a velocity the velocities, a position or angle the positions and "
+               "angles; the paper: every entry)");
   udil::examples::add_adversarial_options(
       app, o.adversarial,
       "the paper's for the learner: 1e-3, 100, false for the hopper; 1e-3, 100, true for the "
@@ -106,6 +117,13 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   if (o.end_when_fallen && o.run.method == Method::gwil) {
     std::fprintf(stderr, "udil-walker-imitate: --end-when-fallen: gwil has no absorbing state\n");
+    return 1;
+  }
+  if (o.same_kind_encoder_support && o.run.method != Method::udil &&
+      o.run.method != Method::udil_states) {
+    std::fprintf(stderr,
+                 "udil-walker-imitate: --same-kind-encoder-support: needs a learned g (--method "
+                 "udil or udil-states)\n");
     return 1;
   }
   if (o.demos.empty()) o.demos = std::string(UDIL_WALKER_DATA_DIR) + "/" + o.expert + "_demos.npz";

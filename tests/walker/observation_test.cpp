@@ -32,6 +32,21 @@ TEST(WalkerObservation, NamesFollowTheLayout) {
   EXPECT_EQ(observation_names(Cheetah::spec())[8], "ffoot_angle");
 }
 
+TEST(WalkerObservation, SameKindSupportPairsPositionsWithPositionsAndVelocitiesWithVelocities) {
+  const auto walker = observation_names(Walker2d::spec());
+  EXPECT_FALSE(is_velocity_name("torso_x"));
+  EXPECT_TRUE(is_velocity_name("torso_x_velocity"));
+  EXPECT_FALSE(is_velocity_name("_velocit"));
+  const auto support = same_kind_support(walker, {"torso_x", "thigh_angle_velocity"});
+  ASSERT_EQ(support.rows(), 2);
+  ASSERT_EQ(support.cols(), 18);
+  // The walker's 9 positions and angles come first, then their 9 velocities.
+  EXPECT_EQ(support.row(0).head(9).count(), 9);
+  EXPECT_EQ(support.row(0).tail(9).count(), 0);
+  EXPECT_EQ(support.row(1).head(9).count(), 0);
+  EXPECT_EQ(support.row(1).tail(9).count(), 9);
+}
+
 TEST(WalkerObservation, NominalPoseMatchesTheClassicModel) {
   // Without reset noise the torso starts where the classic models put it, joints at 0.
   BodySpec spec = Hopper::spec();
