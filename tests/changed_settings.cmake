@@ -4,14 +4,8 @@
 # -DCHANGE=<the changed option and its value, ;-separated> -DCHANGED=<the setting's name>, and
 # optionally -DCSV_OPTION=<the program's CSV option, --csv> -DPART_STEPS=<the first part, which
 # must leave a checkpoint, 1000> -DINTERVAL=<checkpoint interval, 1000>.
-foreach(setting CSV_OPTION=--csv PART_STEPS=1000 INTERVAL=1000)
-  string(REPLACE "=" ";" setting "${setting}")
-  list(GET setting 0 name)
-  list(GET setting 1 default)
-  if(NOT DEFINED ${name})
-    set(${name} ${default})
-  endif()
-endforeach()
+include(${CMAKE_CURRENT_LIST_DIR}/script_defaults.cmake)
+udil_defaults(CSV_OPTION=--csv PART_STEPS=1000 INTERVAL=1000)
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
 function(run steps)

@@ -4,14 +4,8 @@
 # -DCSV_OPTION=<the program's CSV option, --csv> -DSTEPS=<the whole run, 2000>
 # -DPART_STEPS=<the first part, 1000> -DRESUMED_AT=<its last checkpoint, 1000>
 # -DINTERVAL=<checkpoint interval, 1000> -DROWS=<rows of the whole run's CSV, 2>.
-foreach(setting CSV_OPTION=--csv STEPS=2000 PART_STEPS=1000 RESUMED_AT=1000 INTERVAL=1000 ROWS=2)
-  string(REPLACE "=" ";" setting "${setting}")
-  list(GET setting 0 name)
-  list(GET setting 1 default)
-  if(NOT DEFINED ${name})
-    set(${name} ${default})
-  endif()
-endforeach()
+include(${CMAKE_CURRENT_LIST_DIR}/script_defaults.cmake)
+udil_defaults(CSV_OPTION=--csv STEPS=2000 PART_STEPS=1000 RESUMED_AT=1000 INTERVAL=1000 ROWS=2)
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
 function(run steps name)

@@ -1,10 +1,10 @@
-# With --same-kind-encoder-support, g's weights from the learner's velocities onto a position entry
+# With --encoder-support same-kind, g's weights from the learner's velocities onto a position entry
 # of the embedding stay 0 through training, and those from its positions and angles do not.
 # Run by CTest with -DPROGRAM=<udil-walker-imitate> -DWORK=<scratch folder>.
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
 execute_process(COMMAND "${PROGRAM}" --expert hopper --learner walker --embedding 1
-                        --same-kind-encoder-support --steps 1000 --random-steps 500
+                        --encoder-support same-kind --steps 1000 --random-steps 500
                         --eval-interval 1000 --eval-episodes 1 --hidden 16 --csv "${WORK}/run.csv"
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)

@@ -41,15 +41,15 @@ if(UDIL_BUILD_TESTS)
                    "-DARGS=--expert;hopper;--learner;hopper;--embedding;1;--hidden;16;--random-steps;500;--eval-interval;1000;--eval-episodes;1"
                    "-DCHANGE=--encoder-weight-decay;0.05" -DCHANGED=encoder_weight_decay
                    -P ${PROJECT_SOURCE_DIR}/tests/changed_settings.cmake)
-  # g on positions only for a position entry (--same-kind-encoder-support); other methods refuse it.
+  # g on positions only for a position entry (--encoder-support same-kind); other methods refuse it.
   add_test(NAME walker_imitate_same_kind_support
            COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:udil-walker-imitate>
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/same_kind_support_test
                    -P ${PROJECT_SOURCE_DIR}/tests/walker_same_kind_support.cmake)
   add_test(NAME walker_imitate_same_kind_support_needs_learned_g
-           COMMAND udil-walker-imitate --method udil-oracle --same-kind-encoder-support --steps 10)
+           COMMAND udil-walker-imitate --method udil-oracle --encoder-support same-kind --steps 10)
   set_tests_properties(walker_imitate_same_kind_support_needs_learned_g PROPERTIES
-    PASS_REGULAR_EXPRESSION "--same-kind-encoder-support: needs a learned g")
+    PASS_REGULAR_EXPRESSION "--encoder-support: needs a learned g")
   # The best of several starts: the chosen candidate continued = the single run of its seed, and
   # stopped after the choice and continued = uninterrupted.
   add_test(NAME walker_imitate_candidates

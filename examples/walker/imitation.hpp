@@ -27,6 +27,13 @@
 
 namespace udil::walker {
 
+/// Which learner entries each of g's embedding entries may weigh (`AffineEncoderConfig::support`).
+enum class EncoderSupport {
+  all,          ///< every one (the paper)
+  same_kind,    ///< those of its kind, positions and angles or velocities (`same_kind_support`)
+  counterpart,  ///< only the learner's entry of its name: g learns a scale (a diagnostic rung)
+};
+
 /// What udil-walker-imitate's command line sets.
 struct ImitationOptions {
   std::string expert = "cheetah";  ///< Body that demonstrated.
@@ -41,9 +48,8 @@ struct ImitationOptions {
   /// Training episodes of an adversarial learner end when the body falls (Gym's termination for
   /// the hopper and the walker), into DAC's absorbing state; evaluations still run the horizon.
   bool end_when_fallen = false;
-  /// udil, udil-states: g's embedding entries weigh only the learner's entries of their own kind
-  /// (`same_kind_support`) instead of every entry (the paper).
-  bool same_kind_encoder_support = false;
+  /// udil, udil-states: which learner entries g's embedding entries may weigh.
+  EncoderSupport encoder_support = EncoderSupport::all;
 };
 
 /// The paper's g settings of the learner body (`Body::paper_encoder`: Adam step 1e-3, walker 1e-4;
@@ -60,20 +66,46 @@ inline BodySpec body_spec(const std::string& body) {
   return with_body(body, []<class Body>() { return Body::spec(); });
 }
 
-/// The paper's oracle g: the learner's own entries with the names of the embedding's (the walkers
-/// share torso_x, torso_height and torso_angle; joints only where the bodies have the same link).
-inline AffineEncoder<Eigen::Dynamic, float> oracle_encoder(
-    const std::vector<std::string>& learner_names, const std::vector<std::string>& embedded) {
+/// The learner's entry of each embedding entry's name (the walkers share torso_x, torso_height and
+/// torso_angle; joints only where the bodies have the same link); `option` names the choice that
+/// needs them.
+inline std::vector<Eigen::Index> counterparts(const std::vector<std::string>& learner_names,
+                                              const std::vector<std::string>& embedded,
+                                              const std::string& option) {
   std::vector<Eigen::Index> dims;
   for (const std::string& name : embedded) {
     const auto at = std::find(learner_names.begin(), learner_names.end(), name);
     if (at == learner_names.end())
-      throw InvalidArgument("--method udil-oracle: the learner has no entry '" + name +
+      throw InvalidArgument(option + ": the learner has no entry '" + name +
                             "' of the embedding (choose a smaller --embedding)");
     dims.push_back(at - learner_names.begin());
   }
+  return dims;
+}
+
+/// The paper's oracle g: the learner's own entries with the names of the embedding's.
+inline AffineEncoder<Eigen::Dynamic, float> oracle_encoder(
+    const std::vector<std::string>& learner_names, const std::vector<std::string>& embedded) {
   return AffineEncoder<Eigen::Dynamic, float>::selection(
-      static_cast<Eigen::Index>(learner_names.size()), dims);
+      static_cast<Eigen::Index>(learner_names.size()),
+      counterparts(learner_names, embedded, "--method udil-oracle"));
+}
+
+/// g's support for `choice` (empty for `EncoderSupport::all`: every entry).
+inline Eigen::Array<bool, Eigen::Dynamic, Eigen::Dynamic> encoder_support(
+    EncoderSupport choice, const std::vector<std::string>& learner_names,
+    const std::vector<std::string>& embedded) {
+  if (choice == EncoderSupport::same_kind) return same_kind_support(learner_names, embedded);
+  Eigen::Array<bool, Eigen::Dynamic, Eigen::Dynamic> support;
+  if (choice == EncoderSupport::counterpart) {
+    const std::vector<Eigen::Index> dims =
+        counterparts(learner_names, embedded, "--encoder-support counterpart");
+    support.setConstant(static_cast<Eigen::Index>(embedded.size()),
+                        static_cast<Eigen::Index>(learner_names.size()), false);
+    for (std::size_t k = 0; k < dims.size(); ++k)
+      support(static_cast<Eigen::Index>(k), dims[k]) = true;
+  }
+  return support;
 }
 
 /// `o.demos`, checked against the expert body's observation size and cut to `o.demo_count`.

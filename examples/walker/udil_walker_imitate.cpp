@@ -12,6 +12,7 @@
 
 #include <cstdio>
 #include <exception>
+#include <map>
 #include <optional>
 #include <string>
 #include <utility>
@@ -56,10 +57,10 @@ void run(const Options& o) {
   // A given g: the oracle (fixed), or a learned one on a restricted support.
   std::optional<udil::AffineEncoder<Eigen::Dynamic, float>> g;
   if (run.method == Method::udil_oracle) g = oracle_encoder(entries.state, entries.embedding);
-  if (o.same_kind_encoder_support) {
+  if (o.encoder_support != EncoderSupport::all) {
     udil::AffineEncoderConfig g_config = udil::encoder_config(
         config, learner_env.observation_dim(), expert.embedding.encoder.output_dim());
-    g_config.support = same_kind_support(entries.state, entries.embedding);
+    g_config.support = encoder_support(o.encoder_support, entries.state, entries.embedding);
     udil::Rng rng(run.seed);
     g.emplace(g_config, rng);
   }
@@ -106,10 +107,17 @@ int main(int argc, char** argv) {
                "udil methods: training episodes end when the hopper or walker is not upright (Gym's "
                "termination), into DAC's absorbing state; evaluations run the whole horizon "
                "(default: fixed horizon)");
-  app.add_flag("--same-kind-encoder-support", o.same_kind_encoder_support,
-               "udil, udil-states: each of g's embedding entries weighs only the learner's entries "
-               "of its kind (a velocity the velocities, a position or angle the positions and "
-               "angles; the paper: every entry)");
+  app.add_option("--encoder-support", o.encoder_support,
+                 "udil, udil-states: which learner entries each of g's embedding entries may "
+                 "weigh: all (the paper), same-kind (a position or angle entry the positions and "
+                 "angles, a velocity entry the velocities) or counterpart (only the learner's "
+                 "entry of its name, so g learns a scale: a diagnostic rung between the oracle and "
+                 "the learned g)")
+      ->transform(CLI::CheckedTransformer(
+          std::map<std::string, EncoderSupport>{{"all", EncoderSupport::all},
+                                                {"same-kind", EncoderSupport::same_kind},
+                                                {"counterpart", EncoderSupport::counterpart}}))
+      ->default_str("all");
   udil::examples::add_adversarial_options(
       app, o.adversarial,
       "the paper's for the learner: 1e-3, 100, false for the hopper; 1e-3, 100, true for the "
@@ -119,11 +127,11 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "udil-walker-imitate: --end-when-fallen: gwil has no absorbing state\n");
     return 1;
   }
-  if (o.same_kind_encoder_support && o.run.method != Method::udil &&
+  if (o.encoder_support != EncoderSupport::all && o.run.method != Method::udil &&
       o.run.method != Method::udil_states) {
     std::fprintf(stderr,
-                 "udil-walker-imitate: --same-kind-encoder-support: needs a learned g (--method "
-                 "udil or udil-states)\n");
+                 "udil-walker-imitate: --encoder-support: needs a learned g (--method udil or "
+                 "udil-states)\n");
     return 1;
   }
   if (o.demos.empty()) o.demos = std::string(UDIL_WALKER_DATA_DIR) + "/" + o.expert + "_demos.npz";
