@@ -7,6 +7,7 @@
   scripts/walker_early_choice.py price     # the squared price 0.05 against 0.01, tuning seeds
   scripts/walker_early_choice.py five05    # the best of five and the single start with price 0.05
   scripts/walker_early_choice.py cheetah   # hopper from cheetah: the 50k row against the 200k end
+  scripts/walker_early_choice.py cheetah-finals  # hopper from cheetah: best of five on seeds 0-5
 
 best-of: over the 12 non-final seeds of hopper from walker (--embedding 1 --encoder-weight-decay
 0.01, 200k), for each reading step and every subset of 2 to 6 seeds, keeps the seed whose
@@ -20,7 +21,9 @@ the squared price 0.05 on the final seeds, with paired differences against its s
 against price 0.01's best of five and single start. cheetah: for hopper from cheetah (the recipe +
 D's time) on the tuning seeds, each run's D accuracy and g's torso_x weight at 50k beside its 200k
 distance, and what keeping the least accurate D or the largest torso_x weight of every 3 or 5
-seeds gives; then the final seeds' five candidates at 50k.
+seeds gives; then the final seeds' five candidates at 50k. cheetah-finals: hopper from cheetah on
+the final seeds, the chosen candidate at 800k and candidate 0 (the single start) at 1M, against the
+1M table's UDIL (an older build), frozen g, states-only D and GWIL.
 """
 import csv
 import glob
@@ -180,6 +183,39 @@ def cheetah():
         print(f"final seed {s}  {'  '.join(cells)}")
 
 
+CHEETAH_FINALS = f"{RUNS}/hopper_from_cheetah_candidates5/hopper_from_cheetah_udil_candidates5"
+
+
+def cheetah_finals():
+    at = lambda path, step: float(rows(path)[step]["score_mean"])
+    candidate = lambda s, k: f"{CHEETAH_FINALS}_s{s}.candidate{k}.csv"
+    table = lambda method, s: f"{RUNS}/walker_1m_time/hopper_from_cheetah_{method}_s{s}.csv"
+    series = {"five at 800k": [], "single at 1M": []}
+    series.update({f"table {m} at 1M": [] for m in ("udil", "frozen", "states", "gwil")})
+    for s in range(6):
+        accuracy = lambda k: float(rows(candidate(s, k))[50000]["discriminator_accuracy"])
+        best = min(range(5), key=accuracy)
+        series["five at 800k"].append(at(candidate(s, best), 800000))
+        series["single at 1M"].append(at(candidate(s, 0), 1000000))
+        for m in ("udil", "frozen", "states", "gwil"):
+            series[f"table {m} at 1M"].append(at(table(m, s), 1000000))
+        print(f"seed {s}: chosen {best} (D {accuracy(best):.4f} at 50k), "
+              f"{series['five at 800k'][-1]:.2f} m at 800k; candidate 0 "
+              f"{series['single at 1M'][-1]:.2f} m at 1M")
+    for name, values in series.items():
+        m, e = mean_se(values)
+        print(f"{name}: {' / '.join(f'{v:.2f}' for v in values)} = {m:.2f} +- {e:.2f}, "
+              f"median {statistics.median(values):.2f}")
+    for a, b in (("five at 800k", "single at 1M"), ("single at 1M", "table udil at 1M")):
+        m, e = mean_se([x - y for x, y in zip(series[a], series[b])])
+        print(f"{a} - {b}, paired: {m:+.2f} +- {e:.2f} ({m / e:.1f} s.e.)")
+    for a in ("five at 800k", "single at 1M"):
+        for b in ("table frozen at 1M", "table states at 1M", "table gwil at 1M"):
+            (ma, ea), (mb, eb) = mean_se(series[a]), mean_se(series[b])
+            e = (ea ** 2 + eb ** 2) ** 0.5
+            print(f"{a} - {b}: {ma - mb:+.2f}, {(ma - mb) / e:.1f} s.e. of the difference ({e:.2f})")
+
+
 def price():
     base = glob.glob(f"{RUNS}/rung3_g_scale/{SETTING}_s10[0-2].csv") + glob.glob(
         f"{RUNS}/rung3_early_decision/{SETTING}_s10[3-7].csv")
@@ -203,4 +239,5 @@ def price():
 
 
 if __name__ == "__main__":
-    {"best-of": best_of, "angles": angles, "five": five, "price": price, "five05": five05, "cheetah": cheetah}[sys.argv[1] if len(sys.argv) > 1 else "best-of"]()
+    {"best-of": best_of, "angles": angles, "five": five, "price": price, "five05": five05, "cheetah": cheetah,
+     "cheetah-finals": cheetah_finals}[sys.argv[1] if len(sys.argv) > 1 else "best-of"]()
