@@ -320,3 +320,20 @@ UP_TO=800000 figure walker_1m_price05_hopper_from_walker "hopper from walker, se
 figure walker_1m_price05_single "hopper from walker, seeds 0-5: a single start, price 0.05 or 0.01" "$distance" \
   "price 0.05=${p05}_s[0-5].csv" \
   "price 0.01 (session 23)=${price}_s[0-5].csv"
+# Hopper from cheetah on the final seeds (session 27): candidate k of seed s is hfc_s<s>.candidate<k>.
+hfc=docs/runs/hopper_from_cheetah_candidates5/hopper_from_cheetah_udil_candidates5
+UP_TO=800000 figure hopper_from_cheetah_candidates5 "hopper from cheetah, seeds 0-5: best of five starts (1M in all)" "$distance" \
+  "best of five starts at 50k=${hfc}_s0.candidate1.csv ${hfc}_s1.candidate1.csv ${hfc}_s2.candidate0.csv ${hfc}_s3.candidate1.csv ${hfc}_s4.candidate0.csv ${hfc}_s5.candidate2.csv" \
+  "single start, to 800k=${hfc}_s[0-5].candidate0.csv"
+figure hopper_from_cheetah_single "hopper from cheetah, seeds 0-5: a single start, this build or the 1M table's" "$distance" \
+  "single start (session 27)=${hfc}_s[0-5].candidate0.csv" \
+  "the 1M table's UDIL (sessions 9-10)=docs/runs/walker_1m_time/hopper_from_cheetah_udil_s[0-5].csv"
+# Walker from hopper, what g's failure is (session 27, tuning seeds, 200k).
+wfh=docs/runs/walker_from_hopper_probes/walker_from_hopper
+figure walker_from_hopper_probes "walker from hopper, 200k, tuning seeds 100-102: g's part in the failure" "$distance" \
+  "oracle g (rung 2, session 22)=docs/runs/walker_pairs_200k/walker_from_hopper_oracle_embedding1_s10[0-2].csv" \
+  "learned g (session 22)=docs/runs/walker_pairs_200k/walker_from_hopper_udil_embedding1_s10[0-2].csv" \
+  "g frozen at its start=${wfh}_frozen_embedding1_s10[0-2].csv" \
+  "one second moment for g=${wfh}_udil_embedding1_shared_second_moment_s10[0-2].csv" \
+  "g on same-kind entries=${wfh}_udil_embedding1_same_kind_support_s10[0-2].csv" \
+  "g on torso_x alone (a learned scale)=${wfh}_udil_embedding1_counterpart_support_s10[0-2].csv"
