@@ -41,14 +41,17 @@ if(UDIL_BUILD_TESTS)
                    "-DARGS=--expert;hopper;--learner;hopper;--embedding;1;--hidden;16;--random-steps;500;--eval-interval;1000;--eval-episodes;1"
                    "-DCHANGE=--encoder-weight-decay;0.05" -DCHANGED=encoder_weight_decay
                    -P ${PROJECT_SOURCE_DIR}/tests/changed_settings.cmake)
-  # g on positions only for a position entry (--encoder-support same-kind); other methods refuse it.
-  add_test(NAME walker_imitate_same_kind_support
-           COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:udil-walker-imitate>
-                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/same_kind_support_test
-                   -P ${PROJECT_SOURCE_DIR}/tests/walker_same_kind_support.cmake)
-  add_test(NAME walker_imitate_same_kind_support_needs_learned_g
+  # g's support: a position entry on the positions and angles only (same-kind) or on its namesake
+  # alone (counterpart); other methods refuse the option.
+  foreach(support same-kind counterpart)
+    add_test(NAME walker_imitate_encoder_support_${support}
+             COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:udil-walker-imitate>
+                     -DWORK=${CMAKE_CURRENT_BINARY_DIR}/encoder_support_${support}_test
+                     -DSUPPORT=${support} -P ${PROJECT_SOURCE_DIR}/tests/walker_encoder_support.cmake)
+  endforeach()
+  add_test(NAME walker_imitate_encoder_support_needs_learned_g
            COMMAND udil-walker-imitate --method udil-oracle --encoder-support same-kind --steps 10)
-  set_tests_properties(walker_imitate_same_kind_support_needs_learned_g PROPERTIES
+  set_tests_properties(walker_imitate_encoder_support_needs_learned_g PROPERTIES
     PASS_REGULAR_EXPRESSION "--encoder-support: needs a learned g")
   # The best of several starts: the chosen candidate continued = the single run of its seed, and
   # stopped after the choice and continued = uninterrupted.
