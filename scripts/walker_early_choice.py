@@ -23,7 +23,8 @@ D's time) on the tuning seeds, each run's D accuracy and g's torso_x weight at 5
 distance, and what keeping the least accurate D or the largest torso_x weight of every 3 or 5
 seeds gives; then the final seeds' five candidates at 50k. cheetah-finals: hopper from cheetah on
 the final seeds, the chosen candidate at 800k and candidate 0 (the single start) at 1M, against the
-1M table's UDIL (an older build), frozen g, states-only D and GWIL.
+1M table's UDIL (an older build), frozen g, states-only D and GWIL, and against the baselines rerun
+by this build on the seeds done.
 """
 import csv
 import glob
@@ -214,6 +215,20 @@ def cheetah_finals():
             (ma, ea), (mb, eb) = mean_se(series[a]), mean_se(series[b])
             e = (ea ** 2 + eb ** 2) ** 0.5
             print(f"{a} - {b}: {ma - mb:+.2f}, {(ma - mb) / e:.1f} s.e. of the difference ({e:.2f})")
+    # The baselines rerun by this build, on the seeds done so far.
+    for method in ("states", "frozen"):
+        done = sorted(int(seed(p)) for p in glob.glob(
+            f"{RUNS}/hopper_from_cheetah_rebuilt_baselines/hopper_from_cheetah_{method}_s[0-5].csv"))
+        if len(done) < 2:
+            continue
+        ours = [series["single at 1M"][s] for s in done]
+        theirs = [at(f"{RUNS}/hopper_from_cheetah_rebuilt_baselines/hopper_from_cheetah_{method}_s{s}.csv",
+                     1000000) for s in done]
+        (ma, ea), (mb, eb) = mean_se(ours), mean_se(theirs)
+        e = (ea ** 2 + eb ** 2) ** 0.5
+        print(f"{method} rerun by this build, seeds {done}: {' / '.join(f'{v:.2f}' for v in theirs)} "
+              f"= {mb:.2f} +- {eb:.2f}; single start on those seeds {ma:.2f} +- {ea:.2f}: "
+              f"{ma - mb:+.2f}, {(ma - mb) / e:.1f} s.e. of the difference ({e:.2f})")
 
 
 def price():
