@@ -1,8 +1,9 @@
 #pragma once
 /// @file
-/// Checkpoint entries the learners share: the settings the run was trained under, the learning
-/// curve so far and the training statistics (each running mean's sum and count with the value last
-/// taken from it), so that a resumed learner reports what the uninterrupted one would have.
+/// Checkpoint entries the learners share: the settings the run was trained under (also in
+/// `run_agent` checkpoints), the learning curve so far and the training statistics (each running
+/// mean's sum and count with the value last taken from it), so that a resumed learner reports what
+/// the uninterrupted one would have.
 
 #include <udil/core/errors.hpp>
 #include <udil/io/checkpoint.hpp>
