@@ -137,26 +137,22 @@ int run(const Options& o) {
     // The oracle g: the learner's own entries at f's (the bodies share the blocks' layout).
     using Encoder = udil::AffineEncoder<Eigen::Dynamic, float>;
     const std::vector<Eigen::Index> counterparts = shared_layout_encoder(learner_dim, f).dims();
+    // The goal methods' knowledge that f's indices name the learner's entries too: embedding
+    // entry k may weigh all of those entries, or only the one at f's k-th index.
+    if (o.encoder_support != EncoderSupport::all) {
+      config.encoder_support.setConstant(f.output_dim(), learner_dim, false);
+      for (std::size_t k = 0; k < counterparts.size(); ++k)
+        for (std::size_t j = 0; j < counterparts.size(); ++j)
+          if (o.encoder_support == EncoderSupport::embedded || j == k)
+            config.encoder_support(static_cast<Eigen::Index>(k), counterparts[j]) = true;
+    }
     std::optional<Encoder> g;
-    if (run.method == Method::udil_oracle || o.encoder_from_oracle)
-      g = Encoder::selection(learner_dim, counterparts);
-    if (o.encoder_from_oracle || o.encoder_support != EncoderSupport::all) {
-      udil::AffineEncoderConfig g_config =
-          udil::encoder_config(config, learner_dim, f.output_dim());
-      // The goal methods' knowledge that f's indices name the learner's entries too: embedding
-      // entry k may weigh all of those entries, or only the one at f's k-th index.
-      if (o.encoder_support != EncoderSupport::all) {
-        g_config.support.setConstant(f.output_dim(), learner_dim, false);
-        for (std::size_t k = 0; k < counterparts.size(); ++k)
-          for (std::size_t j = 0; j < counterparts.size(); ++j)
-            if (o.encoder_support == EncoderSupport::embedded || j == k)
-              g_config.support(static_cast<Eigen::Index>(k), counterparts[j]) = true;
-      }
-      udil::Rng rng(run.seed);
-      Encoder trainable(g_config, rng);
+    if (run.method == Method::udil_oracle) g = Encoder::selection(learner_dim, counterparts);
+    if (o.encoder_from_oracle) {
       // Does training keep g at the true map, or leave it for another that fools D as well?
-      if (o.encoder_from_oracle) trainable.set_weights(g->weights());
-      g = std::move(trainable);
+      udil::Rng rng(run.seed);
+      g.emplace(udil::encoder_config(config, learner_dim, f.output_dim()), rng);
+      g->set_weights(Encoder::selection(learner_dim, counterparts).weights());
     }
     udil::examples::run_adversarial<Env>(expert.embedded, config, run, "score", {}, std::move(g));
   }

@@ -34,12 +34,19 @@ if(UDIL_BUILD_TESTS)
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/resume_test
                    "-DARGS=--expert;hopper;--learner;hopper;--hidden;16;--eval-interval;1000;--eval-episodes;1;--discriminator-input;standardized-difference;--encoder-loss;non-saturating;--encoder-every;5"
                    -P ${PROJECT_SOURCE_DIR}/tests/run_resume.cmake)
-  # Continued under another price on g: refused, or allowed and listed.
+  # Continued under another price on g, or another support of g: refused, or allowed and listed.
+  set(changed_settings_args "--expert;hopper;--learner;hopper;--embedding;1;--hidden;16;--random-steps;500;--eval-interval;1000;--eval-episodes;1")
   add_test(NAME walker_imitate_changed_settings
            COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:udil-walker-imitate>
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/changed_settings_test
-                   "-DARGS=--expert;hopper;--learner;hopper;--embedding;1;--hidden;16;--random-steps;500;--eval-interval;1000;--eval-episodes;1"
+                   "-DARGS=${changed_settings_args}"
                    "-DCHANGE=--encoder-weight-decay;0.05" -DCHANGED=encoder_weight_decay
+                   -P ${PROJECT_SOURCE_DIR}/tests/changed_settings.cmake)
+  add_test(NAME walker_imitate_changed_encoder_support
+           COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:udil-walker-imitate>
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/changed_support_test
+                   "-DARGS=${changed_settings_args}"
+                   "-DCHANGE=--encoder-support;counterpart" -DCHANGED=encoder_support
                    -P ${PROJECT_SOURCE_DIR}/tests/changed_settings.cmake)
   # g's support: a position entry on the positions and angles only (same-kind) or on its namesake
   # alone (counterpart); other methods refuse the option.

@@ -54,16 +54,9 @@ void run(const Options& o) {
   std::printf("\n");
   udil::DacConfig config = paper_config(o);
   config.learner_horizon = static_cast<std::uint64_t>(learner_env.spec().horizon);
-  // A given g: the oracle (fixed), or a learned one on a restricted support.
-  std::optional<udil::AffineEncoder<Eigen::Dynamic, float>> g;
+  config.encoder_support = encoder_support(o.encoder_support, entries.state, entries.embedding);
+  std::optional<udil::AffineEncoder<Eigen::Dynamic, float>> g;  // the oracle's, fixed
   if (run.method == Method::udil_oracle) g = oracle_encoder(entries.state, entries.embedding);
-  if (o.encoder_support != EncoderSupport::all) {
-    udil::AffineEncoderConfig g_config = udil::encoder_config(
-        config, learner_env.observation_dim(), expert.embedding.encoder.output_dim());
-    g_config.support = encoder_support(o.encoder_support, entries.state, entries.embedding);
-    udil::Rng rng(run.seed);
-    g.emplace(g_config, rng);
-  }
   if (!o.end_when_fallen) {
     udil::examples::run_adversarial<LearnerEnv>(expert.embedded, config, run, "distance", entries,
                                                 g);

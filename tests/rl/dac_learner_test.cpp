@@ -550,6 +550,59 @@ TEST(DacLearner, WeightL1ShrinksG) {
                udil::InvalidArgument);
 }
 
+// g's support in the settings: the learner's g keeps its weights off the entries outside it
+// through training, a checkpoint records it (a resume without it is refused), a support of the
+// wrong shape is refused, and a given encoder's support becomes the settings'.
+TEST(DacLearner, EncoderSupportKeepsGOnItsEntriesAndIsRecorded) {
+  Eigen::Array<bool, Eigen::Dynamic, Eigen::Dynamic> diagonal(2, 2);
+  diagonal << true, false, false, true;
+  const GAfterTraining g = g_after_training([&](udil::DacConfig& c) {
+    c.encoder_range = udil::WeightRange::symmetric;
+    c.encoder_support = diagonal;
+  });
+  EXPECT_EQ(g.changed(0, 1), 0.0f);
+  EXPECT_EQ(g.changed(1, 0), 0.0f);
+  EXPECT_NE(g.changed(0, 0), 0.0f);
+  EXPECT_NE(g.as_is(0, 1), 0.0f);  // every entry without the support
+  const auto demos = udil::toy::expert_trajectories(5);
+  auto c = tiny_config();
+  c.encoder_support = diagonal;
+  Learner a(udil::toy::PointMass{}, demos, c, 3);
+  a.train(150);
+  const auto path = temp_path("support.ckpt");
+  a.save_checkpoint(path);
+  Learner everywhere(udil::toy::PointMass{}, demos, tiny_config(), 3);
+  try {
+    everywhere.load_checkpoint(path);
+    FAIL() << "a checkpoint of g on a support was loaded by a g on every entry";
+  } catch (const udil::ChangedSettingsError& e) {
+    ASSERT_EQ(e.changes().size(), 1u);
+    EXPECT_EQ(e.changes()[0], "encoder_support: 10/01 before, absent now");
+  }
+  Learner same(udil::toy::PointMass{}, demos, c, 3);
+  EXPECT_TRUE(same.load_checkpoint(path).empty());
+  std::filesystem::remove(path);
+  auto wide = tiny_config();
+  wide.encoder_support.setConstant(2, 3, true);
+  try {
+    Learner(udil::toy::PointMass{}, demos, wide, 3);
+    FAIL() << "a 2 x 3 support was taken for a 2 x 2 g";
+  } catch (const udil::InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("encoder_support: is 2 x 3, expected 2 x 2"),
+              std::string::npos)
+        << e.what();
+  }
+  udil::Rng rng(1);
+  auto g_config = udil::encoder_config(c, 2, 2);
+  Learner given(udil::toy::PointMass{}, demos, tiny_config(), 3,
+                udil::AffineEncoder<Eigen::Dynamic, float>(g_config, rng));
+  EXPECT_TRUE((given.config().encoder_support == diagonal).all());
+  g_config.support = Eigen::Array<bool, Eigen::Dynamic, Eigen::Dynamic>::Constant(2, 2, true);
+  EXPECT_THROW(Learner(udil::toy::PointMass{}, demos, c, 3,
+                       udil::AffineEncoder<Eigen::Dynamic, float>(g_config, rng)),
+               udil::InvalidArgument);
+}
+
 std::vector<double> fields(const udil::DacStatistics& s) {
   return {s.discriminator_loss, s.discriminator_accuracy, s.gradient_penalty, s.critic_loss,
           s.mean_reward,        s.reward_spread,          s.encoder_dependence};

@@ -62,6 +62,18 @@ inline Td3Config dac_td3_config() {
   return c;
 }
 
+namespace detail {
+// A support's rows of 0s and 1s joined by '/', e.g. "100/011" (how a settings record holds it).
+inline std::string support_text(const Eigen::Array<bool, Eigen::Dynamic, Eigen::Dynamic>& support) {
+  std::string out;
+  for (Eigen::Index i = 0; i < support.rows(); ++i) {
+    if (i) out += '/';
+    for (Eigen::Index j = 0; j < support.cols(); ++j) out += support(i, j) ? '1' : '0';
+  }
+  return out;
+}
+}  // namespace detail
+
 /// Settings of a DacLearner (the run schedule's from `RunSchedule`). Defaults: DAC
 /// (google-research/dac) and the paper's appendix.
 struct DacConfig : RunSchedule {
@@ -81,6 +93,11 @@ struct DacConfig : RunSchedule {
   std::optional<double> encoder_initial_weight{};
   /// Bound on g's raw parameters (AffineEncoderConfig::logit_bound; unset: none, the paper).
   std::optional<double> encoder_logit_bound{};
+  /// Which learner entries each of g's rows may weigh (embedding entries x learner state entries,
+  /// AffineEncoderConfig::support); empty: every entry (the paper). Knowledge the paper's g does
+  /// not have, for diagnosis: e.g. a g allowed only the learner's counterpart of each embedding
+  /// entry learns its scales and nothing else.
+  Eigen::Array<bool, Eigen::Dynamic, Eigen::Dynamic> encoder_support{};
   /// g acts on the learner's states standardised by the mean and sd of the replay buffer's states
   /// at the first update (the warm-up: `td3.random_steps` env steps, to the end of that episode
   /// with per-episode updates), so that no entry dominates z by its units alone (paper: raw).
@@ -195,6 +212,8 @@ struct DacConfig : RunSchedule {
     r.add("encoder_range", encoder_range);
     r.add("encoder_initial_weight", encoder_initial_weight);
     r.add("encoder_logit_bound", encoder_logit_bound);
+    // Absent when empty, so that checkpoints written before the setting existed still match.
+    if (encoder_support.size()) r.add("encoder_support", detail::support_text(encoder_support));
     r.add("standardize_encoder_inputs", standardize_encoder_inputs);
     r.add("center_encoder_inputs", center_encoder_inputs);
     r.add("scale_encoder_inputs_by_step", scale_encoder_inputs_by_step);
@@ -272,6 +291,7 @@ inline AffineEncoderConfig encoder_config(const DacConfig& config, Eigen::Index 
   c.range = config.encoder_range;
   c.initial_weight = config.encoder_initial_weight;
   c.logit_bound = config.encoder_logit_bound;
+  c.support = config.encoder_support;
   return c;
 }
 
@@ -449,7 +469,7 @@ class DacLearner {
   const Matrix& expert_inputs() const { return expert_; }
   /// The learner's environment.
   Env& environment() { return env_; }
-  /// The settings.
+  /// The settings (`encoder_support` holds a given encoder's support).
   const DacConfig& config() const { return config_; }
 
   /// The imitation reward of a batch of learner transitions (observations and next_observations,
@@ -515,6 +535,20 @@ class DacLearner {
                             " but the learner state has " + std::to_string(env_.observation_dim()) +
                             " and the expert embedding " +
                             std::to_string(embedding_dim(expert_embedded)) + " dimensions");
+    // A given g brings its own support: the settings (what checkpoints record) take it, and
+    // refuse another.
+    if (encoder) {
+      const auto& own = encoder_.config().support;
+      if (!config_.encoder_support.size()) {
+        config_.encoder_support = own;
+      } else if (own.rows() != config_.encoder_support.rows() ||
+                 own.cols() != config_.encoder_support.cols() ||
+                 (own != config_.encoder_support).any()) {
+        throw InvalidArgument(
+            "DacLearner: DacConfig::encoder_support differs from the given encoder's support "
+            "(build the encoder with encoder_config(config, ...), or leave the setting empty)");
+      }
+    }
     if (config_.discriminator.standardize_inputs) discriminator_.standardize(expert_);
     if (config_.encoder_time_window < 1) {
       select_early_expert();
@@ -599,7 +633,17 @@ class DacLearner {
   }
 
   static Encoder make_encoder(const Env& env, Eigen::Index d, const DacConfig& config, Rng& rng) {
+    check_support(config.encoder_support, d, env.observation_dim());
     return Encoder(encoder_config(config, env.observation_dim(), d), rng);
+  }
+
+  static void check_support(const Eigen::Array<bool, Eigen::Dynamic, Eigen::Dynamic>& support,
+                            Eigen::Index d, Eigen::Index learner_dim) {
+    if (support.size() && (support.rows() != d || support.cols() != learner_dim))
+      throw InvalidArgument("DacConfig::encoder_support: is " + std::to_string(support.rows()) +
+                            " x " + std::to_string(support.cols()) + ", expected " +
+                            std::to_string(d) + " x " + std::to_string(learner_dim) +
+                            " (embedding entries x learner state entries)");
   }
 
   static DiscriminatorConfig discriminator_config(Eigen::Index d, const DacConfig& config) {
