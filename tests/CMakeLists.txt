@@ -1,5 +1,5 @@
 # Tests mirror include/udil/ and examples/. Each folder registers its own tests.
-udil_add_subdirectories(core stats embedding io nn imitation rl baselines toy common sweep walker curves readme slurm)
+udil_add_subdirectories(core stats embedding io nn imitation rl baselines toy common sweep walker curves readme grid slurm)
 
 # Every public header compiles on its own: one generated translation unit per header.
 file(GLOB_RECURSE udil_public_headers CONFIGURE_DEPENDS

@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
 # Runs one run of a manifest (scripts/grid/manifest.sh): the INDEX-th run line, counted from 0.
 #   scripts/grid/run_task.sh MANIFEST INDEX OUT [build-dir]
-# Writes OUT/runs/RUN.csv and appends the program's output to OUT/runs/RUN.log. A run whose CSV
-# already has its final row (at --steps env steps) is skipped; with CHECKPOINTS (a folder) the
-# run saves RUN.ckpt there every CHECKPOINT_INTERVAL env steps (50000) and continues from it when
-# started again, so a killed or requeued run resumes where its checkpoint left it, with the CSV an
-# uninterrupted run writes. Exits non-zero if the run fails or ends without its final row.
+# Writes OUT/runs/RUN.csv, appends the program's output to OUT/runs/RUN.log and a line to
+# OUT/wall_times.tsv when the program ends (RUN, start and end in Unix seconds, exit status, host).
+# A run whose CSV already has its final row (at --steps env steps) is skipped; with CHECKPOINTS (a
+# folder) the run saves RUN.ckpt there every CHECKPOINT_INTERVAL env steps (50000) and continues
+# from it when started again, so a killed or requeued run resumes where its checkpoint left it,
+# with the CSV an uninterrupted run writes. Exits non-zero if the run fails or ends without its
+# final row.
 set -euo pipefail
 manifest="${1:?usage: run_task.sh MANIFEST INDEX OUT [build-dir]}"
 index="${2:?usage: run_task.sh MANIFEST INDEX OUT [build-dir]}"
@@ -39,11 +41,15 @@ if [[ -n "${CHECKPOINTS:-}" ]]; then
 fi
 # One BLAS thread per run: parallelism comes from running runs side by side.
 export OPENBLAS_NUM_THREADS=1
-echo "== $(date -u +%FT%TZ) $run on $(hostname)" >> "$log"
+start=$(date -u +%s)
+echo "== $(date -u -d "@$start" +%FT%TZ) $run on $(hostname)" >> "$log"
+rc=0
 # shellcheck disable=SC2086  # the manifest's arguments are a list of options
-if ! "$build/$program" $args "${resume[@]}" --csv "$csv" >> "$log" 2>&1; then
-  echo "run_task.sh: $run failed, see $log" >&2
-  exit 1
-fi
+"$build/$program" $args "${resume[@]}" --csv "$csv" >> "$log" 2>&1 || rc=$?
+# Every part that ends, finished or not, for the grid's wall time (scripts/grid/wall_time.sh);
+# one short line per append, so runs side by side do not interleave.
+printf '%s\t%s\t%s\t%s\t%s\n' "$run" "$start" "$(date -u +%s)" "$rc" "$(hostname)" \
+  >> "$out/wall_times.tsv"
+[[ "$rc" -eq 0 ]] || { echo "run_task.sh: $run failed, see $log" >&2; exit 1; }
 complete || { echo "run_task.sh: $run ended without its final row ($steps env steps), see $log" >&2; exit 1; }
 echo "done: $run ($(tail -n 1 "$csv"))"
