@@ -216,7 +216,7 @@ def cheetah_finals():
             e = (ea ** 2 + eb ** 2) ** 0.5
             print(f"{a} - {b}: {ma - mb:+.2f}, {(ma - mb) / e:.1f} s.e. of the difference ({e:.2f})")
     # The baselines rerun by this build, on the seeds done so far.
-    for method in ("states", "frozen"):
+    for method in ("states", "frozen", "gwil"):
         done = sorted(int(seed(p)) for p in glob.glob(
             f"{RUNS}/hopper_from_cheetah_rebuilt_baselines/hopper_from_cheetah_{method}_s[0-5].csv"))
         if len(done) < 2:
