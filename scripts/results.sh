@@ -338,3 +338,11 @@ figure walker_from_hopper_probes "walker from hopper, 200k, tuning seeds 100-102
   "g on same-kind entries=${wfh}_udil_embedding1_same_kind_support_s10[0-2].csv" \
   "g's inputs centred on the replay buffer (seeds 100-101)=${wfh}_udil_embedding1_recentering1000_s10[0-2].csv" \
   "g on torso_x alone (a learned scale)=${wfh}_udil_embedding1_counterpart_support_s10[0-2].csv"
+# Walker from hopper: changes to g's start, price and gradient path (session 28, tuning seeds, 200k).
+figure walker_from_hopper_g_start "walker from hopper, 200k, tuning seeds 100-102: g's start, price and gradient path" "$distance" \
+  "learned g (session 22)=docs/runs/walker_pairs_200k/walker_from_hopper_udil_embedding1_s10[0-2].csv" \
+  "g's squared price 0.05=${wfh}_udil_embedding1_weight_decay0.05_s10[0-2].csv" \
+  "g from 0.05=${wfh}_udil_embedding1_init0.05_s10[0-2].csv" \
+  "g from 0.05, Adam step 1e-3=${wfh}_udil_embedding1_init0.05_lr1e-3_s10[0-2].csv" \
+  "g fits D through z' - z alone=${wfh}_udil_embedding1_change_only_s10[0-2].csv" \
+  "g on torso_x alone (a learned scale)=${wfh}_udil_embedding1_counterpart_support_s10[0-2].csv"
