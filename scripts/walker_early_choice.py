@@ -8,6 +8,7 @@
   scripts/walker_early_choice.py five05    # the best of five and the single start with price 0.05
   scripts/walker_early_choice.py cheetah   # hopper from cheetah: the 50k row against the 200k end
   scripts/walker_early_choice.py cheetah-finals  # hopper from cheetah: best of five on seeds 0-5
+  scripts/walker_early_choice.py walker-probes   # walker from hopper: session 28's probes of g
 
 best-of: over the 12 non-final seeds of hopper from walker (--embedding 1 --encoder-weight-decay
 0.01, 200k), for each reading step and every subset of 2 to 6 seeds, keeps the seed whose
@@ -24,7 +25,9 @@ distance, and what keeping the least accurate D or the largest torso_x weight of
 seeds gives; then the final seeds' five candidates at 50k. cheetah-finals: hopper from cheetah on
 the final seeds, the chosen candidate at 800k and candidate 0 (the single start) at 1M, against the
 1M table's UDIL (an older build), frozen g, states-only D and GWIL, and against the baselines rerun
-by this build on the seeds done.
+by this build on the seeds done. walker-probes: walker from hopper at 200k on the tuning seeds, each
+probe's finals, its paired difference from the learned g, and g's torso_x weight and largest
+other weight at 200k.
 """
 import csv
 import glob
@@ -257,6 +260,37 @@ def price():
         print(line)
 
 
+def walker_probes():
+    wfh = f"{RUNS}/walker_from_hopper_probes/walker_from_hopper"
+    probes = {"learned g": f"{RUNS}/walker_pairs_200k/walker_from_hopper_udil_embedding1",
+              "g frozen": f"{wfh}_frozen_embedding1"}
+    for name in ("weight_decay0.05", "init0.05", "init0.05_lr1e-3", "change_only",
+                 "change_only_step_scaled", "raw_same_kind_support", "recentering1000",
+                 "counterpart_support"):
+        probes[name] = f"{wfh}_udil_embedding1_{name}"
+    probes["states-only D"] = f"{wfh}_states_embedding1"
+    finals = {}
+    for name, stem in probes.items():
+        paths = sorted(glob.glob(f"{stem}_s10[0-2].csv"))
+        if not paths:
+            continue
+        ends = {seed(p): rows(p)[200000] for p in paths}
+        finals[name] = {k: float(r["score_mean"]) for k, r in ends.items()}
+        m, e = mean_se(list(finals[name].values())) if len(ends) > 1 else (float("nan"),) * 2
+        weights = []
+        for k, r in sorted(ends.items()):
+            g = {c[len("g.torso_x."):]: float(v) for c, v in r.items() if c.startswith("g.torso_x.")}
+            other = max((v, c) for c, v in g.items() if c != "torso_x")
+            weights.append(f"{g['torso_x']:.2f}/{other[1]} {other[0]:.2f}")
+        line = (f"{name}: {' / '.join(f'{v:.2f}' for v in finals[name].values())} = {m:.2f} +- {e:.2f}"
+                f"; torso_x / largest other at 200k: {', '.join(weights)}")
+        both = sorted(set(finals[name]) & set(finals["learned g"]))
+        if name != "learned g" and len(both) > 1:
+            d, de = mean_se([finals[name][k] - finals["learned g"][k] for k in both])
+            line += f"; paired against the learned g {d:+.2f} +- {de:.2f}"
+        print(line)
+
+
 if __name__ == "__main__":
     {"best-of": best_of, "angles": angles, "five": five, "price": price, "five05": five05, "cheetah": cheetah,
-     "cheetah-finals": cheetah_finals}[sys.argv[1] if len(sys.argv) > 1 else "best-of"]()
+     "cheetah-finals": cheetah_finals, "walker-probes": walker_probes}[sys.argv[1] if len(sys.argv) > 1 else "best-of"]()

@@ -4,11 +4,13 @@
 #   scripts/grid/wall_time.sh WALL_TIMES.TSV...
 # prints the runs and parts counted, the sum of the parts' hours (what the grid costs on one
 # lane) and the span from the first start to the last end (what it took side by side, including
-# any time between sessions when it ran in several).
+# any time between sessions when it ran in several). Lines starting with # are comments (e.g. where
+# the times come from).
 set -euo pipefail
 [[ $# -gt 0 ]] || { echo "usage: wall_time.sh WALL_TIMES.TSV..." >&2; exit 1; }
 for f in "$@"; do [[ -f "$f" ]] || { echo "wall_time.sh: no file $f" >&2; exit 1; }; done
 awk -F'\t' '
+  /^#/ { next }
   NF < 4 || $2 !~ /^[0-9]+$/ || $3 !~ /^[0-9]+$/ || $3 < $2 {
     printf "wall_time.sh: %s line %d is not RUN, start, end, status, host\n", FILENAME, FNR > "/dev/stderr"
     bad = 1; exit 1

@@ -24,7 +24,7 @@ awk -F'\t' 'NR == 1 && ($1 != "sweep_longstick_from_gripper_reward_s0" || $4 != 
 # A finished run is skipped: no part.
 "$src/scripts/grid/run_task.sh" "$work/manifest.txt" 0 "$work/out" "$build" > /dev/null
 [[ $(wc -l < "$tsv") -eq 2 ]] || fail "a skipped run added a part"
-printf 'a\t100\t3700\t0\thost\nb\t200\t7400\t0\thost\na\t7400\t9100\t0\thost\n' > "$work/known.tsv"
+printf '# where the times come from\na\t100\t3700\t0\thost\nb\t200\t7400\t0\thost\na\t7400\t9100\t0\thost\n' > "$work/known.tsv"
 summary=$("$src/scripts/grid/wall_time.sh" "$work/known.tsv")
 [[ "$summary" == "2 runs in 3 parts: 3.47 run-hours, first start to last end 2.50 hours" ]] ||
   fail "summary of known parts: $summary"
