@@ -328,6 +328,12 @@ UP_TO=800000 figure hopper_from_cheetah_candidates5 "hopper from cheetah, seeds 
 figure hopper_from_cheetah_single "hopper from cheetah, seeds 0-5: a single start, this build or the 1M table's" "$distance" \
   "single start (session 27)=${hfc}_s[0-5].candidate0.csv" \
   "the 1M table's UDIL (sessions 9-10)=docs/runs/walker_1m_time/hopper_from_cheetah_udil_s[0-5].csv"
+rebuilt=docs/runs/hopper_from_cheetah_rebuilt_baselines/hopper_from_cheetah
+figure hopper_from_cheetah_rebuilt_baselines "hopper from cheetah, 1M, one build: UDIL and the baselines" "$distance" \
+  "UDIL, a single start=${hfc}_s[0-5].candidate0.csv" \
+  "states-only D=${rebuilt}_states_s[0-5].csv" \
+  "g frozen at its start=${rebuilt}_frozen_s[0-5].csv" \
+  "GWIL=${rebuilt}_gwil_s[0-5].csv"
 # Walker from hopper, what g's failure is (session 27, tuning seeds, 200k).
 wfh=docs/runs/walker_from_hopper_probes/walker_from_hopper
 figure walker_from_hopper_probes "walker from hopper, 200k, tuning seeds 100-102: g's part in the failure" "$distance" \
@@ -345,4 +351,5 @@ figure walker_from_hopper_g_start "walker from hopper, 200k, tuning seeds 100-10
   "g from 0.05=${wfh}_udil_embedding1_init0.05_s10[0-2].csv" \
   "g from 0.05, Adam step 1e-3=${wfh}_udil_embedding1_init0.05_lr1e-3_s10[0-2].csv" \
   "g fits D through z' - z alone=${wfh}_udil_embedding1_change_only_s10[0-2].csv" \
+  "g on raw positions and angles=${wfh}_udil_embedding1_raw_same_kind_support_s10[0-2].csv" \
   "g on torso_x alone (a learned scale)=${wfh}_udil_embedding1_counterpart_support_s10[0-2].csv"
