@@ -37,7 +37,7 @@ using udil::examples::Method;
 
 enum class Agent { td3, sac };
 
-// Which learner entries each of g's embedding entries may weigh (AffineEncoderConfig::support).
+// Which learner entries each of g's embedding entries may weigh (DacConfig::encoder_support).
 enum class EncoderSupport {
   all,          // every one (the paper)
   embedded,     // those at f's indices: the learner's counterparts of the embedded entries

@@ -27,7 +27,7 @@
 
 namespace udil::walker {
 
-/// Which learner entries each of g's embedding entries may weigh (`AffineEncoderConfig::support`).
+/// Which learner entries each of g's embedding entries may weigh (`DacConfig::encoder_support`).
 enum class EncoderSupport {
   all,          ///< every one (the paper)
   same_kind,    ///< those of its kind, positions and angles or velocities (`same_kind_support`)
