@@ -351,5 +351,8 @@ figure walker_from_hopper_g_start "walker from hopper, 200k, tuning seeds 100-10
   "g from 0.05=${wfh}_udil_embedding1_init0.05_s10[0-2].csv" \
   "g from 0.05, Adam step 1e-3=${wfh}_udil_embedding1_init0.05_lr1e-3_s10[0-2].csv" \
   "g fits D through z' - z alone=${wfh}_udil_embedding1_change_only_s10[0-2].csv" \
+  "g fits z' - z alone on step-scaled inputs=${wfh}_udil_embedding1_change_only_step_scaled_s10[0-2].csv" \
   "g on raw positions and angles=${wfh}_udil_embedding1_raw_same_kind_support_s10[0-2].csv" \
+  "D on standardised [z; z']=${wfh}_udil_embedding1_standardized_d_s10[0-2].csv" \
+  "states-only D=${wfh}_states_embedding1_s10[0-2].csv" \
   "g on torso_x alone (a learned scale)=${wfh}_udil_embedding1_counterpart_support_s10[0-2].csv"
