@@ -232,6 +232,10 @@ def cheetah_finals():
         print(f"{method} rerun by this build, seeds {done}: {' / '.join(f'{v:.2f}' for v in theirs)} "
               f"= {mb:.2f} +- {eb:.2f}; single start on those seeds {ma:.2f} +- {ea:.2f}: "
               f"{ma - mb:+.2f}, {(ma - mb) / e:.1f} s.e. of the difference ({e:.2f})")
+        older = [series[f"table {method} at 1M"][s] for s in done]
+        md, ed = mean_se([a - b for a, b in zip(theirs, older)])
+        print(f"  the table's (older builds) on those seeds: {' / '.join(f'{v:.2f}' for v in older)} "
+              f"= {statistics.mean(older):.2f}; this build minus the older, paired {md:+.2f} +- {ed:.2f}")
         m6, e6 = mean_se(series["single at 1M"])
         e = (e6 ** 2 + eb ** 2) ** 0.5
         print(f"  single start on seeds 0-5 ({m6:.2f} +- {e6:.2f}) against it: {m6 - mb:+.2f}, "
