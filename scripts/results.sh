@@ -342,7 +342,7 @@ figure walker_from_hopper_probes "walker from hopper, 200k, tuning seeds 100-102
   "g frozen at its start=${wfh}_frozen_embedding1_s10[0-2].csv" \
   "one second moment for g=${wfh}_udil_embedding1_shared_second_moment_s10[0-2].csv" \
   "g on same-kind entries=${wfh}_udil_embedding1_same_kind_support_s10[0-2].csv" \
-  "g's inputs centred on the replay buffer (seeds 100-101)=${wfh}_udil_embedding1_recentering1000_s10[0-2].csv" \
+  "g's inputs centred on the replay buffer=${wfh}_udil_embedding1_recentering1000_s10[0-2].csv" \
   "g on torso_x alone (a learned scale)=${wfh}_udil_embedding1_counterpart_support_s10[0-2].csv"
 # Walker from hopper: changes to g's start, price and gradient path (session 28, tuning seeds, 200k).
 figure walker_from_hopper_g_start "walker from hopper, 200k, tuning seeds 100-102: g's start, price and gradient path" "$distance" \
