@@ -175,6 +175,13 @@ inline void add_adversarial_options(CLI::App& app, AdversarialOptions& o,
                  "D on every transition)")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
+  app.add_option("--encoder-stride", c.encoder_stride,
+                 "g plays against a discriminator of its own on pairs of states this many steps "
+                 "apart in one episode (D and the reward see single steps): a gait's periodic "
+                 "angles cancel over a long stride, a torso's progress adds up; needs "
+                 "--time-in-embedding (the paper: 1, single steps)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   app.add_flag("--time-in-embedding,!--no-time-in-embedding", c.time_in_embedding,
                std::string("D sees each transition's time in its episode (t / T, T the "
                            "demonstrations' length) beside z, from the demonstration's row and the "

@@ -484,6 +484,59 @@ TEST(DacLearner, EncoderTimeWindowTrainsGAgainstADiscriminatorOfTheEpisodesStart
   EXPECT_THROW(Learner(udil::toy::PointMass{}, demos, c, 7), udil::InvalidArgument);
 }
 
+TEST(DacLearner, EncoderStrideTrainsGOnPairsOfStatesThatManyStepsApart) {
+  const auto demos = udil::toy::expert_trajectories(5);  // 15 transitions each
+  auto c = tiny_config();
+  c.time_in_embedding = true;
+  c.encoder_every = 1;
+  c.encoder_decorrelation = 0.0;  // g moves through D alone
+  c.expert_subsampling = 1;
+  Learner single(udil::toy::PointMass{}, demos, c, 7);
+  c.encoder_stride = 4;
+  Learner strided(udil::toy::PointMass{}, demos, c, 7), b(udil::toy::PointMass{}, demos, c, 7);
+  // Every start s = 0..11 of each demonstration with s + 4: [z_s; s / 15; z_s+4; (s + 4) / 15].
+  const auto& x = strided.encoder_expert_inputs();
+  ASSERT_EQ(x.rows(), 6);
+  ASSERT_EQ(x.cols(), 5 * 12);
+  for (Eigen::Index j = 0; j < x.cols(); ++j) {
+    const auto s = static_cast<Eigen::Index>(std::lround(15 * x(2, j)));
+    EXPECT_NEAR(x(5, j), (s + 4) / 15.0, 1e-6) << "column " << j;
+    bool found = false;
+    for (const auto& t : demos)
+      found = found || (t.row(s).transpose().cast<float>() == x.col(j).head(2) &&
+                        t.row(s + 4).transpose().cast<float>() == x.col(j).segment(3, 2));
+    EXPECT_TRUE(found) << "column " << j;
+  }
+  EXPECT_EQ(single.encoder_expert_inputs().size(), 0);
+  const Eigen::MatrixXf start = strided.encoder().weights();
+  single.train(300);
+  strided.train(600);
+  const auto weights = [](Learner& l) { return Eigen::MatrixXf(l.encoder().weights()); };
+  EXPECT_GT((weights(strided) - start).norm(), 1e-3);
+  EXPECT_GT((weights(strided) - weights(single)).norm(), 1e-4);
+  // Resumed = uninterrupted: the checkpoint holds g's discriminator and the expert's pairs.
+  b.train(300);
+  const auto resumed = restored(b, demos, c);
+  resumed->train(300);
+  EXPECT_EQ(strided.learning_curve(), resumed->learning_curve());
+  EXPECT_EQ(weights(strided), weights(*resumed));
+  // Learner episodes of 10 steps hold no pair 12 apart: g's D never gets a batch, g stays.
+  auto short_episodes = c;
+  short_episodes.max_episode_steps = 10;
+  short_episodes.encoder_stride = 12;
+  Learner none(udil::toy::PointMass{}, demos, short_episodes, 7);
+  const Eigen::MatrixXf none_start = none.encoder().weights();
+  none.train(300);
+  EXPECT_EQ(weights(none), none_start);
+  for (const std::int64_t bad : {0, -3, 16}) {  // 16: no demonstration is longer than the stride
+    c.encoder_stride = bad;
+    EXPECT_THROW(Learner(udil::toy::PointMass{}, demos, c, 7), udil::InvalidArgument) << bad;
+  }
+  c.encoder_stride = 4;
+  c.time_in_embedding = false;  // the learner's episodes are told apart by their times
+  EXPECT_THROW(Learner(udil::toy::PointMass{}, demos, c, 7), udil::InvalidArgument);
+}
+
 // g's weights on the toy at the start and after 300 env steps (one g step per D step), with the
 // tiny config as it is and with `change` applied to it.
 struct GAfterTraining {
@@ -686,6 +739,7 @@ TEST(SettingsRecord, DacConfigRecordsTheSettingsThatShapeTraining) {
   EXPECT_EQ(changed([](auto& c) { c.encoder_initial_weight = 0.25; }).size(), 1u);
   EXPECT_EQ(changed([](auto& c) { c.schedule = udil::UpdateSchedule::per_step; }).size(), 1u);
   EXPECT_EQ(changed([](auto& c) { c.max_episode_steps = 10; }).size(), 1u);
+  EXPECT_EQ(changed([](auto& c) { c.encoder_stride = 50; }).size(), 1u);  // absent at 1
   EXPECT_TRUE(changed([](auto& c) {
                 c.evaluation_interval = 123;
                 c.evaluation_episodes = 2;

@@ -78,21 +78,23 @@ TEST(ReplayBuffer, CheckpointRoundTrip) {
   EXPECT_EQ(buffer.observations(), restored.observations());
 }
 
-// sample_if keeps only transitions whose context passes, in draw order, and draws the same
-// indices as plain sampling would, whatever it keeps.
-TEST(ReplayBuffer, SampleIfKeepsAcceptedContextsAndDrawsAFixedNumber) {
+// sample_spans with span 1 keeps only transitions whose context passes, in draw order, and
+// draws the same indices as plain sampling would, whatever it keeps.
+TEST(ReplayBuffer, SampleSpansKeepsAcceptedContextsAndDrawsAFixedNumber) {
   udil::ReplayBuffer<float> buffer(1, 1, 10, 1);
   for (int i = 0; i < 10; ++i)
     buffer.add(Eigen::VectorXd::Constant(1, i), Eigen::VectorXd::Zero(1), 0,
                Eigen::VectorXd::Constant(1, i + 1), false, Eigen::VectorXd::Constant(1, 0.1 * i));
   udil::Rng a(3), b(3);
-  udil::TransitionBatch<float> kept, all;
+  udil::TransitionBatch<float> kept, same, all;
   const Eigen::Index k =
-      buffer.sample_if(5, 40, a, kept, [](const float* context) { return context[0] < 0.35f; });
+      buffer.sample_spans(5, 40, 1, a, kept, same,
+                          [](const float* context, const float*) { return context[0] < 0.35f; });
   buffer.sample(40, b, all);
   EXPECT_EQ(a.uniform_index(1000), b.uniform_index(1000));  // both drew 40 indices
   ASSERT_EQ(k, 5);
   ASSERT_EQ(kept.observations.cols(), 5);
+  EXPECT_EQ(same.observations, kept.observations);
   Eigen::Index next = 0;
   for (Eigen::Index j = 0; j < all.observations.cols() && next < k; ++j)
     if (all.contexts(0, j) < 0.35f) {
@@ -102,9 +104,43 @@ TEST(ReplayBuffer, SampleIfKeepsAcceptedContextsAndDrawsAFixedNumber) {
       ++next;
     }
   EXPECT_EQ(next, 5);
-  // None accepted: an empty batch.
-  EXPECT_EQ(buffer.sample_if(5, 20, a, kept, [](const float*) { return false; }), 0);
+  // None accepted: empty batches.
+  EXPECT_EQ(buffer.sample_spans(5, 20, 1, a, kept, same,
+                                [](const float*, const float*) { return false; }),
+            0);
   EXPECT_EQ(kept.observations.cols(), 0);
+  EXPECT_EQ(same.observations.cols(), 0);
+  EXPECT_THROW(
+      buffer.sample_spans(5, 20, 0, a, kept, same, [](const float*, const float*) { return true; }),
+      udil::InvalidArgument);
+}
+
+// Pairs span - 1 apart in storage order, across the ring's wrap-around, never past the newest
+// transition; the contexts tell episodes apart.
+TEST(ReplayBuffer, SampleSpansPairsTransitionsStoredSpanApart) {
+  udil::ReplayBuffer<float> buffer(1, 1, 10, 1);
+  // 13 steps of episodes of 5 (times 0..4): the ring holds steps 3..12, step 12 newest at slot 2.
+  for (int i = 0; i < 13; ++i)
+    buffer.add(Eigen::VectorXd::Constant(1, i), Eigen::VectorXd::Zero(1), 0,
+               Eigen::VectorXd::Constant(1, i + 1), false, Eigen::VectorXd::Constant(1, i % 5));
+  udil::Rng rng(5);
+  udil::TransitionBatch<float> first, last;
+  const auto any = [](const float*, const float*) { return true; };
+  const Eigen::Index k = buffer.sample_spans(200, 200, 3, rng, first, last, any);
+  ASSERT_GT(k, 50);
+  bool wrapped = false;
+  for (Eigen::Index j = 0; j < k; ++j) {
+    EXPECT_EQ(last.observations(0, j), first.observations(0, j) + 2);
+    EXPECT_LE(last.observations(0, j), 12);
+    wrapped = wrapped || (first.observations(0, j) == 9 && last.observations(0, j) == 11);
+  }
+  EXPECT_TRUE(wrapped);
+  const auto one_episode = [](const float* a, const float* b) { return b[0] - a[0] == 2; };
+  const Eigen::Index m = buffer.sample_spans(200, 200, 3, rng, first, last, one_episode);
+  ASSERT_GT(m, 0);
+  for (Eigen::Index j = 0; j < m; ++j)
+    EXPECT_EQ(static_cast<int>(first.observations(0, j)) / 5,
+              static_cast<int>(last.observations(0, j)) / 5);
 }
 
 TEST(ReplayBuffer, KeepsAContextPerTransition) {

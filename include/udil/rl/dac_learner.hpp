@@ -168,6 +168,14 @@ struct DacConfig : RunSchedule {
   /// settings, one step per D step on learner transitions drawn from the window. Needs
   /// time_in_embedding; 1: g fools the main D on every transition (paper: 1).
   double encoder_time_window = 1.0;
+  /// g is trained against a discriminator of its own, of the main D's settings, on pairs of states
+  /// this many steps apart in one episode, (z_t, z_{t+k}), the expert's and the learner's alike
+  /// (D and the policy's reward still see single steps; with `encoder_time_window`, pairs that
+  /// start inside the window). Over a stride much longer than a gait's period a joint angle's
+  /// change averages out while a torso's progress adds up, so only an entry that moves steadily
+  /// over the episode can match the expert's changes. Needs time_in_embedding (the times tell the
+  /// learner's episodes apart) and demonstrations longer than the stride (paper: 1, single steps).
+  std::int64_t encoder_stride = 1;
   /// D sees each transition's time in its episode beside z: the embedding D reads gets one more
   /// entry, t / T (T: the longest demonstration's transitions), from the demonstration's row for
   /// the expert and from the step count for the learner, never from g. The expert's level moves
@@ -230,6 +238,8 @@ struct DacConfig : RunSchedule {
     r.add("encoder_fits_change_only", encoder_fits_change_only);
     r.add("encoder_decorrelation", encoder_decorrelation);
     r.add("encoder_time_window", encoder_time_window);
+    // Absent at 1, so that checkpoints written before the setting existed still match.
+    if (encoder_stride != 1) r.add("encoder_stride", encoder_stride);
     r.add("time_in_embedding", time_in_embedding);
     r.add("time_in_policy", time_in_policy);
     r.add("learner_horizon", learner_horizon);
@@ -259,6 +269,11 @@ struct DacConfig : RunSchedule {
       fail("encoder_time_window: needs time_in_embedding (the learner's time in D's embedding)");
     if (encoder_time_window < 1 && (absorbing_terminals || encoder_fits_change_only))
       fail("encoder_time_window: not with absorbing_terminals or encoder_fits_change_only");
+    if (encoder_stride < 1) fail("encoder_stride: must be >= 1");
+    if (encoder_stride > 1 && !(time_in_embedding && discriminator.transitions))
+      fail("encoder_stride: needs time_in_embedding and a discriminator on transitions");
+    if (encoder_stride > 1 && (absorbing_terminals || learner_horizon != 0))
+      fail("encoder_stride: not with absorbing_terminals or a learner_horizon");
     validate_schedule("DacConfig");
     if (scale_encoder_inputs_by_step && !standardize_encoder_inputs)
       fail("scale_encoder_inputs_by_step: needs standardize_encoder_inputs");
@@ -390,9 +405,12 @@ class DacLearner {
     buffer_.save(c, "buffer/");
     c.put("discriminator/parameters", discriminator_.network().parameters());
     nn::save_adam_state(c, "discriminator/adam", discriminator_.optimizer());
-    if (early_discriminator_) {
-      c.put("early_discriminator/parameters", early_discriminator_->network().parameters());
-      nn::save_adam_state(c, "early_discriminator/adam", early_discriminator_->optimizer());
+    // g's own D under its first name (it saw only the episodes' starts), which older
+    // checkpoints hold.
+    if (encoder_discriminator_) {
+      c.put("early_discriminator/parameters", encoder_discriminator_->network().parameters());
+      nn::save_adam_state(c, "early_discriminator/adam", encoder_discriminator_->optimizer());
+      if (config_.encoder_stride > 1) c.put("early_discriminator/expert", expert_strides_);
     }
     c.put("encoder/parameters", encoder_.parameters());
     if (encoder_.standardizes_inputs()) {
@@ -423,9 +441,10 @@ class DacLearner {
     buffer_.load(c, "buffer/");
     c.get("discriminator/parameters", discriminator_.network().parameters());
     nn::load_adam_state(c, "discriminator/adam", discriminator_.optimizer());
-    if (early_discriminator_) {
-      c.get("early_discriminator/parameters", early_discriminator_->network().parameters());
-      nn::load_adam_state(c, "early_discriminator/adam", early_discriminator_->optimizer());
+    if (encoder_discriminator_) {
+      c.get("early_discriminator/parameters", encoder_discriminator_->network().parameters());
+      nn::load_adam_state(c, "early_discriminator/adam", encoder_discriminator_->optimizer());
+      if (config_.encoder_stride > 1) c.get("early_discriminator/expert", expert_strides_);
     }
     c.get("encoder/parameters", encoder_.parameters());
     if (c.contains("encoder/input_shift")) {
@@ -436,7 +455,7 @@ class DacLearner {
     }
     nn::load_adam_state(c, "encoder/adam", encoder_adam_);
     c.get("expert", expert_);
-    if (early_discriminator_) select_early_expert();
+    if (encoder_discriminator_) select_encoder_expert();
     c.get_rng("rng", rng_);
     const auto counters = c.integers("counters");
     if (counters.size() != 5)
@@ -467,6 +486,9 @@ class DacLearner {
   const ReplayBuffer<Scalar>& replay_buffer() const { return buffer_; }
   /// The expert's transitions as D sees them (stacked [z; z'] per column, or z alone).
   const Matrix& expert_inputs() const { return expert_; }
+  /// The expert's pairs g's own discriminator sees (with encoder_time_window < 1 or
+  /// encoder_stride > 1; else empty), [z_t; t / T; z_{t+k}; (t + k) / T] per column, k the stride.
+  const Matrix& encoder_expert_inputs() const { return encoder_expert_; }
   /// The learner's environment.
   Env& environment() { return env_; }
   /// The settings (`encoder_support` holds a given encoder's support).
@@ -508,7 +530,7 @@ class DacLearner {
         env_(std::move(env)),
         eval_env_(std::move(evaluation_env)),
         rng_(seed),
-        expert_(expert_inputs(expert_embedded, config_, rng_)),
+        expert_(expert_inputs(expert_embedded, config_, rng_, 1)),
         encoder_(encoder ? std::move(*encoder)
                          : make_encoder(env_, embedding_dim(expert_embedded), config_, rng_)),
         encoder_adam_({.learning_rate = config_.encoder_learning_rate,
@@ -550,13 +572,22 @@ class DacLearner {
       }
     }
     if (config_.discriminator.standardize_inputs) discriminator_.standardize(expert_);
-    if (config_.encoder_time_window < 1) {
-      select_early_expert();
-      early_discriminator_.emplace(discriminator_config(discriminator_.embedding_dim(), config_),
-                                   rng_);
-      // The main D's scales: the window's own would blow up entries that barely move there.
-      if (config_.discriminator.standardize_inputs) early_discriminator_->standardize(expert_);
+    if (config_.encoder_time_window < 1 || config_.encoder_stride > 1) {
+      if (config_.encoder_stride > 1)
+        expert_strides_ = expert_inputs(expert_embedded, config_, rng_, config_.encoder_stride);
+      select_encoder_expert();
+      encoder_discriminator_.emplace(discriminator_config(discriminator_.embedding_dim(), config_),
+                                     rng_);
+      // The scales of all the expert's pairs: the window's own would blow up entries that barely
+      // move there.
+      if (config_.discriminator.standardize_inputs)
+        encoder_discriminator_->standardize(expert_pairs());
     }
+  }
+
+  // The expert's pairs of states `encoder_stride` steps apart, as D's inputs.
+  const Matrix& expert_pairs() const {
+    return config_.encoder_stride > 1 ? expert_strides_ : expert_;
   }
 
   bool keeps_time() const { return config_.time_in_embedding || config_.time_in_policy; }
@@ -593,9 +624,10 @@ class DacLearner {
     return longest;
   }
 
-  // Subsample each trajectory's transitions (every k-th from a random offset) and stack them.
+  // Pairs of states `span` steps apart (transitions for 1), every k-th start from a random offset
+  // per trajectory, stacked as D's inputs.
   static Matrix expert_inputs(const std::vector<Eigen::MatrixXd>& expert, const DacConfig& config,
-                              Rng& rng) {
+                              Rng& rng, Eigen::Index span) {
     const Eigen::Index d = embedding_dim(expert);
     if (d <= 0) throw InvalidArgument("DacLearner: the expert embedding has no dimensions");
     std::vector<std::pair<const Eigen::MatrixXd*, Eigen::Index>> kept;
@@ -610,11 +642,16 @@ class DacLearner {
         throw InvalidArgument("DacLearner: expert trajectory " + std::to_string(i) +
                               " is not finite");
       const auto k = static_cast<std::uint64_t>(config.expert_subsampling);
-      const auto transitions = static_cast<std::uint64_t>(t.rows() - 1);
-      const std::uint64_t offset = rng.uniform_index(std::min(k, transitions));
-      for (std::uint64_t s = offset; s < transitions; s += k)
+      if (t.rows() <= span) continue;
+      const auto starts = static_cast<std::uint64_t>(t.rows() - span);
+      const std::uint64_t offset = rng.uniform_index(std::min(k, starts));
+      for (std::uint64_t s = offset; s < starts; s += k)
         kept.emplace_back(&t, static_cast<Eigen::Index>(s));
     }
+    if (span > 1 && kept.size() < 2)
+      throw InvalidArgument("DacConfig::encoder_stride: " + std::to_string(kept.size()) +
+                            " expert pairs of states " + std::to_string(span) +
+                            " steps apart; g's discriminator needs at least 2 (a shorter stride)");
     const bool transitions = config.discriminator.transitions;
     const Eigen::Index e = d + extra_entries(config);  // D's embedding (an indicator stays 0)
     const double time_scale = 1.0 / static_cast<double>(longest_transitions(expert));
@@ -623,10 +660,12 @@ class DacLearner {
       const auto& [t, s] = kept[j];
       const auto col = static_cast<Eigen::Index>(j);
       out.col(col).head(d) = t->row(s).transpose().template cast<Scalar>();
-      if (transitions) out.col(col).segment(e, d) = t->row(s + 1).transpose().template cast<Scalar>();
+      if (transitions)
+        out.col(col).segment(e, d) = t->row(s + span).transpose().template cast<Scalar>();
       if (config.time_in_embedding) {
         out(d, col) = static_cast<Scalar>(static_cast<double>(s) * time_scale);
-        if (transitions) out(e + d, col) = static_cast<Scalar>(static_cast<double>(s + 1) * time_scale);
+        if (transitions)
+          out(e + d, col) = static_cast<Scalar>(static_cast<double>(s + span) * time_scale);
       }
     }
     return out;
@@ -653,18 +692,20 @@ class DacLearner {
   }
 
   // D's input for a batch of learner transitions: [g(s); g(s')] or g(s), each with its time after
-  // it when `time_in_embedding` (the batch's contexts: 1 x B, the time of s; s' is one step later)
+  // it when `time_in_embedding` (the batch's contexts: 1 x B, the time of s; s' is `steps` later)
   // and the absorbing indicator after that with `absorbing_terminals`, where a terminal
   // transition's s' is the absorbing state, and so are both states of the first `self_loops`
   // columns that are not terminal.
-  void embed(const TransitionBatch<Scalar>& batch, Eigen::Index self_loops, Matrix& out) {
+  void embed(const TransitionBatch<Scalar>& batch, Eigen::Index self_loops, Matrix& out,
+             Eigen::Index steps = 1) {
     const Matrix& z = embed_states(batch.observations, batch.contexts, Scalar(0), z_, z_extended_);
     if (!config_.discriminator.transitions) {
       out = z;
     } else {
-      const Matrix& z_next = embed_states(batch.next_observations, batch.contexts,
-                                          static_cast<Scalar>(expert_time_step_), z_next_,
-                                          z_next_extended_);
+      const Matrix& z_next =
+          embed_states(batch.next_observations, batch.contexts,
+                       static_cast<Scalar>(static_cast<double>(steps) * expert_time_step_), z_next_,
+                       z_next_extended_);
       if (change_scale_ != 1.0) {
         // Over the span of one expert step: g at t / T_L + 1 / T, interpolated along the learner's.
         Matrix& next = extra_entries(config_) > 0 ? z_next_extended_ : z_next_;
@@ -791,15 +832,15 @@ class DacLearner {
     running_.gradient_penalty.add(stats.penalty);
     // On g(s) of this batch (in z_), which g's step below also prices.
     running_.encoder_dependence.add(correlation_log_det_price<Scalar>(z_, decorrelation_gradient_));
-    if (early_discriminator_) early_discriminator_step();
+    if (encoder_discriminator_) encoder_discriminator_step();
     ++discriminator_updates_;
     if (config_.train_encoder && encoder_.trainable() &&
         env_steps_ >= config_.encoder_start_steps &&
         discriminator_updates_ % config_.encoder_every == 0) {
       encoder_.zero_gradients();
-      if (early_discriminator_) {
-        if (early_batch_ready_)
-          add_encoder_gradient(*early_discriminator_, early_inputs_, early_batch_, false);
+      if (encoder_discriminator_) {
+        if (encoder_batch_ready_)
+          add_encoder_gradient(*encoder_discriminator_, encoder_inputs_, encoder_first_, false);
         if (config_.encoder_decorrelation > 0) {
           decorrelation_gradient_ *= static_cast<Scalar>(config_.encoder_decorrelation);
           encoder_.backward(learner_batch_.observations, decorrelation_gradient_);
@@ -859,47 +900,57 @@ class DacLearner {
       encoder_.backward(batch.next_observations, encoder_gradient_.middleRows(e, n));
   }
 
-  // With `encoder_time_window` < 1: one step of g's own D on transitions from the window. The
-  // learner's are drawn from the buffer, which holds whole episodes, so about batch / window draws
-  // give a batch (a shorter one when fewer fall inside; no step below 2).
-  void early_discriminator_step() {
-    const Eigen::Index b = config_.discriminator_batch;
+  // One step of g's own D (encoder_time_window < 1 or encoder_stride > 1) on pairs of learner
+  // states `encoder_stride` steps apart that start inside the window. They are drawn from the
+  // buffer, which holds whole episodes, so about batch / window draws give a batch (a shorter one
+  // when fewer fall inside or an episode ends within the stride; no step below 2).
+  void encoder_discriminator_step() {
+    const Eigen::Index b = config_.discriminator_batch, span = config_.encoder_stride;
     const auto window = static_cast<Scalar>(config_.encoder_time_window);
     const auto draws = static_cast<Eigen::Index>(
         std::ceil(1.25 * static_cast<double>(b) / config_.encoder_time_window));
-    const Eigen::Index k = buffer_.sample_if(
-        b, std::min<Eigen::Index>(draws, buffer_.size()), rng_, early_batch_,
-        [window](const Scalar* context) { return context[0] < window; });
-    early_batch_ready_ = k >= 2;
-    if (!early_batch_ready_) return;
-    early_expert_batch_.resize(expert_early_.rows(), k);
+    // One episode: the later transition's time (t / T_L) is span - 1 steps after the first's.
+    const auto gap = static_cast<Scalar>(static_cast<double>(span - 1) * time_scale_);
+    const auto tolerance = static_cast<Scalar>(0.5 * time_scale_);
+    const Eigen::Index k = buffer_.sample_spans(
+        b, std::min<Eigen::Index>(draws, buffer_.size()), span, rng_, encoder_first_, encoder_last_,
+        [=](const Scalar* first, const Scalar* last) {
+          return first[0] < window && std::abs(last[0] - first[0] - gap) < tolerance;
+        });
+    encoder_batch_ready_ = k >= 2;
+    if (!encoder_batch_ready_) return;
+    // The pair as one transition: s from the first, s' from the last (what g's gradient goes
+    // through too).
+    encoder_first_.next_observations.swap(encoder_last_.next_observations);
+    encoder_expert_batch_.resize(encoder_expert_.rows(), k);
     for (Eigen::Index i = 0; i < k; ++i)
-      early_expert_batch_.col(i) = expert_early_.col(static_cast<Eigen::Index>(
-          rng_.uniform_index(static_cast<std::uint64_t>(expert_early_.cols()))));
-    embed(early_batch_, 0, early_inputs_);
+      encoder_expert_batch_.col(i) = encoder_expert_.col(static_cast<Eigen::Index>(
+          rng_.uniform_index(static_cast<std::uint64_t>(encoder_expert_.cols()))));
+    embed(encoder_first_, 0, encoder_inputs_, span);
     const DiscriminatorStats stats =
-        early_discriminator_->update(early_expert_batch_, early_inputs_, rng_);
+        encoder_discriminator_->update(encoder_expert_batch_, encoder_inputs_, rng_);
     if (!std::isfinite(stats.loss))
       throw NumericalError("DacLearner: g's discriminator's loss is not finite (" +
                            std::to_string(stats.loss) + ") at env step " +
                            std::to_string(env_steps_) + "; training stopped");
   }
 
-  // The expert's transitions inside `encoder_time_window` (their time entry, right after g's d
-  // outputs in D's [z; t; z'; t'] or [z; t]).
-  void select_early_expert() {
+  // The expert's pairs that start inside `encoder_time_window` (their time entry, right after g's
+  // d outputs in D's [z; t; z'; t']).
+  void select_encoder_expert() {
     const auto window = static_cast<Scalar>(config_.encoder_time_window);
     const Eigen::Index t = encoder_.output_dim();
+    const Matrix& pairs = expert_pairs();
     std::vector<Eigen::Index> kept;
-    for (Eigen::Index j = 0; j < expert_.cols(); ++j)
-      if (expert_(t, j) < window) kept.push_back(j);
+    for (Eigen::Index j = 0; j < pairs.cols(); ++j)
+      if (pairs(t, j) < window) kept.push_back(j);
     if (kept.size() < 2)
       throw InvalidArgument("DacConfig::encoder_time_window: " + std::to_string(kept.size()) +
                             " expert transitions lie within the first " +
                             std::to_string(config_.encoder_time_window) +
                             " of the episodes; g's discriminator needs at least 2");
-    expert_early_.resize(expert_.rows(), std::ssize(kept));
-    for (Eigen::Index i = 0; i < std::ssize(kept); ++i) expert_early_.col(i) = expert_.col(kept[i]);
+    encoder_expert_.resize(pairs.rows(), std::ssize(kept));
+    for (Eigen::Index i = 0; i < std::ssize(kept); ++i) encoder_expert_.col(i) = pairs.col(kept[i]);
   }
 
   void policy_step() {
@@ -947,9 +998,11 @@ class DacLearner {
   Encoder encoder_;
   nn::Adam<Scalar> encoder_adam_;
   Discriminator<Eigen::Dynamic, Scalar> discriminator_;
-  std::optional<Discriminator<Eigen::Dynamic, Scalar>> early_discriminator_;  // encoder_time_window
-  Matrix expert_early_;  // expert_'s columns inside encoder_time_window
-  bool early_batch_ready_ = false;  // g's D took its last step on a batch (early_inputs_)
+  // g's own D (encoder_time_window < 1 or encoder_stride > 1).
+  std::optional<Discriminator<Eigen::Dynamic, Scalar>> encoder_discriminator_;
+  Matrix expert_strides_;  // the expert's pairs encoder_stride apart (with encoder_stride > 1)
+  Matrix encoder_expert_;  // the pairs (expert_pairs()) that start inside encoder_time_window
+  bool encoder_batch_ready_ = false;  // g's D took its last step on a batch (encoder_inputs_)
   Td3<Scalar> td3_;
   ReplayBuffer<Scalar> buffer_;
   double time_scale_;  // 1 / T_L of the learner's time (time_in_embedding, time_in_policy)
@@ -980,10 +1033,11 @@ class DacLearner {
                       std::pair{&r.encoder_dependence, &s.encoder_dependence}};
   }
   // Workspace.
-  TransitionBatch<Scalar> learner_batch_, policy_batch_, timed_batch_, early_batch_;
+  TransitionBatch<Scalar> learner_batch_, policy_batch_, timed_batch_, encoder_first_,
+      encoder_last_;
   Matrix expert_batch_, learner_inputs_, z_, z_next_, z_extended_, z_next_extended_, reward_row_,
       encoder_gradient_, decorrelation_gradient_, absorbing_input_, absorbing_reward_,
-      early_expert_batch_, early_inputs_;
+      encoder_expert_batch_, encoder_inputs_;
 };
 
 }  // namespace udil

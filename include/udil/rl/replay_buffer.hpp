@@ -95,22 +95,36 @@ class ReplayBuffer {
     for (Eigen::Index j = 0; j < batch_size; ++j) copy(draw(rng), j, out);
   }
 
-  /// Draw `draws` transitions uniformly with replacement and keep in `out`, in order, the first
-  /// up to `batch_size` whose context `keep(const Scalar* context)` accepts, copying no other;
-  /// returns how many were kept (`out` holds that many columns). Always draws `draws` times, so
-  /// the random stream does not depend on what is kept.
+  /// Draw `draws` transitions i uniformly with replacement and keep, in order, up to `batch_size`
+  /// of them with the transition j stored `span - 1` after i, where one was (j = i for span 1) and
+  /// `keep(const Scalar* context_i, const Scalar* context_j)` accepts the pair: i into `first`, j
+  /// into `last`, copying no other. Within one episode, first's s and last's s' are `span` steps
+  /// apart; whether i and j belong to one is for `keep` to tell from their contexts (e.g. their
+  /// times). Returns how many were kept (each batch holds that many columns). Always draws `draws`
+  /// times, so the random stream does not depend on what is kept.
   template <class Keep>
-  Eigen::Index sample_if(Eigen::Index batch_size, Eigen::Index draws, Rng& rng,
-                         TransitionBatch<Scalar>& out, Keep keep) const {
-    if (size_ == 0) throw InvalidArgument("ReplayBuffer::sample_if: the buffer is empty");
-    resize(out, batch_size);
+  Eigen::Index sample_spans(Eigen::Index batch_size, Eigen::Index draws, Eigen::Index span,
+                            Rng& rng, TransitionBatch<Scalar>& first, TransitionBatch<Scalar>& last,
+                            Keep keep) const {
+    if (size_ == 0) throw InvalidArgument("ReplayBuffer::sample_spans: the buffer is empty");
+    if (span < 1)
+      throw InvalidArgument("ReplayBuffer::sample_spans: span must be >= 1, got " +
+                            std::to_string(span));
+    resize(first, batch_size);
+    resize(last, batch_size);
     Eigen::Index kept = 0;
     for (Eigen::Index d = 0; d < draws; ++d) {
       const Eigen::Index i = draw(rng);
-      if (kept < batch_size && keep(storage_.data() + i * storage_.rows() + context_row()))
-        copy(i, kept++, out);
+      // Transitions stored after i: the newest is at cursor_ - 1 (size_ - 1 before wrap-around).
+      const Eigen::Index later = (cursor_ - 1 - i + capacity()) % capacity();
+      if (kept == batch_size || later < span - 1) continue;
+      const Eigen::Index j = (i + span - 1) % capacity();
+      if (!keep(context(i), context(j))) continue;
+      copy(i, kept, first);
+      copy(j, kept++, last);
     }
-    resize(out, kept);
+    resize(first, kept);
+    resize(last, kept);
     return kept;
   }
 
@@ -170,6 +184,10 @@ class ReplayBuffer {
   }
 
  private:
+  const Scalar* context(Eigen::Index i) const {
+    return storage_.data() + i * storage_.rows() + context_row();
+  }
+
   Eigen::Index draw(Rng& rng) const {
     return static_cast<Eigen::Index>(rng.uniform_index(static_cast<std::uint64_t>(size_)));
   }
