@@ -533,6 +533,11 @@ TEST(DacLearner, EncoderStrideTrainsGOnPairsOfStatesThatManyStepsApart) {
     EXPECT_THROW(Learner(udil::toy::PointMass{}, demos, c, 7), udil::InvalidArgument) << bad;
   }
   c.encoder_stride = 4;
+  c.learner_horizon = 15;  // the demonstrations' length: nothing rescaled
+  EXPECT_NO_THROW(Learner(udil::toy::PointMass{}, demos, c, 7));
+  c.learner_horizon = 30;  // learner steps would not be expert steps
+  EXPECT_THROW(Learner(udil::toy::PointMass{}, demos, c, 7), udil::InvalidArgument);
+  c.learner_horizon = 0;
   c.time_in_embedding = false;  // the learner's episodes are told apart by their times
   EXPECT_THROW(Learner(udil::toy::PointMass{}, demos, c, 7), udil::InvalidArgument);
 }

@@ -272,8 +272,8 @@ struct DacConfig : RunSchedule {
     if (encoder_stride < 1) fail("encoder_stride: must be >= 1");
     if (encoder_stride > 1 && !(time_in_embedding && discriminator.transitions))
       fail("encoder_stride: needs time_in_embedding and a discriminator on transitions");
-    if (encoder_stride > 1 && (absorbing_terminals || learner_horizon != 0))
-      fail("encoder_stride: not with absorbing_terminals or a learner_horizon");
+    if (encoder_stride > 1 && absorbing_terminals)
+      fail("encoder_stride: not with absorbing_terminals");
     validate_schedule("DacConfig");
     if (scale_encoder_inputs_by_step && !standardize_encoder_inputs)
       fail("scale_encoder_inputs_by_step: needs standardize_encoder_inputs");
@@ -572,6 +572,12 @@ class DacLearner {
       }
     }
     if (config_.discriminator.standardize_inputs) discriminator_.standardize(expert_);
+    if (config_.encoder_stride > 1 && change_scale_ != 1.0)
+      throw InvalidArgument(
+          "DacConfig::encoder_stride: needs the learner's episodes as long as the "
+          "demonstrations (learner_horizon " +
+          std::to_string(config_.learner_horizon) + ", demonstrations " +
+          std::to_string(longest_transitions(expert_embedded)) + " steps)");
     if (config_.encoder_time_window < 1 || config_.encoder_stride > 1) {
       if (config_.encoder_stride > 1)
         expert_strides_ = expert_inputs(expert_embedded, config_, rng_, config_.encoder_stride);
