@@ -270,7 +270,7 @@ def walker_probes():
               "g frozen": f"{wfh}_frozen_embedding1"}
     for name in ("weight_decay0.05", "init0.05", "init0.05_lr1e-3", "change_only",
                  "change_only_step_scaled", "raw_same_kind_support", "standardized_d", "recentering1000",
-                 "counterpart_support"):
+                 "stride50", "stride50_change_only", "counterpart_support"):
         probes[name] = f"{wfh}_udil_embedding1_{name}"
     probes["states-only D"] = f"{wfh}_states_embedding1"
     finals = {}

@@ -182,6 +182,13 @@ inline void add_adversarial_options(CLI::App& app, AdversarialOptions& o,
                  "--time-in-embedding (the paper: 1, single steps)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  app.add_option("--discriminator-stride", c.discriminator_stride,
+                 "D compares pairs of states this many steps apart in one episode and rewards "
+                 "each transition with its verdict on the pair that starts there: a gait's "
+                 "jitter in z averages out over a long stride, its progress adds up; needs "
+                 "--time-in-embedding (the paper: 1, single transitions)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   app.add_flag("--time-in-embedding,!--no-time-in-embedding", c.time_in_embedding,
                std::string("D sees each transition's time in its episode (t / T, T the "
                            "demonstrations' length) beside z, from the demonstration's row and the "

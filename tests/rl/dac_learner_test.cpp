@@ -542,6 +542,67 @@ TEST(DacLearner, EncoderStrideTrainsGOnPairsOfStatesThatManyStepsApart) {
   EXPECT_THROW(Learner(udil::toy::PointMass{}, demos, c, 7), udil::InvalidArgument);
 }
 
+TEST(DacLearner, DiscriminatorStrideComparesAndRewardsPairsThatManyStepsApart) {
+  const auto demos = udil::toy::expert_trajectories(5);  // 15 transitions each
+  auto c = tiny_config();
+  c.time_in_embedding = true;
+  c.expert_subsampling = 1;
+  c.discriminator_stride = 4;
+  Learner a(udil::toy::PointMass{}, demos, c, 7), b(udil::toy::PointMass{}, demos, c, 7);
+  // D's expert inputs: every start s = 0..11 of each demonstration with s + 4.
+  const auto& x = a.expert_inputs();
+  ASSERT_EQ(x.rows(), 6);
+  ASSERT_EQ(x.cols(), 5 * 12);
+  for (Eigen::Index j = 0; j < x.cols(); ++j) {
+    const auto s = static_cast<Eigen::Index>(std::lround(15 * x(2, j)));
+    EXPECT_NEAR(x(5, j), (s + 4) / 15.0, 1e-6) << "column " << j;
+    bool found = false;
+    for (const auto& t : demos)
+      found = found || (t.row(s).transpose().cast<float>() == x.col(j).head(2) &&
+                        t.row(s + 4).transpose().cast<float>() == x.col(j).segment(3, 2));
+    EXPECT_TRUE(found) << "column " << j;
+  }
+  // The reward of a transition at t is D's logit on [g(s_t); t; g(s_t+4); t + 4 / 15].
+  udil::TransitionBatch<float> batch;
+  batch.observations = Eigen::MatrixXf::Random(2, 5);
+  batch.next_observations = Eigen::MatrixXf::Random(2, 5);
+  batch.contexts = Eigen::MatrixXf::Constant(1, 5, 0.2f);
+  Eigen::MatrixXf rewards, z, z_later, inputs(6, 5), logits;
+  a.rewards(batch, rewards);
+  a.encoder().forward(batch.observations, z);
+  a.encoder().forward(batch.next_observations, z_later);
+  inputs << z.row(0), z.row(1), batch.contexts, z_later.row(0), z_later.row(1),
+      batch.contexts.array() + 4.0f / 15.0f;
+  a.discriminator().logits(inputs, logits);
+  for (int j = 0; j < 5; ++j) EXPECT_FLOAT_EQ(rewards(0, j), logits(0, j));
+  // Trains another run than on single steps; resumed = uninterrupted.
+  a.train(600);
+  b.train(300);
+  const auto resumed = restored(b, demos, c);
+  resumed->train(300);
+  EXPECT_EQ(a.learning_curve(), resumed->learning_curve());
+  EXPECT_EQ(Eigen::VectorXf(a.encoder().parameters()),
+            Eigen::VectorXf(resumed->encoder().parameters()));
+  auto single = c;
+  single.discriminator_stride = 1;
+  Learner one(udil::toy::PointMass{}, demos, single, 7);
+  one.train(600);
+  EXPECT_NE(Eigen::VectorXf(a.encoder().parameters()), Eigen::VectorXf(one.encoder().parameters()));
+  for (const std::int64_t bad : {0, 16}) {  // 16: no demonstration is longer than the stride
+    auto d = c;
+    d.discriminator_stride = bad;
+    EXPECT_THROW(Learner(udil::toy::PointMass{}, demos, d, 7), udil::InvalidArgument) << bad;
+  }
+  for (const auto& refused : {+[](udil::DacConfig& d) { d.time_in_embedding = false; },
+                              +[](udil::DacConfig& d) { d.encoder_stride = 2; },
+                              +[](udil::DacConfig& d) { d.encoder_time_window = 0.5; },
+                              +[](udil::DacConfig& d) { d.learner_horizon = 30; }}) {
+    auto d = c;
+    refused(d);
+    EXPECT_THROW(Learner(udil::toy::PointMass{}, demos, d, 7), udil::InvalidArgument);
+  }
+}
+
 // g's weights on the toy at the start and after 300 env steps (one g step per D step), with the
 // tiny config as it is and with `change` applied to it.
 struct GAfterTraining {
@@ -745,6 +806,7 @@ TEST(SettingsRecord, DacConfigRecordsTheSettingsThatShapeTraining) {
   EXPECT_EQ(changed([](auto& c) { c.schedule = udil::UpdateSchedule::per_step; }).size(), 1u);
   EXPECT_EQ(changed([](auto& c) { c.max_episode_steps = 10; }).size(), 1u);
   EXPECT_EQ(changed([](auto& c) { c.encoder_stride = 50; }).size(), 1u);  // absent at 1
+  EXPECT_EQ(changed([](auto& c) { c.discriminator_stride = 50; }).size(), 1u);  // absent at 1
   EXPECT_TRUE(changed([](auto& c) {
                 c.evaluation_interval = 123;
                 c.evaluation_episodes = 2;

@@ -176,6 +176,15 @@ struct DacConfig : RunSchedule {
   /// over the episode can match the expert's changes. Needs time_in_embedding (the times tell the
   /// learner's episodes apart) and demonstrations longer than the stride (paper: 1, single steps).
   std::int64_t encoder_stride = 1;
+  /// D compares pairs of states this many steps apart in one episode, (z_t, z_{t+k}), the
+  /// expert's and the learner's, and the reward of the learner's transition at t is D's on
+  /// (z_t, z_{t+k}) (TD3 trains on the transitions at least k - 1 steps before their episode's
+  /// end). Over a stride much longer than a gait's period, a stepping body's jitter in z averages
+  /// out while its progress adds up, so a D that judges the stride rewards walking even under a g
+  /// that weighs the joints a little, where a D on single steps measures the jitter in the expert's
+  /// per-step spread. Needs time_in_embedding and demonstrations longer than the stride (paper:
+  /// 1, D on single transitions).
+  std::int64_t discriminator_stride = 1;
   /// D sees each transition's time in its episode beside z: the embedding D reads gets one more
   /// entry, t / T (T: the longest demonstration's transitions), from the demonstration's row for
   /// the expert and from the step count for the learner, never from g. The expert's level moves
@@ -240,6 +249,7 @@ struct DacConfig : RunSchedule {
     r.add("encoder_time_window", encoder_time_window);
     // Absent at 1, so that checkpoints written before the setting existed still match.
     if (encoder_stride != 1) r.add("encoder_stride", encoder_stride);
+    if (discriminator_stride != 1) r.add("discriminator_stride", discriminator_stride);
     r.add("time_in_embedding", time_in_embedding);
     r.add("time_in_policy", time_in_policy);
     r.add("learner_horizon", learner_horizon);
@@ -274,6 +284,14 @@ struct DacConfig : RunSchedule {
       fail("encoder_stride: needs time_in_embedding and a discriminator on transitions");
     if (encoder_stride > 1 && absorbing_terminals)
       fail("encoder_stride: not with absorbing_terminals");
+    if (discriminator_stride < 1) fail("discriminator_stride: must be >= 1");
+    if (discriminator_stride > 1 && !(time_in_embedding && discriminator.transitions))
+      fail("discriminator_stride: needs time_in_embedding and a discriminator on transitions");
+    if (discriminator_stride > 1 &&
+        (absorbing_terminals || encoder_stride > 1 || encoder_time_window < 1))
+      fail(
+          "discriminator_stride: not with absorbing_terminals, encoder_stride or "
+          "encoder_time_window");
     validate_schedule("DacConfig");
     if (scale_encoder_inputs_by_step && !standardize_encoder_inputs)
       fail("scale_encoder_inputs_by_step: needs standardize_encoder_inputs");
@@ -496,7 +514,8 @@ class DacLearner {
 
   /// The imitation reward of a batch of learner transitions (observations and next_observations,
   /// observation_dim x B) under the current g and D; with `time_in_embedding` its `contexts`
-  /// (1 x B) hold each transition's time t / T, as the learner's replay buffer keeps them.
+  /// (1 x B) hold each transition's time t / T, as the learner's replay buffer keeps them; with
+  /// `discriminator_stride` k, next_observations hold the states k steps after the observations.
   void rewards(const TransitionBatch<Scalar>& batch, Matrix& out) {
     if (config_.time_in_embedding &&
         (batch.contexts.rows() != 1 || batch.contexts.cols() != batch.observations.cols()))
@@ -509,7 +528,7 @@ class DacLearner {
       throw InvalidArgument("DacLearner::rewards: with absorbing_terminals the batch's not_terminal "
                             "must be 1 x B, got " + std::to_string(batch.not_terminal.rows()) +
                             " x " + std::to_string(batch.not_terminal.cols()));
-    embed(batch, 0, learner_inputs_);
+    embed(batch, 0, learner_inputs_, config_.discriminator_stride);
     discriminator_.rewards(learner_inputs_, config_.reward, out);
     if (!config_.absorbing_terminals || (batch.not_terminal.array() != Scalar(0)).all()) return;
     // A terminal transition's reward carries the absorbing state's value, gamma r_a / (1 - gamma):
@@ -530,7 +549,7 @@ class DacLearner {
         env_(std::move(env)),
         eval_env_(std::move(evaluation_env)),
         rng_(seed),
-        expert_(expert_inputs(expert_embedded, config_, rng_, 1)),
+        expert_(expert_inputs(expert_embedded, config_, rng_, config_.discriminator_stride)),
         encoder_(encoder ? std::move(*encoder)
                          : make_encoder(env_, embedding_dim(expert_embedded), config_, rng_)),
         encoder_adam_({.learning_rate = config_.encoder_learning_rate,
@@ -572,10 +591,10 @@ class DacLearner {
       }
     }
     if (config_.discriminator.standardize_inputs) discriminator_.standardize(expert_);
-    if (config_.encoder_stride > 1 && change_scale_ != 1.0)
+    if ((config_.encoder_stride > 1 || config_.discriminator_stride > 1) && change_scale_ != 1.0)
       throw InvalidArgument(
-          "DacConfig::encoder_stride: needs the learner's episodes as long as the "
-          "demonstrations (learner_horizon " +
+          "DacConfig: a stride (encoder_stride, discriminator_stride) needs the learner's "
+          "episodes as long as the demonstrations (learner_horizon " +
           std::to_string(config_.learner_horizon) + ", demonstrations " +
           std::to_string(longest_transitions(expert_embedded)) + " steps)");
     if (config_.encoder_time_window < 1 || config_.encoder_stride > 1) {
@@ -655,9 +674,10 @@ class DacLearner {
         kept.emplace_back(&t, static_cast<Eigen::Index>(s));
     }
     if (span > 1 && kept.size() < 2)
-      throw InvalidArgument("DacConfig::encoder_stride: " + std::to_string(kept.size()) +
+      throw InvalidArgument("DacConfig: " + std::to_string(kept.size()) +
                             " expert pairs of states " + std::to_string(span) +
-                            " steps apart; g's discriminator needs at least 2 (a shorter stride)");
+                            " steps apart (encoder_stride, discriminator_stride); a "
+                            "discriminator needs at least 2 (a shorter stride)");
     const bool transitions = config.discriminator.transitions;
     const Eigen::Index e = d + extra_entries(config);  // D's embedding (an indicator stays 0)
     const double time_scale = 1.0 / static_cast<double>(longest_transitions(expert));
@@ -814,8 +834,13 @@ class DacLearner {
     if (config_.encoder_recentering_every > 0 && encoder_.standardizes_inputs() &&
         discriminator_updates_ % config_.encoder_recentering_every == 0)
       recenter_encoder_inputs();
-    const Eigen::Index b = config_.discriminator_batch;
-    buffer_.sample(b, rng_, learner_batch_);
+    const Eigen::Index stride = config_.discriminator_stride;
+    Eigen::Index b = config_.discriminator_batch;
+    if (stride > 1)
+      b = sample_pairs(b, stride, 1.0, learner_batch_);  // s' is s_{t+k}
+    else
+      buffer_.sample(b, rng_, learner_batch_);
+    if (b == 0) return;
     expert_batch_.resize(expert_.rows(), b);
     for (Eigen::Index j = 0; j < b; ++j)
       expert_batch_.col(j) = expert_.col(static_cast<Eigen::Index>(
@@ -825,7 +850,7 @@ class DacLearner {
                                ? static_cast<Eigen::Index>((learner_batch_.not_terminal.array() ==
                                                             Scalar(0)).count())
                                : Eigen::Index(0);
-    embed(learner_batch_, terminals, learner_inputs_);
+    embed(learner_batch_, terminals, learner_inputs_, stride);
     const DiscriminatorStats stats = discriminator_.update(expert_batch_, learner_inputs_, rng_);
     if (!std::isfinite(stats.loss))
       throw NumericalError("DacLearner: the discriminator loss is not finite (" +
@@ -906,28 +931,35 @@ class DacLearner {
       encoder_.backward(batch.next_observations, encoder_gradient_.middleRows(e, n));
   }
 
-  // One step of g's own D (encoder_time_window < 1 or encoder_stride > 1) on pairs of learner
-  // states `encoder_stride` steps apart that start inside the window. They are drawn from the
-  // buffer, which holds whole episodes, so about batch / window draws give a batch (a shorter one
-  // when fewer fall inside or an episode ends within the stride; no step below 2).
-  void encoder_discriminator_step() {
-    const Eigen::Index b = config_.discriminator_batch, span = config_.encoder_stride;
-    const auto window = static_cast<Scalar>(config_.encoder_time_window);
-    const auto draws = static_cast<Eigen::Index>(
-        std::ceil(1.25 * static_cast<double>(b) / config_.encoder_time_window));
+  // Up to `count` learner pairs of states `span` steps apart in one episode that start inside the
+  // first `window` of it, into `out`: each pair as one transition, the first's (s, a, r, t) with
+  // the last's s' (whatever goes through s' then goes through the later state). They are drawn
+  // from the buffer, which holds whole episodes, so about count / window draws give a batch (a
+  // shorter one when fewer fall inside or an episode ends within the span). Returns how many.
+  Eigen::Index sample_pairs(Eigen::Index count, Eigen::Index span, double window,
+                            TransitionBatch<Scalar>& out) {
+    const auto draws =
+        static_cast<Eigen::Index>(std::ceil(1.25 * static_cast<double>(count) / window));
     // One episode: the later transition's time (t / T_L) is span - 1 steps after the first's.
     const auto gap = static_cast<Scalar>(static_cast<double>(span - 1) * time_scale_);
     const auto tolerance = static_cast<Scalar>(0.5 * time_scale_);
-    const Eigen::Index k = buffer_.sample_spans(
-        b, std::min<Eigen::Index>(draws, buffer_.size()), span, rng_, encoder_first_, encoder_last_,
+    const auto start = static_cast<Scalar>(window);
+    const Eigen::Index kept = buffer_.sample_spans(
+        count, std::min<Eigen::Index>(draws, buffer_.size()), span, rng_, out, pair_last_,
         [=](const Scalar* first, const Scalar* last) {
-          return first[0] < window && std::abs(last[0] - first[0] - gap) < tolerance;
+          return first[0] < start && std::abs(last[0] - first[0] - gap) < tolerance;
         });
+    out.next_observations.swap(pair_last_.next_observations);
+    return kept;
+  }
+
+  // One step of g's own D (encoder_time_window < 1 or encoder_stride > 1) on pairs of learner
+  // states `encoder_stride` steps apart that start inside the window (no step below 2 pairs).
+  void encoder_discriminator_step() {
+    const Eigen::Index b = config_.discriminator_batch, span = config_.encoder_stride;
+    const Eigen::Index k = sample_pairs(b, span, config_.encoder_time_window, encoder_first_);
     encoder_batch_ready_ = k >= 2;
     if (!encoder_batch_ready_) return;
-    // The pair as one transition: s from the first, s' from the last (what g's gradient goes
-    // through too).
-    encoder_first_.next_observations.swap(encoder_last_.next_observations);
     encoder_expert_batch_.resize(encoder_expert_.rows(), k);
     for (Eigen::Index i = 0; i < k; ++i)
       encoder_expert_batch_.col(i) = encoder_expert_.col(static_cast<Eigen::Index>(
@@ -960,8 +992,17 @@ class DacLearner {
   }
 
   void policy_step() {
-    buffer_.sample(config_.td3.batch_size, rng_, policy_batch_);
-    rewards(policy_batch_, reward_row_);
+    if (config_.discriminator_stride > 1) {
+      // The reward on (s_t, s_{t+k}); TD3 then trains on the transition at t, its own s' back.
+      if (sample_pairs(config_.td3.batch_size, config_.discriminator_stride, 1.0, policy_batch_) ==
+          0)
+        return;
+      rewards(policy_batch_, reward_row_);
+      policy_batch_.next_observations.swap(pair_last_.next_observations);
+    } else {
+      buffer_.sample(config_.td3.batch_size, rng_, policy_batch_);
+      rewards(policy_batch_, reward_row_);
+    }
     policy_batch_.rewards = reward_row_;
     td3_.apply_learning_rate_schedule(env_steps_);
     const Td3Losses losses =
@@ -1039,8 +1080,7 @@ class DacLearner {
                       std::pair{&r.encoder_dependence, &s.encoder_dependence}};
   }
   // Workspace.
-  TransitionBatch<Scalar> learner_batch_, policy_batch_, timed_batch_, encoder_first_,
-      encoder_last_;
+  TransitionBatch<Scalar> learner_batch_, policy_batch_, timed_batch_, encoder_first_, pair_last_;
   Matrix expert_batch_, learner_inputs_, z_, z_next_, z_extended_, z_next_extended_, reward_row_,
       encoder_gradient_, decorrelation_gradient_, absorbing_input_, absorbing_reward_,
       encoder_expert_batch_, encoder_inputs_;
