@@ -357,7 +357,7 @@ figure walker_from_hopper_g_start "walker from hopper, 200k, tuning seeds 100-10
   "states-only D=${wfh}_states_embedding1_s10[0-2].csv" \
   "g on torso_x alone (a learned scale)=${wfh}_udil_embedding1_counterpart_support_s10[0-2].csv"
 # Walker from hopper: strides, g's absolute price, a smaller start (session 29, tuning seeds, 200k).
-figure walker_from_hopper_strides "walker from hopper, 200k, tuning seeds 100-102: strides, g's absolute price, g from 0.01" "$distance" \
+figure walker_from_hopper_strides "walker from hopper, 200k, seeds 100-102: strides, g's L1 price, g from 0.01" "$distance" \
   "learned g (session 22)=docs/runs/walker_pairs_200k/walker_from_hopper_udil_embedding1_s10[0-2].csv" \
   "g against a D of 50-step strides=${wfh}_udil_embedding1_stride50_s10[0-2].csv" \
   "the same, g fits the stride's change alone=${wfh}_udil_embedding1_stride50_change_only_s10[0-2].csv" \
