@@ -484,18 +484,9 @@ TEST(DacLearner, EncoderTimeWindowTrainsGAgainstADiscriminatorOfTheEpisodesStart
   EXPECT_THROW(Learner(udil::toy::PointMass{}, demos, c, 7), udil::InvalidArgument);
 }
 
-TEST(DacLearner, EncoderStrideTrainsGOnPairsOfStatesThatManyStepsApart) {
-  const auto demos = udil::toy::expert_trajectories(5);  // 15 transitions each
-  auto c = tiny_config();
-  c.time_in_embedding = true;
-  c.encoder_every = 1;
-  c.encoder_decorrelation = 0.0;  // g moves through D alone
-  c.expert_subsampling = 1;
-  Learner single(udil::toy::PointMass{}, demos, c, 7);
-  c.encoder_stride = 4;
-  Learner strided(udil::toy::PointMass{}, demos, c, 7), b(udil::toy::PointMass{}, demos, c, 7);
-  // Every start s = 0..11 of each demonstration with s + 4: [z_s; s / 15; z_s+4; (s + 4) / 15].
-  const auto& x = strided.encoder_expert_inputs();
+// `x` holds, for every start s = 0..11 of each of the toy's five 15-step demonstrations, the pair
+// with s + 4: [z_s; s / 15; z_s+4; (s + 4) / 15].
+void expect_every_pair_four_apart(const Eigen::MatrixXf& x, const Demonstrations& demos) {
   ASSERT_EQ(x.rows(), 6);
   ASSERT_EQ(x.cols(), 5 * 12);
   for (Eigen::Index j = 0; j < x.cols(); ++j) {
@@ -507,6 +498,19 @@ TEST(DacLearner, EncoderStrideTrainsGOnPairsOfStatesThatManyStepsApart) {
                         t.row(s + 4).transpose().cast<float>() == x.col(j).segment(3, 2));
     EXPECT_TRUE(found) << "column " << j;
   }
+}
+
+TEST(DacLearner, EncoderStrideTrainsGOnPairsOfStatesThatManyStepsApart) {
+  const auto demos = udil::toy::expert_trajectories(5);  // 15 transitions each
+  auto c = tiny_config();
+  c.time_in_embedding = true;
+  c.encoder_every = 1;
+  c.encoder_decorrelation = 0.0;  // g moves through D alone
+  c.expert_subsampling = 1;
+  Learner single(udil::toy::PointMass{}, demos, c, 7);
+  c.encoder_stride = 4;
+  Learner strided(udil::toy::PointMass{}, demos, c, 7), b(udil::toy::PointMass{}, demos, c, 7);
+  expect_every_pair_four_apart(strided.encoder_expert_inputs(), demos);
   EXPECT_EQ(single.encoder_expert_inputs().size(), 0);
   const Eigen::MatrixXf start = strided.encoder().weights();
   single.train(300);
@@ -549,19 +553,7 @@ TEST(DacLearner, DiscriminatorStrideComparesAndRewardsPairsThatManyStepsApart) {
   c.expert_subsampling = 1;
   c.discriminator_stride = 4;
   Learner a(udil::toy::PointMass{}, demos, c, 7), b(udil::toy::PointMass{}, demos, c, 7);
-  // D's expert inputs: every start s = 0..11 of each demonstration with s + 4.
-  const auto& x = a.expert_inputs();
-  ASSERT_EQ(x.rows(), 6);
-  ASSERT_EQ(x.cols(), 5 * 12);
-  for (Eigen::Index j = 0; j < x.cols(); ++j) {
-    const auto s = static_cast<Eigen::Index>(std::lround(15 * x(2, j)));
-    EXPECT_NEAR(x(5, j), (s + 4) / 15.0, 1e-6) << "column " << j;
-    bool found = false;
-    for (const auto& t : demos)
-      found = found || (t.row(s).transpose().cast<float>() == x.col(j).head(2) &&
-                        t.row(s + 4).transpose().cast<float>() == x.col(j).segment(3, 2));
-    EXPECT_TRUE(found) << "column " << j;
-  }
+  expect_every_pair_four_apart(a.expert_inputs(), demos);
   // The reward of a transition at t is D's logit on [g(s_t); t; g(s_t+4); t + 4 / 15].
   udil::TransitionBatch<float> batch;
   batch.observations = Eigen::MatrixXf::Random(2, 5);
