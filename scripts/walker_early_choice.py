@@ -26,8 +26,9 @@ seeds gives; then the final seeds' five candidates at 50k. cheetah-finals: hoppe
 the final seeds, the chosen candidate at 800k and candidate 0 (the single start) at 1M, against the
 1M table's UDIL (an older build), frozen g, states-only D and GWIL, and against the baselines rerun
 by this build on the seeds done. walker-probes: walker from hopper at 200k on the tuning seeds, each
-probe's finals, its paired difference from the learned g, and g's torso_x weight and largest
-other weight at 200k.
+probe's finals, its paired difference from the learned g, and g's torso_x weight, largest other
+weight and the other weights' median and sum at 200k. walker-probes-600k: the same for g from 0.01
+(alone and with the squared price 0.05) at 600k, with D's accuracy and the paired difference.
 """
 import csv
 import glob
@@ -264,6 +265,30 @@ def price():
         print(line)
 
 
+def g_shape(r):
+    g = {c[len("g.torso_x."):]: float(v) for c, v in r.items() if c.startswith("g.torso_x.")}
+    others = [v for c, v in g.items() if c != "torso_x"]
+    other = max((v, c) for c, v in g.items() if c != "torso_x")
+    return (f"{g['torso_x']:.2f}/{other[1]} {other[0]:.2f} "
+            f"({statistics.median(others):.2f}, {sum(others):.2f})")
+
+
+def walker_probes_600k():
+    wfh = f"{RUNS}/walker_from_hopper_probes/walker_from_hopper_udil_embedding1"
+    finals = {}
+    for name in ("init0.01_to600k", "init0.01_weight_decay0.05_to600k"):
+        ends = {seed(p): rows(p)[600000] for p in sorted(glob.glob(f"{wfh}_{name}_s10[0-2].csv"))}
+        finals[name] = {k: float(r["score_mean"]) for k, r in ends.items()}
+        m, e = mean_se(list(finals[name].values()))
+        print(f"{name}: {' / '.join(f'{v:.2f}' for v in finals[name].values())} = {m:.2f} +- {e:.2f}; "
+              f"D accuracy {' / '.join(r['discriminator_accuracy'][:5] for r in ends.values())}; "
+              f"torso_x / largest other (others' median, sum) at 600k: "
+              f"{', '.join(g_shape(r) for r in ends.values())}")
+    a, b = finals["init0.01_to600k"], finals["init0.01_weight_decay0.05_to600k"]
+    d, de = mean_se([b[k] - a[k] for k in sorted(set(a) & set(b))])
+    print(f"price 0.05 beside it, paired: {d:+.2f} +- {de:.2f}")
+
+
 def walker_probes():
     wfh = f"{RUNS}/walker_from_hopper_probes/walker_from_hopper"
     probes = {"learned g": f"{RUNS}/walker_pairs_200k/walker_from_hopper_udil_embedding1",
@@ -284,11 +309,9 @@ def walker_probes():
         m, e = mean_se(list(finals[name].values())) if len(ends) > 1 else (float("nan"),) * 2
         weights = []
         for k, r in sorted(ends.items()):
-            g = {c[len("g.torso_x."):]: float(v) for c, v in r.items() if c.startswith("g.torso_x.")}
-            other = max((v, c) for c, v in g.items() if c != "torso_x")
-            weights.append(f"{g['torso_x']:.2f}/{other[1]} {other[0]:.2f}")
+            weights.append(g_shape(r))
         line = (f"{name}: {' / '.join(f'{v:.2f}' for v in finals[name].values())} = {m:.2f} +- {e:.2f}"
-                f"; torso_x / largest other at 200k: {', '.join(weights)}")
+                f"; torso_x / largest other (others' median, sum) at 200k: {', '.join(weights)}")
         both = sorted(set(finals[name]) & set(finals["learned g"]))
         if name != "learned g" and len(both) > 1:
             d, de = mean_se([finals[name][k] - finals["learned g"][k] for k in both])
@@ -298,4 +321,5 @@ def walker_probes():
 
 if __name__ == "__main__":
     {"best-of": best_of, "angles": angles, "five": five, "price": price, "five05": five05, "cheetah": cheetah,
-     "cheetah-finals": cheetah_finals, "walker-probes": walker_probes}[sys.argv[1] if len(sys.argv) > 1 else "best-of"]()
+     "cheetah-finals": cheetah_finals, "walker-probes": walker_probes,
+     "walker-probes-600k": walker_probes_600k}[sys.argv[1] if len(sys.argv) > 1 else "best-of"]()
