@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -95,16 +96,20 @@ inline void add_adversarial_options(CLI::App& app, AdversarialOptions& o,
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   const std::map<std::string, WeightRange> ranges{{"symmetric", WeightRange::symmetric},
-                                                  {"nonnegative", WeightRange::nonnegative}};
+                                                  {"nonnegative", WeightRange::nonnegative},
+                                                  {"simplex", WeightRange::simplex}};
   app.add_option("--encoder-range", c.encoder_range,
                  "interval of g's entries: symmetric (-bound, bound) or nonnegative (0, bound), "
                  "which fixes every weight's sign (both fit the paper's 'sigmoid that scales the "
-                 "weights')")
+                 "weights'), or simplex: each row of W a scale in (0, bound) times shares that sum "
+                 "to 1, so its entries compete")
       ->transform(CLI::CheckedTransformer(ranges))
-      ->default_str(c.encoder_range == WeightRange::nonnegative ? "nonnegative" : "symmetric");
+      ->default_str(std::find_if(ranges.begin(), ranges.end(), [&](const auto& r) {
+                      return r.second == c.encoder_range;
+                    })->first);
   app.add_option("--encoder-initial-weight", c.encoder_initial_weight,
                  "where g's weights start, strictly inside --encoder-range (default: its centre, "
-                 "0 or bound / 2)");
+                 "0 or bound / 2; simplex: equal shares of a scale bound / 2)");
   app.add_option("--encoder-logit-bound", c.encoder_logit_bound,
                  "keep g's raw parameters theta within +- this (W = squash(theta)), so an entry "
                  "driven to an end of its range can come back (default: unbounded, the paper)")

@@ -56,13 +56,20 @@ TEST(AffineEncoder, GradientsMatchFiniteDifferences) {
                                            .init_scale = 3.0},
                                           rng),
                  rng);
+  check_gradient(AffineEncoder<3, double>({.input_dim = 5,
+                                           .use_bias = true,
+                                           .range = udil::WeightRange::simplex,
+                                           .init_scale = 3.0},
+                                          rng),
+                 rng);
 }
 
 TEST(AffineEncoder, WeightPenaltyGradientMatchesFiniteDifferences) {
   udil::Rng rng(9);
   Eigen::Array<bool, Eigen::Dynamic, Eigen::Dynamic> support(2, 4);
   support << true, false, true, true, false, true, true, false;
-  for (const auto range : {udil::WeightRange::symmetric, udil::WeightRange::nonnegative})
+  for (const auto range :
+       {udil::WeightRange::symmetric, udil::WeightRange::nonnegative, udil::WeightRange::simplex})
     for (const bool masked : {false, true}) {
       AffineEncoder<Eigen::Dynamic, double> encoder(
           {.input_dim = 4,
@@ -81,7 +88,7 @@ TEST(AffineEncoder, WeightPenaltyGradientMatchesFiniteDifferences) {
       encoder.add_weight_penalty_gradient(0.7, 0.3);
       const Eigen::VectorXd numeric = udil::test::numerical_gradient(penalty, encoder.parameters());
       EXPECT_LT(udil::test::relative_error(encoder.gradients(), numeric), 1e-6);
-      EXPECT_EQ(encoder.gradients().tail(2).norm(), 0.0);  // the bias is not priced
+      EXPECT_EQ(encoder.gradients().segment(8, 2).norm(), 0.0);  // the bias is not priced
     }
 }
 
@@ -268,6 +275,58 @@ TEST(AffineEncoder, SetWeightsStartsATrainableEncoderAtAGivenMap) {
   EXPECT_THROW(nonnegative.set_weights(Matrix<double>::Zero(2, 4)), udil::InvalidArgument);
 }
 
+// A simplex row is a scale times shares: every entry starts at initial_weight, a steady pull on
+// one entry makes the others shrink (where the nonnegative range leaves them), and a set map
+// comes back as it was given.
+TEST(AffineEncoder, SimplexRowsMakeTheirEntriesCompete) {
+  udil::Rng rng(21);
+  using udil::WeightRange;
+  const auto config = [](WeightRange range) {
+    return udil::AffineEncoderConfig{
+        .input_dim = 4, .range = range, .init_scale = 0.0, .initial_weight = 0.25};
+  };
+  AffineEncoder<1, double> simplex(config(WeightRange::simplex), rng);
+  AffineEncoder<1, double> nonnegative(config(WeightRange::nonnegative), rng);
+  EXPECT_EQ(simplex.parameter_count(), 4 + 1);
+  EXPECT_LT((simplex.weights().array() - 0.25).abs().maxCoeff(), 1e-12);
+  // Entry 0 is 1 in every state, the others zero-mean: maximising z pulls on entry 0 alone.
+  Matrix<double> s = random_matrix(4, 16, rng);
+  s.row(0).setOnes();
+  s.bottomRows(3).colwise() -= s.bottomRows(3).rowwise().mean();
+  const auto train = [&](AffineEncoder<1, double>& g) {
+    udil::nn::Adam<double> adam({.learning_rate = 0.01}, g.parameter_count());
+    for (int step = 0; step < 300; ++step) {
+      g.zero_gradients();
+      g.backward(s, -Matrix<double>::Ones(1, 16));
+      adam.step(g.parameters(), g.gradients());
+    }
+  };
+  train(simplex);
+  train(nonnegative);
+  EXPECT_GT(simplex.weights()(0, 0), 1.0);
+  EXPECT_LT(simplex.weights().rightCols(3).maxCoeff(), 0.1);
+  EXPECT_GT(nonnegative.weights()(0, 0), 1.0);
+  EXPECT_GT(nonnegative.weights().rightCols(3).minCoeff(), 0.24);
+  EXPECT_GE(simplex.weights().minCoeff(), 0.0);
+  EXPECT_LT(simplex.weights().sum(), 5.0);
+
+  Matrix<double> w(2, 3);
+  w << 0.5, 1.0, 2.0, 0.1, 0.1, 4.7;
+  AffineEncoder<2, double> g({.input_dim = 3, .use_bias = true, .range = WeightRange::simplex},
+                             rng);
+  g.set_weights(w);
+  EXPECT_LT((g.weights() - w).cwiseAbs().maxCoeff(), 1e-12);
+  check_gradient(g, rng);
+  w(1, 2) = 4.9;  // the row sums to 5.1, past the bound on its scale
+  EXPECT_THROW(g.set_weights(w), udil::InvalidArgument);
+  w(1, 2) = 0.0;
+  EXPECT_THROW(g.set_weights(w), udil::InvalidArgument);
+  // 0.25 on each of 20 entries would start the scale at the bound 5.
+  EXPECT_THROW((AffineEncoder<1>(
+                   {.input_dim = 20, .range = WeightRange::simplex, .initial_weight = 0.25}, rng)),
+               udil::InvalidArgument);
+}
+
 // Entries outside the support are 0 and stay 0 however hard the loss pulls on them; those inside
 // train as usual, with exact gradients, in either range.
 TEST(AffineEncoder, SupportHoldsEveryOtherEntryAtZero) {
@@ -275,7 +334,8 @@ TEST(AffineEncoder, SupportHoldsEveryOtherEntryAtZero) {
   Eigen::Array<bool, Eigen::Dynamic, Eigen::Dynamic> support =
       Eigen::Array<bool, Eigen::Dynamic, Eigen::Dynamic>::Constant(2, 4, false);
   support(0, 3) = support(1, 1) = support(1, 2) = true;
-  for (const auto range : {udil::WeightRange::symmetric, udil::WeightRange::nonnegative}) {
+  for (const auto range :
+       {udil::WeightRange::symmetric, udil::WeightRange::nonnegative, udil::WeightRange::simplex}) {
     AffineEncoder<2, double> g({.input_dim = 4, .use_bias = true, .range = range,
                                 .init_scale = 3.0, .support = support},
                                rng);

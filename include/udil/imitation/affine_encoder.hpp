@@ -5,6 +5,7 @@
 /// sigmoid squashing of raw parameters (paper, appendix "Learner Encoder": at most 5).
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <string>
@@ -16,11 +17,15 @@
 
 namespace udil {
 
-/// The interval every entry of W and b lies in.
+/// The interval every entry of W and b lies in, and how W is made of raw parameters.
 enum class WeightRange {
-  symmetric,   ///< (-M, M): M (2 sigmoid(theta) - 1)
-  nonnegative  ///< (0, M): M sigmoid(theta), the paper's "sigmoid that scales the weights" read
-               ///< literally; fixes the sign of every weight, so g cannot mirror an axis
+  symmetric,    ///< (-M, M): M (2 sigmoid(theta) - 1)
+  nonnegative,  ///< (0, M): M sigmoid(theta), the paper's "sigmoid that scales the weights" read
+                ///< literally; fixes the sign of every weight, so g cannot mirror an axis
+  /// Row i of W is a_i p_i: a scale a_i = M sigmoid(theta_a_i) in (0, M) times a point p_i of the
+  /// probability simplex over the row's entries (a softmax of the row's raw parameters), so the
+  /// entries compete for the row's weight: one grows only as the others shrink. b as nonnegative.
+  simplex
 };
 
 /// Settings of an AffineEncoder.
@@ -52,10 +57,11 @@ struct AffineEncoderConfig {
 };
 
 /// z = W s + b per column, W = M (2 sigmoid(theta_W) - 1), b = M (2 sigmoid(theta_b) - 1), so
-/// |W_ij|, |b_i| < M (WeightRange::nonnegative: W = M sigmoid(theta_W), b likewise). After
+/// |W_ij|, |b_i| < M (WeightRange::nonnegative: W = M sigmoid(theta_W), b likewise;
+/// WeightRange::simplex: W_ij = a_i softmax_j(theta_W_i.), a_i = M sigmoid(theta_a_i)). After
 /// `standardize_inputs`, s is replaced by (s - mean) / sd of the learner states given there, so W
-/// is in units of each entry's spread. Dim is the embedding size (fixed, or Eigen::Dynamic). The selection form
-/// (selection()) copies chosen state entries and has no trainable parameters.
+/// is in units of each entry's spread. Dim is the embedding size (fixed, or Eigen::Dynamic). The
+/// selection form (selection()) copies chosen state entries and has no trainable parameters.
 template <int Dim, class Scalar = float>
 class AffineEncoder {
   static_assert(Dim == Eigen::Dynamic || Dim > 0,
@@ -75,20 +81,24 @@ class AffineEncoder {
   /// The effective bias (Dim).
   using BiasVector = Eigen::Matrix<Scalar, Dim, 1>;
 
-  /// A trainable encoder with raw parameters drawn from `rng` (theta_W column-major, then theta_b).
+  /// A trainable encoder with raw parameters drawn from `rng` (theta_W column-major, then theta_b,
+  /// then, for WeightRange::simplex, the rows' scales theta_a).
   AffineEncoder(const AffineEncoderConfig& config, Rng& rng) : config_(config) {
     validate();
     const Eigen::Index out = config_.output_dim, in = config_.input_dim;
-    parameters_.resize(out * in + (config_.use_bias ? out : 0));
+    const bool simplex = config_.range == WeightRange::simplex;
+    parameters_.resize(out * in + (config_.use_bias ? out : 0) + (simplex ? out : 0));
     const double bound = config_.init_scale / std::sqrt(static_cast<double>(in));
-    // The preimage of initial_weight under squash (c0 + c1 tanh(t / 2)).
+    // A simplex row starts near uniform shares; a squashed entry at initial_weight's preimage.
     const double centre =
-        config_.initial_weight
-            ? 2.0 * std::atanh((*config_.initial_weight - static_cast<double>(squash_offset())) /
-                               static_cast<double>(squash_scale()))
-            : 0.0;
-    for (Eigen::Index i = 0; i < parameters_.size(); ++i)
+        config_.initial_weight && !simplex ? preimage(*config_.initial_weight) : 0.0;
+    const Eigen::Index spread = out * in + (config_.use_bias ? out : 0);
+    for (Eigen::Index i = 0; i < spread; ++i)
       parameters_(i) = static_cast<Scalar>((i < out * in ? centre : 0.0) + rng.uniform(-bound, bound));
+    for (Eigen::Index i = 0; i < (simplex ? out : 0); ++i)
+      parameters_(spread + i) = static_cast<Scalar>(preimage(
+          config_.initial_weight ? *config_.initial_weight * static_cast<double>(allowed(i))
+                                 : config_.max_magnitude / 2));
     gradients_.setZero(parameters_.size());
     if (config_.support.size()) support_mask_ = config_.support.template cast<Scalar>().matrix();
     weights_.setZero(out, in);
@@ -209,12 +219,10 @@ class AffineEncoder {
                             std::to_string(states.cols()));
     if (selection_) return;
     const Eigen::Index out = output_dim(), in = input_dim();
-    Eigen::Map<const nn::Matrix<Scalar>> theta_w(parameters_.data(), out, in);
-    Eigen::Map<nn::Matrix<Scalar>> grad_w(gradients_.data(), out, in);
     weight_gradient_.resize(out, in);
     weight_gradient_.noalias() = grad_z * standardized(states).transpose();
     if (support_mask_.size()) weight_gradient_.array() *= support_mask_.array();
-    grad_w.array() += weight_gradient_.array() * squash_derivative(theta_w.array());
+    add_weight_gradient(weight_gradient_);
     if (config_.use_bias) {
       Eigen::Map<const nn::Vector<Scalar>> theta_b(parameters_.data() + out * in, out);
       Eigen::Map<nn::Vector<Scalar>> grad_b(gradients_.data() + out * in, out);
@@ -227,13 +235,8 @@ class AffineEncoder {
   void add_weight_penalty_gradient(Scalar l2, Scalar l1 = Scalar(0)) {
     if (selection_) return;
     update_effective();
-    const Eigen::Index out = output_dim(), in = input_dim();
-    Eigen::Map<const nn::Matrix<Scalar>> theta_w(parameters_.data(), out, in);
-    Eigen::Map<nn::Matrix<Scalar>> grad_w(gradients_.data(), out, in);
-    if (l2 != Scalar(0))
-      grad_w.array() += Scalar(2) * l2 * weights_.array() * squash_derivative(theta_w.array());
-    if (l1 != Scalar(0))
-      grad_w.array() += l1 * weights_.array().sign() * squash_derivative(theta_w.array());
+    if (l2 != Scalar(0)) add_weight_gradient((Scalar(2) * l2 * weights_.array()).matrix());
+    if (l1 != Scalar(0)) add_weight_gradient((l1 * weights_.array().sign()).matrix());
   }
 
   /// The effective W (output_dim x input_dim) for the current parameters.
@@ -259,25 +262,36 @@ class AffineEncoder {
                             std::to_string(weights.rows()) + " x " + std::to_string(weights.cols()) +
                             ", expected " + std::to_string(output_dim()) + " x " +
                             std::to_string(input_dim()));
-    const double c0 = static_cast<double>(squash_offset()), c1 = static_cast<double>(squash_scale());
+    const bool simplex = config_.range == WeightRange::simplex;
+    const double low = config_.range == WeightRange::symmetric ? -config_.max_magnitude : 0.0;
     Eigen::Map<nn::Matrix<Scalar>> theta_w(parameters_.data(), output_dim(), input_dim());
-    for (Eigen::Index j = 0; j < weights.cols(); ++j)
-      for (Eigen::Index i = 0; i < weights.rows(); ++i) {
+    const auto entry = [&](Eigen::Index i, Eigen::Index j) {
+      return "udil::AffineEncoder::set_weights: entry (" + std::to_string(i) + ", " +
+             std::to_string(j) + ") = " + std::to_string(static_cast<double>(weights(i, j)));
+    };
+    for (Eigen::Index i = 0; i < weights.rows(); ++i) {
+      double row_sum = 0;
+      for (Eigen::Index j = 0; j < weights.cols(); ++j) {
+        const double w = static_cast<double>(weights(i, j));
         if (config_.support.size() && !config_.support(i, j)) {
-          if (weights(i, j) != Scalar(0))
-            throw InvalidArgument("udil::AffineEncoder::set_weights: entry (" + std::to_string(i) +
-                                  ", " + std::to_string(j) + ") lies outside g's support but is " +
-                                  std::to_string(static_cast<double>(weights(i, j))));
+          if (w != 0) throw InvalidArgument(entry(i, j) + " lies outside g's support");
           continue;
         }
-        const double u = (static_cast<double>(weights(i, j)) - c0) / c1;  // tanh(theta / 2)
-        if (!(std::abs(u) < 1))
-          throw InvalidArgument("udil::AffineEncoder::set_weights: entry (" + std::to_string(i) +
-                                ", " + std::to_string(j) + ") = " +
-                                std::to_string(static_cast<double>(weights(i, j))) +
-                                " is outside the open range of g's weights");
-        theta_w(i, j) = static_cast<Scalar>(2.0 * std::atanh(u));
+        if (!(w > low && w < config_.max_magnitude))
+          throw InvalidArgument(entry(i, j) + " is outside the open range of g's weights");
+        row_sum += w;
+        if (!simplex) theta_w(i, j) = static_cast<Scalar>(preimage(w));
       }
+      if (!simplex) continue;
+      if (!(row_sum < config_.max_magnitude))
+        throw InvalidArgument("udil::AffineEncoder::set_weights: row " + std::to_string(i) +
+                              " sums to " + std::to_string(row_sum) +
+                              ", not below the bound on a simplex row's scale");
+      for (Eigen::Index j = 0; j < weights.cols(); ++j)
+        theta_w(i, j) = static_cast<Scalar>(
+            std::log(std::max(static_cast<double>(weights(i, j)) / row_sum, 1e-300)));
+      parameters_(scale_offset() + i) = static_cast<Scalar>(preimage(row_sum));
+    }
     update_effective();
   }
 
@@ -356,12 +370,33 @@ class AffineEncoder {
     }
     if (config_.initial_weight) {
       const double w = *config_.initial_weight, m = config_.max_magnitude;
-      const double low = config_.range == WeightRange::nonnegative ? 0.0 : -m;
+      const double low = config_.range == WeightRange::symmetric ? -m : 0.0;
       if (!(w > low && w < m))
         throw InvalidArgument("udil::AffineEncoderConfig::initial_weight: must lie strictly inside (" +
                               std::to_string(low) + ", " + std::to_string(m) + "), got " +
                               std::to_string(w));
+      if (config_.range == WeightRange::simplex)
+        for (Eigen::Index i = 0; i < config_.output_dim; ++i)
+          if (!(w * static_cast<double>(allowed(i)) < m))
+            throw InvalidArgument(
+                "udil::AffineEncoderConfig::initial_weight: " + std::to_string(w) +
+                " on each of row " + std::to_string(i) + "'s " + std::to_string(allowed(i)) +
+                " entries makes its simplex scale reach the bound " + std::to_string(m));
     }
+  }
+
+  // Entries row i of W may use.
+  Eigen::Index allowed(Eigen::Index i) const {
+    return config_.support.size() ? config_.support.row(i).count() : config_.input_dim;
+  }
+  // Where a simplex encoder's row scales start in parameters_.
+  Eigen::Index scale_offset() const {
+    return config_.output_dim * (config_.input_dim + (config_.use_bias ? 1 : 0));
+  }
+  // theta with squash(theta) = value (the value strictly inside the range).
+  double preimage(double value) const {
+    return 2.0 * std::atanh((value - static_cast<double>(squash_offset())) /
+                            static_cast<double>(squash_scale()));
   }
 
   template <class Check>
@@ -374,14 +409,14 @@ class AffineEncoder {
 
   // Both ranges are c0 + c1 tanh(t / 2): M (2 sigmoid(t) - 1) = M tanh(t / 2), and
   // M sigmoid(t) = M / 2 + M / 2 tanh(t / 2).
+  // A simplex encoder's scales and bias use the nonnegative squash.
   Scalar squash_offset() const {
-    return config_.range == WeightRange::nonnegative ? static_cast<Scalar>(config_.max_magnitude / 2)
-                                                     : Scalar(0);
+    return config_.range == WeightRange::symmetric ? Scalar(0)
+                                                   : static_cast<Scalar>(config_.max_magnitude / 2);
   }
   Scalar squash_scale() const {
-    return static_cast<Scalar>(config_.range == WeightRange::nonnegative
-                                   ? config_.max_magnitude / 2
-                                   : config_.max_magnitude);
+    return static_cast<Scalar>(config_.range == WeightRange::symmetric ? config_.max_magnitude
+                                                                       : config_.max_magnitude / 2);
   }
   template <class Array>
   auto squash(const Array& theta) const {
@@ -402,11 +437,39 @@ class AffineEncoder {
     return standardized_;
   }
 
+  // Adds dL/dtheta for a given dL/dW (output_dim x input_dim, 0 outside the support).
+  void add_weight_gradient(const nn::Matrix<Scalar>& grad_weights) {
+    const Eigen::Index out = output_dim(), in = input_dim();
+    Eigen::Map<const nn::Matrix<Scalar>> theta_w(parameters_.data(), out, in);
+    Eigen::Map<nn::Matrix<Scalar>> grad_w(gradients_.data(), out, in);
+    if (config_.range != WeightRange::simplex) {
+      grad_w.array() += grad_weights.array() * squash_derivative(theta_w.array());
+      return;
+    }
+    // W_ij = a_i p_ij: dL/da_i = sum_j G_ij p_ij, dL/dtheta_ij = a_i p_ij (G_ij - sum_l p_il G_il).
+    update_effective();
+    Eigen::Map<const nn::Vector<Scalar>> theta_a(parameters_.data() + scale_offset(), out);
+    Eigen::Map<nn::Vector<Scalar>> grad_a(gradients_.data() + scale_offset(), out);
+    const nn::Vector<Scalar> mean_g = (grad_weights.array() * shares_.array()).rowwise().sum();
+    grad_w.array() +=
+        ((grad_weights.colwise() - mean_g).array() * shares_.array()).colwise() * scales_.array();
+    grad_a.array() += mean_g.array() * squash_derivative(theta_a.array());
+  }
+
   void update_effective() {
     if (selection_) return;
     const Eigen::Index out = output_dim(), in = input_dim();
     Eigen::Map<const nn::Matrix<Scalar>> theta_w(parameters_.data(), out, in);
-    weights_.array() = squash(theta_w.array());
+    if (config_.range == WeightRange::simplex) {
+      Eigen::Map<const nn::Vector<Scalar>> theta_a(parameters_.data() + scale_offset(), out);
+      shares_ = (theta_w.colwise() - theta_w.rowwise().maxCoeff()).array().exp().matrix();
+      if (support_mask_.size()) shares_.array() *= support_mask_.array();
+      shares_.array().colwise() /= shares_.array().rowwise().sum();
+      scales_ = squash(theta_a.array()).matrix();
+      weights_ = (shares_.array().colwise() * scales_.array()).matrix();
+    } else {
+      weights_.array() = squash(theta_w.array());
+    }
     if (support_mask_.size()) weights_.array() *= support_mask_.array();
     if (config_.use_bias) {
       Eigen::Map<const nn::Vector<Scalar>> theta_b(parameters_.data() + out * in, out);
@@ -420,6 +483,8 @@ class AffineEncoder {
   BiasVector bias_;
   nn::Matrix<Scalar> weight_gradient_, standardized_;
   nn::Matrix<Scalar> support_mask_;  // config_.support as 1 / 0 (empty: every entry)
+  nn::Matrix<Scalar> shares_;        // WeightRange::simplex: each row's point p_i of the simplex
+  nn::Vector<Scalar> scales_;        // WeightRange::simplex: each row's scale a_i
   nn::Vector<Scalar> input_shift_, input_inverse_scale_;  // empty: inputs used as given
   bool selection_ = false;
 };
