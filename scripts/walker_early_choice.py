@@ -8,6 +8,7 @@
   scripts/walker_early_choice.py five05    # the best of five and the single start with price 0.05
   scripts/walker_early_choice.py cheetah   # hopper from cheetah: the 50k row against the 200k end
   scripts/walker_early_choice.py cheetah-finals  # hopper from cheetah: best of five on seeds 0-5
+  scripts/walker_early_choice.py cheetah-no-time # hopper from cheetah: UDIL and states-only D without D's time
   scripts/walker_early_choice.py walker-probes   # walker from hopper: session 28's probes of g
 
 best-of: over the 12 non-final seeds of hopper from walker (--embedding 1 --encoder-weight-decay
@@ -25,7 +26,9 @@ distance, and what keeping the least accurate D or the largest torso_x weight of
 seeds gives; then the final seeds' five candidates at 50k. cheetah-finals: hopper from cheetah on
 the final seeds, the chosen candidate at 800k and candidate 0 (the single start) at 1M, against the
 1M table's UDIL (an older build), frozen g, states-only D and GWIL, and against the baselines rerun
-by this build on the seeds done. walker-probes: walker from hopper at 200k on the tuning seeds, each
+by this build on the seeds done. cheetah-no-time: hopper from cheetah at 1M on the final seeds, UDIL
+and the states-only D with and without D's time on one build, each pair's difference in standard
+errors (unpaired and paired). walker-probes: walker from hopper at 200k on the tuning seeds, each
 probe's finals, its paired difference from the learned g, and g's torso_x weight, largest other
 weight and the other weights' median and sum at 200k. walker-probes-600k: the same for g from 0.01
 (alone and with the squared price 0.05) at 600k, with D's accuracy and the paired difference.
@@ -243,6 +246,32 @@ def cheetah_finals():
               f"{(m6 - mb) / e:.1f} s.e. of the difference ({e:.2f})")
 
 
+def cheetah_no_time():
+    at = lambda path: float(rows(path)[1000000]["score_mean"])
+    series = {"UDIL with D's time (single start)": f"{CHEETAH_FINALS}_s{{s}}.candidate0.csv",
+              "states-only D with D's time": f"{RUNS}/hopper_from_cheetah_rebuilt_baselines/"
+                                             "hopper_from_cheetah_states_s{s}.csv"}
+    for method, name in (("udil", "UDIL"), ("states", "states-only D")):
+        series[f"{name} without D's time"] = (f"{RUNS}/hopper_from_cheetah_no_time/"
+                                              f"hopper_from_cheetah_{method}_s{{s}}.csv")
+    finals = {}
+    for name, pattern in series.items():
+        finals[name] = {s: at(pattern.format(s=s)) for s in range(6) if glob.glob(pattern.format(s=s))}
+        m, e = mean_se(list(finals[name].values())) if len(finals[name]) > 1 else (float("nan"),) * 2
+        print(f"{name}, seeds {sorted(finals[name])}: "
+              f"{' / '.join(f'{v:.2f}' for v in finals[name].values())} = {m:.2f} +- {e:.2f}")
+    names = list(series)
+    for a, b in itertools.combinations(names, 2):
+        both = sorted(set(finals[a]) & set(finals[b]))
+        if len(both) < 2:
+            continue
+        (ma, ea), (mb, eb) = mean_se([finals[a][s] for s in both]), mean_se([finals[b][s] for s in both])
+        e = (ea ** 2 + eb ** 2) ** 0.5
+        d, de = mean_se([finals[a][s] - finals[b][s] for s in both])
+        print(f"{a} - {b}, seeds {both}: {ma - mb:+.2f}, {(ma - mb) / e:.1f} s.e. of the difference "
+              f"({e:.2f}); paired {d:+.2f} +- {de:.2f}")
+
+
 def price():
     base = glob.glob(f"{RUNS}/rung3_g_scale/{SETTING}_s10[0-2].csv") + glob.glob(
         f"{RUNS}/rung3_early_decision/{SETTING}_s10[3-7].csv")
@@ -296,7 +325,7 @@ def walker_probes():
     for name in ("weight_decay0.05", "init0.05", "init0.05_lr1e-3", "change_only",
                  "change_only_step_scaled", "raw_same_kind_support", "standardized_d", "recentering1000",
                  "stride50", "stride50_change_only", "l1_0.05", "l1_0.2", "init0.01",
-                 "discriminator_stride50", "counterpart_support"):
+                 "discriminator_stride50", "simplex", "counterpart_support"):
         probes[name] = f"{wfh}_udil_embedding1_{name}"
     probes["states-only D"] = f"{wfh}_states_embedding1"
     finals = {}
@@ -321,5 +350,5 @@ def walker_probes():
 
 if __name__ == "__main__":
     {"best-of": best_of, "angles": angles, "five": five, "price": price, "five05": five05, "cheetah": cheetah,
-     "cheetah-finals": cheetah_finals, "walker-probes": walker_probes,
+     "cheetah-finals": cheetah_finals, "cheetah-no-time": cheetah_no_time, "walker-probes": walker_probes,
      "walker-probes-600k": walker_probes_600k}[sys.argv[1] if len(sys.argv) > 1 else "best-of"]()

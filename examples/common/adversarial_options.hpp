@@ -83,6 +83,15 @@ inline void add_adversarial_options(CLI::App& app, AdversarialOptions& o,
                  "equally, so g keeps the entries D's gradient holds (the paper: 0)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  app.add_option("--encoder-prune-step", c.encoder_prune_step,
+                 "at the end of the episode reaching this many env steps, each row of g keeps only "
+                 "its --encoder-prune-keep largest entries, the others held at 0 from then on "
+                 "(0: never, the paper)")
+      ->capture_default_str();
+  app.add_option("--encoder-prune-keep", c.encoder_prune_keep,
+                 "entries each row of g keeps when --encoder-prune-step prunes it")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   app.add_option("--encoder-every", o.encoder_every,
                  "D steps per g step" + default_of(c.encoder_every))
       ->check(CLI::PositiveNumber);

@@ -378,6 +378,39 @@ TEST(AffineEncoder, SupportHoldsEveryOtherEntryAtZero) {
   EXPECT_THROW(g.set_weights(w), udil::InvalidArgument);
 }
 
+// Restricting the support keeps the kept entries' values (a simplex row's kept entries share its
+// scale), drops the others to 0 for good, and refuses an entry outside the current support or a
+// row left empty.
+TEST(AffineEncoder, RestrictSupportKeepsTheChosenEntries) {
+  udil::Rng rng(5);
+  Eigen::Array<bool, Eigen::Dynamic, Eigen::Dynamic> kept =
+      Eigen::Array<bool, Eigen::Dynamic, Eigen::Dynamic>::Constant(2, 3, false);
+  kept(0, 2) = kept(1, 0) = kept(1, 1) = true;
+  for (const auto range : {udil::WeightRange::symmetric, udil::WeightRange::nonnegative}) {
+    AffineEncoder<2, double> g({.input_dim = 3, .range = range, .init_scale = 3.0}, rng);
+    const Matrix<double> before = g.weights();
+    g.restrict_support(kept);
+    EXPECT_EQ(g.weights(), kept.select(before.array(), 0.0).matrix());
+    check_gradient(g, rng);
+    g.zero_gradients();
+    g.backward(random_matrix(3, 4, rng), Matrix<double>::Ones(2, 4));
+    EXPECT_EQ(g.gradients()(0), 0.0);  // entry (0, 0), outside
+    auto wider = kept;
+    wider(0, 0) = true;
+    EXPECT_THROW(g.restrict_support(wider), udil::InvalidArgument);
+    auto empty_row = kept;
+    empty_row.row(0).setConstant(false);
+    EXPECT_THROW(g.restrict_support(empty_row), udil::InvalidArgument);
+    EXPECT_EQ(g.weights(), kept.select(before.array(), 0.0).matrix());  // unchanged by refusals
+  }
+  AffineEncoder<2, double> simplex({.input_dim = 3, .range = udil::WeightRange::simplex}, rng);
+  const Matrix<double> before = simplex.weights();
+  simplex.restrict_support(kept);
+  EXPECT_NEAR(simplex.weights()(0, 2), before.row(0).sum(), 1e-12);
+  EXPECT_NEAR(simplex.weights().row(1).sum(), before.row(1).sum(), 1e-12);
+  EXPECT_EQ(simplex.weights()(1, 2), 0.0);
+}
+
 TEST(AffineEncoder, RejectsBadConfigAndInputs) {
   udil::Rng rng(1);
   EXPECT_THROW((AffineEncoder<3>({.input_dim = 0}, rng)), udil::InvalidArgument);

@@ -714,6 +714,49 @@ TEST(DacLearner, EncoderSupportKeepsGOnItsEntriesAndIsRecorded) {
                udil::InvalidArgument);
 }
 
+// Pruned at 300 steps, each row of g keeps its largest entry of the unpruned twin's g at that
+// point (same seed, same stream), the others stay 0 while the kept one trains on; a resume equals
+// the uninterrupted run; a checkpoint of a pruned g is refused by a learner that never prunes.
+TEST(DacLearner, EncoderPruneKeepsEachRowsStrongestEntryAndResumes) {
+  const auto demos = udil::toy::expert_trajectories(5);
+  auto c = tiny_config();
+  c.encoder_every = 1;
+  Learner twin(udil::toy::PointMass{}, demos, c, 7);
+  c.encoder_prune_step = 300;
+  Learner pruned(udil::toy::PointMass{}, demos, c, 7);
+  twin.train(300);
+  pruned.train(300);
+  ASSERT_EQ(twin.env_steps(), pruned.env_steps());
+  const Eigen::MatrixXf before = twin.encoder().weights(), kept = pruned.encoder().weights();
+  for (Eigen::Index i = 0; i < before.rows(); ++i) {
+    Eigen::Index strongest = 0;
+    before.row(i).cwiseAbs().maxCoeff(&strongest);
+    ASSERT_GT(before.row(i).cwiseAbs().minCoeff(), 0.0f);
+    for (Eigen::Index j = 0; j < before.cols(); ++j)
+      EXPECT_EQ(kept(i, j), j == strongest ? before(i, j) : 0.0f) << i << ", " << j;
+  }
+  auto resumed = restored(pruned, demos, c);
+  pruned.train(300);
+  resumed->train(300);
+  const Eigen::MatrixXf after = pruned.encoder().weights();
+  EXPECT_TRUE(((kept.array() == 0) == (after.array() == 0)).all());
+  EXPECT_GT((after - kept).cwiseAbs().maxCoeff(), 0.0f);
+  EXPECT_EQ(resumed->encoder().weights(), after);
+  EXPECT_EQ(resumed->learning_curve().back().mean, pruned.learning_curve().back().mean);
+  const auto path = temp_path("pruned.ckpt");
+  pruned.save_checkpoint(path);
+  Learner never(udil::toy::PointMass{}, demos, tiny_config(), 7);
+  EXPECT_THROW(never.load_checkpoint(path), udil::ChangedSettingsError);
+  std::filesystem::remove(path);
+  for (const auto& bad : {std::pair<Eigen::Index, bool>{0, true}, {3, true}, {1, false}}) {
+    auto d = c;
+    d.encoder_prune_keep = bad.first;
+    d.train_encoder = bad.second;
+    EXPECT_THROW(Learner(udil::toy::PointMass{}, demos, d, 7), udil::InvalidArgument)
+        << bad.first << " " << bad.second;
+  }
+}
+
 std::vector<double> fields(const udil::DacStatistics& s) {
   return {s.discriminator_loss, s.discriminator_accuracy, s.gradient_penalty, s.critic_loss,
           s.mean_reward,        s.reward_spread,          s.encoder_dependence};
@@ -799,6 +842,7 @@ TEST(SettingsRecord, DacConfigRecordsTheSettingsThatShapeTraining) {
   EXPECT_EQ(changed([](auto& c) { c.max_episode_steps = 10; }).size(), 1u);
   EXPECT_EQ(changed([](auto& c) { c.encoder_stride = 50; }).size(), 1u);  // absent at 1
   EXPECT_EQ(changed([](auto& c) { c.discriminator_stride = 50; }).size(), 1u);  // absent at 1
+  EXPECT_EQ(changed([](auto& c) { c.encoder_prune_step = 100000; }).size(), 2u);  // absent at 0
   EXPECT_TRUE(changed([](auto& c) {
                 c.evaluation_interval = 123;
                 c.evaluation_episodes = 2;

@@ -13,6 +13,7 @@
 #include <udil/core/errors.hpp>
 #include <udil/core/random.hpp>
 #include <udil/nn/mlp.hpp>
+#include <utility>
 #include <vector>
 
 namespace udil {
@@ -292,6 +293,30 @@ class AffineEncoder {
             std::log(std::max(static_cast<double>(weights(i, j)) / row_sum, 1e-300)));
       parameters_(scale_offset() + i) = static_cast<Scalar>(preimage(row_sum));
     }
+    update_effective();
+  }
+
+  /// From now on only the entries `support` allows may be nonzero (output_dim x input_dim, every
+  /// row with an entry, none outside the current support): the others drop to 0 and stay there,
+  /// the kept ones keep their raw parameters (so a simplex row's scale is then shared by its kept
+  /// entries alone). E.g. to prune a learned g to its strongest entries.
+  void restrict_support(const Eigen::Array<bool, Eigen::Dynamic, Eigen::Dynamic>& support) {
+    if (selection_)
+      throw InvalidArgument("udil::AffineEncoder::restrict_support: the selection form is fixed");
+    if (config_.support.size() && support.rows() == config_.support.rows() &&
+        support.cols() == config_.support.cols() && (support && !config_.support).any())
+      throw InvalidArgument(
+          "udil::AffineEncoder::restrict_support: allows an entry outside g's current support");
+    AffineEncoderConfig restricted = config_;
+    restricted.support = support;
+    std::swap(config_, restricted);
+    try {
+      validate();
+    } catch (...) {
+      std::swap(config_, restricted);
+      throw;
+    }
+    support_mask_ = config_.support.template cast<Scalar>().matrix();
     update_effective();
   }
 

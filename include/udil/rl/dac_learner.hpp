@@ -138,6 +138,13 @@ struct DacConfig : RunSchedule {
   /// price it pulls a small entry as hard as a large one, so an entry D's gradient holds only
   /// weakly goes to 0 and g leans on fewer of the learner's entries (paper: 0).
   double encoder_weight_l1 = 0.0;
+  /// At the end of the episode in which this many env steps are reached (0: never, the paper),
+  /// each row of g keeps only its `encoder_prune_keep` largest entries |W_ij| and holds the others
+  /// at 0 from then on (AffineEncoder::restrict_support). The learned g on the walkers leads with
+  /// the learner's counterpart of the embedding entry by 100k steps on every tuning seed, beside
+  /// many small weights on the joints that D's gradient does not take back.
+  std::uint64_t encoder_prune_step = 0;
+  Eigen::Index encoder_prune_keep = 1;  ///< Entries each row of g keeps when it is pruned (>= 1).
   /// Discriminator updates per encoder update. The paper's table gives n-enc = 0.01 (Hopper,
   /// HalfCheetah) and 0.1 (Walker), read here as a rate: one encoder step per 100 (or 10) D steps.
   int encoder_every = 100;
@@ -240,6 +247,11 @@ struct DacConfig : RunSchedule {
     r.add("encoder_shared_second_moment", encoder_shared_second_moment);
     r.add("encoder_weight_decay", encoder_weight_decay);
     r.add("encoder_weight_l1", encoder_weight_l1);
+    // Absent when off, so that checkpoints written before the setting existed still match.
+    if (encoder_prune_step > 0) {
+      r.add("encoder_prune_step", encoder_prune_step);
+      r.add("encoder_prune_keep", encoder_prune_keep);
+    }
     r.add("encoder_every", encoder_every);
     r.add("encoder_start_steps", encoder_start_steps);
     r.add("train_encoder", train_encoder);
@@ -271,6 +283,9 @@ struct DacConfig : RunSchedule {
     if (!(encoder_weight_l1 >= 0 && std::isfinite(encoder_weight_l1)))
       fail("encoder_weight_l1: must be a finite number >= 0");
     if (encoder_every < 1) fail("encoder_every: must be >= 1");
+    if (encoder_prune_keep < 1) fail("encoder_prune_keep: must be >= 1");
+    if (encoder_prune_step > 0 && !train_encoder)
+      fail("encoder_prune_step: needs train_encoder (a frozen g has no learned entries to keep)");
     if (expert_subsampling < 1) fail("expert_subsampling: must be >= 1");
     if (!(encoder_decorrelation >= 0)) fail("encoder_decorrelation: must be >= 0");
     if (!(encoder_time_window > 0 && encoder_time_window <= 1))
@@ -431,6 +446,8 @@ class DacLearner {
       if (config_.encoder_stride > 1) c.put("early_discriminator/expert", expert_strides_);
     }
     c.put("encoder/parameters", encoder_.parameters());
+    if (encoder_pruned_)
+      c.put("encoder/pruned_support", support_as_vector(encoder_.config().support));
     if (encoder_.standardizes_inputs()) {
       c.put("encoder/input_shift", encoder_.input_shift());
       c.put("encoder/input_inverse_scale", encoder_.input_inverse_scale());
@@ -465,6 +482,13 @@ class DacLearner {
       if (config_.encoder_stride > 1) c.get("early_discriminator/expert", expert_strides_);
     }
     c.get("encoder/parameters", encoder_.parameters());
+    if (c.contains("encoder/pruned_support")) {
+      nn::Vector<Scalar> kept(encoder_.output_dim() * encoder_.input_dim());
+      c.get("encoder/pruned_support", kept);
+      encoder_.restrict_support(
+          kept.reshaped(encoder_.output_dim(), encoder_.input_dim()).array() != Scalar(0));
+      encoder_pruned_ = true;
+    }
     if (c.contains("encoder/input_shift")) {
       nn::Vector<Scalar> shift(encoder_.input_dim()), inverse_scale(encoder_.input_dim());
       c.get("encoder/input_shift", shift);
@@ -590,6 +614,12 @@ class DacLearner {
             "(build the encoder with encoder_config(config, ...), or leave the setting empty)");
       }
     }
+    if (config_.encoder_prune_step > 0 && config_.encoder_prune_keep > encoder_.input_dim())
+      throw InvalidArgument(
+          "DacConfig::encoder_prune_keep: " + std::to_string(config_.encoder_prune_keep) +
+          " entries per row, but g's "
+          "rows have " +
+          std::to_string(encoder_.input_dim()));
     if (config_.discriminator.standardize_inputs) discriminator_.standardize(expert_);
     if ((config_.encoder_stride > 1 || config_.discriminator_stride > 1) && change_scale_ != 1.0)
       throw InvalidArgument(
@@ -813,8 +843,37 @@ class DacLearner {
       for (std::int64_t i = 0; i < episode.steps; ++i) discriminator_step();
       for (std::int64_t i = 0; i < episode.steps; ++i) policy_step();
     }
+    if (config_.encoder_prune_step > 0 && !encoder_pruned_ &&
+        env_steps_ >= config_.encoder_prune_step && encoder_.trainable())
+      prune_encoder();
     events_.at_episode_end(env_steps_, episode.episode_return, config_, observer,
                            [this] { record_evaluation(); });
+  }
+
+  // Each row of g keeps its encoder_prune_keep largest |W_ij| within its support (the first
+  // entry among equals).
+  void prune_encoder() {
+    const auto& w = encoder_.weights();
+    const auto& allowed = encoder_.config().support;
+    Eigen::Array<bool, Eigen::Dynamic, Eigen::Dynamic> kept =
+        Eigen::Array<bool, Eigen::Dynamic, Eigen::Dynamic>::Constant(w.rows(), w.cols(), false);
+    for (Eigen::Index i = 0; i < w.rows(); ++i) {
+      std::vector<Eigen::Index> order;
+      for (Eigen::Index j = 0; j < w.cols(); ++j)
+        if (!allowed.size() || allowed(i, j)) order.push_back(j);
+      std::stable_sort(order.begin(), order.end(), [&](Eigen::Index a, Eigen::Index b) {
+        return std::abs(w(i, a)) > std::abs(w(i, b));
+      });
+      const auto keep = std::min<std::size_t>(order.size(), config_.encoder_prune_keep);
+      for (std::size_t k = 0; k < keep; ++k) kept(i, order[k]) = true;
+    }
+    encoder_.restrict_support(kept);
+    encoder_pruned_ = true;
+  }
+
+  static nn::Vector<Scalar> support_as_vector(
+      const Eigen::Array<bool, Eigen::Dynamic, Eigen::Dynamic>& support) {
+    return support.template cast<Scalar>().matrix().reshaped();
   }
 
   bool warm() const { return env_steps_ >= config_.td3.random_steps; }
@@ -1049,6 +1108,7 @@ class DacLearner {
   std::optional<Discriminator<Eigen::Dynamic, Scalar>> encoder_discriminator_;
   Matrix expert_strides_;  // the expert's pairs encoder_stride apart (with encoder_stride > 1)
   Matrix encoder_expert_;  // the pairs (expert_pairs()) that start inside encoder_time_window
+  bool encoder_pruned_ = false;  // g's rows hold only their strongest entries (encoder_prune_step)
   bool encoder_batch_ready_ = false;  // g's D took its last step on a batch (encoder_inputs_)
   Td3<Scalar> td3_;
   ReplayBuffer<Scalar> buffer_;
