@@ -366,3 +366,11 @@ figure walker_from_hopper_strides "walker from hopper, 200k, seeds 100-102: stri
   "g's absolute price 0.2=${wfh}_udil_embedding1_l1_0.2_s10[0-2].csv" \
   "g from 0.01=${wfh}_udil_embedding1_init0.01_s10[0-2].csv" \
   "g on torso_x alone (a learned scale)=${wfh}_udil_embedding1_counterpart_support_s10[0-2].csv"
+# Walker from hopper: g's entries compete, or g is pruned to its strongest (session 30, tuning seeds, 200k).
+UP_TO=200000 figure walker_from_hopper_competition "walker from hopper, 200k, seeds 100-102: g's entries compete or are pruned" "$distance" \
+  "learned g (session 22)=docs/runs/walker_pairs_200k/walker_from_hopper_udil_embedding1_s10[0-2].csv" \
+  "g's rows on the simplex=${wfh}_udil_embedding1_simplex_s10[0-2].csv" \
+  "the same, g's Adam step 1e-3=${wfh}_udil_embedding1_simplex_lr1e-3_s10[0-2].csv" \
+  "g's Adam step 1e-3 alone=${wfh}_udil_embedding1_lr1e-3_s10[0-2].csv" \
+  "g pruned to its strongest entry at 100k=${wfh}_udil_embedding1_prune100k_s10[0-2].csv" \
+  "g on torso_x alone (a learned scale)=${wfh}_udil_embedding1_counterpart_support_s10[0-2].csv"

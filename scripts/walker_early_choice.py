@@ -325,7 +325,8 @@ def walker_probes():
     for name in ("weight_decay0.05", "init0.05", "init0.05_lr1e-3", "change_only",
                  "change_only_step_scaled", "raw_same_kind_support", "standardized_d", "recentering1000",
                  "stride50", "stride50_change_only", "l1_0.05", "l1_0.2", "init0.01",
-                 "discriminator_stride50", "simplex", "counterpart_support"):
+                 "discriminator_stride50", "simplex", "simplex_lr1e-3", "prune100k", "lr1e-3",
+                 "counterpart_support"):
         probes[name] = f"{wfh}_udil_embedding1_{name}"
     probes["states-only D"] = f"{wfh}_states_embedding1"
     finals = {}

@@ -717,24 +717,37 @@ TEST(DacLearner, EncoderSupportKeepsGOnItsEntriesAndIsRecorded) {
 // Pruned at 300 steps, each row of g keeps its largest entry of the unpruned twin's g at that
 // point (same seed, same stream), the others stay 0 while the kept one trains on; a resume equals
 // the uninterrupted run; a checkpoint of a pruned g is refused by a learner that never prunes.
+// A simplex row keeps its strongest entry's weight too (to float rounding), not the row's scale.
 TEST(DacLearner, EncoderPruneKeepsEachRowsStrongestEntryAndResumes) {
   const auto demos = udil::toy::expert_trajectories(5);
+  const auto pruned_against_twin = [&](udil::DacConfig c) {
+    c.encoder_every = 1;
+    Learner twin(udil::toy::PointMass{}, demos, c, 7);
+    c.encoder_prune_step = 300;
+    auto pruned = std::make_unique<Learner>(udil::toy::PointMass{}, demos, c, 7);
+    twin.train(300);
+    pruned->train(300);
+    EXPECT_EQ(twin.env_steps(), pruned->env_steps());
+    const Eigen::MatrixXf before = twin.encoder().weights(), kept = pruned->encoder().weights();
+    const float tolerance = c.encoder_range == udil::WeightRange::simplex ? 1e-5f : 0.0f;
+    for (Eigen::Index i = 0; i < before.rows(); ++i) {
+      Eigen::Index strongest = 0;
+      before.row(i).cwiseAbs().maxCoeff(&strongest);
+      EXPECT_GT(before.row(i).cwiseAbs().minCoeff(), 0.0f);
+      for (Eigen::Index j = 0; j < before.cols(); ++j)
+        EXPECT_NEAR(kept(i, j), j == strongest ? before(i, j) : 0.0f, tolerance) << i << ", " << j;
+    }
+    return pruned;
+  };
+  auto simplex = tiny_config();
+  simplex.encoder_range = udil::WeightRange::simplex;
+  pruned_against_twin(simplex);
   auto c = tiny_config();
   c.encoder_every = 1;
-  Learner twin(udil::toy::PointMass{}, demos, c, 7);
   c.encoder_prune_step = 300;
-  Learner pruned(udil::toy::PointMass{}, demos, c, 7);
-  twin.train(300);
-  pruned.train(300);
-  ASSERT_EQ(twin.env_steps(), pruned.env_steps());
-  const Eigen::MatrixXf before = twin.encoder().weights(), kept = pruned.encoder().weights();
-  for (Eigen::Index i = 0; i < before.rows(); ++i) {
-    Eigen::Index strongest = 0;
-    before.row(i).cwiseAbs().maxCoeff(&strongest);
-    ASSERT_GT(before.row(i).cwiseAbs().minCoeff(), 0.0f);
-    for (Eigen::Index j = 0; j < before.cols(); ++j)
-      EXPECT_EQ(kept(i, j), j == strongest ? before(i, j) : 0.0f) << i << ", " << j;
-  }
+  auto owner = pruned_against_twin(tiny_config());
+  Learner& pruned = *owner;
+  const Eigen::MatrixXf kept = pruned.encoder().weights();
   auto resumed = restored(pruned, demos, c);
   pruned.train(300);
   resumed->train(300);

@@ -851,9 +851,9 @@ class DacLearner {
   }
 
   // Each row of g keeps its encoder_prune_keep largest |W_ij| within its support (the first
-  // entry among equals).
+  // entry among equals), at their values (a simplex row's scale shrinks to their sum).
   void prune_encoder() {
-    const auto& w = encoder_.weights();
+    const typename Encoder::WeightMatrix w = encoder_.weights();
     const auto& allowed = encoder_.config().support;
     Eigen::Array<bool, Eigen::Dynamic, Eigen::Dynamic> kept =
         Eigen::Array<bool, Eigen::Dynamic, Eigen::Dynamic>::Constant(w.rows(), w.cols(), false);
@@ -868,6 +868,8 @@ class DacLearner {
       for (std::size_t k = 0; k < keep; ++k) kept(i, order[k]) = true;
     }
     encoder_.restrict_support(kept);
+    if (encoder_.config().range == WeightRange::simplex)
+      encoder_.set_weights(kept.select(w.array(), Scalar(0)).matrix());
     encoder_pruned_ = true;
   }
 
