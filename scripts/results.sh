@@ -334,6 +334,11 @@ figure hopper_from_cheetah_rebuilt_baselines "hopper from cheetah, 1M, one build
   "states-only D=${rebuilt}_states_s[0-5].csv" \
   "g frozen at its start=${rebuilt}_frozen_s[0-5].csv" \
   "GWIL=${rebuilt}_gwil_s[0-5].csv"
+notime=docs/runs/hopper_from_cheetah_no_time/hopper_from_cheetah
+figure hopper_from_cheetah_no_time "hopper from cheetah, 1M, one build: D with and without the time" "$distance" \
+  "UDIL with D's time, a single start=${hfc}_s[0-5].candidate0.csv" \
+  "states-only D with D's time=${rebuilt}_states_s[0-5].csv" \
+  "states-only D without D's time (the paper's ablation)=${notime}_states_s[0-5].csv"
 # Walker from hopper, what g's failure is (session 27, tuning seeds, 200k).
 wfh=docs/runs/walker_from_hopper_probes/walker_from_hopper
 figure walker_from_hopper_probes "walker from hopper, 200k, tuning seeds 100-102: g's part in the failure" "$distance" \
@@ -372,5 +377,9 @@ UP_TO=200000 figure walker_from_hopper_competition "walker from hopper, 200k, se
   "g's rows on the simplex=${wfh}_udil_embedding1_simplex_s10[0-2].csv" \
   "the same, g's Adam step 1e-3=${wfh}_udil_embedding1_simplex_lr1e-3_s10[0-2].csv" \
   "g's Adam step 1e-3 alone=${wfh}_udil_embedding1_lr1e-3_s10[0-2].csv" \
+  "the simplex, step 3e-3=${wfh}_udil_embedding1_simplex_lr3e-3_s10[0-2].csv" \
   "g pruned to its strongest entry at 100k=${wfh}_udil_embedding1_prune100k_s10[0-2].csv" \
+  "the simplex, step 1e-3, pruned at 20k=${wfh}_udil_embedding1_simplex_lr1e-3_prune20k_s10[0-2].csv" \
+  "the same with g's squared price 0.05=${wfh}_udil_embedding1_simplex_lr1e-3_prune20k_weight_decay0.05_s10[0-2].csv" \
+  "the simplex pruned at 20k=${wfh}_udil_embedding1_simplex_prune20k_s10[0-2].csv" \
   "g on torso_x alone (a learned scale)=${wfh}_udil_embedding1_counterpart_support_s10[0-2].csv"

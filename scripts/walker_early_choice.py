@@ -10,6 +10,7 @@
   scripts/walker_early_choice.py cheetah-finals  # hopper from cheetah: best of five on seeds 0-5
   scripts/walker_early_choice.py cheetah-no-time # hopper from cheetah: UDIL and states-only D without D's time
   scripts/walker_early_choice.py walker-probes   # walker from hopper: session 28's probes of g
+  scripts/walker_early_choice.py walker-leaders  # walker from hopper: g's two largest entries over time
 
 best-of: over the 12 non-final seeds of hopper from walker (--embedding 1 --encoder-weight-decay
 0.01, 200k), for each reading step and every subset of 2 to 6 seeds, keeps the seed whose
@@ -31,7 +32,10 @@ and the states-only D with and without D's time on one build, each pair's differ
 errors (unpaired and paired). walker-probes: walker from hopper at 200k on the tuning seeds, each
 probe's finals, its paired difference from the learned g, and g's torso_x weight, largest other
 weight and the other weights' median and sum at 200k. walker-probes-600k: the same for g from 0.01
-(alone and with the squared price 0.05) at 600k, with D's accuracy and the paired difference.
+(alone and with the squared price 0.05) and for g's rows on the simplex with Adam step 1e-3 at
+600k, and for the pruned g at 300k, with D's accuracy and the paired difference.
+walker-leaders: for session 30's probes, g's two largest entries at 10k-200k per seed, and the
+simplex with step 1e-3 against the step alone, paired.
 """
 import csv
 import glob
@@ -305,17 +309,38 @@ def g_shape(r):
 def walker_probes_600k():
     wfh = f"{RUNS}/walker_from_hopper_probes/walker_from_hopper_udil_embedding1"
     finals = {}
-    for name in ("init0.01_to600k", "init0.01_weight_decay0.05_to600k"):
-        ends = {seed(p): rows(p)[600000] for p in sorted(glob.glob(f"{wfh}_{name}_s10[0-2].csv"))}
+    for name, step in (("init0.01_to600k", 600000), ("init0.01_weight_decay0.05_to600k", 600000),
+                       ("simplex_lr1e-3_to600k", 600000), ("prune100k", 300000)):
+        ends = {seed(p): rows(p)[step] for p in sorted(glob.glob(f"{wfh}_{name}_s10[0-2].csv"))}
         finals[name] = {k: float(r["score_mean"]) for k, r in ends.items()}
         m, e = mean_se(list(finals[name].values()))
         print(f"{name}: {' / '.join(f'{v:.2f}' for v in finals[name].values())} = {m:.2f} +- {e:.2f}; "
               f"D accuracy {' / '.join(r['discriminator_accuracy'][:5] for r in ends.values())}; "
-              f"torso_x / largest other (others' median, sum) at 600k: "
+              f"torso_x / largest other (others' median, sum) at {step // 1000}k: "
               f"{', '.join(g_shape(r) for r in ends.values())}")
     a, b = finals["init0.01_to600k"], finals["init0.01_weight_decay0.05_to600k"]
     d, de = mean_se([b[k] - a[k] for k in sorted(set(a) & set(b))])
     print(f"price 0.05 beside it, paired: {d:+.2f} +- {de:.2f}")
+
+
+def walker_leaders():
+    wfh = f"{RUNS}/walker_from_hopper_probes/walker_from_hopper_udil_embedding1"
+    for name in ("simplex", "simplex_lr1e-3", "lr1e-3", "simplex_lr1e-3_prune20k",
+                 "simplex_lr1e-3_prune20k_weight_decay0.05", "simplex_prune20k", "prune100k"):
+        for p in sorted(glob.glob(f"{wfh}_{name}_s10[0-2].csv")):
+            r = rows(p)
+            cells = []
+            for step in (10000, 20000, 50000, 100000, 200000):
+                g = {c[len("g.torso_x."):]: float(v) for c, v in r[step].items()
+                     if c.startswith("g.torso_x.")}
+                (a, wa), (b, wb) = sorted(g.items(), key=lambda kv: -kv[1])[:2]
+                cells.append(f"{step // 1000}k {a} {wa:.2f} / {b} {wb:.2f}")
+            print(f"{name} s{seed(p)}: " + ", ".join(cells))
+    ends = lambda name: {seed(p): float(rows(p)[200000]["score_mean"])
+                         for p in glob.glob(f"{wfh}_{name}_s10[0-2].csv")}
+    a, b = ends("simplex_lr1e-3"), ends("lr1e-3")
+    d, de = mean_se([a[k] - b[k] for k in sorted(a)])
+    print(f"the simplex with step 1e-3 against the step alone, paired at 200k: {d:+.2f} +- {de:.2f}")
 
 
 def walker_probes():
@@ -325,7 +350,9 @@ def walker_probes():
     for name in ("weight_decay0.05", "init0.05", "init0.05_lr1e-3", "change_only",
                  "change_only_step_scaled", "raw_same_kind_support", "standardized_d", "recentering1000",
                  "stride50", "stride50_change_only", "l1_0.05", "l1_0.2", "init0.01",
-                 "discriminator_stride50", "simplex", "simplex_lr1e-3", "prune100k", "lr1e-3",
+                 "discriminator_stride50", "simplex", "simplex_lr1e-3", "simplex_lr3e-3", "lr1e-3",
+                 "prune100k", "simplex_lr1e-3_prune20k", "simplex_lr1e-3_prune20k_weight_decay0.05",
+                 "simplex_prune20k",
                  "counterpart_support"):
         probes[name] = f"{wfh}_udil_embedding1_{name}"
     probes["states-only D"] = f"{wfh}_states_embedding1"
@@ -352,4 +379,4 @@ def walker_probes():
 if __name__ == "__main__":
     {"best-of": best_of, "angles": angles, "five": five, "price": price, "five05": five05, "cheetah": cheetah,
      "cheetah-finals": cheetah_finals, "cheetah-no-time": cheetah_no_time, "walker-probes": walker_probes,
-     "walker-probes-600k": walker_probes_600k}[sys.argv[1] if len(sys.argv) > 1 else "best-of"]()
+     "walker-probes-600k": walker_probes_600k, "walker-leaders": walker_leaders}[sys.argv[1] if len(sys.argv) > 1 else "best-of"]()
