@@ -768,6 +768,12 @@ TEST(DacLearner, EncoderPruneKeepsEachRowsStrongestEntryAndResumes) {
     EXPECT_THROW(Learner(udil::toy::PointMass{}, demos, d, 7), udil::InvalidArgument)
         << bad.first << " " << bad.second;
   }
+  try {
+    Learner(udil::toy::PointMass{}, demos, c, 7, Learner::Encoder::selection(2, {0, 1}));
+    FAIL() << "a fixed g was given to a learner that prunes g";
+  } catch (const udil::InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("nothing to prune"), std::string::npos) << e.what();
+  }
 }
 
 std::vector<double> fields(const udil::DacStatistics& s) {

@@ -614,6 +614,9 @@ class DacLearner {
             "(build the encoder with encoder_config(config, ...), or leave the setting empty)");
       }
     }
+    if (config_.encoder_prune_step > 0 && !encoder_.trainable())
+      throw InvalidArgument(
+          "DacConfig::encoder_prune_step: the given g is fixed (nothing to prune)");
     if (config_.encoder_prune_step > 0 && config_.encoder_prune_keep > encoder_.input_dim())
       throw InvalidArgument(
           "DacConfig::encoder_prune_keep: " + std::to_string(config_.encoder_prune_keep) +
@@ -844,7 +847,7 @@ class DacLearner {
       for (std::int64_t i = 0; i < episode.steps; ++i) policy_step();
     }
     if (config_.encoder_prune_step > 0 && !encoder_pruned_ &&
-        env_steps_ >= config_.encoder_prune_step && encoder_.trainable())
+        env_steps_ >= config_.encoder_prune_step)
       prune_encoder();
     events_.at_episode_end(env_steps_, episode.episode_return, config_, observer,
                            [this] { record_evaluation(); });
