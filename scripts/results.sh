@@ -338,6 +338,7 @@ notime=docs/runs/hopper_from_cheetah_no_time/hopper_from_cheetah
 figure hopper_from_cheetah_no_time "hopper from cheetah, 1M, one build: D with and without the time" "$distance" \
   "UDIL with D's time, a single start=${hfc}_s[0-5].candidate0.csv" \
   "states-only D with D's time=${rebuilt}_states_s[0-5].csv" \
+  "UDIL without D's time=${notime}_udil_s[0-5].csv" \
   "states-only D without D's time (the paper's ablation)=${notime}_states_s[0-5].csv"
 # Walker from hopper, what g's failure is (session 27, tuning seeds, 200k).
 wfh=docs/runs/walker_from_hopper_probes/walker_from_hopper
