@@ -34,8 +34,8 @@ probe's finals, its paired difference from the learned g, and g's torso_x weight
 weight and the other weights' median and sum at 200k. walker-probes-600k: the same for g from 0.01
 (alone and with the squared price 0.05) and for g's rows on the simplex with Adam step 1e-3 at
 600k, and for the pruned g at 300k, with D's accuracy and the paired difference.
-walker-leaders: for session 30's probes, g's two largest entries at 10k-200k per seed, and the
-simplex with step 1e-3 against the step alone, paired.
+walker-leaders: for session 30's probes, g's two largest entries at 10k-200k per seed, g on
+torso_x alone on seeds 103-105, and the simplex with step 1e-3 against the step alone, paired.
 """
 import csv
 import glob
@@ -338,6 +338,13 @@ def walker_leaders():
             print(f"{name} s{seed(p)}: " + ", ".join(cells))
     ends = lambda name: {seed(p): float(rows(p)[200000]["score_mean"])
                          for p in glob.glob(f"{wfh}_{name}_s10[0-2].csv")}
+    more = sorted(glob.glob(f"{wfh}_counterpart_support_s10[3-5].csv"))
+    if more:
+        finals = [float(rows(p)[200000]["score_mean"]) for p in more]
+        m, e = mean_se(finals + [float(rows(p)[200000]["score_mean"]) for p in
+                                 sorted(glob.glob(f"{wfh}_counterpart_support_s10[0-2].csv"))])
+        print(f"g on torso_x alone, seeds {[seed(p) for p in more]}: "
+              f"{' / '.join(f'{v:.2f}' for v in finals)}; with seeds 100-102 {m:.2f} +- {e:.2f}")
     a, b = ends("simplex_lr1e-3"), ends("lr1e-3")
     d, de = mean_se([a[k] - b[k] for k in sorted(a)])
     print(f"the simplex with step 1e-3 against the step alone, paired at 200k: {d:+.2f} +- {de:.2f}")
