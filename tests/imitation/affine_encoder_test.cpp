@@ -378,8 +378,8 @@ TEST(AffineEncoder, SupportHoldsEveryOtherEntryAtZero) {
   EXPECT_THROW(g.set_weights(w), udil::InvalidArgument);
 }
 
-// Restricting the support keeps the kept entries' values (a simplex row's kept entries share its
-// scale), drops the others to 0 for good, and refuses an entry outside the current support or a
+// Restricting the support keeps the kept entries' values (a simplex row's scale shrinks to their
+// sum), drops the others to 0 for good, and refuses an entry outside the current support or a
 // row left empty.
 TEST(AffineEncoder, RestrictSupportKeepsTheChosenEntries) {
   udil::Rng rng(5);
@@ -406,9 +406,10 @@ TEST(AffineEncoder, RestrictSupportKeepsTheChosenEntries) {
   AffineEncoder<2, double> simplex({.input_dim = 3, .range = udil::WeightRange::simplex}, rng);
   const Matrix<double> before = simplex.weights();
   simplex.restrict_support(kept);
-  EXPECT_NEAR(simplex.weights()(0, 2), before.row(0).sum(), 1e-12);
-  EXPECT_NEAR(simplex.weights().row(1).sum(), before.row(1).sum(), 1e-12);
+  EXPECT_LT((simplex.weights() - kept.select(before.array(), 0.0).matrix()).cwiseAbs().maxCoeff(),
+            1e-12);
   EXPECT_EQ(simplex.weights()(1, 2), 0.0);
+  check_gradient(simplex, rng);
 }
 
 TEST(AffineEncoder, RejectsBadConfigAndInputs) {

@@ -741,7 +741,13 @@ TEST(DacLearner, EncoderPruneKeepsEachRowsStrongestEntryAndResumes) {
   };
   auto simplex = tiny_config();
   simplex.encoder_range = udil::WeightRange::simplex;
-  pruned_against_twin(simplex);
+  auto pruned_simplex = pruned_against_twin(simplex);
+  simplex.encoder_every = 1;
+  simplex.encoder_prune_step = 300;
+  auto resumed_simplex = restored(*pruned_simplex, demos, simplex);
+  pruned_simplex->train(300);
+  resumed_simplex->train(300);
+  EXPECT_EQ(resumed_simplex->encoder().weights(), pruned_simplex->encoder().weights());
   auto c = tiny_config();
   c.encoder_every = 1;
   c.encoder_prune_step = 300;

@@ -298,8 +298,7 @@ class AffineEncoder {
 
   /// From now on only the entries `support` allows may be nonzero (output_dim x input_dim, every
   /// row with an entry, none outside the current support): the others drop to 0 and stay there,
-  /// the kept ones keep their raw parameters (so a simplex row's scale is then shared by its kept
-  /// entries alone). E.g. to prune a learned g to its strongest entries.
+  /// the kept ones keep their values. E.g. to prune a learned g to its strongest entries.
   void restrict_support(const Eigen::Array<bool, Eigen::Dynamic, Eigen::Dynamic>& support) {
     if (selection_)
       throw InvalidArgument("udil::AffineEncoder::restrict_support: the selection form is fixed");
@@ -307,6 +306,7 @@ class AffineEncoder {
         support.cols() == config_.support.cols() && (support && !config_.support).any())
       throw InvalidArgument(
           "udil::AffineEncoder::restrict_support: allows an entry outside g's current support");
+    update_effective();
     AffineEncoderConfig restricted = config_;
     restricted.support = support;
     std::swap(config_, restricted);
@@ -316,7 +316,14 @@ class AffineEncoder {
       std::swap(config_, restricted);
       throw;
     }
+    // A simplex row's kept shares renormalise among themselves; its scale shrinks to their
+    // weights' sum, so that each keeps its value.
+    const WeightMatrix before = weights_;
     support_mask_ = config_.support.template cast<Scalar>().matrix();
+    if (config_.range == WeightRange::simplex)
+      for (Eigen::Index i = 0; i < output_dim(); ++i)
+        parameters_(scale_offset() + i) = static_cast<Scalar>(preimage(
+            static_cast<double>(config_.support.row(i).select(before.row(i).array(), 0).sum())));
     update_effective();
   }
 

@@ -447,7 +447,9 @@ class DacLearner {
     }
     c.put("encoder/parameters", encoder_.parameters());
     if (encoder_pruned_)
-      c.put("encoder/pruned_support", support_as_vector(encoder_.config().support));
+      c.put("encoder/pruned_support",
+            nn::Vector<Scalar>(
+                encoder_.config().support.template cast<Scalar>().matrix().reshaped()));
     if (encoder_.standardizes_inputs()) {
       c.put("encoder/input_shift", encoder_.input_shift());
       c.put("encoder/input_inverse_scale", encoder_.input_inverse_scale());
@@ -481,7 +483,7 @@ class DacLearner {
       nn::load_adam_state(c, "early_discriminator/adam", encoder_discriminator_->optimizer());
       if (config_.encoder_stride > 1) c.get("early_discriminator/expert", expert_strides_);
     }
-    c.get("encoder/parameters", encoder_.parameters());
+    // The support before the parameters, which then overwrite what restricting did to them.
     if (c.contains("encoder/pruned_support")) {
       nn::Vector<Scalar> kept(encoder_.output_dim() * encoder_.input_dim());
       c.get("encoder/pruned_support", kept);
@@ -489,6 +491,7 @@ class DacLearner {
           kept.reshaped(encoder_.output_dim(), encoder_.input_dim()).array() != Scalar(0));
       encoder_pruned_ = true;
     }
+    c.get("encoder/parameters", encoder_.parameters());
     if (c.contains("encoder/input_shift")) {
       nn::Vector<Scalar> shift(encoder_.input_dim()), inverse_scale(encoder_.input_dim());
       c.get("encoder/input_shift", shift);
@@ -620,9 +623,7 @@ class DacLearner {
     if (config_.encoder_prune_step > 0 && config_.encoder_prune_keep > encoder_.input_dim())
       throw InvalidArgument(
           "DacConfig::encoder_prune_keep: " + std::to_string(config_.encoder_prune_keep) +
-          " entries per row, but g's "
-          "rows have " +
-          std::to_string(encoder_.input_dim()));
+          " entries per row, but g's rows have " + std::to_string(encoder_.input_dim()));
     if (config_.discriminator.standardize_inputs) discriminator_.standardize(expert_);
     if ((config_.encoder_stride > 1 || config_.discriminator_stride > 1) && change_scale_ != 1.0)
       throw InvalidArgument(
@@ -854,7 +855,7 @@ class DacLearner {
   }
 
   // Each row of g keeps its encoder_prune_keep largest |W_ij| within its support (the first
-  // entry among equals), at their values (a simplex row's scale shrinks to their sum).
+  // entry among equals), at their values.
   void prune_encoder() {
     const typename Encoder::WeightMatrix w = encoder_.weights();
     const auto& allowed = encoder_.config().support;
@@ -871,14 +872,7 @@ class DacLearner {
       for (std::size_t k = 0; k < keep; ++k) kept(i, order[k]) = true;
     }
     encoder_.restrict_support(kept);
-    if (encoder_.config().range == WeightRange::simplex)
-      encoder_.set_weights(kept.select(w.array(), Scalar(0)).matrix());
     encoder_pruned_ = true;
-  }
-
-  static nn::Vector<Scalar> support_as_vector(
-      const Eigen::Array<bool, Eigen::Dynamic, Eigen::Dynamic>& support) {
-    return support.template cast<Scalar>().matrix().reshaped();
   }
 
   bool warm() const { return env_steps_ >= config_.td3.random_steps; }
