@@ -1,0 +1,144 @@
+#!/usr/bin/env python3
+"""g's rows on the simplex, pruned to each row's strongest entry (session 31), from the committed CSVs.
+
+  scripts/g_prune.py cheetah   # cheetah from hopper: tuning probes at 200k, the final seeds at 1M
+  scripts/g_prune.py walker    # walker from hopper: the pruned g against g on torso_x alone
+
+Each series prints its per-seed value at the reading step, the mean +- s.e., and the mean of the
+evaluations from 110k to 200k (ten readings, less noisy than one); cheetah adds g's torso_x weight
+and the two largest entries at 10k (what the prune at 20k chooses from), and for the final seeds
+the share of the cheetah expert's 246.02 m (docs/walker.md) and each baseline's difference in
+standard errors (unpaired and paired).
+"""
+import csv
+import glob
+import re
+import statistics
+import sys
+
+RUNS = "docs/runs"
+CHEETAH_EXPERT = 246.02
+
+
+def rows(path):
+    return {int(r["env_steps"]): r for r in csv.DictReader(open(path))}
+
+
+def seed(path):
+    return int(re.search(r"_s(\d+)\.csv$", path).group(1))
+
+
+def mean_se(values):
+    if len(values) < 2:
+        return values[0] if values else float("nan"), float("nan")
+    return statistics.mean(values), statistics.stdev(values) / len(values) ** 0.5
+
+
+def score(r, step):
+    return float(r[step]["score_mean"])
+
+
+def late_mean(r):
+    return statistics.mean(score(r, s) for s in range(110000, 200001, 10000))
+
+
+def leaders(r, step):
+    g = {c[len("g.torso_x."):]: float(v) for c, v in r[step].items()
+         if c.startswith("g.torso_x.") and c != "g.torso_x.bias"}
+    return " / ".join(f"{k} {v:.2f}" for k, v in sorted(g.items(), key=lambda kv: -kv[1])[:2])
+
+
+def series(pattern, step):
+    """Per-seed readings of the runs matching pattern that reached step, keyed by seed."""
+    found = {}
+    for p in sorted(glob.glob(pattern), key=seed):
+        r = rows(p)
+        if step in r:
+            found[seed(p)] = r
+    return found
+
+
+def report(name, runs, step, detail=False):
+    if not runs:
+        print(f"{name}: no finished runs")
+        return {}
+    ends = {s: score(r, step) for s, r in runs.items()}
+    m, e = mean_se(list(ends.values()))
+    line = (f"{name}, seeds {sorted(ends)}, at {step // 1000}k: "
+            f"{' / '.join(f'{v:.2f}' for v in ends.values())} = {m:.2f} +- {e:.2f}")
+    if all(200000 in r for r in runs.values()):
+        lm, le = mean_se([late_mean(r) for r in runs.values()])
+        line += f"; 110k-200k mean {lm:.2f} +- {le:.2f}"
+    if detail:
+        line += "; torso_x weight " + " / ".join(f"{float(r[step]['g.torso_x.torso_x']):.2f}"
+                                                 for r in runs.values())
+        line += "; leaders at 10k: " + ", ".join(leaders(r, 10000) for r in runs.values())
+    print(line)
+    return ends
+
+
+def compare(a_name, a, b_name, b):
+    both = sorted(set(a) & set(b))
+    if len(both) < 2:
+        return
+    (ma, ea), (mb, eb) = mean_se([a[s] for s in both]), mean_se([b[s] for s in both])
+    e = (ea ** 2 + eb ** 2) ** 0.5
+    d, de = mean_se([a[s] - b[s] for s in both])
+    print(f"  {a_name} - {b_name}, seeds {both}: {ma - mb:+.2f}, {(ma - mb) / e:.1f} s.e. of the "
+          f"difference ({e:.2f}); paired {d:+.2f} +- {de:.2f}")
+
+
+def cheetah():
+    pairs = f"{RUNS}/walker_pairs_200k/cheetah_from_hopper"
+    prune = f"{RUNS}/cheetah_from_hopper_prune/cheetah_from_hopper"
+    print("Tuning seeds, 200k:")
+    report("oracle g (torso_x, unit scale; session 22)", series(f"{pairs}_oracle_embedding1_s*.csv", 200000), 200000)
+    report("learned g (session 22)", series(f"{pairs}_udil_embedding1_s*.csv", 200000), 200000, True)
+    for name, stem in (("learned g, this build", "udil_embedding1_lr1e-3"),
+                       ("simplex", "udil_embedding1_simplex_lr1e-3"),
+                       ("nonnegative, pruned at 20k", "udil_embedding1_lr1e-3_prune20k"),
+                       ("simplex, pruned at 20k", "udil_embedding1_simplex_lr1e-3_prune20k")):
+        report(name, series(f"{prune}_{stem}_s10*.csv", 200000), 200000, True)
+    print("Final seeds, 1M:")
+    finals = {}
+    for name, stem in (("UDIL, simplex pruned at 20k", "udil"), ("states-only D, same g", "states")):
+        runs = series(f"{RUNS}/cheetah_from_hopper_prune_final/cheetah_from_hopper_{stem}_"
+                      "embedding1_simplex_lr1e-3_prune20k_s[0-9].csv", 1000000)
+        finals[name] = report(name, runs, 1000000, True)
+        if finals[name]:
+            share = [v / CHEETAH_EXPERT for v in finals[name].values()]
+            m, e = mean_se(share)
+            print(f"  share of the cheetah expert's {CHEETAH_EXPERT} m: {m:.3f} +- {e:.3f}")
+    table = {}
+    for name, stem in (("the 1M table's UDIL (elbow embedding)", "walker_1m_time/cheetah_from_hopper_udil"),):
+        table[name] = {s: score(r, 1000000) for s, r in series(f"{RUNS}/{stem}_s[0-9].csv", 1000000).items()}
+        if table[name]:
+            print(f"{name}: " + " / ".join(f"s{s} {v:.2f}" for s, v in sorted(table[name].items())))
+    a = finals["UDIL, simplex pruned at 20k"]
+    compare("UDIL", a, "states-only D", finals["states-only D, same g"])
+
+
+def walker():
+    wfh = f"{RUNS}/walker_from_hopper_probes/walker_from_hopper_udil_embedding1"
+    found = {}
+    for name, stem in (("g on torso_x alone (the rung)", "counterpart_support"),
+                       ("simplex, pruned at 20k", "simplex_prune20k"),
+                       ("simplex, step 1e-3, pruned at 20k", "simplex_lr1e-3_prune20k"),
+                       ("simplex, step 1e-3, pruned at 10k", "simplex_lr1e-3_prune10k")):
+        runs = series(f"{wfh}_{stem}_s10*.csv", 200000)
+        found[name] = ({s: late_mean(r) for s, r in runs.items()}, report(name, runs, 200000, True))
+    a, b = "g on torso_x alone (the rung)", "simplex, pruned at 20k"
+    print("110k-200k means:")
+    compare(b, found[b][0], a, found[a][0])
+    for name, stem in (("g on torso_x alone (the rung), to 1M", "counterpart_support_to1m"),
+                       ("simplex, pruned at 20k, to 1M", "simplex_prune20k_to1m")):
+        runs = series(f"{wfh}_{stem}_s10*.csv", 1000000)
+        if runs:
+            report(name, runs, 1000000, True)
+
+
+if __name__ == "__main__":
+    commands = {"cheetah": cheetah, "walker": walker}
+    if len(sys.argv) != 2 or sys.argv[1] not in commands:
+        sys.exit(f"usage: {sys.argv[0]} {'|'.join(commands)}")
+    commands[sys.argv[1]]()
