@@ -5,7 +5,7 @@
   scripts/g_prune.py walker    # walker from hopper: the pruned g against g on torso_x alone
 
 Each series prints its per-seed value at the reading step, the mean +- s.e., and the mean of the
-evaluations from 110k to 200k (ten readings, less noisy than one); cheetah adds g's torso_x weight
+ten evaluations up to that step (110k-200k for 200k; less noisy than one); cheetah adds g's torso_x weight
 and the two largest entries at 10k (what the prune at 20k chooses from), and for the final seeds
 the share of the cheetah expert's 246.02 m (docs/walker.md) and each baseline's difference in
 standard errors (unpaired and paired).
@@ -38,8 +38,9 @@ def score(r, step):
     return float(r[step]["score_mean"])
 
 
-def late_mean(r):
-    return statistics.mean(score(r, s) for s in range(110000, 200001, 10000))
+def late_mean(r, step=200000):
+    """Mean of the ten evaluations up to step (every 10k), less noisy than the one at step."""
+    return statistics.mean(score(r, s) for s in range(step - 90000, step + 1, 10000))
 
 
 def leaders(r, step):
@@ -66,9 +67,8 @@ def report(name, runs, step, detail=False):
     m, e = mean_se(list(ends.values()))
     line = (f"{name}, seeds {sorted(ends)}, at {step // 1000}k: "
             f"{' / '.join(f'{v:.2f}' for v in ends.values())} = {m:.2f} +- {e:.2f}")
-    if all(200000 in r for r in runs.values()):
-        lm, le = mean_se([late_mean(r) for r in runs.values()])
-        line += f"; 110k-200k mean {lm:.2f} +- {le:.2f}"
+    lm, le = mean_se([late_mean(r, step) for r in runs.values()])
+    line += f"; mean of the ten readings to {step // 1000}k {lm:.2f} +- {le:.2f}"
     if detail:
         line += "; torso_x weight " + " / ".join(f"{float(r[step]['g.torso_x.torso_x']):.2f}"
                                                  for r in runs.values())
@@ -128,10 +128,10 @@ def walker():
         runs = series(f"{wfh}_{stem}_s10*.csv", 200000)
         found[name] = ({s: late_mean(r) for s, r in runs.items()}, report(name, runs, 200000, True))
     a, b = "g on torso_x alone (the rung)", "simplex, pruned at 20k"
-    print("110k-200k means:")
+    print("means of the ten readings to 200k:")
     compare(b, found[b][0], a, found[a][0])
     for name, stem in (("g on torso_x alone (the rung), to 1M", "counterpart_support_to1m"),
-                       ("simplex, pruned at 20k, to 1M", "simplex_prune20k_to1m")):
+                       ("simplex, step 1e-3, pruned at 20k, to 1M", "simplex_lr1e-3_prune20k_to1m")):
         runs = series(f"{wfh}_{stem}_s10*.csv", 1000000)
         if runs:
             report(name, runs, 1000000, True)
