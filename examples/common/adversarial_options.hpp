@@ -92,6 +92,9 @@ inline void add_adversarial_options(CLI::App& app, AdversarialOptions& o,
                  "entries each row of g keeps when --encoder-prune-step prunes it")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  app.add_flag("--encoder-prune-unit-gain", c.encoder_prune_unit_gain,
+               "with --encoder-prune-step (keep 1): the pruned g maps each kept learner entry at "
+               "gain 1 in its own units and learns no more (off: g keeps learning its scale)");
   app.add_option("--encoder-every", o.encoder_every,
                  "D steps per g step" + default_of(c.encoder_every))
       ->check(CLI::PositiveNumber);

@@ -782,6 +782,62 @@ TEST(DacLearner, EncoderPruneKeepsEachRowsStrongestEntryAndResumes) {
   }
 }
 
+// With unit gain the pruned g maps each kept learner entry at gain 1 in its raw units and stops
+// learning; the raw form (no standardisation) gets W = 1 on the kept entry.
+TEST(DacLearner, EncoderPruneUnitGainFixesTheKeptEntryAtItsUnits) {
+  const auto demos = udil::toy::expert_trajectories(5);
+  auto c = tiny_config();
+  c.encoder_every = 1;
+  c.encoder_prune_step = 300;
+  c.encoder_prune_unit_gain = true;
+  c.standardize_encoder_inputs = true;
+  for (const auto range : {udil::WeightRange::nonnegative, udil::WeightRange::simplex}) {
+    c.encoder_range = range;
+    Learner learner(udil::toy::PointMass{}, demos, c, 7);
+    learner.train(300);
+    const Eigen::MatrixXf w = learner.encoder().weights();
+    const Eigen::VectorXf inverse_scale = learner.encoder().input_inverse_scale();
+    for (Eigen::Index i = 0; i < w.rows(); ++i) {
+      EXPECT_EQ((w.row(i).array() != 0.0f).count(), 1) << i;
+      for (Eigen::Index j = 0; j < w.cols(); ++j) {
+        if (w(i, j) != 0.0f) {
+          EXPECT_NEAR(w(i, j) * inverse_scale(j), 1.0f, 1e-5f) << i << ", " << j;
+        }
+      }
+    }
+    auto resumed = restored(learner, demos, c);
+    learner.train(300);
+    resumed->train(300);
+    EXPECT_EQ(learner.encoder().weights(), w);  // g took no step after the prune
+    EXPECT_EQ(resumed->encoder().weights(), w);
+    EXPECT_EQ(resumed->learning_curve().back().mean, learner.learning_curve().back().mean);
+  }
+  auto raw = c;
+  raw.standardize_encoder_inputs = false;
+  Learner plain(udil::toy::PointMass{}, demos, raw, 7);
+  plain.train(300);
+  EXPECT_EQ(plain.encoder().weights().cwiseAbs().rowwise().sum(),
+            Eigen::VectorXf::Ones(plain.encoder().output_dim()));
+  // A gain of 1 on a raw entry does not fit under a bound of 0.5.
+  raw.encoder_bound = 0.5;
+  raw.encoder_initial_weight = 0.1;
+  Learner bounded(udil::toy::PointMass{}, demos, raw, 7);
+  try {
+    bounded.train(300);
+    FAIL() << "a unit gain outside g's range was set";
+  } catch (const udil::InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("unit gain is outside g's range"), std::string::npos)
+        << e.what();
+  }
+  for (const auto& [step, keep] : {std::pair<std::uint64_t, Eigen::Index>{0, 1}, {300, 2}}) {
+    auto d = c;
+    d.encoder_prune_step = step;
+    d.encoder_prune_keep = keep;
+    EXPECT_THROW(Learner(udil::toy::PointMass{}, demos, d, 7), udil::InvalidArgument)
+        << step << " " << keep;
+  }
+}
+
 std::vector<double> fields(const udil::DacStatistics& s) {
   return {s.discriminator_loss, s.discriminator_accuracy, s.gradient_penalty, s.critic_loss,
           s.mean_reward,        s.reward_spread,          s.encoder_dependence};

@@ -145,6 +145,13 @@ struct DacConfig : RunSchedule {
   /// many small weights on the joints that D's gradient does not take back.
   std::uint64_t encoder_prune_step = 0;
   Eigen::Index encoder_prune_keep = 1;  ///< Entries each row of g keeps when it is pruned (>= 1).
+  /// With encoder_prune_step (and encoder_prune_keep 1): at the prune each row's kept weight
+  /// becomes the unit gain in the learner state's own units (1 / the entry's input scale when g
+  /// standardises its inputs, else 1; b stays), and g takes no more steps. D cannot tell a learner
+  /// at pace v under a g of scale w from one at k v under w / k, so once g has chosen each
+  /// embedding entry's counterpart a learned scale only trades distance for stretch; where the
+  /// bodies share units (the walkers' positions in m), unit gain is the oracle's scale.
+  bool encoder_prune_unit_gain = false;
   /// Discriminator updates per encoder update. The paper's table gives n-enc = 0.01 (Hopper,
   /// HalfCheetah) and 0.1 (Walker), read here as a rate: one encoder step per 100 (or 10) D steps.
   int encoder_every = 100;
@@ -251,6 +258,7 @@ struct DacConfig : RunSchedule {
     if (encoder_prune_step > 0) {
       r.add("encoder_prune_step", encoder_prune_step);
       r.add("encoder_prune_keep", encoder_prune_keep);
+      if (encoder_prune_unit_gain) r.add("encoder_prune_unit_gain", encoder_prune_unit_gain);
     }
     r.add("encoder_every", encoder_every);
     r.add("encoder_start_steps", encoder_start_steps);
@@ -286,6 +294,10 @@ struct DacConfig : RunSchedule {
     if (encoder_prune_keep < 1) fail("encoder_prune_keep: must be >= 1");
     if (encoder_prune_step > 0 && !train_encoder)
       fail("encoder_prune_step: needs train_encoder (a frozen g has no learned entries to keep)");
+    if (encoder_prune_unit_gain && encoder_prune_step == 0)
+      fail("encoder_prune_unit_gain: needs encoder_prune_step (it sets the pruned g's gain)");
+    if (encoder_prune_unit_gain && encoder_prune_keep != 1)
+      fail("encoder_prune_unit_gain: needs encoder_prune_keep 1 (one learner entry per row)");
     if (expert_subsampling < 1) fail("expert_subsampling: must be >= 1");
     if (!(encoder_decorrelation >= 0)) fail("encoder_decorrelation: must be >= 0");
     if (!(encoder_time_window > 0 && encoder_time_window <= 1))
@@ -873,7 +885,28 @@ class DacLearner {
     }
     encoder_.restrict_support(kept);
     encoder_pruned_ = true;
+    if (config_.encoder_prune_unit_gain) set_unit_gain(kept);
   }
+
+  // Each row's kept entry maps the learner's raw entry at gain 1 (see encoder_prune_unit_gain).
+  void set_unit_gain(const Eigen::Array<bool, Eigen::Dynamic, Eigen::Dynamic>& kept) {
+    nn::Matrix<Scalar> unit = nn::Matrix<Scalar>::Zero(kept.rows(), kept.cols());
+    for (Eigen::Index i = 0; i < kept.rows(); ++i)
+      for (Eigen::Index j = 0; j < kept.cols(); ++j)
+        if (kept(i, j))
+          unit(i, j) = encoder_.standardizes_inputs()
+                           ? Scalar(1) / encoder_.input_inverse_scale()(j)
+                           : Scalar(1);
+    try {
+      encoder_.set_weights(unit);
+    } catch (const InvalidArgument& e) {
+      throw InvalidArgument("DacConfig::encoder_prune_unit_gain: at env step " +
+                            std::to_string(env_steps_) + " the unit gain is outside g's range (" +
+                            e.what() + "); a smaller input scale or a larger encoder_bound fits it");
+    }
+  }
+
+  bool encoder_gain_fixed() const { return encoder_pruned_ && config_.encoder_prune_unit_gain; }
 
   bool warm() const { return env_steps_ >= config_.td3.random_steps; }
 
@@ -924,7 +957,7 @@ class DacLearner {
     if (encoder_discriminator_) encoder_discriminator_step();
     ++discriminator_updates_;
     if (config_.train_encoder && encoder_.trainable() &&
-        env_steps_ >= config_.encoder_start_steps &&
+        env_steps_ >= config_.encoder_start_steps && !encoder_gain_fixed() &&
         discriminator_updates_ % config_.encoder_every == 0) {
       encoder_.zero_gradients();
       if (encoder_discriminator_) {
