@@ -902,7 +902,8 @@ class DacLearner {
     } catch (const InvalidArgument& e) {
       throw InvalidArgument("DacConfig::encoder_prune_unit_gain: at env step " +
                             std::to_string(env_steps_) + " the unit gain is outside g's range (" +
-                            e.what() + "); a smaller input scale or a larger encoder_bound fits it");
+                            e.what() +
+                            "); a smaller input scale or a larger encoder_bound fits it");
     }
   }
 
