@@ -2,7 +2,7 @@
 """g's rows on the simplex, pruned to each row's strongest entry (session 31), from the committed CSVs.
 
   scripts/g_prune.py cheetah   # cheetah from hopper: tuning probes at 200k, the final seeds at 1M
-  scripts/g_prune.py walker    # walker from hopper: the pruned g against g on torso_x alone
+  scripts/g_prune.py walker    # walker from hopper: the pruned g against g on torso_x alone; finals
 
 Each series prints its per-seed value at the reading step, the mean +- s.e., and the mean of the
 ten evaluations up to that step (110k-200k for 200k; less noisy than one); cheetah adds g's torso_x weight
@@ -124,12 +124,22 @@ def walker():
     for name, stem in (("g on torso_x alone (the rung)", "counterpart_support"),
                        ("simplex, pruned at 20k", "simplex_prune20k"),
                        ("simplex, step 1e-3, pruned at 20k", "simplex_lr1e-3_prune20k"),
-                       ("simplex, step 1e-3, pruned at 10k", "simplex_lr1e-3_prune10k")):
+                       ("simplex, step 1e-3, pruned at 10k", "simplex_lr1e-3_prune10k"),
+                       ("simplex, step 1e-3, pruned at 20k to unit gain",
+                        "simplex_lr1e-3_prune20k_unit_gain")):
         runs = series(f"{wfh}_{stem}_s10*.csv", 200000)
         found[name] = ({s: late_mean(r) for s, r in runs.items()}, report(name, runs, 200000, True))
-    a, b = "g on torso_x alone (the rung)", "simplex, pruned at 20k"
+    rung, unit = "g on torso_x alone (the rung)", "simplex, step 1e-3, pruned at 20k to unit gain"
     print("means of the ten readings to 200k:")
-    compare(b, found[b][0], a, found[a][0])
+    for name in ("simplex, pruned at 20k", unit):
+        compare(name, found[name][0], rung, found[rung][0])
+    print("finals at 200k:")
+    compare(unit, found[unit][1], "the same, its scale learned", found["simplex, step 1e-3, pruned at 20k"][1])
+    compare(unit, found[unit][1], rung, found[rung][1])
+    print("Final seeds, 1M:")
+    runs = series(f"{wfh}_simplex_lr1e-3_prune20k_unit_gain_s[0-5].csv".replace(
+        "walker_from_hopper_probes", "walker_from_hopper_unit_gain_final"), 1000000)
+    report("UDIL, simplex pruned at 20k to unit gain", runs, 1000000, True)
     for name, stem in (("g on torso_x alone (the rung), to 1M", "counterpart_support_to1m"),
                        ("simplex, step 1e-3, pruned at 20k, to 1M", "simplex_lr1e-3_prune20k_to1m")):
         runs = series(f"{wfh}_{stem}_s10*.csv", 1000000)

@@ -387,19 +387,18 @@ UP_TO=200000 figure walker_from_hopper_competition "walker from hopper, 200k, se
 # Walker from hopper: the prune on six seeds and at 10k (session 31, tuning seeds, 200k).
 UP_TO=200000 figure walker_from_hopper_prune "walker from hopper, 200k, tuning seeds: g pruned to its leader" "$distance" \
   "g on torso_x alone (a learned scale), seeds 100-105=${wfh}_udil_embedding1_counterpart_support_s10[0-5].csv" \
-  "the simplex pruned at 20k, seeds 100-105=${wfh}_udil_embedding1_simplex_prune20k_s10[0-5].csv" \
+  "the simplex (step 1e-4) pruned at 20k=${wfh}_udil_embedding1_simplex_prune20k_s10[0-5].csv" \
   "the simplex, step 1e-3, pruned at 20k=${wfh}_udil_embedding1_simplex_lr1e-3_prune20k_s10[0-2].csv" \
-  "the simplex, step 1e-3, pruned at 10k=${wfh}_udil_embedding1_simplex_lr1e-3_prune10k_s10[0-2].csv"
+  "the simplex, step 1e-3, pruned at 10k=${wfh}_udil_embedding1_simplex_lr1e-3_prune10k_s10[0-2].csv" \
+  "the simplex, step 1e-3, pruned at 20k to unit gain=${wfh}_udil_embedding1_simplex_lr1e-3_prune20k_unit_gain_s10[0-2].csv" \
+  "oracle g (torso_x at unit scale, session 22)=docs/runs/walker_pairs_200k/walker_from_hopper_oracle_embedding1_s10[0-2].csv"
 # Cheetah from hopper: g's simplex rows pruned at 20k (session 31): tuning seeds at 200k, final seeds at 1M.
 cfh=docs/runs/cheetah_from_hopper_prune/cheetah_from_hopper_udil_embedding1
 figure cheetah_from_hopper_prune "cheetah from hopper, 200k, tuning seeds 100-102: g pruned to its leader" "$distance" \
   "oracle g (torso_x at unit scale, session 22)=docs/runs/walker_pairs_200k/cheetah_from_hopper_oracle_embedding1_s10[0-2].csv" \
-  "learned g=${cfh}_lr1e-3_s10[0-2].csv" \
-  "g's rows on the simplex=${cfh}_simplex_lr1e-3_s10[0-2].csv" \
-  "g pruned at 20k=${cfh}_lr1e-3_prune20k_s10[0-2].csv" \
+  "learned g (session 22)=docs/runs/walker_pairs_200k/cheetah_from_hopper_udil_embedding1_s100.csv" \
   "the simplex pruned at 20k=${cfh}_simplex_lr1e-3_prune20k_s10[0-2].csv"
 cfhf=docs/runs/cheetah_from_hopper_prune_final/cheetah_from_hopper
 figure cheetah_from_hopper_prune_final "cheetah from hopper, 1M, final seeds: g's simplex rows pruned at 20k" "$distance" \
   "UDIL=${cfhf}_udil_embedding1_simplex_lr1e-3_prune20k_s[0-5].csv" \
-  "states-only D, the same g=${cfhf}_states_embedding1_simplex_lr1e-3_prune20k_s[0-5].csv" \
   "the 1M table's UDIL (the elbow's embedding, session 10)=docs/runs/walker_1m_time/cheetah_from_hopper_udil_s0.csv"
