@@ -6,7 +6,7 @@
 
 Each series prints its per-seed value at the reading step, the mean +- s.e., and the mean of the
 ten evaluations up to that step (110k-200k for 200k; less noisy than one); cheetah adds g's torso_x weight
-and the two largest entries at 10k (what the prune at 20k chooses from), and for the final seeds
+the two largest entries at 10k and the entry kept at 20k (what the prune chose), and for the final seeds
 the share of the cheetah expert's 246.02 m (docs/walker.md) and each baseline's difference in
 standard errors (unpaired and paired).
 """
@@ -73,6 +73,7 @@ def report(name, runs, step, detail=False):
         line += "; torso_x weight " + " / ".join(f"{float(r[step]['g.torso_x.torso_x']):.2f}"
                                                  for r in runs.values())
         line += "; leaders at 10k: " + ", ".join(leaders(r, 10000) for r in runs.values())
+        line += "; kept at 20k: " + " / ".join(leaders(r, 20000).split()[0] for r in runs.values())
     print(line)
     return ends
 
@@ -136,6 +137,10 @@ def walker():
     print("finals at 200k:")
     compare(unit, found[unit][1], "the same, its scale learned", found["simplex, step 1e-3, pruned at 20k"][1])
     compare(unit, found[unit][1], rung, found[rung][1])
+    kept = [leaders(r, 20000).split()[0] for r in
+            series(f"{wfh}_simplex_lr1e-3_prune20k_unit_gain_to20k_s1*.csv", 20000).values()]
+    print(f"the same setting to 20k on {len(kept)} more tuning seeds: the prune keeps "
+          f"{', '.join(f'{k} {kept.count(k)}' for k in sorted(set(kept), key=lambda k: -kept.count(k)))}")
     print("Final seeds, 1M:")
     runs = series(f"{wfh}_simplex_lr1e-3_prune20k_unit_gain_s[0-5].csv".replace(
         "walker_from_hopper_probes", "walker_from_hopper_unit_gain_final"), 1000000)
