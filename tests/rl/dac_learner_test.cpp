@@ -812,12 +812,20 @@ TEST(DacLearner, EncoderPruneUnitGainFixesTheKeptEntryAtItsUnits) {
     EXPECT_EQ(resumed->encoder().weights(), w);
     EXPECT_EQ(resumed->learning_curve().back().mean, learner.learning_curve().back().mean);
   }
+  // On raw states with the symmetric range: W = +-1 on the kept entry, the sign of the weight the
+  // prune kept (a twin that prunes without unit gain keeps it).
   auto raw = c;
   raw.standardize_encoder_inputs = false;
+  raw.encoder_range = udil::WeightRange::symmetric;
   Learner plain(udil::toy::PointMass{}, demos, raw, 7);
   plain.train(300);
-  EXPECT_EQ(plain.encoder().weights().cwiseAbs().rowwise().sum(),
-            Eigen::VectorXf::Ones(plain.encoder().output_dim()));
+  auto learned_scale = raw;
+  learned_scale.encoder_prune_unit_gain = false;
+  Learner twin(udil::toy::PointMass{}, demos, learned_scale, 7);
+  twin.train(300);
+  const Eigen::MatrixXf kept = twin.encoder().weights();
+  EXPECT_LT((plain.encoder().weights() - kept.cwiseSign()).cwiseAbs().maxCoeff(), 1e-5f);
+  EXPECT_LT(kept.minCoeff(), 0.0f);  // the sign matters here: one kept weight is negative
   // A gain of 1 on a raw entry does not fit under a bound of 0.5.
   raw.encoder_bound = 0.5;
   raw.encoder_initial_weight = 0.1;

@@ -146,11 +146,11 @@ struct DacConfig : RunSchedule {
   std::uint64_t encoder_prune_step = 0;
   Eigen::Index encoder_prune_keep = 1;  ///< Entries each row of g keeps when it is pruned (>= 1).
   /// With encoder_prune_step (and encoder_prune_keep 1): at the prune each row's kept weight
-  /// becomes the unit gain in the learner state's own units (1 / the entry's input scale when g
-  /// standardises its inputs, else 1; b stays), and g takes no more steps. D cannot tell a learner
-  /// at pace v under a g of scale w from one at k v under w / k, so once g has chosen each
-  /// embedding entry's counterpart a learned scale only trades distance for stretch; where the
-  /// bodies share units (the walkers' positions in m), unit gain is the oracle's scale.
+  /// becomes the unit gain in the learner state's own units, with its sign (1 / the entry's input
+  /// scale when g standardises its inputs, else 1; b stays), and g takes no more steps. D cannot
+  /// tell a learner at pace v under a g of scale w from one at k v under w / k, so once g has
+  /// chosen each embedding entry's counterpart a learned scale only trades distance for stretch;
+  /// where the bodies share units (the walkers' positions in m), unit gain is the oracle's scale.
   bool encoder_prune_unit_gain = false;
   /// Discriminator updates per encoder update. The paper's table gives n-enc = 0.01 (Hopper,
   /// HalfCheetah) and 0.1 (Walker), read here as a rate: one encoder step per 100 (or 10) D steps.
@@ -888,22 +888,24 @@ class DacLearner {
     if (config_.encoder_prune_unit_gain) set_unit_gain(kept);
   }
 
-  // Each row's kept entry maps the learner's raw entry at gain 1 (see encoder_prune_unit_gain).
+  // Each row's kept entry maps the learner's raw entry at gain 1, with the kept weight's sign (see
+  // encoder_prune_unit_gain).
   void set_unit_gain(const Eigen::Array<bool, Eigen::Dynamic, Eigen::Dynamic>& kept) {
+    const typename Encoder::WeightMatrix w = encoder_.weights();
     nn::Matrix<Scalar> unit = nn::Matrix<Scalar>::Zero(kept.rows(), kept.cols());
     for (Eigen::Index i = 0; i < kept.rows(); ++i)
       for (Eigen::Index j = 0; j < kept.cols(); ++j)
         if (kept(i, j))
-          unit(i, j) = encoder_.standardizes_inputs()
-                           ? Scalar(1) / encoder_.input_inverse_scale()(j)
-                           : Scalar(1);
+          unit(i, j) =
+              (w(i, j) < 0 ? Scalar(-1) : Scalar(1)) *
+              (encoder_.standardizes_inputs() ? Scalar(1) / encoder_.input_inverse_scale()(j)
+                                              : Scalar(1));
     try {
       encoder_.set_weights(unit);
     } catch (const InvalidArgument& e) {
       throw InvalidArgument("DacConfig::encoder_prune_unit_gain: at env step " +
                             std::to_string(env_steps_) + " the unit gain is outside g's range (" +
-                            e.what() +
-                            "); a smaller input scale or a larger encoder_bound fits it");
+                            e.what() + "); a larger encoder_bound fits it");
     }
   }
 
