@@ -6,7 +6,9 @@
 
 Each series prints its per-seed value at the reading step, the mean +- s.e., and the mean of the
 ten evaluations up to that step (110k-200k for 200k; less noisy than one); cheetah adds g's torso_x weight
-the two largest entries at 10k and the entry kept at 20k (what the prune chose), and for the final seeds
+the two largest entries at 10k, the entry kept at 20k (what the prune chose) with its weight then
+and at the end, g's bias at 20k, torso_x's largest weight and when, and for the final seeds the
+range of the readings from 500k on,
 the share of the cheetah expert's 246.02 m (docs/walker.md) and each baseline's difference in
 standard errors (unpaired and paired).
 """
@@ -73,7 +75,20 @@ def report(name, runs, step, detail=False):
         line += "; torso_x weight " + " / ".join(f"{float(r[step]['g.torso_x.torso_x']):.2f}"
                                                  for r in runs.values())
         line += "; leaders at 10k: " + ", ".join(leaders(r, 10000) for r in runs.values())
-        line += "; kept at 20k: " + " / ".join(leaders(r, 20000).split()[0] for r in runs.values())
+        kept = {s: leaders(r, 20000).split()[0] for s, r in runs.items()}
+        line += "; kept at 20k (its weight at 20k and at the end): " + ", ".join(
+            f"{kept[s]} {float(r[20000]['g.torso_x.' + kept[s]]):.2f} "
+            f"{float(r[step]['g.torso_x.' + kept[s]]):.2f}" for s, r in runs.items())
+        if all("g.torso_x.bias" in r[20000] for r in runs.values()):
+            line += "; g's bias at 20k: " + " / ".join(f"{float(r[20000]['g.torso_x.bias']):.2f}"
+                                                       for r in runs.values())
+        peak = lambda r: max((float(x["g.torso_x.torso_x"]), k) for k, x in r.items())
+        line += "; largest torso_x weight (at): " + ", ".join(
+            f"{peak(r)[0]:.2f} ({peak(r)[1] // 1000}k)" for r in runs.values())
+        if step >= 500000:
+            line += "; readings from 500k on: " + ", ".join(
+                f"{min(score(r, k) for k in r if k >= 500000):.1f}-"
+                f"{max(score(r, k) for k in r if k >= 500000):.1f}" for r in runs.values())
     print(line)
     return ends
 
@@ -137,10 +152,11 @@ def walker():
     print("finals at 200k:")
     compare(unit, found[unit][1], "the same, its scale learned", found["simplex, step 1e-3, pruned at 20k"][1])
     compare(unit, found[unit][1], rung, found[rung][1])
-    kept = [leaders(r, 20000).split()[0] for r in
-            series(f"{wfh}_simplex_lr1e-3_prune20k_unit_gain_to20k_s1*.csv", 20000).values()]
+    short = series(f"{wfh}_simplex_lr1e-3_prune20k_unit_gain_to20k_s1*.csv", 20000)
+    kept = [leaders(r, 20000).split()[0] for r in short.values()]
     print(f"the same setting to 20k on {len(kept)} more tuning seeds: the prune keeps "
-          f"{', '.join(f'{k} {kept.count(k)}' for k in sorted(set(kept), key=lambda k: -kept.count(k)))}")
+          f"{', '.join(f'{k} {kept.count(k)}' for k in sorted(set(kept), key=lambda k: -kept.count(k)))}"
+          "; leaders at 10k: " + ", ".join(f"s{s} {leaders(r, 10000)}" for s, r in short.items()))
     print("Final seeds, 1M:")
     runs = series(f"{wfh}_simplex_lr1e-3_prune20k_unit_gain_s[0-5].csv".replace(
         "walker_from_hopper_probes", "walker_from_hopper_unit_gain_final"), 1000000)
