@@ -94,6 +94,9 @@ struct ImitationRun {
   /// steps; the one whose D is fooled most is continued (see best_candidate). 1: a single run.
   int candidates = 1;
   std::uint64_t candidate_steps = 50'000;  ///< Env steps of each candidate.
+  /// Adversarial methods with g's prune: starts whose |W| at the prune step the run's own prune
+  /// adds to its g's (see prune_pool); 1: the run's own g alone.
+  int prune_pool = 1;
 };
 
 /// Adds the options of `run` (all but `method`, whose choices differ per program) to `app`.
@@ -153,6 +156,14 @@ inline void add_run_options(CLI::App& app, ImitationRun& run) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   app.add_option("--candidate-steps", run.candidate_steps, "env steps of each of --candidates")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--prune-pool", run.prune_pool,
+                 "with --encoder-prune-step: train this many starts (seeds as --candidates's; k "
+                 "= 0 is the run) to the prune step and prune the run's g to the entries whose "
+                 "|W| summed over the starts is largest. --steps counts the run's own env steps; "
+                 "the others' come on top. Each other start's CSV is the run's with .pool<k> "
+                 "before the extension")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
 }
@@ -374,24 +385,32 @@ DacLearner<Env> make_adversarial_learner(
                                    run.seed);
 }
 
-/// The seed of candidate `k` of a run with `seed` (k = 0: the run's own, so candidate 0 is the
-/// single run).
+/// The seed of candidate (or pool start) `k` of a run with `seed` (k = 0: the run's own, so
+/// candidate 0 is the single run).
 inline std::uint64_t candidate_seed(std::uint64_t seed, int k) {
   return seed + (static_cast<std::uint64_t>(k) << 32);
 }
 
-/// `path` with ".candidate<k>" before its extension ("run.csv" -> "run.candidate1.csv"); empty
-/// stays empty.
-inline std::string candidate_path(const std::string& path, int k) {
+/// `path` with ".<kind><k>" before its extension (kind "candidate": "run.csv" ->
+/// "run.candidate1.csv"); empty stays empty.
+inline std::string start_path(const std::string& path, const std::string& kind, int k) {
   if (path.empty()) return path;
   const std::filesystem::path p(path);
   return (p.parent_path() /
-          (p.stem().string() + ".candidate" + std::to_string(k) + p.extension().string()))
+          (p.stem().string() + "." + kind + std::to_string(k) + p.extension().string()))
       .string();
 }
 
-/// Throws `InvalidArgument` unless `run`'s candidates can be trained and told apart.
-inline void check_candidates(const ImitationRun& run) {
+/// Throws `InvalidArgument` unless `run`'s candidates can be trained and told apart, and its prune
+/// pool (`config`'s prune step) formed.
+inline void check_candidates(const ImitationRun& run, const DacConfig& config = {}) {
+  if (run.prune_pool < 1)
+    throw InvalidArgument("--prune-pool " + std::to_string(run.prune_pool) + ": must be >= 1");
+  if (run.prune_pool > 1 && config.encoder_prune_step == 0)
+    throw InvalidArgument("--prune-pool " + std::to_string(run.prune_pool) +
+                          ": needs --encoder-prune-step (it pools the starts' g at the prune)");
+  if (run.prune_pool > 1 && run.candidates > 1)
+    throw InvalidArgument("--prune-pool and --candidates: choose one way to use several starts");
   if (run.candidates < 1)
     throw InvalidArgument("--candidates " + std::to_string(run.candidates) + ": must be >= 1");
   if (run.candidates == 1) return;
@@ -417,8 +436,8 @@ std::unique_ptr<Learner> best_candidate(const ImitationRun& run, const std::stri
     ImitationRun c = run;
     c.seed = candidate_seed(run.seed, k);
     c.steps = run.candidate_steps;
-    c.csv = candidate_path(run.csv, k);
-    c.checkpoint = candidate_path(run.checkpoint, k);
+    c.csv = start_path(run.csv, "candidate", k);
+    c.checkpoint = start_path(run.checkpoint, "candidate", k);
     std::unique_ptr<Learner> learner = make(c);
     CurveReport report(c.csv, metric, c.steps,
                        resume_from_checkpoint(*learner, c.checkpoint, c.allow_changed_settings));
@@ -440,10 +459,41 @@ std::unique_ptr<Learner> best_candidate(const ImitationRun& run, const std::stri
   std::printf("continuing candidate %d\n", best_k);
   std::fflush(stdout);
   if (!run.csv.empty())
-    std::filesystem::copy_file(candidate_path(run.csv, best_k), run.csv,
+    std::filesystem::copy_file(start_path(run.csv, "candidate", best_k), run.csv,
                                std::filesystem::copy_options::overwrite_existing);
   if (!run.checkpoint.empty()) best->save_checkpoint(run.checkpoint);
   return best;
+}
+
+/// The pool of `run`'s prune (--prune-pool): the summed |W| of g of starts 1 .. run.prune_pool - 1
+/// (seeds candidate_seed(run.seed, k)), each from `make_unpruned` (the run's settings without
+/// the prune) and trained to `prune_step` env steps, where the run's own prune falls (the end of
+/// the episode that reaches it); each reports to the run's CSV with ".pool<k>". A start costs
+/// only `prune_step` env steps, so it is trained again rather than checkpointed.
+template <class Learner, class MakeLearner, class ColumnsOf>
+Eigen::MatrixXd prune_pool(const ImitationRun& run, std::uint64_t prune_step,
+                           const std::string& metric, const MakeLearner& make_unpruned,
+                           const ColumnsOf& columns) {
+  Eigen::MatrixXd pool;
+  for (int k = 1; k < run.prune_pool; ++k) {
+    ImitationRun c = run;
+    c.seed = candidate_seed(run.seed, k);
+    c.steps = prune_step;
+    c.csv = start_path(run.csv, "pool", k);
+    c.checkpoint.clear();
+    std::unique_ptr<Learner> learner = make_unpruned(c);
+    CurveReport report(c.csv, metric, c.steps, std::nullopt);
+    train_and_report(*learner, c, report, columns);
+    const Eigen::MatrixXd evidence = learner->encoder_prune_evidence();
+    pool = pool.size() ? Eigen::MatrixXd(pool + evidence) : evidence;
+    Eigen::Index row = 0, col = 0;
+    evidence.maxCoeff(&row, &col);
+    std::printf("prune pool start %d (seed %llu): largest |W| %.4f at (%td, %td), %llu env steps\n",
+                k, static_cast<unsigned long long>(c.seed), evidence(row, col), row, col,
+                static_cast<unsigned long long>(learner->env_steps()));
+  }
+  std::fflush(stdout);
+  return pool;
 }
 
 /// Makes the training and the evaluation environment of one learner.
@@ -462,12 +512,13 @@ void run_adversarial(const std::vector<Eigen::MatrixXd>& expert_embedded, const 
                      const EntryNames& names = {},
                      const std::optional<AffineEncoder<Eigen::Dynamic, float>>& encoder = {},
                      const EnvironmentsMaker<Env>& environments = {}) {
-  check_candidates(run);
-  const auto make = [&](const ImitationRun& r) {
+  check_candidates(run, config);
+  const auto make_with = [&](const DacConfig& settings, const ImitationRun& r) {
     auto [training, evaluation] = environments ? environments() : std::pair<Env, Env>{};
     return std::make_unique<DacLearner<Env>>(make_adversarial_learner<Env>(
-        expert_embedded, config, r, encoder, std::move(training), std::move(evaluation)));
+        expert_embedded, settings, r, encoder, std::move(training), std::move(evaluation)));
   };
+  const auto make = [&](const ImitationRun& r) { return make_with(config, r); };
   const auto columns = [&](DacLearner<Env>& l) {
     return adversarial_columns(l, names.state, names.embedding);
   };
@@ -480,6 +531,14 @@ void run_adversarial(const std::vector<Eigen::MatrixXd>& expert_embedded, const 
   } else {
     learner = make(run);
     resumed = resume_from_checkpoint(*learner, run.checkpoint, run.allow_changed_settings);
+  }
+  if (run.prune_pool > 1 && !learner->encoder_pruned()) {
+    DacConfig unpruned = config;
+    unpruned.encoder_prune_step = 0;
+    unpruned.encoder_prune_unit_gain = false;
+    learner->set_encoder_prune_pool(prune_pool<DacLearner<Env>>(
+        run, config.encoder_prune_step, metric,
+        [&](const ImitationRun& r) { return make_with(unpruned, r); }, columns));
   }
   CurveReport report(run.csv, metric, run.steps, resumed);
   train_and_report(*learner, run, report, columns);

@@ -73,6 +73,18 @@ if(UDIL_BUILD_TESTS)
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/candidates_resume_test
                    "-DARGS=--expert;hopper;--learner;hopper;--embedding;1;--hidden;16;--random-steps;500;--eval-interval;1000;--eval-episodes;1;--candidates;2;--candidate-steps;1000"
                    -P ${PROJECT_SOURCE_DIR}/tests/run_resume.cmake)
+  # g's prune pooled over two starts: the other start is the run of its seed without the prune,
+  # and a run stopped before the prune continues with the same pool.
+  set(prune_pool_args "--expert;hopper;--learner;hopper;--embedding;1;--hidden;16;--random-steps;500;--eval-interval;1000;--eval-episodes;1;--encoder-range;simplex;--encoder-every;5")
+  add_test(NAME walker_imitate_prune_pool
+           COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:udil-walker-imitate>
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/prune_pool_test "-DARGS=${prune_pool_args}"
+                   -DPRUNE_STEP=1000 -P ${PROJECT_SOURCE_DIR}/tests/prune_pool.cmake)
+  add_test(NAME walker_imitate_prune_pool_resume
+           COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:udil-walker-imitate>
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/prune_pool_resume_test
+                   "-DARGS=${prune_pool_args};--encoder-prune-step;1500;--prune-pool;2"
+                   -P ${PROJECT_SOURCE_DIR}/tests/run_resume.cmake)
   add_test(NAME walker_imitate_candidates_not_gwil
            COMMAND udil-walker-imitate --method gwil --candidates 2 --steps 10)
   set_tests_properties(walker_imitate_candidates_not_gwil PROPERTIES

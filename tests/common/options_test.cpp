@@ -139,13 +139,14 @@ TEST(RunOptions, RejectsTd3SettingsForSacAndImpossibleValues) {
 }
 
 TEST(RunOptions, CandidatesHaveDistinctSeedsAndFilesAndStepsThatFitTheRun) {
-  using udil::examples::candidate_path;
   using udil::examples::candidate_seed;
+  using udil::examples::start_path;
   EXPECT_EQ(candidate_seed(7, 0), 7U);  // candidate 0 is the single run
   EXPECT_EQ(candidate_seed(7, 2), 7U + (2ULL << 32));
-  EXPECT_EQ(candidate_path("runs/a.csv", 1), "runs/a.candidate1.csv");
-  EXPECT_EQ(candidate_path("a", 2), "a.candidate2");
-  EXPECT_EQ(candidate_path("", 1), "");
+  EXPECT_EQ(start_path("runs/a.csv", "candidate", 1), "runs/a.candidate1.csv");
+  EXPECT_EQ(start_path("runs/a.csv", "pool", 3), "runs/a.pool3.csv");
+  EXPECT_EQ(start_path("a", "candidate", 2), "a.candidate2");
+  EXPECT_EQ(start_path("", "pool", 1), "");
 
   const udil::examples::ImitationRun single = parse_run({});
   EXPECT_EQ(single.candidates, 1);
@@ -161,6 +162,28 @@ TEST(RunOptions, CandidatesHaveDistinctSeedsAndFilesAndStepsThatFitTheRun) {
       udil::examples::check_candidates(parse_run({"--candidates", "2", "--candidate-steps", "50000",
                                                   "--steps", "20000", "--eval-interval", "5000"})),
       udil::InvalidArgument);
+}
+
+TEST(RunOptions, PrunePoolNeedsThePruneAndNoCandidates) {
+  udil::DacConfig pruned;
+  pruned.encoder_prune_step = 20000;
+  const auto pool = parse_run({"--prune-pool", "5"});
+  EXPECT_EQ(pool.prune_pool, 5);
+  EXPECT_EQ(parse_run({}).prune_pool, 1);
+  EXPECT_NO_THROW(udil::examples::check_candidates(pool, pruned));
+  EXPECT_THROW(parse_run({"--prune-pool", "0"}), CLI::ValidationError);
+  try {
+    udil::examples::check_candidates(pool, udil::DacConfig{});
+    FAIL() << "a prune pool without a prune was accepted";
+  } catch (const udil::InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("needs --encoder-prune-step"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(udil::examples::check_candidates(
+                   parse_run({"--prune-pool", "2", "--candidates", "2", "--candidate-steps",
+                              "10000", "--eval-interval", "5000"}),
+                   pruned),
+               udil::InvalidArgument);
 }
 
 }  // namespace

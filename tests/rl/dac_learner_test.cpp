@@ -846,6 +846,73 @@ TEST(DacLearner, EncoderPruneUnitGainFixesTheKeptEntryAtItsUnits) {
   }
 }
 
+// Other starts' pool adds to g's |W| at the prune: a pool of zeros changes nothing, a pool that
+// favours another entry has it kept, and a checkpoint taken before the prune keeps the pool.
+TEST(DacLearner, EncoderPrunePoolDecidesTheKeptEntryAndResumes) {
+  const auto demos = udil::toy::expert_trajectories(5);
+  auto c = tiny_config();
+  c.encoder_every = 1;
+  c.encoder_prune_step = 300;
+  Learner alone(udil::toy::PointMass{}, demos, c, 7);
+  alone.train(300);
+  const Eigen::MatrixXf own = alone.encoder().weights();
+  Learner zeros(udil::toy::PointMass{}, demos, c, 7);
+  zeros.set_encoder_prune_pool(Eigen::MatrixXd::Zero(own.rows(), own.cols()));
+  zeros.train(300);
+  EXPECT_EQ(zeros.encoder().weights(), own);
+  EXPECT_EQ(zeros.learning_curve().back().mean, alone.learning_curve().back().mean);
+
+  // Each row's pool favours the entry the learner alone dropped.
+  Learner unpruned(udil::toy::PointMass{}, demos, [&] {
+    auto u = c;
+    u.encoder_prune_step = 0;
+    return u;
+  }(), 7);
+  unpruned.train(300);
+  const Eigen::MatrixXf before = unpruned.encoder().weights();
+  Eigen::MatrixXd pool = Eigen::MatrixXd::Zero(own.rows(), own.cols());
+  for (Eigen::Index i = 0; i < own.rows(); ++i)
+    for (Eigen::Index j = 0; j < own.cols(); ++j)
+      if (own(i, j) == 0.0f) pool(i, j) = 10.0;
+  ASSERT_EQ((pool.array() > 0).count(), own.rows());  // one dropped entry per row of the 2 x 2 g
+  Learner pooled(udil::toy::PointMass{}, demos, c, 7);
+  pooled.set_encoder_prune_pool(pool);
+  pooled.train(300);
+  ASSERT_TRUE(pooled.encoder_pruned());
+  const Eigen::MatrixXf kept = pooled.encoder().weights();
+  for (Eigen::Index i = 0; i < own.rows(); ++i)
+    for (Eigen::Index j = 0; j < own.cols(); ++j)
+      EXPECT_EQ(kept(i, j), pool(i, j) > 0 ? before(i, j) : 0.0f) << i << ", " << j;
+  Learner parts(udil::toy::PointMass{}, demos, c, 7);
+  parts.set_encoder_prune_pool(pool);
+  parts.train(100);
+  auto resumed = restored(parts, demos, c);  // before the prune: the pool goes with it
+  parts.train(200);
+  resumed->train(200);
+  ASSERT_TRUE(resumed->encoder_pruned());
+  EXPECT_TRUE(((resumed->encoder().weights().array() != 0) == (kept.array() != 0)).all());
+  EXPECT_EQ(resumed->encoder().weights(), parts.encoder().weights());
+  EXPECT_EQ(resumed->learning_curve().back().mean, parts.learning_curve().back().mean);
+
+  const auto refused = [&](Learner& learner, const Eigen::MatrixXd& p, const std::string& what) {
+    try {
+      learner.set_encoder_prune_pool(p);
+      ADD_FAILURE() << "pool accepted, expected: " << what;
+    } catch (const udil::InvalidArgument& e) {
+      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+    }
+  };
+  refused(pooled, pool, "pruned at an earlier step");
+  refused(unpruned, pool, "needs DacConfig::encoder_prune_step");
+  Learner fresh(udil::toy::PointMass{}, demos, c, 7);
+  refused(fresh, Eigen::MatrixXd::Zero(2, 3), "the pool is 2 x 3");
+  Eigen::MatrixXd bad = pool;
+  bad(0, 1) = -1.0;
+  refused(fresh, bad, "entry (0, 1) is -1");
+  bad(0, 1) = std::nan("");
+  refused(fresh, bad, "entry (0, 1) is nan");
+}
+
 std::vector<double> fields(const udil::DacStatistics& s) {
   return {s.discriminator_loss, s.discriminator_accuracy, s.gradient_penalty, s.critic_loss,
           s.mean_reward,        s.reward_spread,          s.encoder_dependence};

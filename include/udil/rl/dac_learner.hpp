@@ -458,6 +458,7 @@ class DacLearner {
       if (config_.encoder_stride > 1) c.put("early_discriminator/expert", expert_strides_);
     }
     c.put("encoder/parameters", encoder_.parameters());
+    if (prune_pool_.size()) c.put("encoder/prune_pool", prune_pool_);
     if (encoder_pruned_)
       c.put("encoder/pruned_support",
             nn::Vector<Scalar>(
@@ -494,6 +495,11 @@ class DacLearner {
       c.get("early_discriminator/parameters", encoder_discriminator_->network().parameters());
       nn::load_adam_state(c, "early_discriminator/adam", encoder_discriminator_->optimizer());
       if (config_.encoder_stride > 1) c.get("early_discriminator/expert", expert_strides_);
+    }
+    prune_pool_.resize(0, 0);
+    if (c.contains("encoder/prune_pool")) {
+      prune_pool_.resize(encoder_.output_dim(), encoder_.input_dim());
+      c.get("encoder/prune_pool", prune_pool_);
     }
     // The support before the parameters, which then overwrite what restricting did to them.
     if (c.contains("encoder/pruned_support")) {
@@ -548,6 +554,41 @@ class DacLearner {
   const Matrix& encoder_expert_inputs() const { return encoder_expert_; }
   /// The learner's environment.
   Env& environment() { return env_; }
+  /// Whether g's rows hold only their strongest entries yet (DacConfig::encoder_prune_step).
+  bool encoder_pruned() const { return encoder_pruned_; }
+
+  /// Other starts' evidence for g's prune (DacConfig::encoder_prune_step): the prune then ranks
+  /// each row's entries by |W_ij| + pool(i, j) instead of this learner's |W_ij| alone. One start's
+  /// choice of an embedding entry's counterpart is noisy this early (the walker's g led with a
+  /// joint angle on 4 of 13 tuning seeds at 10k); the summed |W| of several starts of the same
+  /// setting at their prune step (`encoder_prune_evidence` of each) is less so. `pool` is output x
+  /// input dims, finite and >= 0; it is kept in checkpoints. Throws `InvalidArgument` without a
+  /// prune step, after the prune, or on a malformed pool.
+  void set_encoder_prune_pool(const Eigen::MatrixXd& pool) {
+    const std::string where = "DacLearner::set_encoder_prune_pool: ";
+    if (config_.encoder_prune_step == 0)
+      throw InvalidArgument(where + "needs DacConfig::encoder_prune_step (there is no prune)");
+    if (encoder_pruned_)
+      throw InvalidArgument(where + "g was pruned at an earlier step (env step " +
+                            std::to_string(env_steps_) + ")");
+    if (pool.rows() != encoder_.output_dim() || pool.cols() != encoder_.input_dim())
+      throw InvalidArgument(where + "the pool is " + std::to_string(pool.rows()) + " x " +
+                            std::to_string(pool.cols()) + ", g's weights " +
+                            std::to_string(encoder_.output_dim()) + " x " +
+                            std::to_string(encoder_.input_dim()));
+    for (Eigen::Index j = 0; j < pool.cols(); ++j)
+      for (Eigen::Index i = 0; i < pool.rows(); ++i)
+        if (!std::isfinite(pool(i, j)) || pool(i, j) < 0)
+          throw InvalidArgument(where + "entry (" + std::to_string(i) + ", " + std::to_string(j) +
+                                ") is " + std::to_string(pool(i, j)) +
+                                "; a pool is a sum of |W|, finite and >= 0");
+    prune_pool_ = pool.cast<Scalar>();
+  }
+
+  /// |W| of g, what the prune ranks: this learner's share of another start's prune pool.
+  Eigen::MatrixXd encoder_prune_evidence() {
+    return encoder_.weights().cwiseAbs().template cast<double>();
+  }
   /// The settings (`encoder_support` holds a given encoder's support).
   const DacConfig& config() const { return config_; }
 
@@ -866,10 +907,12 @@ class DacLearner {
                            [this] { record_evaluation(); });
   }
 
-  // Each row of g keeps its encoder_prune_keep largest |W_ij| within its support (the first
-  // entry among equals), at their values.
+  // Each row of g keeps its encoder_prune_keep largest |W_ij| (+ the pool's, if one is set)
+  // within its support (the first entry among equals), at their values.
   void prune_encoder() {
     const typename Encoder::WeightMatrix w = encoder_.weights();
+    Matrix score = w.cwiseAbs();
+    if (prune_pool_.size()) score += prune_pool_;
     const auto& allowed = encoder_.config().support;
     Eigen::Array<bool, Eigen::Dynamic, Eigen::Dynamic> kept =
         Eigen::Array<bool, Eigen::Dynamic, Eigen::Dynamic>::Constant(w.rows(), w.cols(), false);
@@ -878,7 +921,7 @@ class DacLearner {
       for (Eigen::Index j = 0; j < w.cols(); ++j)
         if (!allowed.size() || allowed(i, j)) order.push_back(j);
       std::stable_sort(order.begin(), order.end(), [&](Eigen::Index a, Eigen::Index b) {
-        return std::abs(w(i, a)) > std::abs(w(i, b));
+        return score(i, a) > score(i, b);
       });
       const auto keep = std::min<std::size_t>(order.size(), config_.encoder_prune_keep);
       for (std::size_t k = 0; k < keep; ++k) kept(i, order[k]) = true;
@@ -1144,6 +1187,7 @@ class DacLearner {
   Matrix expert_strides_;  // the expert's pairs encoder_stride apart (with encoder_stride > 1)
   Matrix encoder_expert_;  // the pairs (expert_pairs()) that start inside encoder_time_window
   bool encoder_pruned_ = false;  // g's rows hold only their strongest entries (encoder_prune_step)
+  Matrix prune_pool_;  // other starts' |W| the prune adds to g's (empty: none)
   bool encoder_batch_ready_ = false;  // g's D took its last step on a batch (encoder_inputs_)
   Td3<Scalar> td3_;
   ReplayBuffer<Scalar> buffer_;
