@@ -3,11 +3,16 @@
 prune, each pool start's leader there, and the entry the pooled prune kept (the run's CSV row at
 the prune). Prints the counts the results cite.
 
-usage: prune_pool.py DIR PATTERN PRUNE_STEP  (PATTERN: the runs' CSV names with {seed})
+usage: prune_pool.py DIR PATTERN PRUNE_STEP [ENTRY]  (PATTERN: the runs' CSV names with {seed})
+
+With ENTRY (e.g. torso_x), also the share of 20000 random K-subsets (K = 3, 5, 7, 9; seed 0) of
+the other starts whose summed |W| leads with ENTRY: what a pool of K would keep, estimated from
+starts already trained.
 """
 import csv
 import glob
 import os
+import random
 import re
 import sys
 
@@ -39,7 +44,7 @@ def main():
                   if (m := regex.match(name)))
     if not runs:
         raise SystemExit(f"no file matches {pattern} in {folder}")
-    kept_counts, start_counts = {}, {}
+    kept_counts, start_counts, start_weights = {}, {}, []
     for seed, name in runs:
         path = os.path.join(folder, name)
         own = at(path, step)
@@ -53,6 +58,7 @@ def main():
         pooled = {}
         for s in starts:
             w = at(s, step)
+            start_weights.append(w)
             leaders.append("%s %.2f" % leader(w))
             start_counts[leader(w)[0]] = start_counts.get(leader(w)[0], 0) + 1
             for k, v in w.items():
@@ -66,6 +72,24 @@ def main():
         print("the other starts' own leaders at the prune:",
               ", ".join(f"{k} {v}" for k, v in sorted(start_counts.items(), key=lambda x: -x[1])),
               f"of {sum(start_counts.values())}")
+
+    if len(sys.argv) > 4:
+        resample(start_weights, sys.argv[4])
+
+
+def resample(starts, entry):
+    rng = random.Random(0)
+    for k in (3, 5, 7, 9):
+        if k > len(starts):
+            break
+        hits = 0
+        for _ in range(20000):
+            pooled = {}
+            for w in rng.sample(starts, k):
+                for name, v in w.items():
+                    pooled[name] = pooled.get(name, 0.0) + v
+            hits += leader(pooled)[0] == entry
+        print(f"pools of {k} of the {len(starts)} other starts: {entry} leads in {hits / 20000:.3f}")
 
 
 if __name__ == "__main__":
