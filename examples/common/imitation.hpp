@@ -422,6 +422,15 @@ inline void check_candidates(const ImitationRun& run, const DacConfig& config = 
                           std::to_string(run.steps) + ")");
 }
 
+/// Throws `InvalidArgument` if `run` asks for several starts (--candidates, --prune-pool), which
+/// only the adversarial methods have; `why` says what the method lacks.
+inline void refuse_several_starts(const ImitationRun& run, const std::string& why) {
+  if (run.candidates > 1)
+    throw InvalidArgument("--candidates: for the adversarial methods only (" + why + ")");
+  if (run.prune_pool > 1)
+    throw InvalidArgument("--prune-pool: for the adversarial methods only (" + why + ")");
+}
+
 /// The candidates of `run` (see --candidates): learner k from `make(run with candidate k's seed,
 /// steps, CSV and checkpoint)`, trained to run.candidate_steps (continued from its checkpoint if
 /// one exists) and reported to its own CSV. Returns the one whose D is fooled most, which is the
@@ -555,8 +564,7 @@ void run_adversarial(const std::vector<Eigen::MatrixXd>& expert_embedded, const 
 template <Environment Env>
 void run_gwil(const Eigen::MatrixXd& expert_states, std::int64_t horizon, const ImitationRun& run,
               const std::string& metric) {
-  if (run.candidates > 1)
-    throw InvalidArgument("--candidates: for the adversarial methods only (GWIL has no D)");
+  refuse_several_starts(run, "GWIL has no D and no g");
   GwilConfig config;
   config.td3 = imitation_td3_config(run);
   config.td3.actor_lr_halving_period = run.actor_lr_halving.value_or(0);

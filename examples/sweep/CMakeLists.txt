@@ -33,6 +33,11 @@ if(UDIL_BUILD_TESTS)
                    --eval-interval 300 --eval-episodes 1 --hidden 16 --discriminator-hidden 16)
   set_tests_properties(sweep_imitate_encoder_from_oracle PROPERTIES
     PASS_REGULAR_EXPRESSION "\\|W\\| of g 3\\.000")
+  # Several starts are for the adversarial methods; a goal distance refuses them.
+  add_test(NAME sweep_imitate_goal_refuses_prune_pool
+           COMMAND udil-sweep-imitate --method goal --prune-pool 2 --steps 10)
+  set_tests_properties(sweep_imitate_goal_refuses_prune_pool PROPERTIES
+    PASS_REGULAR_EXPRESSION "--prune-pool: for the adversarial methods only")
   add_test(NAME sweep_imitate_encoder_from_oracle_needs_raw_inputs
            COMMAND udil-sweep-imitate --encoder-from-oracle --standardize-encoder-inputs --steps 10)
   set_tests_properties(sweep_imitate_encoder_from_oracle_needs_raw_inputs PROPERTIES

@@ -124,9 +124,11 @@ int run(const Options& o) {
               static_cast<unsigned long long>(run.seed));
   if (run.method == Method::goal || run.method == Method::goal_full) {
     // Simplified UDIL (goal distance in f) or the XIRL-style baseline on the shared full state.
+    udil::examples::refuse_several_starts(run, "a goal distance has no D and no g");
     train<Env>(goal_distance_environment(Env{}, expert, o.goal), o);
   } else if (run.method == Method::reward || run.method == Method::reward_dense) {
     // The ceiling: the same policy learner on the arena's own reward.
+    udil::examples::refuse_several_starts(run, "the arena's reward has no D and no g");
     train<Env>(
         Env({.reward = run.method == Method::reward ? RewardKind::sparse : RewardKind::dense}), o);
   } else if (run.method == Method::gwil) {

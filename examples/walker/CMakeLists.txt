@@ -89,6 +89,10 @@ if(UDIL_BUILD_TESTS)
            COMMAND udil-walker-imitate --method gwil --candidates 2 --steps 10)
   set_tests_properties(walker_imitate_candidates_not_gwil PROPERTIES
     PASS_REGULAR_EXPRESSION "--candidates: for the adversarial methods only")
+  add_test(NAME walker_imitate_prune_pool_not_gwil
+           COMMAND udil-walker-imitate --method gwil --prune-pool 2 --steps 10)
+  set_tests_properties(walker_imitate_prune_pool_not_gwil PROPERTIES
+    PASS_REGULAR_EXPRESSION "--prune-pool: for the adversarial methods only")
   # The same for GWIL (checkpoints at episode ends, as DAC's).
   add_test(NAME walker_imitate_gwil_resume
            COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:udil-walker-imitate>
