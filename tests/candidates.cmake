@@ -6,16 +6,9 @@
 # steps> -DSTEPS=<the whole run>.
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
-function(run name seed)
-  execute_process(COMMAND "${PROGRAM}" ${ARGS} --seed ${seed} --steps ${STEPS}
-                          --csv "${WORK}/${name}.csv" ${ARGN}
-                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "${PROGRAM} (${name}) failed (${rc}):\n${out}\n${err}")
-  endif()
-  set(last_output "${out}" PARENT_SCOPE)
-endfunction()
-run(best ${SEED} --candidates ${CANDIDATES} --candidate-steps ${CANDIDATE_STEPS})
+include(${CMAKE_CURRENT_LIST_DIR}/script_defaults.cmake)
+udil_run(best --seed ${SEED} --steps ${STEPS} --candidates ${CANDIDATES}
+         --candidate-steps ${CANDIDATE_STEPS})
 string(REGEX MATCHALL "candidate [0-9]+ \\(seed [0-9]+\\): D accuracy [0-9.]+" lines
        "${last_output}")
 list(LENGTH lines count)
@@ -50,7 +43,7 @@ endif()
 if(NOT EXISTS "${WORK}/best.candidate${best_k}.csv")
   message(FATAL_ERROR "no CSV of candidate ${best_k}")
 endif()
-run(single ${best_seed})
+udil_run(single --seed ${best_seed} --steps ${STEPS})
 file(READ "${WORK}/best.csv" best)
 file(READ "${WORK}/single.csv" single)
 if(NOT best STREQUAL single)
@@ -65,7 +58,8 @@ execute_process(COMMAND "${PROGRAM}" ${ARGS} --seed ${SEED} --steps ${CANDIDATE_
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "${PROGRAM} (candidate 0 alone) failed (${rc}):\n${out}\n${err}")
 endif()
-run(parts ${SEED} --candidates ${CANDIDATES} --candidate-steps ${CANDIDATE_STEPS}
+udil_run(parts --seed ${SEED} --steps ${STEPS} --candidates ${CANDIDATES}
+         --candidate-steps ${CANDIDATE_STEPS}
     --checkpoint "${WORK}/parts.ckpt" --checkpoint-interval ${CANDIDATE_STEPS})
 if(NOT last_output MATCHES "resumed from [^\n]*parts.candidate0.ckpt at ${CANDIDATE_STEPS} env steps")
   message(FATAL_ERROR "candidate 0 was not continued from its checkpoint:\n${last_output}")

@@ -10,3 +10,14 @@ macro(udil_defaults)
     endif()
   endforeach()
 endmacro()
+
+# udil_run(name options...) runs ${PROGRAM} ${ARGS} with options and --csv ${WORK}/name.csv, stops
+# the script with the program's output if it fails, and leaves its stdout in last_output.
+function(udil_run name)
+  execute_process(COMMAND "${PROGRAM}" ${ARGS} ${ARGN} --csv "${WORK}/${name}.csv"
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${PROGRAM} (${name}) failed (${rc}):\n${out}\n${err}")
+  endif()
+  set(last_output "${out}" PARENT_SCOPE)
+endfunction()
