@@ -902,7 +902,7 @@ TEST(DacLearner, EncoderPrunePoolDecidesTheKeptEntryAndResumes) {
       EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
     }
   };
-  refused(pooled, pool, "pruned at an earlier step");
+  refused(pooled, pool, "g is pruned already");
   refused(unpruned, pool, "needs DacConfig::encoder_prune_step");
   Learner fresh(udil::toy::PointMass{}, demos, c, 7);
   refused(fresh, Eigen::MatrixXd::Zero(2, 3), "the pool is 2 x 3");

@@ -569,7 +569,7 @@ class DacLearner {
     if (config_.encoder_prune_step == 0)
       throw InvalidArgument(where + "needs DacConfig::encoder_prune_step (there is no prune)");
     if (encoder_pruned_)
-      throw InvalidArgument(where + "g was pruned at an earlier step (env step " +
+      throw InvalidArgument(where + "g is pruned already (now at env step " +
                             std::to_string(env_steps_) + ")");
     if (pool.rows() != encoder_.output_dim() || pool.cols() != encoder_.input_dim())
       throw InvalidArgument(where + "the pool is " + std::to_string(pool.rows()) + " x " +
