@@ -863,11 +863,14 @@ TEST(DacLearner, EncoderPrunePoolDecidesTheKeptEntryAndResumes) {
   EXPECT_EQ(zeros.learning_curve().back().mean, alone.learning_curve().back().mean);
 
   // Each row's pool favours the entry the learner alone dropped.
-  Learner unpruned(udil::toy::PointMass{}, demos, [&] {
-    auto u = c;
-    u.encoder_prune_step = 0;
-    return u;
-  }(), 7);
+  Learner unpruned(
+      udil::toy::PointMass{}, demos,
+      [&] {
+        auto u = c;
+        u.encoder_prune_step = 0;
+        return u;
+      }(),
+      7);
   unpruned.train(300);
   const Eigen::MatrixXf before = unpruned.encoder().weights();
   Eigen::MatrixXd pool = Eigen::MatrixXd::Zero(own.rows(), own.cols());

@@ -920,9 +920,8 @@ class DacLearner {
       std::vector<Eigen::Index> order;
       for (Eigen::Index j = 0; j < w.cols(); ++j)
         if (!allowed.size() || allowed(i, j)) order.push_back(j);
-      std::stable_sort(order.begin(), order.end(), [&](Eigen::Index a, Eigen::Index b) {
-        return score(i, a) > score(i, b);
-      });
+      std::stable_sort(order.begin(), order.end(),
+                       [&](Eigen::Index a, Eigen::Index b) { return score(i, a) > score(i, b); });
       const auto keep = std::min<std::size_t>(order.size(), config_.encoder_prune_keep);
       for (std::size_t k = 0; k < keep; ++k) kept(i, order[k]) = true;
     }
@@ -1187,7 +1186,7 @@ class DacLearner {
   Matrix expert_strides_;  // the expert's pairs encoder_stride apart (with encoder_stride > 1)
   Matrix encoder_expert_;  // the pairs (expert_pairs()) that start inside encoder_time_window
   bool encoder_pruned_ = false;  // g's rows hold only their strongest entries (encoder_prune_step)
-  Matrix prune_pool_;  // other starts' |W| the prune adds to g's (empty: none)
+  Matrix prune_pool_;            // other starts' |W| the prune adds to g's (empty: none)
   bool encoder_batch_ready_ = false;  // g's D took its last step on a batch (encoder_inputs_)
   Td3<Scalar> td3_;
   ReplayBuffer<Scalar> buffer_;
