@@ -406,4 +406,5 @@ figure cheetah_from_hopper_prune_final "cheetah from hopper, 1M, final seeds: g'
 wfhf=docs/runs/walker_from_hopper_unit_gain_final/walker_from_hopper_udil_embedding1
 figure walker_from_hopper_unit_gain_final "walker from hopper, 1M, final seeds: the pruned g at unit gain" "$distance" \
   "UDIL, g's simplex rows pruned at 20k to unit gain=${wfhf}_simplex_lr1e-3_prune20k_unit_gain_s[0-5].csv" \
+  "the same, the prune pooled over 9 starts (session 32)=docs/runs/walker_from_hopper_pool_final/walker_from_hopper_udil_embedding1_simplex_lr1e-3_prune20k_unit_gain_pool9_s[0-5].csv" \
   "the 1M table's UDIL (the elbow's embedding, sessions 20-21)=docs/runs/walker_1m_time/walker_from_hopper_udil_s[0-5].csv"
