@@ -7,7 +7,9 @@
 # budget, which is STEPS=1000000 SEEDS="0 1 2 3 4 5"):
 #   STEPS (100000), SEEDS ("0 1 2"), JOBS (parallel runs, 2), HIDDEN (256), EVAL_INTERVAL (10000),
 #   EVAL_EPISODES (5), FIGURES ("pairs ablations"; "ladder" adds the diagnostic ladder's oracle
-#   runs, each body from its own demonstrations with g fixed to the embedding's entries), ONLY (an
+#   runs, each body from its own demonstrations with g fixed to the embedding's entries; "table"
+#   the table of docs/results.md, every pair with its tuned setting, printed by
+#   scripts/walker_table.py --out OUT), ONLY (an
 #   extended regex: run only the runs whose name matches, e.g. '^hopper_from_cheetah_(udil|gwil)$';
 #   the figures still plot every CSV), ARGS (more udil-walker-imitate options for every run, e.g.
 #   "--discriminator-input standardized-difference"; give each setting its own OUT), CHECKPOINTS

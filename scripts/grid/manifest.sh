@@ -13,12 +13,14 @@
 #   FIGURES ("pairs ablations sweep sweep-others"): walker figures pairs (every body from every
 #     other body's demonstrations, UDIL and GWIL), ablations (hopper <-> cheetah: other embeddings,
 #     no time invariance, frozen g, one demonstration, GWIL), ladder (each body from its own
-#     demonstrations, g fixed to the embedding's entries); sweep figures sweep (Longstick <->
+#     demonstrations, g fixed to the embedding's entries), table (issue 11's table: each pair with
+#     the setting tuned for it, 64 wide, and the baselines frozen g, states-only D and GWIL on
+#     hopper <-> cheetah; scripts/walker_table.py --out OUT prints it); sweep figures sweep (Longstick <->
 #     Gripper, simplified UDIL and the XIRL-style goal distance), sweep-others (both from the
 #     Shortstick and the Mediumstick), sweep-ceiling (TD3 on the arena's own sparse and dense
 #     reward, drawn in the sweep figures).
 #   SEEDS ("0 1 2 3 4 5"), ONLY (an extended regex: only runs whose name without the seed matches)
-#   walker runs: STEPS (1000000), HIDDEN (256), EVAL_INTERVAL (10000), EVAL_EPISODES (5),
+#   walker runs: STEPS (1000000), HIDDEN (256; the table's 64), EVAL_INTERVAL (10000), EVAL_EPISODES (5),
 #     ARGS (more udil-walker-imitate options for every walker run)
 #   sweep runs: SWEEP_STEPS (per learner: Longstick 150000, Gripper 1000000, twice XIRL's as in
 #     the paper), SWEEP_HIDDEN (64), SWEEP_EVAL_INTERVAL (10000), SWEEP_EVAL_EPISODES (20),
@@ -31,6 +33,7 @@ sweep="examples/sweep/udil-sweep-imitate"
 walker_options="--steps ${STEPS:-1000000} --hidden ${HIDDEN:-256}"
 walker_options+=" --eval-interval ${EVAL_INTERVAL:-10000} --eval-episodes ${EVAL_EPISODES:-5}"
 walker_options+="${ARGS:+ $ARGS}"
+table_options="${walker_options/--hidden ${HIDDEN:-256}/--hidden ${HIDDEN:-64}}"
 sweep_options="--hidden ${SWEEP_HIDDEN:-64}"
 sweep_options+=" --eval-interval ${SWEEP_EVAL_INTERVAL:-10000} --eval-episodes ${SWEEP_EVAL_EPISODES:-20}"
 sweep_options+="${SWEEP_ARGS:+ $SWEEP_ARGS}"
@@ -71,6 +74,27 @@ runs() {
           echo "$to one-demo $walker $who --demo-count 1"
           echo "$to gwil $walker $who --method gwil"
         done ;;
+      table)
+        # D on standardised step differences with its time, g every 5 D steps on standardised
+        # inputs from 0.25, then per pair what its tuning seeds chose (docs/results.md).
+        local base="--discriminator-input standardized-difference --encoder-every 5"
+        base+=" --standardize-encoder-inputs --encoder-initial-weight 0.25 --time-in-embedding"
+        local recipe="$base --encoder-range nonnegative"
+        local pruned="$base --encoder-range simplex --embedding 1 --encoder-lr 1e-3"
+        echo "table_hopper_from_walker udil $walker --expert walker --learner hopper --method udil $recipe --embedding 1 --encoder-weight-decay 0.05"
+        echo "table_walker_from_hopper udil $walker --expert hopper --learner walker --method udil $pruned --encoder-prune-step 20000 --encoder-prune-unit-gain --prune-pool 9"
+        local to setting prune
+        for pair in "cheetah hopper" "hopper cheetah"; do
+          read -r expert learner <<< "$pair"
+          to="table_${learner}_from_${expert}"
+          setting="$recipe" prune=""
+          [[ "$learner" == cheetah ]] && setting="$pruned" prune=" --encoder-prune-step 20000"
+          echo "$to udil $walker --expert $expert --learner $learner --method udil $setting$prune"
+          echo "$to states $walker --expert $expert --learner $learner --method udil-states $setting$prune"
+          # A frozen g has no learned entry to keep, so no prune; GWIL has no g.
+          echo "$to frozen $walker --expert $expert --learner $learner --method udil-frozen-g $setting"
+          echo "$to gwil $walker --expert $expert --learner $learner --method gwil $setting"
+        done ;;
       ladder)
         for learner in hopper walker cheetah; do
           echo "${learner}_from_${learner} oracle $walker --expert $learner --learner $learner --method udil-oracle"
@@ -88,7 +112,7 @@ runs() {
             done
           done
         done ;;
-      *) echo "manifest.sh: unknown figure '$figure' (pairs, ablations, ladder, sweep, sweep-others, sweep-ceiling)" >&2
+      *) echo "manifest.sh: unknown figure '$figure' (pairs, ablations, ladder, table, sweep, sweep-others, sweep-ceiling)" >&2
          exit 1 ;;
     esac
   done
@@ -100,7 +124,9 @@ echo "# FIGURES=\"$figures\" SEEDS=\"$seeds\"${ONLY:+ ONLY='$ONLY'}"
 runs | LC_ALL=C sort -u | while read -r figure series program args; do
   name="${figure}_${series}"
   [[ "$name" =~ ${ONLY:-.} ]] || continue
-  if [[ "$program" == "$walker" ]]; then options="$walker_options"; else options="$sweep_options"; fi
+  if [[ "$figure" == table_* ]]; then options="$table_options"
+  elif [[ "$program" == "$walker" ]]; then options="$walker_options"
+  else options="$sweep_options"; fi
   for seed in $seeds; do
     echo "${name}_s${seed} $program $args $options --seed $seed"
   done

@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# The walker table's grid: scripts/grid/manifest.sh's table figure holds each pair's setting and
+# the baselines, and scripts/walker_table.py prints known finals, margins and wall time from a
+# grid's OUT.
+#   tests/grid/walker_table_test.sh SOURCE_DIR PYTHON (a python3 with numpy)
+set -euo pipefail
+src="${1:?}" python="${2:?}"
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+manifest=$(FIGURES=table SEEDS="0 1" "$src/scripts/grid/manifest.sh")
+runs=$(grep -v '^#' <<< "$manifest")
+[[ $(wc -l <<< "$runs") -eq 20 ]] || fail "expected 10 lines x 2 seeds, got: $runs"
+line() { grep "^$1 " <<< "$runs" || fail "no run $1"; }
+[[ $(line table_walker_from_hopper_udil_s1) == *"--encoder-prune-unit-gain --prune-pool 9"*"--hidden 64"*"--seed 1" ]] ||
+  fail "walker from hopper's setting: $(line table_walker_from_hopper_udil_s1)"
+[[ $(line table_cheetah_from_hopper_states_s0) == *"--method udil-states"*"--encoder-prune-step 20000"* ]] ||
+  fail "cheetah from hopper's states-only D: $(line table_cheetah_from_hopper_states_s0)"
+for run in table_cheetah_from_hopper_frozen_s0 table_cheetah_from_hopper_gwil_s0; do
+  [[ $(line "$run") != *prune* ]] || fail "$run has a prune, which a frozen g or GWIL cannot use"
+done
+[[ $(line table_hopper_from_cheetah_udil_s0) == *"--encoder-range nonnegative"*"--steps 1000000"* ]] ||
+  fail "hopper from cheetah's setting: $(line table_hopper_from_cheetah_udil_s0)"
+
+# Known finals: hopper from cheetah's UDIL 1..6 m on seeds 0-5, its frozen g 0 m on seeds 0-2.
+mkdir -p "$work/out/runs"
+csv() { printf 'env_steps,score_mean\n10,-9\n20,%s\n' "$2" > "$work/out/runs/$1.csv"; }
+for s in 0 1 2 3 4 5; do csv "table_hopper_from_cheetah_udil_s$s" "$((s + 1))"; done
+for s in 0 1 2; do csv "table_hopper_from_cheetah_frozen_s$s" 0; done
+printf 'a\t0\t3600\t0\thost\nb\t100\t1900\t0\thost\n' > "$work/out/wall_times.tsv"
+table=$(cd "$src" && "$python" scripts/walker_table.py --out "$work/out" --steps 20)
+grep -qF '| hopper from cheetah (expert 18.34 m) | UDIL | 1.00 / 2.00 / 3.00 / 4.00 / 5.00 / 6.00 | 3.50 +- 0.76 | 19% |  |' <<< "$table" ||
+  fail "UDIL's row: $table"
+grep -qF '| frozen g | 0.00 / 0.00 / 0.00 / - / - / - | 0.00 +- 0.00 | 0% | +3.50 m, 4.6 s.e.; paired on 3 seeds +2.00 m, 3.5 s.e. |' <<< "$table" ||
+  fail "the frozen g's row: $table"
+grep -q 'states-only D\|GWIL' <<< "$table" && fail "rows without runs: $table"
+grep -qF 'Wall time: 2 parts in the runs'"'"' wall_times.tsv, 1.50 run-hours' <<< "$table" || fail "wall time: $table"
+if (cd "$src" && "$python" scripts/walker_table.py --out "$work/out" --steps 20 --check > /dev/null 2>&1); then
+  fail "--check passed with runs absent"
+fi
+echo "walker table test passed"
