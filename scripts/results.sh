@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Regenerates the figures and final-point tables of docs/results.md from the committed run CSVs
 # (docs/runs/) with udil-curves: one PNG in docs/figures/ and one markdown table in docs/tables/
-# per experiment. Usage: scripts/results.sh [build-dir]
+# per experiment, and the walker table (scripts/walker_table.py, a python3 with numpy).
+# Usage: scripts/results.sh [build-dir]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 curves="${1:-build}/examples/curves/udil-curves"
