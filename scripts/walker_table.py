@@ -140,7 +140,7 @@ def main():
                     margin += f"; paired on {len(paired)} seeds {pm:+.2f} m, {pm / pse:.1f} s.e."
             cells = " / ".join("-" if v is None else f"{v:.2f}" for v in finals.values())
             print(f"| {learner} from {expert} (expert {distance:.2f} m) | {NAMES[series]} | {cells} "
-                  f"| {m:.2f} +- {se:.2f} | {100 * m / distance:.0f}% | {margin} |")
+                  f"| {m:.2f} +- {se:.2f} | {round(100 * m / distance)}% | {margin} |")
     parts, hours = wall_hours(times)
     print(f"\nWall time: {parts} parts in the runs' wall_times.tsv, {hours:.2f} run-hours "
           "(two runs side by side on 2 cores; runs without a wall_times.tsv are not counted).")
