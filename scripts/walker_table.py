@@ -11,8 +11,9 @@ run's score_mean at 1M env steps (--steps); the expert's is the mean distance of
 demonstrations (examples/walker/data/BODY_demos.npz, the first observation entry being torso_x).
 A margin is UDIL's mean minus the baseline's in standard errors of that difference (the two
 means' errors added in quadrature), over the seeds each has finished, and paired: the mean
-difference on the seeds both finished, in its own standard error. The wall time sums the
-parts in the runs' wall_times.tsv (scripts/grid/run_task.sh writes them).
+difference on the seeds both finished, in its own standard error. The wall time sums the parts
+of the finished runs recorded in their folder's wall_times.tsv (scripts/grid/run_task.sh writes
+them; a folder without one, or a run missing from it, is not counted).
 """
 import argparse
 import csv
@@ -81,20 +82,23 @@ def mean_se(values):
     return m, (statistics.stdev(values) / math.sqrt(len(values)) if len(values) > 1 else math.nan)
 
 
-def wall_hours(paths):
-    """Parts and summed hours of the wall_times.tsv files among `paths` (absent ones skipped)."""
-    parts, seconds = 0, 0
-    for path in sorted(set(paths)):
+def wall_hours(tables, runs):
+    """The parts of `runs` (names) in the wall_times.tsv files `tables`: how many of the runs have
+    any, the parts, and their summed hours."""
+    timed, parts, seconds = set(), 0, 0
+    for path in sorted(set(tables)):
         if not os.path.exists(path):
             continue
         with open(path) as f:
             for line in f:
                 if line.startswith("#") or not line.strip():
                     continue
-                _, start, end, *_ = line.rstrip("\n").split("\t")
-                parts += 1
-                seconds += int(end) - int(start)
-    return parts, seconds / 3600
+                run, start, end, *_ = line.rstrip("\n").split("\t")
+                if run in runs:
+                    timed.add(run)
+                    parts += 1
+                    seconds += int(end) - int(start)
+    return len(timed), parts, seconds / 3600
 
 
 def main():
@@ -112,7 +116,7 @@ def main():
             return f"{args.out}/runs/table_{learner}_from_{expert}_{series}_s{s}.csv"
         return f"{RUNS}/{pattern.format(s=s)}"
 
-    missing, times = [], []
+    missing, tables, finished = [], set(), set()
     print(f"| pair | method | seeds 0-5 at {args.steps} env steps (m) | mean +- s.e. (m) | % of expert | UDIL's margin |")
     print("|---|---|---|---|---|---|")
     for learner, expert, lines in PAIRS:
@@ -120,9 +124,11 @@ def main():
         udil = None
         for series, pattern in lines:
             paths = {s: path(learner, expert, series, pattern, s) for s in SEEDS}
-            times.append(f"{args.out}/wall_times.tsv" if args.out
-                         else os.path.join(os.path.dirname(paths[0]), "wall_times.tsv"))
+            tables.add(f"{args.out}/wall_times.tsv" if args.out
+                       else os.path.join(os.path.dirname(paths[0]), "wall_times.tsv"))
             finals = {s: final(p, args.steps) for s, p in paths.items()}
+            finished |= {os.path.basename(p)[:-len(".csv")] for s, p in paths.items()
+                         if finals[s] is not None}
             missing += [p for s, p in paths.items() if finals[s] is None]
             done = [v for v in finals.values() if v is not None]
             if not done:
@@ -141,9 +147,10 @@ def main():
             cells = " / ".join("-" if v is None else f"{v:.2f}" for v in finals.values())
             print(f"| {learner} from {expert} (expert {distance:.2f} m) | {NAMES[series]} | {cells} "
                   f"| {m:.2f} +- {se:.2f} | {round(100 * m / distance)}% | {margin} |")
-    parts, hours = wall_hours(times)
-    print(f"\nWall time: {parts} parts in the runs' wall_times.tsv, {hours:.2f} run-hours "
-          "(two runs side by side on 2 cores; runs without a wall_times.tsv are not counted).")
+    timed, parts, hours = wall_hours(tables, finished)
+    print(f"\nWall time: {timed} of the {len(finished)} finished runs have recorded parts in their "
+          f"folder's wall_times.tsv: {parts} parts, {hours:.2f} run-hours (two runs side by side "
+          "on 2 cores).")
     if missing:
         print(f"Absent or unfinished: {len(missing)} of the table's runs.")
         if args.check:
