@@ -140,13 +140,17 @@ def main():
             else:
                 paired = [udil[2][s] - v for s, v in finals.items()
                           if v is not None and udil[2][s] is not None]
-                margin = f"{udil[0] - m:+.2f} m, {(udil[0] - m) / math.hypot(udil[1], se):.1f} s.e."
+                spread = math.hypot(udil[1], se)
+                margin = f"{udil[0] - m:+.2f} m"
+                margin += f", {(udil[0] - m) / spread:.1f} s.e." if spread > 0 else ""
                 if paired:
                     pm, pse = mean_se(paired)
-                    margin += f"; paired on {len(paired)} seeds {pm:+.2f} m, {pm / pse:.1f} s.e."
+                    margin += f"; paired on {len(paired)} seeds {pm:+.2f} m"
+                    margin += f", {pm / pse:.1f} s.e." if pse > 0 else ""
+            error = f" +- {se:.2f}" if len(done) > 1 else " (one seed)"
             cells = " / ".join("-" if v is None else f"{v:.2f}" for v in finals.values())
             print(f"| {learner} from {expert} (expert {distance:.2f} m) | {NAMES[series]} | {cells} "
-                  f"| {m:.2f} +- {se:.2f} | {round(100 * m / distance)}% | {margin} |")
+                  f"| {m:.2f}{error} | {round(100 * m / distance)}% | {margin} |")
     timed, parts, hours = wall_hours(tables, finished)
     print(f"\nWall time: {timed} of the {len(finished)} finished runs have recorded parts in their "
           f"folder's wall_times.tsv: {parts} parts, {hours:.2f} run-hours (two runs side by side "

@@ -23,18 +23,19 @@ done
 [[ $(line table_hopper_from_cheetah_udil_s0) == *"--encoder-range nonnegative"*"--steps 1000000"* ]] ||
   fail "hopper from cheetah's setting: $(line table_hopper_from_cheetah_udil_s0)"
 
-# Known finals: hopper from cheetah's UDIL 1..6 m on seeds 0-5, its frozen g 0 m on seeds 0-2.
+# Known finals: hopper from cheetah's UDIL 1..6 m on seeds 0-5, its frozen g 0 / 0 / 3 m on seeds 0-2.
 mkdir -p "$work/out/runs"
 csv() { printf 'env_steps,score_mean\n10,-9\n20,%s\n' "$2" > "$work/out/runs/$1.csv"; }
 for s in 0 1 2 3 4 5; do csv "table_hopper_from_cheetah_udil_s$s" "$((s + 1))"; done
-for s in 0 1 2; do csv "table_hopper_from_cheetah_frozen_s$s" 0; done
+for s in 0 1; do csv "table_hopper_from_cheetah_frozen_s$s" 0; done
+csv table_hopper_from_cheetah_frozen_s2 3
 # Two parts of the table's runs count; a run outside the table does not.
 printf 'table_hopper_from_cheetah_udil_s0\t0\t3600\t0\thost\ntable_hopper_from_cheetah_frozen_s1\t100\t1900\t0\thost\nprobe_s0\t0\t9000\t0\thost\n' \
   > "$work/out/wall_times.tsv"
 table=$(cd "$src" && "$python" scripts/walker_table.py --out "$work/out" --steps 20)
 grep -qF '| hopper from cheetah (expert 18.34 m) | UDIL | 1.00 / 2.00 / 3.00 / 4.00 / 5.00 / 6.00 | 3.50 +- 0.76 | 19% |  |' <<< "$table" ||
   fail "UDIL's row: $table"
-grep -qF '| frozen g | 0.00 / 0.00 / 0.00 / - / - / - | 0.00 +- 0.00 | 0% | +3.50 m, 4.6 s.e.; paired on 3 seeds +2.00 m, 3.5 s.e. |' <<< "$table" ||
+grep -qF '| frozen g | 0.00 / 0.00 / 3.00 / - / - / - | 1.00 +- 1.00 | 5% | +2.50 m, 2.0 s.e.; paired on 3 seeds +1.00 m, 1.7 s.e. |' <<< "$table" ||
   fail "the frozen g's row: $table"
 grep -q 'states-only D\|GWIL' <<< "$table" && fail "rows without runs: $table"
 grep -qF 'Wall time: 2 of the 9 finished runs have recorded parts in their folder'"'"'s wall_times.tsv: 2 parts, 1.50 run-hours' <<< "$table" ||
