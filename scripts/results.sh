@@ -409,6 +409,6 @@ figure walker_from_hopper_unit_gain_final "walker from hopper, 1M, final seeds: 
   "UDIL, g's simplex rows pruned at 20k to unit gain=${wfhf}_simplex_lr1e-3_prune20k_unit_gain_s[0-5].csv" \
   "the same, the prune pooled over 9 starts (session 32)=docs/runs/walker_from_hopper_pool_final/walker_from_hopper_udil_embedding1_simplex_lr1e-3_prune20k_unit_gain_pool9_s[0-5].csv" \
   "the 1M table's UDIL (the elbow's embedding, sessions 20-21)=docs/runs/walker_1m_time/walker_from_hopper_udil_s[0-5].csv"
-# The walker table (issue 11): every pair's 1M finals on seeds 0-5, the baselines and margins.
+# The walker table: every pair's 1M finals on seeds 0-5, the baselines and margins.
 python3 scripts/walker_table.py > docs/tables/walker_table.md
 echo "docs/tables/walker_table.md"

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The walker table of issue 11 from the committed CSVs: every pair's 1M finals on seeds 0-5.
+"""The walker table of docs/results.md from the committed CSVs: every pair's 1M finals on seeds 0-5.
 
   scripts/walker_table.py              # from the committed CSVs in docs/runs/
   scripts/walker_table.py --out OUT    # from a grid run by FIGURES=table run_experiments.sh OUT

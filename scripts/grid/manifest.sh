@@ -13,15 +13,15 @@
 #   FIGURES ("pairs ablations sweep sweep-others"): walker figures pairs (every body from every
 #     other body's demonstrations, UDIL and GWIL), ablations (hopper <-> cheetah: other embeddings,
 #     no time invariance, frozen g, one demonstration, GWIL), ladder (each body from its own
-#     demonstrations, g fixed to the embedding's entries), table (issue 11's table: each pair with
-#     the setting tuned for it, 64 wide, and the baselines frozen g, states-only D and GWIL on
-#     hopper <-> cheetah; scripts/walker_table.py --out OUT prints it); sweep figures sweep (Longstick <->
-#     Gripper, simplified UDIL and the XIRL-style goal distance), sweep-others (both from the
-#     Shortstick and the Mediumstick), sweep-ceiling (TD3 on the arena's own sparse and dense
-#     reward, drawn in the sweep figures).
+#     demonstrations, g fixed to the embedding's entries), table (docs/results.md's walker table:
+#     each pair with the setting tuned for it, 64 wide, and the baselines frozen g, states-only D
+#     and GWIL on hopper <-> cheetah; scripts/walker_table.py --out OUT prints it); sweep figures
+#     sweep (Longstick <-> Gripper, simplified UDIL and the XIRL-style goal distance),
+#     sweep-others (both from the Shortstick and the Mediumstick), sweep-ceiling (TD3 on the
+#     arena's own sparse and dense reward, drawn in the sweep figures).
 #   SEEDS ("0 1 2 3 4 5"), ONLY (an extended regex: only runs whose name without the seed matches)
-#   walker runs: STEPS (1000000), HIDDEN (256; the table's 64), EVAL_INTERVAL (10000), EVAL_EPISODES (5),
-#     ARGS (more udil-walker-imitate options for every walker run)
+#   walker runs: STEPS (1000000), HIDDEN (256; the table's 64), EVAL_INTERVAL (10000),
+#     EVAL_EPISODES (5), ARGS (more udil-walker-imitate options for every walker run)
 #   sweep runs: SWEEP_STEPS (per learner: Longstick 150000, Gripper 1000000, twice XIRL's as in
 #     the paper), SWEEP_HIDDEN (64), SWEEP_EVAL_INTERVAL (10000), SWEEP_EVAL_EPISODES (20),
 #     SWEEP_ARGS (more udil-sweep-imitate options for every sweep run)
@@ -81,19 +81,22 @@ runs() {
         base+=" --standardize-encoder-inputs --encoder-initial-weight 0.25 --time-in-embedding"
         local recipe="$base --encoder-range nonnegative"
         local pruned="$base --encoder-range simplex --embedding 1 --encoder-lr 1e-3"
-        echo "table_hopper_from_walker udil $walker --expert walker --learner hopper --method udil $recipe --embedding 1 --encoder-weight-decay 0.05"
-        echo "table_walker_from_hopper udil $walker --expert hopper --learner walker --method udil $pruned --encoder-prune-step 20000 --encoder-prune-unit-gain --prune-pool 9"
-        local to setting prune
+        echo "table_hopper_from_walker udil $walker --expert walker --learner hopper --method udil" \
+             "$recipe --embedding 1 --encoder-weight-decay 0.05"
+        echo "table_walker_from_hopper udil $walker --expert hopper --learner walker --method udil" \
+             "$pruned --encoder-prune-step 20000 --encoder-prune-unit-gain --prune-pool 9"
+        local to setting prune who
         for pair in "cheetah hopper" "hopper cheetah"; do
           read -r expert learner <<< "$pair"
           to="table_${learner}_from_${expert}"
           setting="$recipe" prune=""
           [[ "$learner" == cheetah ]] && setting="$pruned" prune=" --encoder-prune-step 20000"
-          echo "$to udil $walker --expert $expert --learner $learner --method udil $setting$prune"
-          echo "$to states $walker --expert $expert --learner $learner --method udil-states $setting$prune"
+          who="$walker --expert $expert --learner $learner"
+          echo "$to udil $who --method udil $setting$prune"
+          echo "$to states $who --method udil-states $setting$prune"
           # A frozen g has no learned entry to keep, so no prune; GWIL has no g.
-          echo "$to frozen $walker --expert $expert --learner $learner --method udil-frozen-g $setting"
-          echo "$to gwil $walker --expert $expert --learner $learner --method gwil $setting"
+          echo "$to frozen $who --method udil-frozen-g $setting"
+          echo "$to gwil $who --method gwil $setting"
         done ;;
       ladder)
         for learner in hopper walker cheetah; do
