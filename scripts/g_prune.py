@@ -3,6 +3,7 @@
 
   scripts/g_prune.py cheetah   # cheetah from hopper: tuning probes at 200k, the final seeds at 1M
   scripts/g_prune.py walker    # walker from hopper: the pruned g against g on torso_x alone; finals
+  scripts/g_prune.py hopper    # hopper from cheetah: the recipe's g pruned at 100k, tuning seeds
 
 Each series prints its per-seed value at the reading step, the mean +- s.e., and the mean of the
 ten evaluations up to that step (110k-200k for 200k; less noisy than one); cheetah adds g's torso_x weight
@@ -168,8 +169,32 @@ def walker():
             report(name, runs, 1000000, True)
 
 
+def kept(r, step):
+    """Each row of g's entries left after a prune before `step`: row -> [(entry, weight)]."""
+    out = {}
+    for c, v in r[step].items():
+        if c.startswith("g.") and not c.endswith(".bias") and float(v) != 0:
+            row, entry = c[2:].split(".", 1)
+            out.setdefault(row, []).append(f"{entry} {float(v):.2f}")
+    return out
+
+
+def hopper():
+    probes = f"{RUNS}/hopper_from_cheetah_prune_probes/hopper_from_cheetah_udil_recipe_time"
+    recipe = series(f"{probes}_s10*.csv", 300000)
+    pruned = series(f"{probes}_prune100k_s10*.csv", 300000)
+    print("Tuning seeds, 300k:")
+    a = report("the recipe", recipe, 300000)
+    b = report("the recipe pruned at 100k", pruned, 300000)
+    for s, r in pruned.items():
+        rows_kept = kept(r, 110000)
+        print(f"  seed {s}: torso_x row at 90k {leaders(r, 90000)}; kept at the prune: "
+              + "; ".join(f"{row}: {', '.join(e)}" for row, e in sorted(rows_kept.items())))
+    compare("pruned at 100k", b, "the recipe", a)
+
+
 if __name__ == "__main__":
-    commands = {"cheetah": cheetah, "walker": walker}
+    commands = {"cheetah": cheetah, "walker": walker, "hopper": hopper}
     if len(sys.argv) != 2 or sys.argv[1] not in commands:
         sys.exit(f"usage: {sys.argv[0]} {'|'.join(commands)}")
     commands[sys.argv[1]]()
