@@ -71,9 +71,15 @@ def final(path, steps):
     if not os.path.exists(path):
         return None
     with open(path) as f:
-        for row in csv.DictReader(f):
-            if int(row["env_steps"]) == steps:
-                return float(row["score_mean"])
+        reader = csv.DictReader(f)
+        if not {"env_steps", "score_mean"} <= set(reader.fieldnames or []):
+            sys.exit(f"walker_table.py: {path} has no env_steps and score_mean columns")
+        for line, row in enumerate(reader, start=2):
+            try:
+                if int(row["env_steps"]) == steps:
+                    return float(row["score_mean"])
+            except (TypeError, ValueError):
+                sys.exit(f"walker_table.py: {path} line {line}: env_steps or score_mean is not a number")
     return None
 
 
@@ -117,7 +123,8 @@ def main():
         return f"{RUNS}/{pattern.format(s=s)}"
 
     missing, tables, finished = [], set(), set()
-    print(f"| pair | method | seeds 0-5 at {args.steps} env steps (m) | mean +- s.e. (m) | % of expert | UDIL's margin |")
+    print(f"| pair | method | seeds 0-5 at {args.steps} env steps (m) | mean +- s.e. (m) "
+          "| % of expert | UDIL's margin |")
     print("|---|---|---|---|---|---|")
     for learner, expert, lines in PAIRS:
         distance = expert_distance(learner)
@@ -135,9 +142,9 @@ def main():
                 continue
             m, se = mean_se(done)
             margin = ""
-            if udil is None:
+            if series == "udil":
                 udil = (m, se, finals)
-            else:
+            elif udil:
                 paired = [udil[2][s] - v for s, v in finals.items()
                           if v is not None and udil[2][s] is not None]
                 spread = math.hypot(udil[1], se)
@@ -153,8 +160,7 @@ def main():
                   f"| {m:.2f}{error} | {round(100 * m / distance)}% | {margin} |")
     timed, parts, hours = wall_hours(tables, finished)
     print(f"\nWall time: {timed} of the {len(finished)} finished runs have recorded parts in their "
-          f"folder's wall_times.tsv: {parts} parts, {hours:.2f} run-hours (two runs side by side "
-          "on 2 cores).")
+          f"folder's wall_times.tsv: {parts} parts, {hours:.2f} run-hours.")
     if missing:
         print(f"Absent or unfinished: {len(missing)} of the table's runs.")
         if args.check:

@@ -38,9 +38,16 @@ grep -qF '| hopper from cheetah (expert 18.34 m) | UDIL | 1.00 / 2.00 / 3.00 / 4
 grep -qF '| frozen g | 0.00 / 0.00 / 3.00 / - / - / - | 1.00 +- 1.00 | 5% | +2.50 m, 2.0 s.e.; paired on 3 seeds +1.00 m, 1.7 s.e. |' <<< "$table" ||
   fail "the frozen g's row: $table"
 grep -q 'states-only D\|GWIL' <<< "$table" && fail "rows without runs: $table"
-grep -qF 'Wall time: 2 of the 9 finished runs have recorded parts in their folder'"'"'s wall_times.tsv: 2 parts, 1.50 run-hours' <<< "$table" ||
+grep -qF 'Wall time: 2 of the 9 finished runs have recorded parts in their folder'"'"'s wall_times.tsv: 2 parts, 1.50 run-hours.' <<< "$table" ||
   fail "wall time: $table"
 if (cd "$src" && "$python" scripts/walker_table.py --out "$work/out" --steps 20 --check > /dev/null 2>&1); then
   fail "--check passed with runs absent"
 fi
+# A malformed run CSV is named, not a traceback.
+printf 'steps,score\n20,1\n' > "$work/out/runs/table_walker_from_hopper_udil_s0.csv"
+if message=$(cd "$src" && "$python" scripts/walker_table.py --out "$work/out" --steps 20 2>&1); then
+  fail "a malformed CSV was read"
+fi
+[[ "$message" == *"table_walker_from_hopper_udil_s0.csv has no env_steps and score_mean columns"* ]] ||
+  fail "message for a malformed CSV: $message"
 echo "walker table test passed"
