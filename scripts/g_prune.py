@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """g's rows on the simplex, pruned to each row's strongest entry (session 31), from the committed CSVs.
 
-  scripts/g_prune.py cheetah   # cheetah from hopper: tuning probes at 200k, the final seeds at 1M
+  scripts/g_prune.py cheetah   # cheetah from hopper: tuning probes at 200k; the final seeds at 1M, pooled prune, baselines
   scripts/g_prune.py walker    # walker from hopper: the pruned g against g on torso_x alone; finals
   scripts/g_prune.py hopper    # hopper from cheetah: the recipe's g pruned at 100k, tuning seeds
 
@@ -131,8 +131,28 @@ def cheetah():
         table[name] = {s: score(r, 1000000) for s, r in series(f"{RUNS}/{stem}_s[0-9].csv", 1000000).items()}
         if table[name]:
             print(f"{name}: " + " / ".join(f"s{s} {v:.2f}" for s, v in sorted(table[name].items())))
+    final = f"{RUNS}/cheetah_from_hopper_prune_final/cheetah_from_hopper"
+    frozen = series(f"{final}_frozen_embedding1_simplex_lr1e-3_s[0-9].csv", 1000000)
+    b = report("g frozen at its start", frozen, 1000000)
+    for s, r in frozen.items():
+        w = [float(v) for c, v in r[1000000].items()
+             if c.startswith("g.torso_x.") and not c.endswith(".bias")]
+        print(f"  seed {s}: best reading {max(score(r, k) for k in r):.2f}, weights at the end "
+              f"{min(w):.2f}-{max(w):.2f}, torso_x_velocity "
+              f"{float(r[1000000]['g.torso_x.torso_x_velocity']):.2f}")
+    gwil = report("GWIL", series(f"{final}_gwil_s[0-9].csv", 1000000), 1000000)
     a = finals["UDIL, simplex pruned at 20k"]
-    compare("UDIL", a, "states-only D", finals["states-only D, same g"])
+    # The pooled prune's 1M runs exist where its kept entry differs from the single start's; on the
+    # other seeds it repeats the single start's run.
+    pooled = dict(a)
+    pooled.update({s: score(r, 1000000) for s, r in series(
+        f"{final}_udil_embedding1_simplex_lr1e-3_prune20k_pool9_s[0-9].csv", 1000000).items()})
+    print("UDIL with the prune pooled over 9 starts: "
+          + " / ".join(f"{v:.2f}" for _, v in sorted(pooled.items())))
+    for name, baseline in (("states-only D", finals["states-only D, same g"]), ("frozen g", b),
+                           ("GWIL", gwil)):
+        compare("UDIL", a, name, baseline)
+        compare("UDIL, pooled prune", pooled, name, baseline)
 
 
 def walker():
