@@ -3,7 +3,7 @@
 
   scripts/g_prune.py cheetah   # cheetah from hopper: tuning probes at 200k; the final seeds at 1M, pooled prune, baselines
   scripts/g_prune.py walker    # walker from hopper: the pruned g against g on torso_x alone; finals
-  scripts/g_prune.py hopper    # hopper from cheetah: the recipe's g pruned at 100k, tuning seeds
+  scripts/g_prune.py hopper    # hopper from cheetah: the recipe's g pruned at 100k, single start and pool of 9, tuning seeds
 
 Each series prints its per-seed value at the reading step, the mean +- s.e., and the mean of the
 ten evaluations up to that step (110k-200k for 200k; less noisy than one); cheetah adds g's torso_x weight
@@ -199,6 +199,28 @@ def kept(r, step):
     return out
 
 
+def row_leaders(r, step):
+    """Each row of g's strongest entry at `step`: "row: entry weight; ..."."""
+    best = {}
+    for c, v in r[step].items():
+        if c.startswith("g.") and not c.endswith(".bias"):
+            row, entry = c[2:].split(".", 1)
+            if row not in best or abs(float(v)) > abs(best[row][1]):
+                best[row] = (entry, float(v))
+    return "; ".join(f"{row}: {e} {v:.2f}" for row, (e, v) in sorted(best.items()))
+
+
+def summed_leader(runs, step, row="torso_x"):
+    """The entry of g's `row` with the largest |W| summed over `runs` at `step` (the pool's rule)."""
+    total = {}
+    for r in runs:
+        for c, v in r[step].items():
+            if c.startswith(f"g.{row}.") and not c.endswith(".bias"):
+                total[c] = total.get(c, 0.0) + abs(float(v))
+    name = max(total, key=total.get)
+    return f"{name[len(f'g.{row}.'):]} {total[name]:.1f}"
+
+
 def hopper():
     probes = f"{RUNS}/hopper_from_cheetah_prune_probes/hopper_from_cheetah_udil_recipe_time"
     recipe = series(f"{probes}_s10*.csv", 300000)
@@ -211,7 +233,26 @@ def hopper():
         print(f"  seed {s}: torso_x row at 90k {leaders(r, 90000)}; kept at the prune: "
               + "; ".join(f"{row}: {', '.join(e)}" for row, e in sorted(rows_kept.items())))
     compare("pruned at 100k", b, "the recipe", a)
-
+    # The prune pooled over 9 starts (session 34): what the pool keeps at the prune against what
+    # the run's own start led with there (the recipe's run of that seed, equal up to the prune).
+    for step in (100000, 20000):
+        pooled = series(f"{probes}_prune{step // 1000}k_pool9_s10[0-9].csv", 300000)
+        c = report(f"the recipe pruned at {step // 1000}k, pool of 9", pooled, 300000)
+        for s, r in pooled.items():
+            own = recipe[s]
+            equal = all(r[k] == own[k] for k in range(10000, step, 10000))
+            print(f"  seed {s}: the pool keeps "
+                  + "; ".join(f"{row}: {', '.join(e)}" for row, e in sorted(kept(r, step).items()))
+                  + f"; its own start led with {row_leaders(own, step)}"
+                  + f" (rows before the prune {'equal' if equal else 'differ'})")
+            if step == 100000:
+                # What a pool at an earlier step would keep: the same starts' summed |W| there.
+                starts = [r] + [rows(p) for p in sorted(glob.glob(
+                    f"{probes}_prune100k_pool9_s{s}.pool*.csv"))]
+                print("    the 9 starts' summed |W| leads the torso_x row with "
+                      + ", ".join(f"{summed_leader(starts, k)} at {k // 1000}k"
+                                  for k in range(10000, step, 10000)))
+        compare(f"pool of 9 at {step // 1000}k", c, "the recipe", a)
 
 if __name__ == "__main__":
     commands = {"cheetah": cheetah, "walker": walker, "hopper": hopper}
