@@ -404,6 +404,7 @@ figure cheetah_from_hopper_prune_final "cheetah from hopper, 1M, final seeds: g'
   "UDIL=${cfhf}_udil_embedding1_simplex_lr1e-3_prune20k_s[0-5].csv" \
   "states-only D, the same g=${cfhf}_states_embedding1_simplex_lr1e-3_prune20k_s[0-5].csv" \
   "g frozen at its start=${cfhf}_frozen_embedding1_simplex_lr1e-3_s[0-5].csv" \
+  "GWIL=${cfhf}_gwil_s[0-5].csv" \
   "the 1M table's UDIL (the elbow's embedding, session 10)=docs/runs/walker_1m_time/cheetah_from_hopper_udil_s0.csv"
 wfhf=docs/runs/walker_from_hopper_unit_gain_final/walker_from_hopper_udil_embedding1
 figure walker_from_hopper_unit_gain_final "walker from hopper, 1M, final seeds: the pruned g at unit gain" "$distance" \

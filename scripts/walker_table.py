@@ -152,7 +152,8 @@ def main():
                 margin += f", {(udil[0] - m) / spread:.1f} s.e." if spread > 0 else ""
                 if paired:
                     pm, pse = mean_se(paired)
-                    margin += f"; paired on {len(paired)} seeds {pm:+.2f} m"
+                    seeds = f"{len(paired)} seeds" if len(paired) > 1 else "1 seed"
+                    margin += f"; paired on {seeds} {pm:+.2f} m"
                     margin += f", {pm / pse:.1f} s.e." if pse > 0 else ""
             error = f" +- {se:.2f}" if len(done) > 1 else " (one seed)"
             cells = " / ".join("-" if v is None else f"{v:.2f}" for v in finals.values())
