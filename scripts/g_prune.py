@@ -254,6 +254,7 @@ def hopper():
                                   for k in range(10000, step, 10000)))
         compare(f"pool of 9 at {step // 1000}k", c, "the recipe", a)
 
+
 if __name__ == "__main__":
     commands = {"cheetah": cheetah, "walker": walker, "hopper": hopper}
     if len(sys.argv) != 2 or sys.argv[1] not in commands:
