@@ -13,8 +13,10 @@ range of the readings from 500k on,
 the share of the cheetah expert's 246.02 m (docs/walker.md) and each baseline's difference in
 standard errors (unpaired and paired).
 """
+import collections
 import csv
 import glob
+import random
 import re
 import statistics
 import sys
@@ -253,6 +255,29 @@ def hopper():
                       + ", ".join(f"{summed_leader(starts, k)} at {k // 1000}k"
                                   for k in range(10000, step, 10000)))
         compare(f"pool of 9 at {step // 1000}k", c, "the recipe", a)
+    # Every unpruned start of the recipe on tuning seeds, to 100k: the single starts of seeds 100,
+    # 101, 103, 104-115 (runs/hopper_from_cheetah_candidates5/) and seed 103's 8 pool starts.
+    starts = [rows(p) for p in
+              [f"{probes}_s{s}.csv" for s in (100, 101, 103)]
+              + [f"{RUNS}/hopper_from_cheetah_candidates5/hopper_from_cheetah_udil_s{s}.csv"
+                 for s in range(104, 116)]
+              + sorted(glob.glob(f"{probes}_prune100k_pool9_s103.pool*.csv"))]
+    print(f"The recipe's {len(starts)} unpruned starts on tuning seeds: the torso_x row's leaders, and "
+          "how often the summed |W| of 9 of them (20000 random subsets, seed 0) leads with each:")
+    rng = random.Random(0)
+    for step in range(10000, 100001, 10000):
+        w = [{c: abs(float(v)) for c, v in r[step].items()
+              if c.startswith("g.torso_x.") and not c.endswith(".bias")} for r in starts]
+        leads = collections.Counter(max(x, key=x.get)[len("g.torso_x."):] for x in w)
+        kept_by_pool = collections.Counter()
+        for _ in range(20000):
+            total = collections.Counter()
+            for x in rng.sample(w, 9):
+                total.update(x)
+            kept_by_pool[max(total, key=total.get)[len("g.torso_x."):]] += 1
+        print(f"  {step // 1000}k: leaders " + ", ".join(f"{k} {n}" for k, n in leads.most_common(3))
+              + "; the pool keeps " + ", ".join(f"{k} {n / 20000:.2f}"
+                                                for k, n in kept_by_pool.most_common(2)))
 
 
 if __name__ == "__main__":
