@@ -16,10 +16,11 @@ standard errors (unpaired and paired).
 import collections
 import csv
 import glob
-import random
 import re
 import statistics
 import sys
+
+import prune_pool
 
 RUNS = "docs/runs"
 CHEETAH_EXPERT = 246.02
@@ -48,9 +49,15 @@ def late_mean(r, step=200000):
     return statistics.mean(score(r, s) for s in range(step - 90000, step + 1, 10000))
 
 
+def row_weights(r, step, row="torso_x"):
+    """g's `row` at `step`: entry -> weight (the bias left out)."""
+    prefix = f"g.{row}."
+    return {c[len(prefix):]: float(v) for c, v in r[step].items()
+            if c.startswith(prefix) and not c.endswith(".bias")}
+
+
 def leaders(r, step):
-    g = {c[len("g.torso_x."):]: float(v) for c, v in r[step].items()
-         if c.startswith("g.torso_x.") and c != "g.torso_x.bias"}
+    g = row_weights(r, step)
     return " / ".join(f"{k} {v:.2f}" for k, v in sorted(g.items(), key=lambda kv: -kv[1])[:2])
 
 
@@ -137,8 +144,7 @@ def cheetah():
     frozen = series(f"{final}_frozen_embedding1_simplex_lr1e-3_s[0-9].csv", 1000000)
     b = report("g frozen at its start", frozen, 1000000)
     for s, r in frozen.items():
-        w = [float(v) for c, v in r[1000000].items()
-             if c.startswith("g.torso_x.") and not c.endswith(".bias")]
+        w = row_weights(r, 1000000).values()
         print(f"  seed {s}: best reading {max(score(r, k) for k in r):.2f}, weights at the end "
               f"{min(w):.2f}-{max(w):.2f}, torso_x_velocity "
               f"{float(r[1000000]['g.torso_x.torso_x_velocity']):.2f}")
@@ -212,15 +218,12 @@ def row_leaders(r, step):
     return "; ".join(f"{row}: {e} {v:.2f}" for row, (e, v) in sorted(best.items()))
 
 
-def summed_leader(runs, step, row="torso_x"):
-    """The entry of g's `row` with the largest |W| summed over `runs` at `step` (the pool's rule)."""
-    total = {}
+def summed(runs, step):
+    """g's torso_x row summed over `runs` at `step` (nonnegative weights: the pool's |W| sum)."""
+    total = collections.Counter()
     for r in runs:
-        for c, v in r[step].items():
-            if c.startswith(f"g.{row}.") and not c.endswith(".bias"):
-                total[c] = total.get(c, 0.0) + abs(float(v))
-    name = max(total, key=total.get)
-    return f"{name[len(f'g.{row}.'):]} {total[name]:.1f}"
+        total.update(row_weights(r, step))
+    return total
 
 
 def hopper():
@@ -252,8 +255,8 @@ def hopper():
                 starts = [r] + [rows(p) for p in sorted(glob.glob(
                     f"{probes}_prune100k_pool9_s{s}.pool*.csv"))]
                 print("    the 9 starts' summed |W| leads the torso_x row with "
-                      + ", ".join(f"{summed_leader(starts, k)} at {k // 1000}k"
-                                  for k in range(10000, step, 10000)))
+                      + ", ".join("%s %.1f" % prune_pool.leader(summed(starts, k))
+                                  + f" at {k // 1000}k" for k in range(10000, step, 10000)))
         compare(f"pool of 9 at {step // 1000}k", c, "the recipe", a)
     # Every unpruned start of the recipe on tuning seeds, to 100k: the single starts of seeds 100,
     # 101, 103, 104-115 (runs/hopper_from_cheetah_candidates5/) and seed 103's 8 pool starts.
@@ -262,22 +265,13 @@ def hopper():
               + [f"{RUNS}/hopper_from_cheetah_candidates5/hopper_from_cheetah_udil_s{s}.csv"
                  for s in range(104, 116)]
               + sorted(glob.glob(f"{probes}_prune100k_pool9_s103.pool*.csv"))]
-    print(f"The recipe's {len(starts)} unpruned starts on tuning seeds: the torso_x row's leaders, and "
-          "how often the summed |W| of 9 of them (20000 random subsets, seed 0) leads with each:")
-    rng = random.Random(0)
-    for step in range(10000, 100001, 10000):
-        w = [{c: abs(float(v)) for c, v in r[step].items()
-              if c.startswith("g.torso_x.") and not c.endswith(".bias")} for r in starts]
-        leads = collections.Counter(max(x, key=x.get)[len("g.torso_x."):] for x in w)
-        kept_by_pool = collections.Counter()
-        for _ in range(20000):
-            total = collections.Counter()
-            for x in rng.sample(w, 9):
-                total.update(x)
-            kept_by_pool[max(total, key=total.get)[len("g.torso_x."):]] += 1
-        print(f"  {step // 1000}k: leaders " + ", ".join(f"{k} {n}" for k, n in leads.most_common(3))
-              + "; the pool keeps " + ", ".join(f"{k} {n / 20000:.2f}"
-                                                for k, n in kept_by_pool.most_common(2)))
+    print(f"The recipe's {len(starts)} unpruned starts on tuning seeds: the torso_x row's leaders, "
+          "and how often random pools of them keep torso_x (prune_pool.py's estimate):")
+    for step in (10000, 20000, 50000, 100000):
+        w = [row_weights(r, step) for r in starts]
+        leads = collections.Counter(prune_pool.leader(x)[0] for x in w)
+        print(f"  {step // 1000}k: leaders " + ", ".join(f"{k} {n}" for k, n in leads.most_common(3)))
+        prune_pool.resample(w, "torso_x")
 
 
 if __name__ == "__main__":
