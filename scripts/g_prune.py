@@ -254,9 +254,12 @@ def hopper():
                 # What a pool at an earlier step would keep: the same starts' summed |W| there.
                 starts = [r] + [rows(p) for p in sorted(glob.glob(
                     f"{probes}_prune100k_pool9_s{s}.pool*.csv"))]
-                print("    the 9 starts' summed |W| leads the torso_x row with "
-                      + ", ".join("%s %.1f" % prune_pool.leader(summed(starts, k))
-                                  + f" at {k // 1000}k" for k in range(10000, step, 10000)))
+                two = lambda runs, k: " / ".join(f"{e} {v:.1f}" for e, v in
+                                                 summed(runs, k).most_common(2))
+                print("    the 9 starts' summed |W|, the torso_x row's two largest: " + ", ".join(
+                    f"{k // 1000}k {two(starts, k)}" for k in range(10000, step, 10000))
+                      # The run's CSV row at the prune is already pruned: the others' alone.
+                      + f"; at the prune the 8 other starts' {two(starts[1:], step)}")
         compare(f"pool of 9 at {step // 1000}k", c, "the recipe", a)
     # Every unpruned start of the recipe on tuning seeds, to 100k: the single starts of seeds 100,
     # 101, 103, 104-115 (runs/hopper_from_cheetah_candidates5/) and seed 103's 8 pool starts.
