@@ -77,9 +77,9 @@ def main():
         resample(start_weights, sys.argv[4])
 
 
-def resample(starts, entry):
+def resample(starts, entry, sizes=(3, 5, 7, 9)):
     rng = random.Random(0)
-    for k in (3, 5, 7, 9):
+    for k in sizes:
         if k > len(starts):
             break
         hits = 0
