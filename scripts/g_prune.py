@@ -275,9 +275,9 @@ def hopper():
         leads = collections.Counter(prune_pool.leader(x)[0] for x in w)
         print(f"  {step // 1000}k: leaders " + ", ".join(f"{k} {n}" for k, n in leads.most_common(3)))
         prune_pool.resample(w, "torso_x")
-    # At 20k, also the 24 other starts of the 20k pool's tuning runs (they stop there): 47 starts,
-    # enough to ask what a larger pool would keep.
-    starts += [rows(p) for p in sorted(glob.glob(f"{probes}_prune20k_pool9_s10[0-9].pool*.csv"))]
+    # At 20k, also the other starts of the 20k pool's tuning runs of seeds 100-101 (they stop
+    # there; seed 103's are its 100k pool's, already in), enough to ask what a larger pool keeps.
+    starts += [rows(p) for p in sorted(glob.glob(f"{probes}_prune20k_pool9_s10[01].pool*.csv"))]
     w = [row_weights(r, 20000) for r in starts]
     leads = collections.Counter(prune_pool.leader(x)[0] for x in w)
     print(f"  20k, with the 20k pools' other starts ({len(starts)}): leaders "
