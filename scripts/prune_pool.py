@@ -108,6 +108,8 @@ def main():
 
 
 def resample(starts, entry, sizes=(3, 5, 7, 9)):
+    alone = sum(leader(of_row(w, entry))[0] == entry for w in starts)
+    print(f"{entry} leads its row in {alone} of the {len(starts)} other starts on their own")
     rng = random.Random(0)
     for k in sizes:
         if k > len(starts):
