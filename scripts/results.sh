@@ -411,6 +411,12 @@ figure walker_from_hopper_unit_gain_final "walker from hopper, 1M, final seeds: 
   "UDIL, g's simplex rows pruned at 20k to unit gain=${wfhf}_simplex_lr1e-3_prune20k_unit_gain_s[0-5].csv" \
   "the same, the prune pooled over 9 starts (session 32)=docs/runs/walker_from_hopper_pool_final/walker_from_hopper_udil_embedding1_simplex_lr1e-3_prune20k_unit_gain_pool9_s[0-5].csv" \
   "the 1M table's UDIL (the elbow's embedding, sessions 20-21)=docs/runs/walker_1m_time/walker_from_hopper_udil_s[0-5].csv"
+hpf=docs/runs/hopper_from_cheetah_pool_final/hopper_from_cheetah
+figure hopper_from_cheetah_pool_final "hopper from cheetah, 1M, final seeds: g pruned at 20k, pool of 9" "$distance" \
+  "UDIL=${hpf}_udil_recipe_time_prune20k_pool9_s[0-5].csv" \
+  "states-only D, the same g=${hpf}_states_recipe_time_prune20k_pool9_s[0-5].csv" \
+  "UDIL unpruned, a single start (session 27)=${hfc}_s[0-5].candidate0.csv" \
+  "states-only D unpruned (session 28)=${rebuilt}_states_s[0-5].csv"
 # The walker table: every pair's 1M finals on seeds 0-5, the baselines and margins.
 python3 scripts/walker_table.py > docs/tables/walker_table.md
 echo "docs/tables/walker_table.md"

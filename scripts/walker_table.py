@@ -34,9 +34,11 @@ NAMES = {"udil": "UDIL", "frozen": "frozen g", "states": "states-only D", "gwil"
 # the states-only D (no time invariance), GWIL.
 PAIRS = [
     ("hopper", "cheetah", [
-        ("udil", "hopper_from_cheetah_candidates5/hopper_from_cheetah_udil_candidates5_s{s}.candidate0.csv"),
+        ("udil", "hopper_from_cheetah_pool_final/"
+                 "hopper_from_cheetah_udil_recipe_time_prune20k_pool9_s{s}.csv"),
         ("frozen", "hopper_from_cheetah_rebuilt_baselines/hopper_from_cheetah_frozen_s{s}.csv"),
-        ("states", "hopper_from_cheetah_rebuilt_baselines/hopper_from_cheetah_states_s{s}.csv"),
+        ("states", "hopper_from_cheetah_pool_final/"
+                   "hopper_from_cheetah_states_recipe_time_prune20k_pool9_s{s}.csv"),
         ("gwil", "hopper_from_cheetah_rebuilt_baselines/hopper_from_cheetah_gwil_s{s}.csv"),
     ]),
     ("hopper", "walker", [

@@ -91,6 +91,7 @@ runs() {
           to="table_${learner}_from_${expert}"
           setting="$recipe" prune=""
           [[ "$learner" == cheetah ]] && setting="$pruned" prune=" --encoder-prune-step 20000"
+          [[ "$learner" == hopper ]] && prune=" --encoder-prune-step 20000 --prune-pool 9"
           who="$walker --expert $expert --learner $learner"
           echo "$to udil $who --method udil $setting$prune"
           echo "$to states $who --method udil-states $setting$prune"

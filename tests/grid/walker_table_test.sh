@@ -17,11 +17,15 @@ line() { grep "^$1 " <<< "$runs" || fail "no run $1"; }
   fail "walker from hopper's setting: $(line table_walker_from_hopper_udil_s1)"
 [[ $(line table_cheetah_from_hopper_states_s0) == *"--method udil-states"*"--encoder-prune-step 20000"* ]] ||
   fail "cheetah from hopper's states-only D: $(line table_cheetah_from_hopper_states_s0)"
-for run in table_cheetah_from_hopper_frozen_s0 table_cheetah_from_hopper_gwil_s0; do
-  [[ $(line "$run") != *prune* ]] || fail "$run has a prune, which a frozen g or GWIL cannot use"
+for pair in cheetah_from_hopper hopper_from_cheetah; do
+  for run in "table_${pair}_frozen_s0" "table_${pair}_gwil_s0"; do
+    [[ $(line "$run") != *prune* ]] || fail "$run has a prune, which a frozen g or GWIL cannot use"
+  done
 done
-[[ $(line table_hopper_from_cheetah_udil_s0) == *"--encoder-range nonnegative"*"--steps 1000000"* ]] ||
-  fail "hopper from cheetah's setting: $(line table_hopper_from_cheetah_udil_s0)"
+for run in table_hopper_from_cheetah_udil_s0 table_hopper_from_cheetah_states_s0; do
+  [[ $(line "$run") == *"--encoder-range nonnegative"*"--encoder-prune-step 20000 --prune-pool 9"*"--steps 1000000"* ]] ||
+    fail "hopper from cheetah's setting: $(line "$run")"
+done
 
 # Known finals: hopper from cheetah's UDIL 1..6 m on seeds 0-5, its frozen g 0 / 0 / 3 m on seeds 0-2.
 mkdir -p "$work/out/runs"
