@@ -104,7 +104,11 @@ def main():
               f"of {sum(start_counts.values())}")
 
     if len(sys.argv) > 4:
-        resample(start_weights, sys.argv[4])
+        entry = sys.argv[4]
+        several = any("." in name for w in start_weights for name in w)
+        if several and "." not in entry:
+            sys.exit(f"prune_pool.py: g has several rows; name ENTRY as ROW.ENTRY, not {entry}")
+        resample(start_weights, entry)
 
 
 def resample(starts, entry, sizes=(3, 5, 7, 9)):
