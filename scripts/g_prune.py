@@ -283,6 +283,17 @@ def hopper():
     print(f"  20k, with the 20k pools' other starts ({len(starts)}): leaders "
           + ", ".join(f"{k} {n}" for k, n in leads.most_common(3)))
     prune_pool.resample(w, "torso_x", (9, 15, 21))
+    # Session 35: single starts to 20k on new tuning seeds (116 on), on their own and pooled with
+    # the rest.
+    fresh = [rows(p) for p in sorted(glob.glob(f"{probes}_to20k_s1[0-9][0-9].csv"))]
+    w = [row_weights(r, 20000) for r in fresh]
+    leads = collections.Counter(prune_pool.leader(x)[0] for x in w)
+    print(f"  20k, the {len(fresh)} starts of new tuning seeds: leaders "
+          + ", ".join(f"{k} {n}" for k, n in leads.most_common(3)))
+    prune_pool.resample(w, "torso_x", (9, 15, 21))
+    w = [row_weights(r, 20000) for r in starts + fresh]
+    print(f"  20k, all {len(w)} tuning starts:")
+    prune_pool.resample(w, "torso_x", (9, 15, 21))
 
 
 if __name__ == "__main__":
