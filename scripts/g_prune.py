@@ -271,30 +271,25 @@ def hopper():
     print(f"The recipe's {len(starts)} unpruned starts on tuning seeds: the torso_x row's leaders, "
           "and how often random pools of them keep torso_x (prune_pool.py's estimate):")
     for step in (10000, 20000, 50000, 100000):
-        w = [row_weights(r, step) for r in starts]
-        leads = collections.Counter(prune_pool.leader(x)[0] for x in w)
-        print(f"  {step // 1000}k: leaders " + ", ".join(f"{k} {n}" for k, n in leads.most_common(3)))
-        prune_pool.resample(w, "torso_x")
+        pool_estimate(f"{step // 1000}k", starts, step)
     # At 20k, also the other starts of the 20k pool's tuning runs of seeds 100-101 (they stop
     # there; seed 103's are its 100k pool's, already in), enough to ask what a larger pool keeps.
     starts += [rows(p) for p in sorted(glob.glob(f"{probes}_prune20k_pool9_s10[01].pool*.csv"))]
-    w = [row_weights(r, 20000) for r in starts]
-    leads = collections.Counter(prune_pool.leader(x)[0] for x in w)
-    print(f"  20k, with the 20k pools' other starts ({len(starts)}): leaders "
-          + ", ".join(f"{k} {n}" for k, n in leads.most_common(3)))
-    prune_pool.resample(w, "torso_x", (9, 15, 21))
+    pool_estimate(f"20k, with the 20k pools' other starts ({len(starts)})", starts, 20000, (9, 15, 21))
     # Session 35: single starts to 20k on new tuning seeds (116 on), on their own and pooled with
     # the rest.
     fresh = [rows(p) for p in sorted(glob.glob(f"{probes}_to20k_s1[0-9][0-9].csv"))]
-    w = [row_weights(r, 20000) for r in fresh]
-    leads = collections.Counter(prune_pool.leader(x)[0] for x in w)
-    print(f"  20k, the {len(fresh)} starts of new tuning seeds: leaders "
-          + ", ".join(f"{k} {n}" for k, n in leads.most_common(3)))
-    prune_pool.resample(w, "torso_x", (9, 15, 21))
-    w = [row_weights(r, 20000) for r in starts + fresh]
-    print(f"  20k, all {len(w)} tuning starts:")
-    prune_pool.resample(w, "torso_x", (9, 15, 21))
+    pool_estimate(f"20k, the {len(fresh)} starts of new tuning seeds", fresh, 20000, (9, 15, 21))
+    pool_estimate(f"20k, all {len(starts) + len(fresh)} tuning starts", starts + fresh, 20000,
+                  (9, 15, 21))
 
+
+def pool_estimate(label, starts, step, sizes=(3, 5, 7, 9)):
+    """The torso_x row's leaders over `starts` at `step`, and prune_pool.py's pool estimate."""
+    w = [row_weights(r, step) for r in starts]
+    leads = collections.Counter(prune_pool.leader(x)[0] for x in w)
+    print(f"  {label}: leaders " + ", ".join(f"{k} {n}" for k, n in leads.most_common(3)))
+    prune_pool.resample(w, "torso_x", sizes)
 
 if __name__ == "__main__":
     commands = {"cheetah": cheetah, "walker": walker, "hopper": hopper}
