@@ -65,6 +65,8 @@ def of_row(w, entry):
 
 
 def main():
+    if len(sys.argv) not in (4, 5) or not sys.argv[3].isdigit():
+        raise SystemExit(__doc__.split("\n\n")[1])
     folder, pattern, step = sys.argv[1], sys.argv[2], int(sys.argv[3])
     regex = re.compile("^" + re.escape(pattern).replace(r"\{seed\}", r"(\d+)") + "$")
     runs = sorted((int(m.group(1)), name) for name in os.listdir(folder)
