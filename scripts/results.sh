@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Regenerates the figures and final-point tables of docs/results.md from the committed run CSVs
 # (docs/runs/) with udil-curves: one PNG in docs/figures/ and one markdown table in docs/tables/
-# per experiment, and the walker table (scripts/walker_table.py, a python3 with numpy).
+# per experiment, and the walker table (scripts/walker_table.py, a python3 with numpy), also
+# copied into docs/results.md between its marker lines.
 # Usage: scripts/results.sh [build-dir]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -420,3 +421,14 @@ figure hopper_from_cheetah_pool_final "hopper from cheetah, 1M, final seeds: g p
 # The walker table: every pair's 1M finals on seeds 0-5, the baselines and margins.
 python3 scripts/walker_table.py > docs/tables/walker_table.md
 echo "docs/tables/walker_table.md"
+# ... and its copy in docs/results.md, between the two marker lines there.
+python3 - <<'SPLICE'
+begin, end = "<!-- walker_table.md: scripts/results.sh writes it here -->", "<!-- end of walker_table.md -->"
+text = open("docs/results.md").read()
+if text.count(begin) != 1 or text.count(end) != 1:
+    raise SystemExit(f"results.sh: docs/results.md needs one '{begin}' and one '{end}' line")
+head, rest = text.split(begin)
+table = open("docs/tables/walker_table.md").read()
+open("docs/results.md", "w").write(head + begin + "\n" + table + end + rest.split(end)[1])
+SPLICE
+echo "docs/results.md (the walker table)"
