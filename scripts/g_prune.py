@@ -3,13 +3,13 @@
 
   scripts/g_prune.py cheetah   # cheetah from hopper: tuning probes at 200k; the final seeds at 1M, pooled prune, baselines
   scripts/g_prune.py walker    # walker from hopper: the pruned g against g on torso_x alone; finals
-  scripts/g_prune.py hopper    # hopper from cheetah: the recipe's g pruned at 100k, single start and pool of 9, tuning seeds
+  scripts/g_prune.py hopper    # hopper from cheetah: the recipe's g pruned at 100k, single start and pool of 9, tuning seeds; the pool's finals
 
 Each series prints its per-seed value at the reading step, the mean +- s.e., and the mean of the
-ten evaluations up to that step (110k-200k for 200k; less noisy than one); cheetah adds g's torso_x weight
+ten evaluations up to that step (110k-200k for 200k; less noisy than one), each run's best reading
+and the range of its readings (from 500k on too, for the 1M finals); cheetah adds g's torso_x weight
 the two largest entries at 10k, the entry kept at 20k (what the prune chose) with its weight then
-and at the end, g's bias at 20k, torso_x's largest weight and when, and for the final seeds the
-range of the readings from 500k on,
+and at the end, g's bias at 20k, torso_x's largest weight and when, and for the final seeds
 the share of the cheetah expert's 246.02 m (docs/walker.md) and each baseline's difference in
 standard errors (unpaired and paired).
 """
@@ -81,6 +81,15 @@ def report(name, runs, step, detail=False):
             f"{' / '.join(f'{v:.2f}' for v in ends.values())} = {m:.2f} +- {e:.2f}")
     lm, le = mean_se([late_mean(r, step) for r in runs.values()])
     line += f"; mean of the ten readings to {step // 1000}k {lm:.2f} +- {le:.2f}"
+    best = lambda r: max((score(r, k), k) for k in r)
+    line += "; best reading (at): " + ", ".join(f"{best(r)[0]:.2f} ({best(r)[1] // 1000}k)"
+                                                for r in runs.values())
+    line += "; every reading within: " + ", ".join(
+        f"{min(score(r, k) for k in r):.2f}..{max(score(r, k) for k in r):.2f}" for r in runs.values())
+    if step >= 500000:
+        line += "; readings from 500k on: " + ", ".join(
+            f"{min(score(r, k) for k in r if k >= 500000):.1f}-"
+            f"{max(score(r, k) for k in r if k >= 500000):.1f}" for r in runs.values())
     if detail:
         line += "; torso_x weight " + " / ".join(f"{float(r[step]['g.torso_x.torso_x']):.2f}"
                                                  for r in runs.values())
@@ -95,10 +104,6 @@ def report(name, runs, step, detail=False):
         peak = lambda r: max((float(x["g.torso_x.torso_x"]), k) for k, x in r.items())
         line += "; largest torso_x weight (at): " + ", ".join(
             f"{peak(r)[0]:.2f} ({peak(r)[1] // 1000}k)" for r in runs.values())
-        if step >= 500000:
-            line += "; readings from 500k on: " + ", ".join(
-                f"{min(score(r, k) for k in r if k >= 500000):.1f}-"
-                f"{max(score(r, k) for k in r if k >= 500000):.1f}" for r in runs.values())
     print(line)
     return ends
 
@@ -282,6 +287,12 @@ def hopper():
     pool_estimate(f"20k, the {len(fresh)} starts of new tuning seeds", fresh, 20000, (9, 15, 21))
     pool_estimate(f"20k, all {len(starts) + len(fresh)} tuning starts", starts + fresh, 20000,
                   (9, 15, 21))
+    final = f"{RUNS}/hopper_from_cheetah_pool_final/hopper_from_cheetah"
+    print("Final seeds, 1M, the recipe pruned at 20k, pool of 9:")
+    udil = report("UDIL", series(f"{final}_udil_recipe_time_prune20k_pool9_s[0-9].csv", 1000000), 1000000)
+    states = report("states-only D, same g",
+                    series(f"{final}_states_recipe_time_prune20k_pool9_s[0-9].csv", 1000000), 1000000)
+    compare("UDIL", udil, "states-only D", states)
 
 
 def pool_estimate(label, starts, step, sizes=(3, 5, 7, 9)):
@@ -290,6 +301,7 @@ def pool_estimate(label, starts, step, sizes=(3, 5, 7, 9)):
     leads = collections.Counter(prune_pool.leader(x)[0] for x in w)
     print(f"  {label}: leaders " + ", ".join(f"{k} {n}" for k, n in leads.most_common(3)))
     prune_pool.resample(w, "torso_x", sizes)
+
 
 if __name__ == "__main__":
     commands = {"cheetah": cheetah, "walker": walker, "hopper": hopper}

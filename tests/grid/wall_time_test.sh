@@ -28,6 +28,8 @@ printf '# where the times come from\na\t100\t3700\t0\thost\nb\t200\t7400\t0\thos
 summary=$("$src/scripts/grid/wall_time.sh" "$work/known.tsv")
 [[ "$summary" == "2 runs in 3 parts: 3.47 run-hours, first start to last end 2.50 hours" ]] ||
   fail "summary of known parts: $summary"
+per_run=$("$src/scripts/grid/wall_time.sh" --per-run "$work/known.tsv")
+[[ "$per_run" == $'a: 2 parts, 88 min\nb: 1 part, 120 min\n'"$summary" ]] || fail "per run: $per_run"
 "$src/scripts/grid/wall_time.sh" "$tsv" | grep -q '^2 runs in 2 parts: ' || fail "summary of the runs"
 printf 'a\t100\n' > "$work/bad.tsv"
 if message=$("$src/scripts/grid/wall_time.sh" "$work/bad.tsv" 2>&1); then fail "a malformed line was summed"; fi
